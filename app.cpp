@@ -1,0 +1,345 @@
+// The app's event handlers and frames (see app.h): drawing through the Drawer, picking through
+// the Picker, and Task 3's manipulation of any node relative to the eye.
+#include "app.h"
+
+#include <algorithm>
+#include <ostream>
+#include <stdexcept>
+
+#include "arcball.h"
+#include "image.h"
+
+namespace {
+const double kNear = -0.1, kFar = -50.0;  // eye looks down -z
+const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
+const Cvec3 kArcballColor(0.85, 0.85, 0.85);
+}  // namespace
+
+App::App(const AppOptions& options, std::ostream& out)
+    : options_(options),
+      out_(out),
+      scene_(makeScene(options.robots)),
+      windowWidth_(options.width),
+      windowHeight_(options.height),
+      framebufferWidth_(options.width),
+      framebufferHeight_(options.height) {
+  if (options.width < 1 || options.height < 1)
+    throw std::invalid_argument("window size must be at least 1x1, got " + std::to_string(options.width) + "x" +
+                                std::to_string(options.height));
+  eyes_.push_back(scene_.sky);
+  for (const auto& robot : scene_.robots) eyes_.push_back(robot);
+  eyePath_ = findPath(scene_.world, eyeNode());
+}
+
+App::~App() = default;
+
+void App::initGL() {
+  const std::string dir = options_.shaderDir.empty() ? defaultShaderDir() : options_.shaderDir;
+  const std::string suffix = shaderSuffix(options_.shaders);
+  const std::string vertex = dir + "/basic-" + suffix + ".vshader";
+  diffuseSS_ = std::make_unique<ShaderState>(vertex, dir + "/diffuse-" + suffix + ".fshader");
+  solidSS_ = std::make_unique<ShaderState>(vertex, dir + "/solid-" + suffix + ".fshader");
+  pickSS_ = std::make_unique<ShaderState>(vertex, dir + "/pick-" + suffix + ".fshader");
+
+  glEnable(GL_DEPTH_TEST);
+  // The depth test keeps the fragment nearest the eye: find which end of NDC z the near plane
+  // maps to under our projection instead of assuming it.
+  const Cvec4 nearClip = projection() * Cvec4(0, 0, kNear, 1);
+  const bool nearIsMinusOne = nearClip[2] / nearClip[3] < 0;
+  glClearDepth(nearIsMinusOne ? 1.0 : 0.0);
+  glDepthFunc(nearIsMinusOne ? GL_LESS : GL_GREATER);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  checkGlErrors("initGL");
+}
+
+// ---------------------------------------------------------------- state
+
+std::shared_ptr<SgRbtNode> App::pickedNode() const {
+  return pickedPath_.empty() ? nullptr : std::dynamic_pointer_cast<SgRbtNode>(pickedPath_.back());
+}
+
+std::shared_ptr<SgRbtNode> App::manipulatedNode() const {
+  auto picked = pickedNode();
+  return picked ? picked : eyeNode();
+}
+
+double App::fovY() const { return frustumFovY(std::max(1, framebufferWidth_), std::max(1, framebufferHeight_)); }
+
+Matrix4 App::projection() const {
+  const double aspect = static_cast<double>(std::max(1, framebufferWidth_)) / std::max(1, framebufferHeight_);
+  return Matrix4::makeProjection(fovY(), aspect, kNear, kFar);
+}
+
+std::string App::title() const {
+  std::string t = "Robots and Part Picking | eye: " + eyeNode()->getName() + " | manipulating: " +
+                  manipulatedNode()->getName();
+  if (!pickedNode() && eyeNode() == scene_.sky) t += worldSky_ ? " (world-sky)" : " (sky-sky)";
+  if (pickingMode_) t += " | picking: click a part";
+  return t;
+}
+
+std::string App::helpText() {
+  return "Keys:\n"
+         "  Esc    quit\n"
+         "  h      this help\n"
+         "  s      screenshot of the current frame (screenshot-NNNN.png, never overwrites)\n"
+         "  f      toggle the fragment shader: diffuse-lit / solid colour\n"
+         "  v      cycle the eye: sky camera -> robot1 -> robot2 -> sky camera\n"
+         "  m      with the sky camera as eye and nothing picked: world-sky (orbit) / sky-sky (ego)\n"
+         "  p      picking: the next left click picks a part (background or ground: the eye)\n"
+         "  a      show / hide the arcball\n"
+         "Mouse (moves the picked part, or the eye when nothing is picked):\n"
+         "  left drag                           rotate (arcball about the part's joint)\n"
+         "  right drag                          translate in the eye's x/y\n"
+         "  middle, left+right or space+left    translate along the eye's z\n";
+}
+
+App::Frame App::manipulationFrame() const {
+  const auto picked = pickedNode();
+  if (picked && picked != eyeNode()) return Frame::Object;
+  if (eyeNode() == scene_.sky && worldSky_) return Frame::WorldSky;
+  return Frame::Ego;
+}
+
+bool App::arcballInUse() const { return manipulationFrame() != Frame::Ego; }
+
+Cvec3 App::arcballCenterWorld() const {
+  return manipulationFrame() == Frame::Object ? accumRbt(pickedPath_).getTranslation() : Cvec3();
+}
+
+// ---------------------------------------------------------------- drawing
+
+void App::drawScene(const ShaderState& ss) {
+  glUseProgram(ss.program);
+  sendProjectionMatrix(ss, projection());
+  const RigTForm invEye = viewRbt();
+  const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
+  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
+  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  Drawer drawer(invEye, ss, &pickedPath_);
+  scene_.world->accept(drawer);
+}
+
+void App::drawArcball(const ShaderState& ss) {
+  const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
+  // Sized in world units so that it keeps its screen radius at the centre's depth.
+  const double screenRadius = std::max(1.0, 0.25 * std::min(framebufferWidth_, framebufferHeight_));
+  const double radius = getScreenToEyeScale(center[2], fovY(), framebufferHeight_) * screenRadius;
+  const Matrix4 mvm = Matrix4::makeTranslation(center) * Matrix4::makeScale(Cvec3(radius, radius, radius));
+  sendModelViewNormalMatrix(ss, mvm, normalMatrix(mvm));
+  sendColor(ss, kArcballColor);
+  glUniform1f(ss.h_uHighlight, 0.0f);
+  scene_.sphere->drawWireframe(ss);
+}
+
+void App::display() {
+  if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !diffuseSS_) return;  // minimised, or no GL yet
+  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+  glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
+               static_cast<float>(kClearColor[2]), 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const ShaderState& ss = activeShader_ == 0 ? *diffuseSS_ : *solidSS_;
+  drawScene(ss);
+  if (showArcball_ && arcballInUse()) drawArcball(ss);
+}
+
+std::string App::saveScreenshot(const std::string& path) {
+  if (!diffuseSS_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
+  if (framebufferWidth_ < 1 || framebufferHeight_ < 1)
+    throw std::runtime_error("screenshot: the window is " + std::to_string(windowWidth_) + "x" +
+                             std::to_string(windowHeight_) + ", nothing to save");
+  display();
+  const Image image = readFramebuffer(framebufferWidth_, framebufferHeight_);
+  if (path.empty()) return writePngNoOverwrite("screenshot-%04d.png", image);
+  writePngAtomic(path, image);
+  return path;
+}
+
+// ---------------------------------------------------------------- picking
+
+PickResult App::pickAt(int x, int y) {
+  const Cvec2 p = toFramebuffer(x, y);
+  const int px = static_cast<int>(p[0]), py = static_cast<int>(p[1]);
+  if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};  // ignored
+  PickResult result;
+  if (options_.pickMethod == PickMethod::Ray || !pickSS_) {
+    result = pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
+  } else {
+    glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+    glUseProgram(pickSS_->program);
+    sendProjectionMatrix(*pickSS_, projection());
+    result = pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_);
+  }
+  setPicked(result);
+  return result;
+}
+
+void App::setPicked(const PickResult& result) {
+  pickedPath_ = result.path;
+  pickingMode_ = false;
+  if (result) out_ << "picked: " << result.node->getName() << '\n';
+  else out_ << "picked: none (eye: " << eyeNode()->getName() << ")\n";
+  out_.flush();
+}
+
+// ---------------------------------------------------------------- events
+
+void App::reshape(int windowWidth, int windowHeight, int framebufferWidth, int framebufferHeight) {
+  windowWidth_ = std::max(0, windowWidth);
+  windowHeight_ = std::max(0, windowHeight);
+  framebufferWidth_ = framebufferWidth < 0 ? windowWidth_ : framebufferWidth;
+  framebufferHeight_ = framebufferHeight < 0 ? windowHeight_ : framebufferHeight;
+}
+
+Cvec2 App::toFramebuffer(int x, int y) const {
+  if (windowWidth_ < 1 || windowHeight_ < 1) return Cvec2(-1, -1);
+  // Clamp far-off coordinates (a drag that left the window) so one event cannot fling a node away.
+  const long cx = std::clamp<long>(x, -4L * windowWidth_, 5L * windowWidth_);
+  const long cy = std::clamp<long>(y, -4L * windowHeight_, 5L * windowHeight_);
+  const double sx = static_cast<double>(framebufferWidth_) / windowWidth_;
+  const double sy = static_cast<double>(framebufferHeight_) / windowHeight_;
+  const double fx = std::floor((static_cast<double>(cx) + 0.5) * sx);
+  const double fyTop = std::floor((static_cast<double>(cy) + 0.5) * sy);
+  return Cvec2(fx, framebufferHeight_ - 1 - fyTop);  // y_gl = height - y - 1
+}
+
+KeyAction App::keyboard(unsigned char key) {
+  switch (key) {
+    case 27:
+      return KeyAction::Quit;
+    case 'h':
+      out_ << helpText();
+      break;
+    case 's':
+      out_ << "screenshot: " << saveScreenshot() << '\n';
+      break;
+    case 'f':
+      activeShader_ = 1 - activeShader_;
+      out_ << "fragment shader: " << (activeShader_ == 0 ? "diffuse" : "solid") << '\n';
+      break;
+    case 'v':
+      cycleEye();
+      out_ << "eye: " << eyeNode()->getName() << '\n';
+      break;
+    case 'm':
+      if (eyeNode() == scene_.sky && manipulatedNode() == scene_.sky) {
+        worldSky_ = !worldSky_;
+        out_ << "sky camera frame: " << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)")
+             << '\n';
+      } else {
+        out_ << "m: only while the sky camera is the eye and is being manipulated (press p and click the "
+                "background)\n";
+      }
+      break;
+    case 'p':
+      pickingMode_ = true;
+      out_ << "picking: left-click a part\n";
+      break;
+    case 'a':
+      showArcball_ = !showArcball_;
+      out_ << "arcball: " << (showArcball_ ? "shown" : "hidden") << '\n';
+      break;
+    case ' ':
+      spaceDown_ = true;
+      break;
+    default:
+      break;
+  }
+  out_.flush();
+  return KeyAction::None;
+}
+
+void App::keyboardUp(unsigned char key) {
+  if (key == ' ') spaceDown_ = false;
+}
+
+void App::cycleEye() {
+  eyeIndex_ = (eyeIndex_ + 1) % eyes_.size();
+  eyePath_ = findPath(scene_.world, eyeNode());
+}
+
+void App::mouse(MouseButton button, bool pressed, int x, int y) {
+  const Cvec2 p = toFramebuffer(x, y);
+  const bool inside = p[0] >= 0 && p[1] >= 0 && p[0] < framebufferWidth_ && p[1] < framebufferHeight_;
+  if (pressed && button == MouseButton::Left && pickingMode_) {
+    if (!inside) return;  // a click outside the window picks nothing and keeps picking mode
+    pickAt(x, y);
+    dragIgnored_ = true;  // this click only picks; the next drag manipulates what it picked
+  }
+  switch (button) {
+    case MouseButton::Left: leftDown_ = pressed; break;
+    case MouseButton::Middle: middleDown_ = pressed; break;
+    case MouseButton::Right: rightDown_ = pressed; break;
+  }
+  if (!leftDown_ && !middleDown_ && !rightDown_) dragIgnored_ = false;
+  lastMouse_ = p;
+}
+
+void App::motion(int x, int y) {
+  const Cvec2 p = toFramebuffer(x, y);
+  if (windowWidth_ < 1 || windowHeight_ < 1) return;
+  if ((leftDown_ || middleDown_ || rightDown_) && !dragIgnored_) applyMotion(lastMouse_, p);
+  lastMouse_ = p;
+}
+
+void App::applyMotion(const Cvec2& from, const Cvec2& to) {
+  const double dx = to[0] - from[0], dy = to[1] - from[1];
+  if (dx == 0 && dy == 0) return;
+  const bool translateZ = middleDown_ || (leftDown_ && rightDown_) || (leftDown_ && spaceDown_);
+  const bool rotate = leftDown_ && !translateZ;
+  const bool translateXY = rightDown_ && !translateZ;
+
+  const Frame frame = manipulationFrame();
+  const RigTForm eye = eyeRbt();
+  const Cvec3 center = Cvec3(inv(eye) * Cvec4(arcballCenterWorld(), 1.0));  // eye space
+  const bool centerInFront = frame != Frame::Ego && center[2] < -kEpsilon;
+  // Translation follows the mouse at the depth of what moves.
+  const double scale =
+      centerInFront ? getScreenToEyeScale(center[2], fovY(), framebufferHeight_) : kEgoTranslateScale;
+
+  RigTForm m;  // the motion, expressed in the eye's axes
+  if (rotate) {
+    if (frame == Frame::Ego) {
+      m = RigTForm(Quat::makeXRotation(-dy) * Quat::makeYRotation(dx));
+    } else {
+      if (!centerInFront) return;  // an arcball behind the eye turns nothing
+      const Cvec2 c = getScreenSpaceCoord(center, projection(), framebufferWidth_, framebufferHeight_);
+      const double radius = std::max(1.0, 0.25 * std::min(framebufferWidth_, framebufferHeight_));
+      m = RigTForm(arcballRotation(arcballSpherePoint(from, c, radius), arcballSpherePoint(to, c, radius)));
+    }
+  } else if (translateXY) {
+    m = RigTForm(Cvec3(dx, dy, 0) * scale);
+  } else if (translateZ) {
+    m = RigTForm(Cvec3(0, 0, -dy) * scale);
+  } else {
+    return;
+  }
+
+  switch (frame) {
+    case Frame::Object: {
+      // A = (C(l))_T (C(e))_R: the node's origin, the eye's axes; A_s = inv(C(s)) A relates it to
+      // the parent s, whose frame the node's RBT L is written in: L <- A_s M inv(A_s) L.
+      const auto node = pickedNode();
+      const RigTForm a = transFact(accumRbt(pickedPath_)) * linFact(eye);
+      const RigTForm aS = inv(accumRbt(pickedPath_, 1)) * a;
+      node->setRbt(doMtoOwrtA(m, node->getRbt(), aS));
+      break;
+    }
+    case Frame::WorldSky: {
+      // Orbit about the world origin with the eye's axes; inverted so the scene follows the mouse.
+      const RigTForm a = linFact(eye);
+      const RigTForm aS = inv(accumRbt(eyePath_, 1)) * a;
+      eyeNode()->setRbt(doMtoOwrtA(inv(m), eyeNode()->getRbt(), aS));
+      break;
+    }
+    case Frame::Ego: {
+      // Move in the eye's own frame; rotation inverted: dragging right turns the head right.
+      if (rotate) m = inv(m);
+      const RigTForm aS = inv(accumRbt(eyePath_, 1)) * eye;
+      eyeNode()->setRbt(doMtoOwrtA(m, eyeNode()->getRbt(), aS));
+      break;
+    }
+  }
+}

@@ -1,0 +1,106 @@
+// The app: all mutable state (scene, eye, picked node, modes, mouse) in one object, with the event
+// handlers that the GLUT window (asst4.cpp), the headless runner and the tests all call. Mouse
+// coordinates are window pixels with the origin top-left, as GLUT reports them. Drawing needs a
+// current GL context (initGL first); everything else works without one.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glsupport.h"
+#include "picker.h"
+#include "scene.h"
+
+enum class MouseButton { Left, Middle, Right };
+enum class PickMethod { IdPass, Ray };
+
+struct AppOptions {
+  int width = 512, height = 512;                 // initial window size
+  ShaderVariant shaders = ShaderVariant::Gl3;
+  std::string shaderDir;                         // empty: defaultShaderDir()
+  PickMethod pickMethod = PickMethod::IdPass;
+  int robots = 2;                                // the benchmarks' crowds use more
+};
+
+// What the window should do after a key.
+enum class KeyAction { None, Quit };
+
+class App {
+public:
+  // Builds the scene; messages ("picked: ...", help) go to out.
+  App(const AppOptions& options, std::ostream& out);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  // Loads the shaders (throws ShaderError naming the file, with the GL info log) and sets the GL
+  // state the frames need. Needs a current context.
+  void initGL();
+
+  // ---- events ----
+  // framebuffer size defaults to the window size; on HiDPI displays it is larger.
+  void reshape(int windowWidth, int windowHeight, int framebufferWidth = -1, int framebufferHeight = -1);
+  KeyAction keyboard(unsigned char key);
+  void keyboardUp(unsigned char key);
+  void mouse(MouseButton button, bool pressed, int x, int y);
+  void motion(int x, int y);
+  void display();  // draws the normal frame into the current (back) buffer; the caller swaps
+
+  // ---- actions also reachable from scripts and tests ----
+  PickResult pickAt(int x, int y);               // as p + left click at window (x, y)
+  std::string saveScreenshot(const std::string& path = "");  // draws a frame; "" = next free screenshot-NNNN.png
+  void cycleEye();                               // v
+
+  // ---- state ----
+  std::string title() const;
+  const Scene& scene() const { return scene_; }
+  const std::shared_ptr<SgRbtNode>& eyeNode() const { return eyes_[eyeIndex_]; }
+  const SgPath& eyePath() const { return eyePath_; }
+  const SgPath& pickedPath() const { return pickedPath_; }  // empty: nothing picked
+  std::shared_ptr<SgRbtNode> pickedNode() const;
+  std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
+  RigTForm eyeRbt() const { return accumRbt(eyePath_); }  // C(eye)
+  RigTForm viewRbt() const { return inv(eyeRbt()); }      // inv(C(eye)), what the Drawer starts from
+  Matrix4 projection() const;
+  double fovY() const;
+  int windowWidth() const { return windowWidth_; }
+  int windowHeight() const { return windowHeight_; }
+  int framebufferWidth() const { return framebufferWidth_; }
+  int framebufferHeight() const { return framebufferHeight_; }
+  bool pickingMode() const { return pickingMode_; }
+  bool worldSkyMode() const { return worldSky_; }
+  bool solidShading() const { return activeShader_ == 1; }
+  bool arcballVisible() const { return showArcball_; }
+  const AppOptions& options() const { return options_; }
+  static std::string helpText();
+
+private:
+  enum class Frame { Object, WorldSky, Ego };
+  Frame manipulationFrame() const;
+  bool arcballInUse() const;
+  Cvec3 arcballCenterWorld() const;
+  Cvec2 toFramebuffer(int x, int y) const;  // window (top-left origin) -> framebuffer, GL origin
+  void drawScene(const ShaderState& ss);
+  void drawArcball(const ShaderState& ss);
+  void applyMotion(const Cvec2& from, const Cvec2& to);
+  void setPicked(const PickResult& result);
+
+  AppOptions options_;
+  std::ostream& out_;
+  Scene scene_;
+  std::vector<std::shared_ptr<SgRbtNode>> eyes_;  // sky, robot1, robot2, ...
+  size_t eyeIndex_ = 0;
+  SgPath eyePath_;
+  SgPath pickedPath_;
+
+  int windowWidth_, windowHeight_, framebufferWidth_, framebufferHeight_;
+  bool pickingMode_ = false, worldSky_ = true, showArcball_ = true, spaceDown_ = false;
+  int activeShader_ = 0;  // 0 diffuse, 1 solid
+  bool leftDown_ = false, middleDown_ = false, rightDown_ = false;
+  bool dragIgnored_ = false;  // the press that picked: its drag manipulates nothing
+  Cvec2 lastMouse_;           // framebuffer coordinates of the last press / motion
+
+  std::unique_ptr<ShaderState> diffuseSS_, solidSS_, pickSS_;
+};

@@ -1,0 +1,154 @@
+// The window program: GLUT glue only. Each callback translates a GLUT event into a call on App
+// (app.h), which holds all the state and is what the headless runner and the tests drive too.
+#include <GL/glew.h>
+#include <GL/freeglut.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "app.h"
+#include "image.h"
+#include "options.h"
+#include "statejson.h"
+
+namespace {
+
+std::unique_ptr<App> g_app;  // GLUT callbacks take no user pointer: the one global, owning the app
+CommonOptions g_options;
+
+void reportErrors(void (*action)()) {
+  try {
+    action();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  }
+}
+
+void refresh() {
+  glutSetWindowTitle(g_app->title().c_str());
+  glutPostRedisplay();
+}
+
+void display() {
+  reportErrors([] { g_app->display(); });
+  glutSwapBuffers();
+}
+
+void reshape(int w, int h) {
+  g_app->reshape(w, h);  // X11 freeglut: window and framebuffer pixels agree
+  refresh();
+}
+
+MouseButton toButton(int button) {
+  if (button == GLUT_MIDDLE_BUTTON) return MouseButton::Middle;
+  return button == GLUT_RIGHT_BUTTON ? MouseButton::Right : MouseButton::Left;
+}
+
+void mouse(int button, int state, int x, int y) {
+  if (button != GLUT_LEFT_BUTTON && button != GLUT_MIDDLE_BUTTON && button != GLUT_RIGHT_BUTTON) return;  // wheel
+  try {
+    g_app->mouse(toButton(button), state == GLUT_DOWN, x, y);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  }
+  refresh();
+}
+
+void motion(int x, int y) {
+  g_app->motion(x, y);
+  refresh();
+}
+
+void keyboard(unsigned char key, int, int) {
+  try {
+    if (g_app->keyboard(key) == KeyAction::Quit) {
+      glutLeaveMainLoop();
+      return;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  }
+  refresh();
+}
+
+void keyboardUp(unsigned char key, int, int) { g_app->keyboardUp(key); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Our options first, so --help and bad options need no display.
+  CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
+  addCommonOptions(cli, g_options);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);  // usage on stderr, exit 2 for bad options (0 for --help / --version)
+  }
+  const char* xDisplay = std::getenv("DISPLAY");
+  if (!xDisplay || !*xDisplay) {
+    std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
+                 "build/asst4-headless to render offscreen.\n";
+    return 1;
+  }
+  int glutArgc = 1;
+  glutInit(&glutArgc, argv);
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
+  if (g_options.app.shaders == ShaderVariant::Gl3) {
+    glutInitContextVersion(3, 2);
+    glutInitContextProfile(GLUT_CORE_PROFILE);
+  }
+  glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+  glutInitWindowSize(g_options.app.width, g_options.app.height);
+  glutCreateWindow("Robots and Part Picking");
+
+  glewExperimental = GL_TRUE;  // core profiles need it for GLEW to load every entry point
+  const GLenum glewStatus = glewInit();
+  while (glGetError() != GL_NO_ERROR) {
+  }  // glewInit can leave GL_INVALID_ENUM behind on core profiles
+  const bool versionOk = g_options.app.shaders == ShaderVariant::Gl3 ? GLEW_VERSION_3_2 : GLEW_VERSION_2_1;
+  if (glewStatus != GLEW_OK || !versionOk) {
+    std::cerr << "asst4: OpenGL " << (g_options.app.shaders == ShaderVariant::Gl3 ? "3.2 core" : "2.1")
+              << " is needed, the driver gives " << glGetString(GL_VERSION)
+              << ". Try --shaders gl2 (or gl3).\n";
+    return 1;
+  }
+  GLuint vao = 0;  // core profiles draw only with a vertex array object bound
+  if (GLEW_VERSION_3_0) {
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+  }
+
+  int status = 0;
+  try {
+    g_app = std::make_unique<App>(g_options.app, std::cout);
+    g_app->initGL();
+  } catch (const std::exception& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+    return 1;
+  }
+  std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
+            << "Press h for help.\n";
+  glutDisplayFunc(display);
+  glutReshapeFunc(reshape);
+  glutMouseFunc(mouse);
+  glutMotionFunc(motion);
+  glutKeyboardFunc(keyboard);
+  glutKeyboardUpFunc(keyboardUp);
+  glutSetWindowTitle(g_app->title().c_str());
+  glutMainLoop();
+
+  if (!g_options.stateOut.empty()) {
+    try {
+      writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+    } catch (const std::exception& e) {
+      std::cerr << "asst4: " << e.what() << '\n';
+      status = 1;
+    }
+  }
+  g_app.reset();  // frees GL objects while the context still exists
+  if (vao) glDeleteVertexArrays(1, &vao);
+  return status;
+}

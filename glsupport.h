@@ -1,0 +1,51 @@
+// OpenGL support shared by the window and the headless programs: the shader programs the course
+// uses (ShaderState: a program and its uniform handles), loading them from files with errors that
+// name the file and show the GL info log. Needs a current GL context with GLEW initialised.
+#pragma once
+
+#include <GL/glew.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "matrix4.h"
+
+// The two shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
+// context and GLSL 1.50 for a 3.2+ core profile context.
+enum class ShaderVariant { Gl2, Gl3 };
+const char* shaderSuffix(ShaderVariant v);  // "gl2" / "gl3"
+
+// Attribute locations are bound before linking, so one vertex layout serves every program.
+constexpr GLuint kPositionAttrib = 0;
+constexpr GLuint kNormalAttrib = 1;
+
+// A linked program and the handles of its uniforms (-1 where the program does not use one; GL
+// ignores uniform calls on -1). Owns the program.
+struct ShaderState {
+  GLuint program = 0;
+  GLint h_uLight = -1, h_uLight2 = -1;
+  GLint h_uProjMatrix = -1, h_uModelViewMatrix = -1, h_uNormalMatrix = -1;
+  GLint h_uColor = -1, h_uIdColor = -1, h_uHighlight = -1;
+
+  ShaderState(const std::string& vertexPath, const std::string& fragmentPath);  // throws ShaderError
+  ~ShaderState();
+  ShaderState(const ShaderState&) = delete;
+  ShaderState& operator=(const ShaderState&) = delete;
+};
+
+struct ShaderError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads a whole text file; throws ShaderError naming the path if it cannot be read.
+std::string readTextFile(const std::string& path);
+
+// The shader directory next to the running executable (build tree: <exe dir>/shaders; installed:
+// <exe dir>/../share/asst4/shaders), whichever exists; "shaders" if neither does.
+std::string defaultShaderDir();
+
+void sendProjectionMatrix(const ShaderState& ss, const Matrix4& projection);
+void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const Matrix4& nmvm);
+
+// Throws std::runtime_error("<where>: GL error 0x...") if GL has recorded an error.
+void checkGlErrors(const char* where);

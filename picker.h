@@ -1,0 +1,80 @@
+// Part picking (assignment Task 2). Picker is the ID-pass visitor: it draws every pickable shape
+// through a Drawer with a unique ID colour, remembering for each ID the path to the shape's parent
+// transform node; getRbtNodeAtXY reads one pixel back and maps it to that node. pickWithIdPass
+// wraps the pass in the GL state it needs; pickWithRay is an independent CPU ray-cast picker with
+// the same answer (the tests' oracle, and `--pick ray` for users without pixel read-back).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "drawer.h"
+#include "geometry.h"
+#include "scenegraph.h"
+
+using MyShapeNode = SgGeometryShapeNode<Geometry>;
+
+// What a click hit: the activated node (the shape's parent transform node) and the path to it.
+// Empty (node == null) for the background, the ground, or a click outside the window.
+struct PickResult {
+  std::shared_ptr<SgRbtNode> node;
+  SgPath path;  // root .. node
+  explicit operator bool() const { return node != nullptr; }
+};
+
+// Bits per colour channel of the framebuffer the IDs are written to (at most 8 are used).
+struct ColorBits {
+  int r = 8, g = 8, b = 8;
+  long maxId() const { return (1L << (r + g + b)) - 1; }  // ID 0 is the cleared background
+};
+ColorBits queryColorBits();  // of the current draw framebuffer; needs a GL context
+
+class Picker : public SgNodeVisitor {
+public:
+  Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits = ColorBits());
+
+  bool visit(SgTransformNode& node) override;
+  bool postVisit(SgTransformNode& node) override;
+  bool visit(SgShapeNode& node) override;
+  bool postVisit(SgShapeNode& node) override;
+
+  // Reads framebuffer pixel (x, y) (GL convention: origin bottom-left) and returns what was drawn
+  // there. Call after the traversal. Outside the framebuffer: an empty result.
+  PickResult getRbtNodeAtXY(int x, int y) const;
+
+  int numIds() const { return idCounter_; }
+
+  // ID <-> colour: the ID's bits are split into the low r bits (red), next g (green), next b (blue);
+  // each channel value k is written as k / (2^bits - 1), which the framebuffer stores exactly.
+  static Cvec3 idToColor(long id, ColorBits bits);
+  // From an 8-bit-per-channel read-back of a framebuffer with `bits`: each channel is rounded to the
+  // nearest of its 2^bits levels (so 5/6/5 buffers expanded to 8 bits decode exactly).
+  static long colorToId(const unsigned char rgb[3], ColorBits bits);
+
+private:
+  void addToMap(long id, const SgPath& path);
+  const SgPath* find(long id) const;  // null if the ID was not assigned
+
+  std::vector<std::shared_ptr<SgNode>> nodeStack_;
+  std::vector<SgPath> idToPath_;  // index = ID - 1
+  int idCounter_ = 0;
+  ColorBits bits_;
+  Drawer drawer_;
+};
+
+struct PickOptions {
+  bool scissor = true;       // rasterise only the clicked pixel
+};
+
+// The whole ID pass: with pickSS already in use and its projection sent, turns off what alters
+// written colours (dithering, blending, multisampling, sRGB), clears the (1x1 scissored) pixel to ID
+// 0, draws the IDs, reads pixel (x, y) (framebuffer pixels, origin bottom-left), and restores the GL
+// state exactly. Never swaps buffers: the ID image is not seen. Throws std::runtime_error if the
+// scene has more pickable shapes than the framebuffer has IDs.
+PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
+                          int y, int framebufferWidth, int framebufferHeight, const PickOptions& options = {});
+
+// The ray from the eye through the centre of framebuffer pixel (x, y), intersected with every
+// shape's front-facing triangles in world space; the nearest hit wins. Same answer type.
+PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
+                       const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight);

@@ -1,0 +1,155 @@
+// Scene graph traversal and the RBT accumulator (assignment Task 3, "RBT Accumulator").
+#include "scenegraph.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+bool SgTransformNode::accept(SgNodeVisitor& v) {
+  if (!v.visit(*this)) return false;
+  for (const auto& child : children_)
+    if (!child->accept(v)) return false;  // a false anywhere below ends everything, postVisits too
+  return v.postVisit(*this);
+}
+
+void SgTransformNode::addChild(std::shared_ptr<SgNode> child) {
+  if (!child) throw std::invalid_argument("SgTransformNode::addChild: null child under '" + name_ + "'");
+  children_.push_back(std::move(child));
+}
+
+void SgTransformNode::removeChild(const std::shared_ptr<SgNode>& child) {
+  children_.erase(std::remove(children_.begin(), children_.end(), child), children_.end());
+}
+
+bool SgShapeNode::accept(SgNodeVisitor& v) {
+  if (!v.visit(*this)) return false;
+  return v.postVisit(*this);
+}
+
+RigTForm accumRbt(const SgPath& path, int offsetFromEnd) {
+  const int last = static_cast<int>(path.size()) - 1 - offsetFromEnd;
+  if (offsetFromEnd < 0 || last < 0)
+    throw std::invalid_argument("accumRbt: offset " + std::to_string(offsetFromEnd) + " is outside a path of " +
+                                std::to_string(path.size()) + " nodes");
+  RigTForm result;
+  for (int i = 1; i <= last; ++i) result = result * path[static_cast<size_t>(i)]->getRbt();
+  return result;
+}
+
+namespace {
+
+// Keeps the stack of transform nodes from the traversal's start to the current node, and stops
+// (visit returns false) when the target is reached, so the stack is then the path to it.
+class PathFinder : public SgNodeVisitor {
+public:
+  explicit PathFinder(const SgTransformNode& target) : target_(target) {}
+  bool visit(SgTransformNode& node) override {
+    stack_.push_back(std::static_pointer_cast<SgTransformNode>(node.shared_from_this()));
+    if (node == target_) {
+      found_ = true;
+      return false;
+    }
+    return true;
+  }
+  bool postVisit(SgTransformNode&) override {
+    stack_.pop_back();
+    return true;
+  }
+  SgPath path() const { return found_ ? stack_ : SgPath(); }
+
+private:
+  const SgTransformNode& target_;
+  SgPath stack_;
+  bool found_ = false;
+};
+
+// The assignment's RbtAccumVisitor: an accumulated RBT stack whose top is C(node) relative to the
+// traversal's start (whose own RBT is excluded). It ends the traversal at the target.
+class RbtAccumVisitor : public SgNodeVisitor {
+public:
+  explicit RbtAccumVisitor(const SgTransformNode& target) : target_(target) {}
+
+  bool visit(SgTransformNode& node) override {
+    rbtStack_.push_back(rbtStack_.empty() ? RigTForm() : rbtStack_.back() * node.getRbt());
+    if (node == target_) {
+      found_ = true;
+      return false;
+    }
+    return true;
+  }
+  bool postVisit(SgTransformNode&) override {
+    rbtStack_.pop_back();
+    return true;
+  }
+
+  bool found() const { return found_; }
+  // The accumulated RBT offset entries below the top of the stack (offset 0 = the target's).
+  RigTForm getAccumulatedRbt(int offsetFromStackTop) const {
+    const int index = static_cast<int>(rbtStack_.size()) - 1 - offsetFromStackTop;
+    if (offsetFromStackTop < 0 || index < 0)
+      throw std::invalid_argument("getPathAccumRbt: offset " + std::to_string(offsetFromStackTop) +
+                                  " backs up past the source");
+    return rbtStack_[static_cast<size_t>(index)];
+  }
+
+private:
+  const SgTransformNode& target_;
+  std::vector<RigTForm> rbtStack_;
+  bool found_ = false;
+};
+
+class PathLister : public SgNodeVisitor {
+public:
+  bool visit(SgTransformNode& node) override {
+    stack_.push_back(std::static_pointer_cast<SgTransformNode>(node.shared_from_this()));
+    visits_.push_back({stack_, nullptr});
+    return true;
+  }
+  bool postVisit(SgTransformNode&) override {
+    stack_.pop_back();
+    return true;
+  }
+  bool visit(SgShapeNode& node) override {
+    visits_.push_back({stack_, std::static_pointer_cast<SgShapeNode>(node.shared_from_this())});
+    return true;
+  }
+  std::vector<SgPathVisit> visits_;
+
+private:
+  SgPath stack_;
+};
+
+}  // namespace
+
+RigTForm getPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
+                         const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination) {
+  if (!source || !destination) throw std::invalid_argument("getPathAccumRbt: null node");
+  RbtAccumVisitor accum(*destination);
+  source->accept(accum);
+  if (!accum.found())
+    throw std::invalid_argument("getPathAccumRbt: '" + destination->getName() + "' is not below '" +
+                                source->getName() + "'");
+  return accum.getAccumulatedRbt(offsetFromDestination);
+}
+
+SgPath findPath(const std::shared_ptr<SgTransformNode>& source, const std::shared_ptr<SgTransformNode>& destination) {
+  if (!source || !destination) return {};
+  PathFinder finder(*destination);
+  source->accept(finder);
+  return finder.path();
+}
+
+std::shared_ptr<SgTransformNode> findNodeByName(const std::shared_ptr<SgTransformNode>& root, const std::string& name) {
+  if (!root) return nullptr;
+  if (root->getName() == name) return root;
+  for (int i = 0; i < root->getNumChildren(); ++i) {
+    auto child = std::dynamic_pointer_cast<SgTransformNode>(root->getChild(i));
+    if (auto found = findNodeByName(child, name)) return found;
+  }
+  return nullptr;
+}
+
+std::vector<SgPathVisit> listPaths(const std::shared_ptr<SgTransformNode>& root) {
+  PathLister lister;
+  if (root) root->accept(lister);
+  return std::move(lister.visits_);
+}

@@ -1,0 +1,61 @@
+// State dump (see statejson.h), with nlohmann-json.
+#include "statejson.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "app.h"
+
+using nlohmann::json;
+
+namespace {
+json toJson(const Cvec3& v) { return json::array({v[0], v[1], v[2]}); }
+json toJson(const Quat& q) { return json::array({q[0], q[1], q[2], q[3]}); }
+json toJson(const RigTForm& r) { return json{{"t", toJson(r.getTranslation())}, {"q", toJson(r.getRotation())}}; }
+json toJson(const Matrix4& m) {
+  json a = json::array();
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) a.push_back(m(row, col));
+  return a;
+}
+}  // namespace
+
+std::string stateToJson(const App& app) {
+  json state;
+  state["format"] = 1;
+  state["window"] = {{"width", app.windowWidth()}, {"height", app.windowHeight()}};
+  state["eye"] = app.eyeNode()->getName();
+  state["picked"] = app.pickedNode() ? json(app.pickedNode()->getName()) : json(nullptr);
+  state["projection"] = toJson(app.projection());
+
+  json nodes = json::array(), shapes = json::array(), geometries = json::object();
+  for (const SgPathVisit& visit : listPaths(app.scene().world)) {
+    if (!visit.shape) {
+      const auto& node = visit.path.back();
+      json entry{{"name", node->getName()},
+                 {"parent", visit.path.size() > 1 ? json(visit.path[visit.path.size() - 2]->getName()) : json(nullptr)},
+                 {"rbt", toJson(node->getRbt())},
+                 {"world", toJson(accumRbt(visit.path))}};
+      nodes.push_back(entry);
+      continue;
+    }
+    const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
+    if (!shape) continue;
+    const Mesh& mesh = shape->getGeometry()->mesh();
+    shapes.push_back({{"parent", visit.path.back()->getName()},
+                      {"geometry", mesh.name},
+                      {"color", toJson(shape->getColor())},
+                      {"world_matrix", toJson(rigTFormToMatrix(accumRbt(visit.path)) * shape->getAffineMatrix())}});
+    if (!geometries.contains(mesh.name)) {
+      json positions = json::array(), triangles = json::array();
+      for (const auto& v : mesh.vertices) positions.push_back({v.p[0], v.p[1], v.p[2]});
+      for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        triangles.push_back({mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]});
+      geometries[mesh.name] = {{"positions", positions}, {"triangles", triangles}};
+    }
+  }
+  state["nodes"] = nodes;
+  state["shapes"] = shapes;
+  state["geometries"] = geometries;
+  return state.dump(1) + "\n";
+}

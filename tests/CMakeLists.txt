@@ -1,0 +1,14 @@
+# Tests: one GoogleTest executable per area, all headless (OSMesa where GL is needed).
+include(GoogleTest)
+
+function(asst4_test name)
+  add_executable(${name} ${ARGN})
+  asst4_link_offscreen(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  add_dependencies(${name} asst4_shaders)
+  # Run from the build tree so that the shaders next to the executables are found.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+asst4_test(test_math test_math.cpp)
+asst4_test(test_offscreen test_offscreen.cpp)
