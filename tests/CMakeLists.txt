@@ -12,3 +12,5 @@ endfunction()
 
 asst4_test(test_math test_math.cpp)
 asst4_test(test_offscreen test_offscreen.cpp)
+asst4_test(test_scenegraph test_scenegraph.cpp)
+asst4_test(test_render test_render.cpp)

@@ -1,0 +1,51 @@
+// Screenshots and files on disk: framebuffer readback, PNG read/write (libpng), and
+// atomic file replacement (POSIX rename/link). Relies on a current GL context only
+// for readFramebuffer; usable from both the window and the headless programs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+// An 8-bit RGB image. Rows are stored top row first, 3 bytes per pixel, no padding:
+// rgb.size() == width * height * 3 for any valid image.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+
+// All functions below report failure by throwing std::runtime_error whose message
+// names the file (or GL call) and the reason.
+
+// Reads width x height pixels from the lower-left corner of the current read buffer
+// (GL_RGB, GL_UNSIGNED_BYTE) and flips them so the top row comes first.
+// GL_PACK_ALIGNMENT is set to 1 for the read and restored afterwards. Expects no
+// pixel-pack buffer bound and default pack row length/skips. In a double-buffered
+// window, call it before swapping buffers (the read buffer is GL_BACK).
+// Throws if width or height is < 1, or if GL reports an error after the read
+// (which may also be an error an earlier GL call left pending).
+Image readFramebuffer(int width, int height);
+
+// Writes `contents` to a new temporary file in the same directory as `path`, flushes
+// it to disk and rename(2)s it over `path`: afterwards `path` holds either the whole
+// new contents or, on failure, whatever it held before. No temporary file is left
+// behind on failure. The file gets the usual permissions (0666 minus the umask).
+// Message on failure: "cannot write 'path': <OS error>".
+void writeFileAtomic(const std::string& path, const std::string& contents);
+
+// Encodes `img` as an 8-bit RGB PNG and writes it to `path` like writeFileAtomic.
+// Message on failure, e.g.: "cannot write screenshot 'x/y.png': No such file or directory".
+void writePngAtomic(const std::string& path, const Image& img);
+
+// Writes `img` as a PNG under the first free name produced by `pattern`, which must
+// contain exactly one integer conversion (%d, optionally with a zero flag and width,
+// e.g. "shots/screenshot-%04d.png"; "%%" is a literal '%') in its file-name part.
+// Numbers are tried from 0 upwards. An existing file is never overwritten, even if
+// another process creates the same name concurrently: the PNG is written to a
+// temporary file, then link(2)ed to the candidate name (which fails if the name is
+// taken, and the next number is tried); the temporary is removed in all cases.
+// Needs a filesystem with hard links (not FAT). Returns the path written.
+std::string writePngNoOverwrite(const std::string& pattern, const Image& img);
+
+// Reads a PNG into 8-bit RGB: palette and grey images are expanded, 16-bit samples
+// reduced to 8, alpha is dropped (not composited). Throws naming the path on any error.
+Image readPng(const std::string& path);

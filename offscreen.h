@@ -1,0 +1,67 @@
+// Headless OpenGL: an OSMesa context (software rendering into main memory) for the
+// headless program and the tests. Relies on libOSMesa and GLEW; never link this into
+// the GLUT window program (see PLATFORM.md: one GL path per executable).
+#pragma once
+
+#include <string>
+#include <vector>
+
+// Which kind of context to ask for.
+//   Compatibility: legacy + modern GL (2.1 or later), runs the GLSL 1.20 shaders.
+//   Core: a 3.2+ core profile context, runs GLSL 1.50 shaders; a vertex array
+//         object is created and bound for the lifetime of the context.
+enum class GlProfile { Compatibility, Core };
+
+// Colour buffer layout. RGB565 exists to test code (e.g. colour picking) against a
+// framebuffer with fewer than 8 bits per channel.
+enum class ColorFormat { RGBA8, RGB565 };
+
+// Owns one OSMesa context and the memory it renders into.
+//
+// Contract:
+//  - The constructor leaves the context current on the calling thread, with GLEW
+//    initialised (GL entry points beyond 1.1 are usable), a 24-bit depth buffer, and
+//    a y-up colour buffer (row 0 is the bottom row, as glReadPixels expects).
+//  - Any failure throws std::runtime_error naming the step that failed; a version
+//    problem names the GL version needed and the one obtained.
+//  - Intended use is one context at a time per process: GLEW's function pointers are
+//    process-wide. The destructor makes this context current (if it is not) to delete
+//    its GL objects, and leaves no context current afterwards.
+class OffscreenContext {
+public:
+  OffscreenContext(int width, int height, GlProfile profile,
+                   ColorFormat format = ColorFormat::RGBA8);
+  ~OffscreenContext();
+
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // Reallocates the colour buffer at the new size and makes the context current on
+  // it. Width and height are clamped to >= 1 (OSMesa cannot bind an empty buffer).
+  // GL objects (textures, buffers, shaders, the VAO) survive; pixel contents do not.
+  // The viewport is not changed: callers set it, as they would on a window reshape.
+  void resize(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  GlProfile profile() const { return profile_; }
+  ColorFormat format() const { return format_; }
+
+  // GL_VERSION and GL_RENDERER strings, queried from the current context (this one,
+  // under the one-context-at-a-time contract above).
+  std::string glVersion() const;
+  std::string renderer() const;
+
+private:
+  // Allocates a width x height buffer and makes the context current on it; on
+  // success it replaces buffer_/width_/height_, on failure (throws) nothing changes.
+  void bind(int width, int height, const char* step);
+
+  void* ctx_ = nullptr;                // OSMesaContext, kept opaque so this header needs no GL headers
+  std::vector<unsigned char> buffer_;  // the colour buffer OSMesa renders into
+  int width_ = 1;
+  int height_ = 1;
+  GlProfile profile_;
+  ColorFormat format_;
+  unsigned int vao_ = 0;               // core profile only: the one bound VAO
+};

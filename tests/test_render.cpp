@@ -1,0 +1,152 @@
+// Rendering the default scene offscreen, in both shader variants: the robots' colours where their
+// torsos project, the ground below, the clear colour in the top corners; a rotated joint draws
+// differently; eye cycling; shader errors name the file.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sys/stat.h>
+
+#include "scene.h"
+#include "test_support.h"
+
+namespace {
+
+class RenderTest : public ::testing::TestWithParam<ShaderVariant> {};
+
+bool isRed(const std::array<int, 3>& p) { return p[0] > 120 && p[1] < 40 && p[2] < 40; }
+bool isBlue(const std::array<int, 3>& p) { return p[2] > 120 && p[0] < 40 && p[1] < 40; }
+bool isGreen(const std::array<int, 3>& p) { return p[1] > 20 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
+
+std::string tempDir() {
+  char pattern[] = "/tmp/asst4-test-XXXXXX";
+  const char* dir = mkdtemp(pattern);
+  return dir ? dir : "/tmp";
+}
+
+}  // namespace
+
+TEST_P(RenderTest, DefaultSceneShowsRobotColoursGroundAndSky) {
+  TestApp t(GetParam());
+  const Image img = t.frame();
+  ASSERT_EQ(img.width, 512);
+  ASSERT_EQ(img.height, 512);
+  const auto torso1 = t.windowPixelOf(t.shapeCenter("robot1"));
+  const auto torso2 = t.windowPixelOf(t.shapeCenter("robot2"));
+  EXPECT_TRUE(isRed(pixelAt(img, torso1[0], torso1[1])));
+  EXPECT_TRUE(isBlue(pixelAt(img, torso2[0], torso2[1])));
+  // The ground: straight below the middle of the scene, near the bottom edge.
+  const auto ground = t.windowPixelOf(Cvec3(0, kGroundY, -2.0));
+  EXPECT_TRUE(isGreen(pixelAt(img, ground[0], ground[1])));
+  const std::array<int, 3> clear{128, 200, 255};
+  EXPECT_EQ(pixelAt(img, 0, 0), clear);
+  EXPECT_EQ(pixelAt(img, 511, 0), clear);
+}
+
+TEST_P(RenderTest, RotatingAJointChangesTheFrame) {
+  TestApp t(GetParam());
+  const Image before = t.frame();
+  auto knee = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(t.app->scene().world, "robot1/right-knee"));
+  ASSERT_NE(knee, nullptr);
+  const auto shin = t.windowPixelOf(t.shapeCenter("robot1/right-knee"));
+  knee->setRbt(knee->getRbt() * RigTForm(Quat::makeXRotation(80)));
+  const Image after = t.frame();
+  EXPECT_NE(before.rgb, after.rgb);
+  EXPECT_TRUE(isRed(pixelAt(before, shin[0], shin[1])));
+  EXPECT_FALSE(isRed(pixelAt(after, shin[0], shin[1])));  // the shin swung away from where it hung
+}
+
+TEST_P(RenderTest, SolidShaderDrawsUnlitColours) {
+  TestApp t(GetParam());
+  t.app->keyboard('f');
+  EXPECT_TRUE(t.app->solidShading());
+  const Image img = t.frame();
+  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
+  const std::array<int, 3> red{255, 0, 0};
+  EXPECT_EQ(pixelAt(img, torso[0], torso[1]), red);
+}
+
+TEST_P(RenderTest, EyeCyclesSkyRobot1Robot2AndTheViewIsTheInverseOfTheEyesFrame) {
+  TestApp t(GetParam());
+  const Scene& scene = t.app->scene();
+  EXPECT_EQ(t.app->eyeNode(), scene.sky);
+  const Image fromSky = t.frame();
+  for (const auto& expected : {scene.robots[0], scene.robots[1], scene.sky}) {
+    t.app->keyboard('v');
+    EXPECT_EQ(t.app->eyeNode(), expected);
+    const Matrix4 view = rigTFormToMatrix(t.app->viewRbt());
+    const Matrix4 expectedView = inv(rigTFormToMatrix(getPathAccumRbt(scene.world, expected)));
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) EXPECT_NEAR(view(i, j), expectedView(i, j), 1e-12);
+  }
+  t.app->keyboard('v');
+  EXPECT_NE(t.frame().rgb, fromSky.rgb);  // robot1's view is not the sky's
+  EXPECT_NE(t.out.str().find("eye: robot1"), std::string::npos);
+}
+
+TEST_P(RenderTest, ReshapeKeepsSixtyDegreesOnTheNarrowSide) {
+  TestApp t(GetParam());
+  t.context->resize(300, 600);
+  t.app->reshape(300, 600);
+  // Taller than wide: the horizontal field of view stays 60°, so the projection's x scale is
+  // 1 / tan(30°) and the vertical one is aspect-corrected.
+  const Matrix4 p = t.app->projection();
+  EXPECT_NEAR(p(0, 0), 1 / std::tan(kPi / 6), 1e-9);
+  EXPECT_GT(t.app->fovY(), 60.0);
+  const Image img = t.frame();
+  EXPECT_EQ(img.width, 300);
+  EXPECT_EQ(img.height, 600);
+  t.app->reshape(0, 0);  // minimised: nothing drawn, nothing breaks
+  t.app->display();
+  EXPECT_THROW(t.app->saveScreenshot(tempDir() + "/none.png"), std::runtime_error);
+}
+
+TEST_P(RenderTest, ScreenshotWritesThePngOfTheFrame) {
+  TestApp t(GetParam());
+  const std::string path = tempDir() + "/shot.png";
+  EXPECT_EQ(t.app->saveScreenshot(path), path);
+  const Image png = readPng(path);
+  EXPECT_EQ(png.rgb, t.frame().rgb);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothShaderVariants, RenderTest, ::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
+                         [](const auto& param) { return std::string(shaderSuffix(param.param)); });
+
+TEST(ShaderErrors, MissingShaderFileNamesThePath) {
+  OffscreenContext context(64, 64, GlProfile::Core);
+  AppOptions options;
+  options.shaderDir = tempDir();  // empty folder
+  std::ostringstream out;
+  App app(options, out);
+  try {
+    app.initGL();
+    FAIL() << "initGL succeeded without shaders";
+  } catch (const ShaderError& e) {
+    EXPECT_NE(std::string(e.what()).find(options.shaderDir + "/basic-gl3.vshader"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShaderErrors, CompileErrorNamesTheFileAndShowsTheInfoLog) {
+  OffscreenContext context(64, 64, GlProfile::Core);
+  const std::string dir = tempDir();
+  for (const char* name : {"basic-gl3.vshader", "diffuse-gl3.fshader", "solid-gl3.fshader", "pick-gl3.fshader"}) {
+    std::ifstream in(defaultShaderDir() + "/" + name);
+    ASSERT_TRUE(in) << "shaders not found next to the test: " << defaultShaderDir();
+    std::ofstream copy(dir + "/" + name);
+    copy << in.rdbuf();
+  }
+  std::ofstream(dir + "/diffuse-gl3.fshader") << "#version 150\nvoid main() { this is not glsl; }\n";
+  AppOptions options;
+  options.shaderDir = dir;
+  std::ostringstream out;
+  App app(options, out);
+  try {
+    app.initGL();
+    FAIL() << "initGL accepted a broken shader";
+  } catch (const ShaderError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(dir + "/diffuse-gl3.fshader"), std::string::npos) << message;
+    EXPECT_NE(message.find("failed to compile"), std::string::npos) << message;
+    EXPECT_NE(message.find("error"), std::string::npos) << "no info log in: " << message;  // Mesa's log says "error"
+  }
+}

@@ -1,0 +1,228 @@
+// Scene graph without GL: visit/postVisit order on a tree and a DAG, early termination, and
+// getPathAccumRbt on the assignment's own examples; the default scene's structure.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "scene.h"
+#include "scenegraph.h"
+
+namespace {
+
+// Records "visit NAME" / "post NAME" for transform nodes and "shape@PARENT" for shapes.
+class Recorder : public SgNodeVisitor {
+public:
+  explicit Recorder(std::string stopAt = "") : stopAt_(std::move(stopAt)) {}
+  bool visit(SgTransformNode& node) override {
+    log.push_back("visit " + node.getName());
+    parents_.push_back(node.getName());
+    return node.getName() != stopAt_;
+  }
+  bool postVisit(SgTransformNode& node) override {
+    log.push_back("post " + node.getName());
+    parents_.pop_back();
+    return true;
+  }
+  bool visit(SgShapeNode&) override {
+    log.push_back("shape@" + parents_.back());
+    return true;
+  }
+  std::vector<std::string> log;
+
+private:
+  std::string stopAt_;
+  std::vector<std::string> parents_;
+};
+
+class NullShape : public SgShapeNode {
+public:
+  Matrix4 getAffineMatrix() const override { return Matrix4(); }
+  void draw(const ShaderState&) const override {}
+};
+
+bool near(const RigTForm& a, const RigTForm& b, double eps = 1e-12) {
+  const Matrix4 ma = rigTFormToMatrix(a), mb = rigTFormToMatrix(b);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (std::abs(ma(i, j) - mb(i, j)) > eps) return false;
+  return true;
+}
+
+// The assignment's notation: w (world), o (object), s (shoulder), l (elbow).
+struct Chain {
+  std::shared_ptr<SgRootNode> w = std::make_shared<SgRootNode>("w");
+  RigTForm O{Cvec3(1, 2, 3), Quat::makeYRotation(30)};
+  RigTForm S{Cvec3(0.5, 0.75, 0), Quat::makeZRotation(-40)};
+  RigTForm L{Cvec3(0.7, 0, 0), Quat::makeXRotation(75)};
+  std::shared_ptr<SgRbtNode> o = std::make_shared<SgRbtNode>("o", O);
+  std::shared_ptr<SgRbtNode> s = std::make_shared<SgRbtNode>("s", S);
+  std::shared_ptr<SgRbtNode> l = std::make_shared<SgRbtNode>("l", L);
+  Chain() {
+    w->addChild(o);
+    o->addChild(s);
+    s->addChild(l);
+  }
+};
+
+}  // namespace
+
+TEST(Visitor, VisitsDepthFirstWithPostVisitAfterChildren) {
+  auto root = std::make_shared<SgRootNode>("root");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b"), c = std::make_shared<SgRbtNode>("c");
+  root->addChild(a);
+  root->addChild(b);
+  a->addChild(c);
+  a->addChild(std::make_shared<NullShape>());
+  c->addChild(std::make_shared<NullShape>());
+  Recorder r;
+  EXPECT_TRUE(root->accept(r));
+  const std::vector<std::string> expected{"visit root", "visit a", "visit c", "shape@c", "post c", "shape@a",
+                                          "post a",     "visit b", "post b",  "post root"};
+  EXPECT_EQ(r.log, expected);
+}
+
+TEST(Visitor, SharedSubtreeInADagIsVisitedOncePerPath) {
+  auto root = std::make_shared<SgRootNode>("root");
+  auto left = std::make_shared<SgRbtNode>("left"), right = std::make_shared<SgRbtNode>("right");
+  auto arm = std::make_shared<SgRbtNode>("arm");
+  arm->addChild(std::make_shared<NullShape>());
+  root->addChild(left);
+  root->addChild(right);
+  left->addChild(arm);
+  right->addChild(arm);
+  Recorder r;
+  root->accept(r);
+  const std::vector<std::string> expected{"visit root", "visit left", "visit arm",  "shape@arm", "post arm",
+                                          "post left",  "visit right", "visit arm", "shape@arm", "post arm",
+                                          "post right", "post root"};
+  EXPECT_EQ(r.log, expected);
+  const auto paths = listPaths(root);
+  int armPaths = 0;
+  for (const auto& p : paths)
+    if (!p.shape && p.path.back() == arm) ++armPaths;
+  EXPECT_EQ(armPaths, 2);
+}
+
+TEST(Visitor, FalseFromVisitEndsTheWholeTraversalAtOnce) {
+  auto root = std::make_shared<SgRootNode>("root");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  root->addChild(b);
+  a->addChild(std::make_shared<NullShape>());
+  Recorder r("a");
+  EXPECT_FALSE(root->accept(r));
+  // No shape under a, no b, and no postVisit of a or root.
+  const std::vector<std::string> expected{"visit root", "visit a"};
+  EXPECT_EQ(r.log, expected);
+}
+
+TEST(SgNode, EqualityIsIdentity) {
+  auto a = std::make_shared<SgRbtNode>("same"), b = std::make_shared<SgRbtNode>("same");
+  EXPECT_TRUE(*a == *a);
+  EXPECT_TRUE(*a != *b);
+}
+
+TEST(SgTransformNode, AddRemoveAndGetChildren) {
+  auto root = std::make_shared<SgRootNode>();
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  root->addChild(b);
+  ASSERT_EQ(root->getNumChildren(), 2);
+  EXPECT_EQ(root->getChild(1), b);
+  root->removeChild(a);
+  ASSERT_EQ(root->getNumChildren(), 1);
+  EXPECT_EQ(root->getChild(0), b);
+  EXPECT_THROW(root->addChild(nullptr), std::invalid_argument);
+  EXPECT_THROW(root->getChild(5), std::out_of_range);
+}
+
+TEST(GetPathAccumRbt, WorldToElbowIsOSL) {
+  Chain c;
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l), c.O * c.S * c.L));
+}
+
+TEST(GetPathAccumRbt, ObjectToElbowIsSL) {
+  Chain c;
+  EXPECT_TRUE(near(getPathAccumRbt(c.o, c.l), c.S * c.L));
+}
+
+TEST(GetPathAccumRbt, ShoulderToElbowIsL) {
+  Chain c;
+  EXPECT_TRUE(near(getPathAccumRbt(c.s, c.l), c.L));
+}
+
+TEST(GetPathAccumRbt, ElbowToItselfIsIdentity) {
+  Chain c;
+  EXPECT_TRUE(near(getPathAccumRbt(c.l, c.l), RigTForm()));
+}
+
+TEST(GetPathAccumRbt, OffsetOneFromElbowIsCOfShoulder) {
+  Chain c;
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l, 1), c.O * c.S));
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l, 3), RigTForm()));  // backed up to the world itself
+}
+
+TEST(GetPathAccumRbt, RejectsNodesNotBelowTheSourceAndOffsetsPastIt) {
+  Chain c;
+  EXPECT_THROW(getPathAccumRbt(c.l, c.o), std::invalid_argument);
+  EXPECT_THROW(getPathAccumRbt(c.w, c.l, 4), std::invalid_argument);
+}
+
+TEST(AccumRbt, FollowsTheGivenPathInADag) {
+  Chain c;
+  auto other = std::make_shared<SgRbtNode>("other", RigTForm(Cvec3(-5, 0, 0)));
+  c.w->addChild(other);
+  other->addChild(c.s);  // s is now reachable through o and through other
+  const SgPath viaOther{c.w, other, c.s, c.l};
+  EXPECT_TRUE(near(accumRbt(viaOther), other->getRbt() * c.S * c.L));
+  EXPECT_TRUE(near(accumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));  // the first path found
+}
+
+TEST(DefaultScene, HasTheNamedNodesAndTwoCompleteRobots) {
+  const Scene scene = makeScene();
+  for (const char* name : {"world", "sky", "ground", "robot1", "robot2"})
+    EXPECT_NE(findNodeByName(scene.world, name), nullptr) << name;
+  for (const char* robot : {"robot1", "robot2"})
+    for (const char* joint : {"neck", "left-shoulder", "left-elbow", "right-shoulder", "right-elbow", "left-hip",
+                              "left-knee", "right-hip", "right-knee"})
+      EXPECT_NE(findNodeByName(scene.world, std::string(robot) + "/" + joint), nullptr) << robot << "/" << joint;
+  EXPECT_EQ(getPathAccumRbt(scene.world, scene.robots[0]).getTranslation(), Cvec3(-2, 1, 0));
+  EXPECT_EQ(getPathAccumRbt(scene.world, scene.robots[1]).getTranslation(), Cvec3(2, 1, 0));
+  EXPECT_EQ(getPathAccumRbt(scene.world, scene.sky).getTranslation(), Cvec3(0, 0.25, 4));
+}
+
+TEST(DefaultScene, TorsoHangsDirectlyUnderTheRobotNodeAndEachJointCarriesOneShape) {
+  const Scene scene = makeScene();
+  for (const auto& robot : scene.robots) {
+    int shapes = 0;
+    for (int i = 0; i < robot->getNumChildren(); ++i)
+      if (std::dynamic_pointer_cast<SgShapeNode>(robot->getChild(i))) ++shapes;
+    EXPECT_EQ(shapes, 1) << robot->getName();  // the torso
+  }
+  int robotShapes = 0;
+  for (const auto& visit : listPaths(scene.world))
+    if (visit.shape && visit.path.back()->getName().rfind("robot1", 0) == 0) ++robotShapes;
+  EXPECT_EQ(robotShapes, 10);  // torso, head, 2 upper + 2 lower arms, 2 upper + 2 lower legs
+}
+
+TEST(DefaultScene, RotatingAJointTurnsItsPartAboutTheJoint) {
+  const Scene scene = makeScene();
+  auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, "robot1/left-elbow"));
+  ASSERT_NE(elbow, nullptr);
+  const Cvec3 before = getPathAccumRbt(scene.world, elbow).getTranslation();
+  elbow->setRbt(elbow->getRbt() * RigTForm(Quat::makeXRotation(90)));
+  const RigTForm after = getPathAccumRbt(scene.world, elbow);
+  EXPECT_NEAR(norm(after.getTranslation() - before), 0, 1e-12);  // the joint stays put
+  // The lower arm, hanging along -y before, now points along -z (about +x by 90°: -y -> -z).
+  const Cvec3 down = Cvec3(after * Cvec4(0, -1, 0, 0));
+  EXPECT_NEAR(down[2], -1, 1e-12);
+}
+
+TEST(CrowdScene, NamesRobotsOneToN) {
+  const Scene scene = makeScene(7);
+  ASSERT_EQ(scene.robots.size(), 7u);
+  EXPECT_EQ(scene.robots[6]->getName(), "robot7");
+  EXPECT_NE(findNodeByName(scene.world, "robot7/right-knee"), nullptr);
+  EXPECT_THROW(makeScene(0), std::invalid_argument);
+}
