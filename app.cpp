@@ -159,19 +159,22 @@ std::string App::saveScreenshot(const std::string& path) {
 
 // ---------------------------------------------------------------- picking
 
-PickResult App::pickAt(int x, int y) {
+PickResult App::pick(PickMethod method, int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
   const int px = static_cast<int>(p[0]), py = static_cast<int>(p[1]);
-  if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};  // ignored
-  PickResult result;
-  if (options_.pickMethod == PickMethod::Ray || !pickSS_) {
-    result = pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
-  } else {
-    glViewport(0, 0, framebufferWidth_, framebufferHeight_);
-    glUseProgram(pickSS_->program);
-    sendProjectionMatrix(*pickSS_, projection());
-    result = pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_);
-  }
+  if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};
+  if (method == PickMethod::Ray || !pickSS_)
+    return pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
+  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+  glUseProgram(pickSS_->program);
+  sendProjectionMatrix(*pickSS_, projection());
+  return pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_);
+}
+
+PickResult App::pickAt(int x, int y) {
+  const Cvec2 p = toFramebuffer(x, y);
+  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_) return {};  // ignored
+  const PickResult result = pick(options_.pickMethod, x, y);
   setPicked(result);
   return result;
 }

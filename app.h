@@ -49,7 +49,9 @@ public:
   void display();  // draws the normal frame into the current (back) buffer; the caller swaps
 
   // ---- actions also reachable from scripts and tests ----
-  PickResult pickAt(int x, int y);               // as p + left click at window (x, y)
+  PickResult pickAt(int x, int y);               // as p + left click at window (x, y); outside: ignored
+  // What a click at window (x, y) would pick with that method, changing no app state.
+  PickResult pick(PickMethod method, int x, int y);
   std::string saveScreenshot(const std::string& path = "");  // draws a frame; "" = next free screenshot-NNNN.png
   void cycleEye();                               // v
 
