@@ -7,7 +7,7 @@ set -euo pipefail
 # sanitizer/valgrind runs use. Keep this the only list.
 PACKAGES="build-essential cmake pkg-config freeglut3-dev libglew-dev libosmesa6-dev \
 libgl1-mesa-dri libpng-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev \
-valgrind clang libclang-rt-14-dev xvfb xauth"
+valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "install-deps: dpkg-query not found. This script supports Debian/Ubuntu only;" \

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# The real GLUT window under Xvfb, driven by real X events (xdotool): p + click picks a part, a
+# click on the sky picks nothing, v switches the eye, s writes a screenshot, Esc quits and
+# --state-out is written. Usage: window_test.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+for tool in Xvfb xdotool; do
+  command -v "$tool" >/dev/null || { echo "window test needs $tool (scripts/install-deps.sh installs it)"; exit 1; }
+done
+work=$(mktemp -d)
+xvfb_pid=""
+app_pid=""
+cleanup() {
+  [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# A free display number: no lock file and no socket.
+display=""
+for n in $(seq 90 140); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
+done
+[ -n "$display" ] || { echo "no free X display number"; exit 1; }
+Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+export DISPLAY=$display
+for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+
+cd "$work"
+"$build/asst4" --state-out "$work/state.json" >"$work/out.txt" 2>"$work/err.txt" &
+app_pid=$!
+window=$(timeout 10 xdotool search --sync --name "Robots and Part Picking" | head -1)
+sleep 0.5
+
+# xdotool warns on every --window key without a window manager; keep its noise out of the log.
+xdo() { xdotool "$@" 2>/dev/null; }
+fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$work/out.txt"; echo "--- stderr"; cat "$work/err.txt"; exit 1; }
+expect_line() {  # waits up to 5 s for an exact line on the app's stdout
+  for _ in $(seq 50); do grep -qxF "$1" "$work/out.txt" && return 0; sleep 0.1; done
+  fail "expected the line '$1'"
+}
+
+# The default scene, 512x512, sky camera at (0, 0.25, 4), 60 degrees: robot1's torso centre
+# (-2, 1, 0) appears at window pixel (34, 173); the sky at the top middle.
+xdo key --window "$window" p
+expect_line "picking: left-click a part"
+xdotool mousemove --window "$window" 34 173 click 1
+expect_line "picked: robot1"
+timeout 5 xdotool search --name "manipulating: robot1" >/dev/null || fail "title does not show the picked node"
+# A right drag moves the picked robot; the state file at exit shows where it went.
+xdotool mousemove --window "$window" 34 173 mousedown 3 mousemove --window "$window" 90 173 \
+  mousemove --window "$window" 134 173 mouseup 3
+xdo key --window "$window" p
+xdotool mousemove --window "$window" 256 8 click 1
+expect_line "picked: none (eye: sky)"
+xdo key --window "$window" v
+expect_line "eye: robot1"
+xdo key --window "$window" s
+expect_line "screenshot: screenshot-0000.png"
+[ -s "$work/screenshot-0000.png" ] || fail "no screenshot file"
+xdo key --window "$window" Escape 2>/dev/null || true  # the window may be gone before the key release
+for _ in $(seq 50); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$app_pid" 2>/dev/null; then fail "Esc did not quit"; fi
+wait "$app_pid" || fail "asst4 exited with status $?"
+app_pid=""
+grep -q '"eye": "robot1"' "$work/state.json" || fail "state: eye is not robot1"
+[ ! -s "$work/err.txt" ] || fail "asst4 wrote errors"
+echo "window test: 1 passed, 0 failed"
