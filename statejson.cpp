@@ -6,7 +6,7 @@
 
 #include "app.h"
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keys in the order written: "format" first
 
 namespace {
 json toJson(const Cvec3& v) { return json::array({v[0], v[1], v[2]}); }
@@ -18,6 +18,37 @@ json toJson(const Matrix4& m) {
     for (int col = 0; col < 4; ++col) a.push_back(m(row, col));
   return a;
 }
+// Pretty-prints like dump(1), but an array of numbers or strings stays on one line, so that a
+// vector, a quaternion or a matrix reads as one row.
+void writeCompactLeaves(const json& j, int indent, std::string& out) {
+  const auto isLeafArray = [](const json& a) {
+    for (const auto& e : a)
+      if (e.is_structured()) return false;
+    return true;
+  };
+  const std::string pad(static_cast<size_t>(indent + 1), ' '), closePad(static_cast<size_t>(indent), ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+      out += pad + json(it.key()).dump() + ": ";
+      writeCompactLeaves(it.value(), indent + 1, out);
+      out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out += closePad + "}";
+  } else if (j.is_array() && !j.empty() && !isLeafArray(j)) {
+    out += "[\n";
+    for (size_t i = 0; i < j.size(); ++i) {
+      out += pad;
+      writeCompactLeaves(j[i], indent + 1, out);
+      out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out += closePad + "]";
+  } else {
+    out += j.dump();  // numbers in shortest round-trip form
+  }
+}
+
 }  // namespace
 
 std::string stateToJson(const App& app) {
@@ -57,5 +88,7 @@ std::string stateToJson(const App& app) {
   state["nodes"] = nodes;
   state["shapes"] = shapes;
   state["geometries"] = geometries;
-  return state.dump(1) + "\n";
+  std::string text;
+  writeCompactLeaves(state, 0, text);
+  return text + "\n";
 }
