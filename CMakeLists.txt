@@ -31,7 +31,7 @@ endif()
 
 # Everything but the GL context: scene graph, drawing, picking, manipulation, state dump, options.
 add_library(asst4_core STATIC
-  app.cpp geometry.cpp glsupport.cpp image.cpp options.cpp picker.cpp scene.cpp scenegraph.cpp statejson.cpp)
+  app.cpp geometry.cpp glsupport.cpp image.cpp options.cpp picker.cpp posefile.cpp scene.cpp scenegraph.cpp statejson.cpp)
 target_include_directories(asst4_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(asst4_core PUBLIC ${ASST4_WARNINGS})
 target_link_libraries(asst4_core PUBLIC PkgConfig::GLEW PkgConfig::PNG nlohmann_json::nlohmann_json CLI11::CLI11)

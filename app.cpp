@@ -263,6 +263,22 @@ void App::cycleEye() {
   eyePath_ = findPath(scene_.world, eyeNode());
 }
 
+bool App::canBeEye(const std::string& name) const {
+  for (const auto& eye : eyes_)
+    if (eye->getName() == name) return true;
+  return false;
+}
+
+void App::setEye(const std::string& name) {
+  for (size_t i = 0; i < eyes_.size(); ++i) {
+    if (eyes_[i]->getName() != name) continue;
+    eyeIndex_ = i;
+    eyePath_ = findPath(scene_.world, eyeNode());
+    return;
+  }
+  throw std::invalid_argument("setEye: '" + name + "' is not the sky or a robot");
+}
+
 void App::mouse(MouseButton button, bool pressed, int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
   const bool inside = p[0] >= 0 && p[1] >= 0 && p[0] < framebufferWidth_ && p[1] < framebufferHeight_;

@@ -54,6 +54,8 @@ public:
   PickResult pick(PickMethod method, int x, int y);
   std::string saveScreenshot(const std::string& path = "");  // draws a frame; "" = next free screenshot-NNNN.png
   void cycleEye();                               // v
+  bool canBeEye(const std::string& name) const;  // the sky or a robot
+  void setEye(const std::string& name);          // precondition: canBeEye(name)
 
   // ---- state ----
   std::string title() const;

@@ -12,6 +12,7 @@
 #include "app.h"
 #include "image.h"
 #include "options.h"
+#include "posefile.h"
 #include "statejson.h"
 
 namespace {
@@ -125,6 +126,7 @@ int main(int argc, char** argv) {
   try {
     g_app = std::make_unique<App>(g_options.app, std::cout);
     g_app->initGL();
+    if (!g_options.pose.empty()) loadPoseFile(*g_app, g_options.pose);
   } catch (const std::exception& e) {
     std::cerr << "asst4: " << e.what() << '\n';
     return 1;

@@ -42,5 +42,7 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
                  "id: colour-ID pass read back with glReadPixels (default); ray: CPU ray cast")
       ->transform(CLI::CheckedTransformer(pickNames, CLI::ignore_case));
   cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end");
+  cli.add_option("--pose", options.pose, "start from the pose in this state file (written by --state-out)")
+      ->check(CLI::ExistingFile);
   cli.set_version_flag("--version", kVersion);
 }

@@ -12,6 +12,7 @@ class App;
 struct CommonOptions {
   AppOptions app;
   std::string stateOut;  // --state-out: the scene's state as JSON, written at the end
+  std::string pose;      // --pose: a state file to start from (posefile.h)
 };
 
 // Adds --size, --shaders, --shader-dir, --pick, --state-out to cli, writing into options.

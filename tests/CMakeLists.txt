@@ -19,3 +19,4 @@ asst4_test(test_pick test_pick.cpp)
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
+asst4_test(test_pose test_pose.cpp)

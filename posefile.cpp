@@ -1,0 +1,73 @@
+// Pose files (see posefile.h), read with nlohmann-json.
+#include "posefile.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "app.h"
+
+using json = nlohmann::json;
+
+namespace {
+
+// The n finite numbers of j[key], or a PoseError saying where.
+std::vector<double> numbers(const json& j, const char* key, size_t n, const std::string& where) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_array() || j[key].size() != n)
+    throw PoseError(where + ": \"" + key + "\" must be an array of " + std::to_string(n) + " numbers");
+  std::vector<double> values;
+  for (const auto& v : j[key]) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      throw PoseError(where + ": \"" + key + "\" has a value that is not a finite number");
+    values.push_back(v.get<double>());
+  }
+  return values;
+}
+
+}  // namespace
+
+void applyPose(App& app, const std::string& text, const std::string& fileName) {
+  const json pose = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (pose.is_discarded()) throw PoseError(fileName + ": not valid JSON (expected a state file written by --state-out)");
+  if (!pose.is_object() || !pose.contains("format") || pose["format"] != 1)
+    throw PoseError(fileName + ": expected \"format\": 1 (a state file written by --state-out)");
+  if (!pose.contains("nodes") || !pose["nodes"].is_array()) throw PoseError(fileName + ": no \"nodes\" array");
+
+  std::vector<std::pair<std::shared_ptr<SgRbtNode>, RigTForm>> updates;
+  for (size_t i = 0; i < pose["nodes"].size(); ++i) {
+    const json& entry = pose["nodes"][i];
+    const std::string where = fileName + ": nodes[" + std::to_string(i) + "]";
+    if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
+      throw PoseError(where + ": needs a \"name\" string");
+    const std::string name = entry["name"].get<std::string>();
+    const auto node = findNodeByName(app.scene().world, name);
+    if (!node) throw PoseError(where + ": this scene has no node called '" + name + "'");
+    const auto rbtNode = std::dynamic_pointer_cast<SgRbtNode>(node);
+    if (!rbtNode) continue;  // the world: its RBT is the identity by definition
+    if (!entry.contains("rbt")) throw PoseError(where + " ('" + name + "'): needs an \"rbt\"");
+    const auto t = numbers(entry["rbt"], "t", 3, where + " ('" + name + "').rbt");
+    const auto q = numbers(entry["rbt"], "q", 4, where + " ('" + name + "').rbt");
+    const Quat rotation(q[0], q[1], q[2], q[3]);
+    if (!(norm(rotation) > 1e-12)) throw PoseError(where + " ('" + name + "').rbt: \"q\" is zero, not a rotation");
+    updates.emplace_back(rbtNode, RigTForm(Cvec3(t[0], t[1], t[2]), normalize(rotation)));
+  }
+  std::string eye;
+  if (pose.contains("eye")) {
+    if (!pose["eye"].is_string()) throw PoseError(fileName + ": \"eye\" must be a node name");
+    eye = pose["eye"].get<std::string>();
+    if (!app.canBeEye(eye)) throw PoseError(fileName + ": \"eye\" '" + eye + "' is not the sky or a robot");
+  }
+  for (const auto& [node, rbt] : updates) node->setRbt(rbt);
+  if (!eye.empty()) app.setEye(eye);
+}
+
+void loadPoseFile(App& app, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PoseError("cannot read pose file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  applyPose(app, text.str(), path);
+}
