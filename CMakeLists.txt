@@ -31,7 +31,7 @@ endif()
 
 # Everything but the GL context: scene graph, drawing, picking, manipulation, state dump, options.
 add_library(asst4_core STATIC
-  app.cpp geometry.cpp glsupport.cpp image.cpp options.cpp picker.cpp posefile.cpp scene.cpp scenegraph.cpp statejson.cpp)
+  app.cpp geometry.cpp glsupport.cpp image.cpp options.cpp picker.cpp posefile.cpp scene.cpp scenegraph.cpp script.cpp statejson.cpp)
 target_include_directories(asst4_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(asst4_core PUBLIC ${ASST4_WARNINGS})
 target_link_libraries(asst4_core PUBLIC PkgConfig::GLEW PkgConfig::PNG nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -62,7 +62,7 @@ add_executable(asst4 asst4.cpp)
 target_link_libraries(asst4 PRIVATE asst4_core PkgConfig::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
 
-add_executable(asst4-headless headless.cpp)
+add_executable(asst4-headless headless.cpp replay.cpp)
 asst4_link_offscreen(asst4-headless)
 add_dependencies(asst4-headless asst4_shaders)
 

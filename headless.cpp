@@ -1,34 +1,129 @@
-// asst4-headless: the same App as the window, on an OSMesa context with no display: renders the
-// scene offscreen, writes PNG screenshots and the state as JSON.
+// asst4-headless: the same App as the window, on an OSMesa context with no display. Replays an
+// event script (script.h, replay.h), then writes the final frame as PNG and the state as JSON.
+#include <GL/glew.h>
+
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "app.h"
 #include "image.h"
 #include "offscreen.h"
 #include "options.h"
+#include "replay.h"
+#include "script.h"
 #include "statejson.h"
 
+namespace {
+
+struct HeadlessOptions {
+  CommonOptions common;
+  std::string script;      // "" none, "-" stdin
+  std::string screenshot;  // the final frame
+  int frames = 0;          // benchmark frames to draw at the end
+};
+
+// The whole of a file, or of stdin for "-". Throws std::runtime_error naming the path.
+std::string readScriptText(const std::string& path) {
+  FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+  if (!f) throw std::runtime_error("cannot read script '" + path + "': " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  const bool failed = std::ferror(f) != 0;
+  const int error = errno;
+  if (f != stdin) std::fclose(f);
+  if (failed) throw std::runtime_error("cannot read script '" + path + "': " + std::strerror(error));
+  return text;
+}
+
+// Draws `frames` frames and reports their mean time on stderr. Throws if there is nothing to draw.
+void runFrames(App& app, const OffscreenContext& context, int frames) {
+  if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
+    throw std::runtime_error("--frames: the window is " + std::to_string(app.windowWidth()) + "x" +
+                             std::to_string(app.windowHeight()) + " (minimised), nothing to draw");
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) {
+    app.display();
+    glFinish();  // the frame is done only when the renderer is
+  }
+  const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+  checkGlErrors("--frames");
+  std::ostringstream report;
+  report << "frames: " << frames << ", mean " << std::fixed << std::setprecision(3) << elapsed.count() / frames
+         << " ms/frame (" << app.framebufferWidth() << "x" << app.framebufferHeight() << ", " << context.renderer()
+         << ")\n";
+  std::cerr << report.str();
+}
+
+}  // namespace
+
+// Exit status: 0 done; 2 a bad command line or script (then nothing is replayed or written);
+// 1 a runtime error (GL, shaders, a file that cannot be written), at the first one.
 int main(int argc, char** argv) {
-  CommonOptions options;
-  std::string screenshot;
-  CLI::App cli{"Robots and Part Picking, headless: renders offscreen with OSMesa (no display needed)"};
-  addCommonOptions(cli, options);
-  cli.add_option("--screenshot", screenshot, "write the final frame as PNG");
+  // ---- command line: usage and exit 2 for anything wrong
+  HeadlessOptions options;
+  CLI::App cli{"Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
+               "needed), writes the final frame as PNG and the scene's state as JSON."};
+  addCommonOptions(cli, options.common);
+  cli.add_option("--script", options.script,
+                 "events to replay, one per line (key p, click left X Y, drag left X0 Y0 X1 Y1 [STEPS], ...); - = stdin")
+      ->type_name("FILE");
+  cli.add_option("--screenshot", options.screenshot, "write the final frame as PNG")->type_name("FILE.png");
+  cli.add_option("--crowd", options.common.app.robots, "N robots robot1..robotN on a grid instead of two")
+      ->type_name("N")
+      ->check(CLI::Range(1, 5000));
+  cli.add_option("--frames", options.frames, "draw N frames at the end and report the mean frame time on stderr")
+      ->type_name("N")
+      ->check(CLI::Range(1, 1000000));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
+    std::cerr << "asst4-headless: " << e.what() << "\n\n" << cli.help();
+    return 2;
   }
+
+  // ---- the script, read and checked completely before anything runs
+  std::vector<ScriptEvent> events;
+  if (!options.script.empty()) {
+    try {
+      events = parseScript(readScriptText(options.script), options.script == "-" ? "<stdin>" : options.script);
+    } catch (const std::exception& e) {
+      std::cerr << "asst4-headless: " << e.what() << '\n';
+      return 2;
+    }
+  }
+
+  // ---- replay, then the final frame and state
   try {
-    OffscreenContext context(options.app.width, options.app.height,
-                             options.app.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
-    App app(options.app, std::cout);
+    const AppOptions& appOptions = options.common.app;
+    OffscreenContext context(appOptions.width, appOptions.height,
+                             appOptions.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+    App app(appOptions, std::cout);
     app.initGL();
-    if (!screenshot.empty()) std::cout << "screenshot: " << app.saveScreenshot(screenshot) << '\n';
-    if (!options.stateOut.empty()) writeFileAtomic(options.stateOut, stateToJson(app));
+    runScript(app, context, events, std::cerr);
+    app.display();  // the frame the window would show at the end
+    checkGlErrors("the final frame");
+    if (options.frames > 0) runFrames(app, context, options.frames);
+    if (!options.screenshot.empty()) {
+      app.saveScreenshot(options.screenshot);
+      std::cerr << "wrote " << options.screenshot << '\n';
+    }
+    if (!options.common.stateOut.empty()) {
+      writeFileAtomic(options.common.stateOut, stateToJson(app));
+      std::cerr << "wrote " << options.common.stateOut << '\n';
+    }
   } catch (const std::exception& e) {
+    std::cout.flush();
     std::cerr << "asst4-headless: " << e.what() << '\n';
     return 1;
   }

@@ -20,3 +20,10 @@ asst4_test(test_pick test_pick.cpp)
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
 asst4_test(test_pose test_pose.cpp)
+
+# The headless runner: the script parser, and the real asst4-headless run as a child process.
+asst4_test(test_script test_script.cpp)
+asst4_test(test_headless test_headless.cpp ${PROJECT_SOURCE_DIR}/replay.cpp)
+target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
+                                                 ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+add_dependencies(test_headless asst4-headless)

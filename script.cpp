@@ -1,0 +1,198 @@
+// Event-script parser (see script.h): splits each line into words, checks the word count against
+// the event's form and every number strictly (std::from_chars: no signs but '-', no trailing junk,
+// no overflow, then the range).
+#include "script.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <sstream>
+
+namespace {
+
+struct KeyNameEntry {
+  const char* name;
+  unsigned char key;
+};
+// The key names a script may use; single printable characters stand for themselves.
+const KeyNameEntry kKeyNames[] = {
+    {"esc", 27}, {"escape", 27}, {"space", ' '},   {"tab", '\t'},     {"enter", '\r'},
+    {"return", '\r'}, {"backspace", 8}, {"delete", 127}, {"hash", '#'},
+};
+
+struct EventForm {
+  const char* name;
+  ScriptEventType type;
+  const char* usage;  // what the line should look like, for messages
+  int minWords, maxWords;  // including the event's name
+};
+const EventForm kForms[] = {
+    {"key", ScriptEventType::Key, "key K", 2, 2},
+    {"keydown", ScriptEventType::KeyDown, "keydown K", 2, 2},
+    {"keyup", ScriptEventType::KeyUp, "keyup K", 2, 2},
+    {"click", ScriptEventType::Click, "click BUTTON X Y", 4, 4},
+    {"drag", ScriptEventType::Drag, "drag BUTTON X0 Y0 X1 Y1 [STEPS]", 6, 7},
+    {"down", ScriptEventType::Down, "down BUTTON X Y", 4, 4},
+    {"move", ScriptEventType::Move, "move X Y", 3, 3},
+    {"up", ScriptEventType::Up, "up BUTTON X Y", 4, 4},
+    {"resize", ScriptEventType::Resize, "resize W H", 3, 3},
+    {"screenshot", ScriptEventType::Screenshot, "screenshot FILE", 2, 2},
+    {"state", ScriptEventType::State, "state FILE", 2, 2},
+};
+
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// One line being parsed: its words and how to complain about it.
+class LineParser {
+public:
+  LineParser(const std::string& file, int line, std::string text, std::vector<std::string> words)
+      : file_(file), line_(line), text_(std::move(text)), words_(std::move(words)) {}
+
+  [[noreturn]] void fail(const std::string& expected) const {
+    throw ScriptError(file_ + ":" + std::to_string(line_) + ": expected " + expected + ", got '" + text_ + "'");
+  }
+  // A problem with one word: names the word and shows the line.
+  [[noreturn]] void failWord(size_t index, const std::string& expected) const {
+    throw ScriptError(file_ + ":" + std::to_string(line_) + ": expected " + expected + ", got '" + words_[index] +
+                      "' in '" + text_ + "'");
+  }
+
+  int integer(size_t index, const char* what, int lo, int hi) const {
+    const std::string& word = words_[index];
+    const std::string expected =
+        std::string(what) + " to be an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+    int value = 0;
+    const char* first = word.data();
+    const char* last = word.data() + word.size();
+    const auto [end, error] = std::from_chars(first, last, value);  // decimal, optional '-' only
+    if (error != std::errc() || end != last || value < lo || value > hi) failWord(index, expected);
+    return value;
+  }
+  int coordinate(size_t index, const char* what) const {
+    return integer(index, what, -kMaxScriptCoordinate, kMaxScriptCoordinate);
+  }
+
+  ScriptButton button(size_t index) const {
+    const std::string& word = words_[index];
+    if (word == "left") return ScriptButton::Left;
+    if (word == "middle") return ScriptButton::Middle;
+    if (word == "right") return ScriptButton::Right;
+    failWord(index, "BUTTON to be left, middle or right");
+  }
+
+  unsigned char key(size_t index) const {
+    const std::string& word = words_[index];
+    if (word.size() == 1 && word[0] > ' ' && word[0] < 127) return static_cast<unsigned char>(word[0]);
+    const std::string lower = lowercase(word);
+    for (const KeyNameEntry& entry : kKeyNames)
+      if (lower == entry.name) return entry.key;
+    failWord(index, "K to be one printable character or a key name (Esc, space, tab, enter, backspace, delete, hash)");
+  }
+
+  const std::string& word(size_t index) const { return words_[index]; }
+
+private:
+  const std::string& file_;
+  int line_;
+  std::string text_;  // the line without its comment, trimmed
+  std::vector<std::string> words_;
+};
+
+std::string trim(const std::string& s) {
+  const char* space = " \t\r\f\v";
+  const size_t first = s.find_first_not_of(space);
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(space) - first + 1);
+}
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::vector<std::string> words;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vector<std::string>& words) {
+  ScriptEvent e;
+  e.type = form.type;
+  switch (form.type) {
+    case ScriptEventType::Key:
+    case ScriptEventType::KeyDown:
+    case ScriptEventType::KeyUp:
+      e.key = p.key(1);
+      break;
+    case ScriptEventType::Click:
+    case ScriptEventType::Down:
+    case ScriptEventType::Up:
+      e.button = p.button(1);
+      e.x = p.coordinate(2, "X");
+      e.y = p.coordinate(3, "Y");
+      break;
+    case ScriptEventType::Drag:
+      e.button = p.button(1);
+      e.x = p.coordinate(2, "X0");
+      e.y = p.coordinate(3, "Y0");
+      e.x1 = p.coordinate(4, "X1");
+      e.y1 = p.coordinate(5, "Y1");
+      if (words.size() == 7) e.steps = p.integer(6, "STEPS", 1, kMaxDragSteps);
+      break;
+    case ScriptEventType::Move:
+      e.x = p.coordinate(1, "X");
+      e.y = p.coordinate(2, "Y");
+      break;
+    case ScriptEventType::Resize:
+      e.width = p.integer(1, "W", 0, kMaxScriptWindowSize);
+      e.height = p.integer(2, "H", 0, kMaxScriptWindowSize);
+      break;
+    case ScriptEventType::Screenshot:
+    case ScriptEventType::State:
+      e.path = p.word(1);
+      break;
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName) {
+  std::vector<ScriptEvent> events;
+  std::istringstream in(text);
+  int lineNumber = 0;
+  for (std::string raw; std::getline(in, raw);) {
+    ++lineNumber;
+    const std::string content = trim(raw.substr(0, raw.find('#')));
+    if (content.empty()) continue;
+    const std::vector<std::string> words = splitWords(content);
+    const LineParser p(fileName, lineNumber, content, words);
+
+    const EventForm* form = nullptr;
+    for (const EventForm& f : kForms)
+      if (words[0] == f.name) form = &f;
+    if (!form)
+      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state)");
+    const int count = static_cast<int>(words.size());
+    if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
+
+    ScriptEvent e = parseLine(p, *form, words);
+    e.file = fileName;
+    e.line = lineNumber;
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
+std::string keyName(unsigned char key) {
+  switch (key) {
+    case 27: return "Esc";
+    case ' ': return "space";
+    case '\t': return "tab";
+    case '\r': return "enter";
+    case 8: return "backspace";
+    case 127: return "delete";
+    case '#': return "hash";
+    default: return std::string(1, static_cast<char>(key));
+  }
+}

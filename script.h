@@ -1,0 +1,56 @@
+// The headless runner's event script: one event per line, parsed and checked completely before
+// anything is replayed (replay.h replays it). Pure text processing: no GL, no App.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// Grammar (coordinates are window pixels, origin top-left, as GLUT reports them):
+//   key K                              press and release key K
+//   keydown K / keyup K                press / release only (e.g. keydown space ... keyup space)
+//   click BUTTON X Y                   press and release at (X, Y)
+//   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
+//   down BUTTON X Y / move X Y / up BUTTON X Y
+//   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
+//   screenshot FILE                    the current frame as PNG (FILE: one word, no spaces)
+//   state FILE                         the scene's state as JSON
+// K is one printable character (p, v, m, f, a, h, s, ...) or a name: Esc (esc, escape), space,
+// tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment).
+// BUTTON is left, middle or right. Numbers are decimal integers (optional '-'), nothing else;
+// coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). '#' starts a comment; blank
+// lines are ignored.
+constexpr int kMaxScriptCoordinate = 100000;
+constexpr int kMaxScriptWindowSize = 16384;
+constexpr int kMaxDragSteps = 10000;
+constexpr int kDefaultDragSteps = 8;
+
+enum class ScriptEventType { Key, KeyDown, KeyUp, Click, Drag, Down, Move, Up, Resize, Screenshot, State };
+enum class ScriptButton { Left, Middle, Right };
+
+struct ScriptEvent {
+  ScriptEventType type = ScriptEventType::Key;
+  std::string file;  // the script's name and the event's line (1-based), for messages
+  int line = 0;
+  unsigned char key = 0;                        // Key, KeyDown, KeyUp
+  ScriptButton button = ScriptButton::Left;     // Click, Drag, Down, Up
+  int x = 0, y = 0;                             // Click, Down, Move, Up; Drag's start
+  int x1 = 0, y1 = 0;                           // Drag's end
+  int steps = kDefaultDragSteps;                // Drag
+  int width = 0, height = 0;                    // Resize
+  std::string path;                             // Screenshot, State
+
+  std::string where() const { return file + ":" + std::to_string(line); }  // "s.txt:3"
+};
+
+// Thrown for the first malformed line: "FILE:LINE: expected ..., got '...'".
+struct ScriptError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses a whole script; fileName is used only in messages (and copied into each event).
+// Throws ScriptError for the first malformed line. An empty script is valid (no events).
+std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName);
+
+// The script's spelling of a key, for messages: "p", "Esc", "space", ...
+std::string keyName(unsigned char key);

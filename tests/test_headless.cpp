@@ -1,0 +1,602 @@
+// Tests of the headless runner: the real build/asst4-headless run as a child process (exit codes,
+// stdout, files written or not), checked against the App driven in-process on an OSMesa context.
+// Pixels to click are found by projecting a part's centre with the App's own eye and projection,
+// never hard-coded. Relies on ASST4_HEADLESS and ASST4_TEST_SCRIPTS from tests/CMakeLists.txt.
+#include "../app.h"
+#include "../image.h"
+#include "../offscreen.h"
+#include "../replay.h"
+#include "../script.h"
+#include "../statejson.h"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kHeadless = ASST4_HEADLESS;
+const std::string kScripts = ASST4_TEST_SCRIPTS;
+
+class TempDir {
+public:
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "test_headless-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed for " + tmpl);
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string path() const { return path_.string(); }
+  std::set<std::string> entries() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(path_)) names.insert(e.path().filename().string());
+    return names;
+  }
+
+private:
+  fs::path path_;
+};
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeFile(const std::string& path, const std::string& contents) {
+  std::ofstream out(path, std::ios::binary);
+  out << contents;
+}
+
+struct RunResult {
+  int status = -1;  // the exit status; -1 if killed by a signal
+  std::string out, err;
+};
+
+// Runs asst4-headless with args in directory cwd, stdinText on its stdin; captures stdout/stderr.
+RunResult runHeadless(const std::vector<std::string>& args, const std::string& cwd, const std::string& stdinText = "") {
+  TempDir io;
+  writeFile(io.file("stdin"), stdinText);
+  const std::string outPath = io.file("stdout"), errPath = io.file("stderr"), inPath = io.file("stdin");
+  std::vector<std::string> argvStrings{kHeadless};
+  argvStrings.insert(argvStrings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : argvStrings) argv.push_back(s.data());
+  argv.push_back(nullptr);
+
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {  // child: only async-signal-safe calls from here on
+    const int in = open(inPath.c_str(), O_RDONLY);
+    const int out = open(outPath.c_str(), O_WRONLY | O_TRUNC | O_CREAT, 0644);
+    const int err = open(errPath.c_str(), O_WRONLY | O_TRUNC | O_CREAT, 0644);
+    if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(126);
+    dup2(in, 0);
+    dup2(out, 1);
+    dup2(err, 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  RunResult result;
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = readFile(outPath);
+  result.err = readFile(errPath);
+  return result;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+// ---- where things are on screen, from the App's own scene, eye and projection
+
+// The centre of the first shape directly under the transform node called parentName, in world space.
+Cvec3 shapeCentre(const App& app, const std::string& parentName) {
+  for (const SgPathVisit& visit : listPaths(app.scene().world)) {
+    if (!visit.shape || visit.path.back()->getName() != parentName) continue;
+    const Matrix4 world = rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix();
+    return Cvec3(world * Cvec4(0, 0, 0, 1));
+  }
+  throw std::runtime_error("no shape under " + parentName);
+}
+
+struct Pixel {
+  int x = 0, y = 0;  // window pixels, origin top-left
+};
+
+// The window pixel in which world point p is drawn: p through inv(C(eye)) and the projection to
+// NDC, then to framebuffer pixels (pixel i covers [i, i+1)), then y flipped to the top-left origin.
+Pixel windowPixelOf(const App& app, const Cvec3& p) {
+  const Cvec4 clip = app.projection() * (app.viewRbt() * Cvec4(p, 1.0));
+  const double ndcX = clip[0] / clip[3], ndcY = clip[1] / clip[3];
+  const int w = app.framebufferWidth(), h = app.framebufferHeight();
+  const int x = static_cast<int>(std::floor((ndcX + 1) / 2 * w));
+  const int yGl = static_cast<int>(std::floor((ndcY + 1) / 2 * h));
+  return {x, h - 1 - yGl};
+}
+
+Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
+  AppOptions options;
+  options.width = width;
+  options.height = height;
+  std::ostringstream ignored;
+  const App app(options, ignored);
+  return windowPixelOf(app, shapeCentre(app, part));
+}
+
+const unsigned char* pixelAt(const Image& img, Pixel p) {
+  return &img.rgb[(static_cast<size_t>(p.y) * static_cast<size_t>(img.width) + static_cast<size_t>(p.x)) * 3];
+}
+
+const json* findNode(const json& state, const std::string& name) {
+  for (const json& node : state["nodes"])
+    if (node["name"] == name) return &node;
+  return nullptr;
+}
+
+// ---- the pick-and-drag session the determinism tests replay
+
+struct Session {
+  Pixel elbow = partPixel("robot1/right-elbow");  // the right lower arm's centre (the left arm is off screen)
+  Pixel torso = partPixel("robot1");
+
+  std::string script() const {
+    std::ostringstream s;
+    s << "# pick robot1's right elbow, turn it, then pick the robot and move it\n"
+      << "key p\n"
+      << "click left " << elbow.x << " " << elbow.y << "\n"
+      << "drag left " << elbow.x << " " << elbow.y << " " << elbow.x + 40 << " " << elbow.y + 20 << " 4\n"
+      << "state mid.json\n"
+      << "key p\n"
+      << "click left " << torso.x << " " << torso.y << "\n"
+      << "drag right " << torso.x << " " << torso.y << " " << torso.x - 30 << " " << torso.y + 12 << " 3\n"
+      << "keydown space\n"
+      << "drag left 256 100 256 140 2\n"
+      << "keyup space\n";
+    return s.str();
+  }
+
+  // The same events as the GLUT callbacks would deliver them, straight to the App.
+  void replayDirectly(App& app) const {
+    const auto click = [&app](MouseButton b, Pixel p) {
+      app.mouse(b, true, p.x, p.y);
+      app.mouse(b, false, p.x, p.y);
+    };
+    app.keyboard('p');
+    app.keyboardUp('p');
+    click(MouseButton::Left, elbow);
+    app.mouse(MouseButton::Left, true, elbow.x, elbow.y);
+    for (int i = 1; i <= 4; ++i) app.motion(elbow.x + 10 * i, elbow.y + 5 * i);
+    app.mouse(MouseButton::Left, false, elbow.x + 40, elbow.y + 20);
+    app.keyboard('p');
+    app.keyboardUp('p');
+    click(MouseButton::Left, torso);
+    app.mouse(MouseButton::Right, true, torso.x, torso.y);
+    for (int i = 1; i <= 3; ++i) app.motion(torso.x - 10 * i, torso.y + 4 * i);
+    app.mouse(MouseButton::Right, false, torso.x - 30, torso.y + 12);
+    app.keyboard(' ');
+    app.mouse(MouseButton::Left, true, 256, 100);
+    app.motion(256, 120);
+    app.motion(256, 140);
+    app.mouse(MouseButton::Left, false, 256, 140);
+    app.keyboardUp(' ');
+  }
+};
+
+const char* const kSessionStdout =
+    "picking: left-click a part\n"
+    "picked: robot1/right-elbow\n"
+    "picking: left-click a part\n"
+    "picked: robot1\n";
+
+RunResult runSession(const TempDir& dir, const Session& session, const std::vector<std::string>& extra = {}) {
+  writeFile(dir.file("s.txt"), session.script());
+  std::vector<std::string> args{"--script", "s.txt", "--screenshot", "out.png", "--state-out", "out.json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return runHeadless(args, dir.path());
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- determinism, in-process agreement
+
+TEST(Headless, PickDragSessionIsDeterministic) {
+  const Session session;
+  TempDir a, b;
+  const RunResult first = runSession(a, session), second = runSession(b, session);
+  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(first.out, kSessionStdout);
+  EXPECT_EQ(second.out, first.out);
+  for (const char* name : {"mid.json", "out.json", "out.png"}) {
+    const std::string bytes = readFile(a.file(name));
+    EXPECT_FALSE(bytes.empty()) << name;
+    EXPECT_TRUE(bytes == readFile(b.file(name))) << name << " differs between two runs";
+  }
+  EXPECT_EQ(a.entries(), (std::set<std::string>{"s.txt", "mid.json", "out.json", "out.png"}));
+}
+
+TEST(Headless, PickDragSessionMatchesTheAppInProcess) {
+  const Session session;
+  TempDir dir;
+  const RunResult run = runSession(dir, session);
+  ASSERT_EQ(run.status, 0) << run.err;
+
+  OffscreenContext context(512, 512, GlProfile::Core);
+  std::ostringstream messages;
+  App app(AppOptions(), messages);
+  app.initGL();
+  session.replayDirectly(app);
+  EXPECT_EQ(run.out, messages.str());
+  EXPECT_EQ(readFile(dir.file("out.json")), stateToJson(app));
+  app.saveScreenshot(dir.file("in-process.png"));
+  EXPECT_TRUE(readFile(dir.file("out.png")) == readFile(dir.file("in-process.png")))
+      << "the runner's final frame differs from the in-process App's";
+
+  // The events did something: the elbow turned, the robot moved, and the file says so.
+  const json mid = json::parse(readFile(dir.file("mid.json")));
+  EXPECT_EQ(mid["picked"], "robot1/right-elbow");
+  const json state = json::parse(readFile(dir.file("out.json")));
+  EXPECT_EQ(state["picked"], "robot1");
+  const json* elbow = findNode(state, "robot1/right-elbow");
+  const json* robot = findNode(state, "robot1");
+  ASSERT_TRUE(elbow && robot);
+  EXPECT_LT(std::abs((*elbow)["rbt"]["q"][0].get<double>()), 1.0 - 1e-6) << "the elbow did not turn";
+  const Cvec3 start(-2, 1, 0);
+  double moved = 0;
+  for (int i = 0; i < 3; ++i) moved += std::abs((*robot)["rbt"]["t"][i].get<double>() - start[i]);
+  EXPECT_GT(moved, 0.05) << "robot1 did not move";
+}
+
+TEST(Headless, RayPickingGivesTheSameSession) {
+  const Session session;
+  TempDir id, ray;
+  const RunResult byId = runSession(id, session), byRay = runSession(ray, session, {"--pick", "ray"});
+  ASSERT_EQ(byId.status, 0) << byId.err;
+  ASSERT_EQ(byRay.status, 0) << byRay.err;
+  EXPECT_EQ(byRay.out, kSessionStdout);
+  EXPECT_EQ(readFile(id.file("out.json")), readFile(ray.file("out.json")));
+}
+
+TEST(Headless, RunScriptMatchesDirectAppCalls) {
+  TempDir dir;
+  const Session session;
+  const std::string text = session.script() + "resize 300 200\nstate " + dir.file("replayed.json") + "\n";
+  const std::vector<ScriptEvent> events = parseScript(text, "session.txt");
+
+  OffscreenContext context(512, 512, GlProfile::Core);
+  std::ostringstream replayedMessages, directMessages, log;
+  App replayed(AppOptions(), replayedMessages);
+  replayed.initGL();
+  EXPECT_EQ(runScript(replayed, context, events, log), events.size());
+  EXPECT_EQ(context.width(), 300);
+  EXPECT_EQ(context.height(), 200);
+  EXPECT_TRUE(contains(log.str(), "wrote " + dir.file("replayed.json"))) << log.str();
+
+  context.resize(512, 512);
+  App direct(AppOptions(), directMessages);
+  direct.initGL();
+  session.replayDirectly(direct);
+  context.resize(300, 200);
+  direct.reshape(300, 200);
+  EXPECT_EQ(replayedMessages.str(), directMessages.str());
+  EXPECT_EQ(readFile(dir.file("replayed.json")), stateToJson(direct));
+  EXPECT_EQ(stateToJson(replayed), stateToJson(direct));
+}
+
+TEST(Headless, RunScriptStopsAtEscAndReportsWhere) {
+  OffscreenContext context(64, 64, GlProfile::Core);
+  std::ostringstream messages, log;
+  AppOptions options;
+  options.width = options.height = 64;
+  App app(options, messages);
+  app.initGL();
+  const auto events = parseScript("key v\n\nkey Esc\nkey v\nkey v\n", "esc.txt");
+  EXPECT_EQ(runScript(app, context, events, log), 2u);
+  EXPECT_EQ(messages.str(), "eye: robot1\n");
+  EXPECT_EQ(app.eyeNode()->getName(), "robot1");
+  EXPECT_TRUE(contains(log.str(), "esc.txt:3: Esc")) << log.str();
+}
+
+TEST(Headless, RunScriptErrorNamesTheLine) {
+  TempDir dir;
+  OffscreenContext context(64, 64, GlProfile::Core);
+  std::ostringstream messages, log;
+  AppOptions options;
+  options.width = options.height = 64;
+  App app(options, messages);
+  app.initGL();
+  const std::string bad = dir.file("no-such-dir/x.png");
+  const auto events = parseScript("key p\nscreenshot " + bad + "\nkey v\n", "w.txt");
+  try {
+    runScript(app, context, events, log);
+    FAIL() << "expected a ReplayError";
+  } catch (const ReplayError& e) {
+    EXPECT_TRUE(contains(e.what(), "w.txt:2: ")) << e.what();
+    EXPECT_TRUE(contains(e.what(), bad)) << e.what();
+  }
+  EXPECT_EQ(app.eyeNode()->getName(), "sky") << "the event after the failing one ran";
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// ---------------------------------------------------------------- the picture
+
+class HeadlessColours : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HeadlessColours, PngHasTheSizeAskedAndEachRobotsColour) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--size", "320x240", "--shaders", GetParam(), "--screenshot", "shot.png"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Image img = readPng(dir.file("shot.png"));
+  ASSERT_EQ(img.width, 320);
+  ASSERT_EQ(img.height, 240);
+
+  const unsigned char* red = pixelAt(img, partPixel("robot1", 320, 240));
+  const unsigned char* blue = pixelAt(img, partPixel("robot2", 320, 240));
+  EXPECT_GT(red[0], 100);  // lit: the red channel dominates
+  EXPECT_GT(red[0], 2 * red[1]);
+  EXPECT_GT(red[0], 2 * red[2]);
+  EXPECT_GT(blue[2], 100);
+  EXPECT_GT(blue[2], 2 * blue[0]);
+  EXPECT_GT(blue[2], 2 * blue[1]);
+  // The right way up: sky-blue clear colour in the top row, green ground in the bottom row.
+  const unsigned char* top = pixelAt(img, {0, 0});
+  EXPECT_EQ(top[0], 128);
+  EXPECT_EQ(top[1], 200);
+  EXPECT_EQ(top[2], 255);
+  const unsigned char* bottom = pixelAt(img, {160, 239});
+  EXPECT_GT(bottom[1], 2 * bottom[0]);
+  EXPECT_GT(bottom[1], 2 * bottom[2]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shaders, HeadlessColours, ::testing::Values("gl2", "gl3"));
+
+TEST(Headless, ResizeInTheScriptResizesFramesAndState) {
+  TempDir dir;
+  writeFile(dir.file("r.txt"), "resize 200 100\nscreenshot small.png\nstate small.json\nresize 0 0\nstate min.json\n");
+  const RunResult run = runHeadless({"--script", "r.txt", "--state-out", "end.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Image img = readPng(dir.file("small.png"));
+  EXPECT_EQ(img.width, 200);
+  EXPECT_EQ(img.height, 100);
+  EXPECT_EQ(json::parse(readFile(dir.file("small.json")))["window"], (json{{"width", 200}, {"height", 100}}));
+  EXPECT_EQ(json::parse(readFile(dir.file("min.json")))["window"], (json{{"width", 0}, {"height", 0}}));
+  EXPECT_EQ(readFile(dir.file("end.json")), readFile(dir.file("min.json")));
+}
+
+TEST(Headless, EveryEventKindRuns) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--script", kScripts + "/every-event.txt", "--state-out", "end.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, App::helpText())) << "key h prints the help";
+  EXPECT_TRUE(contains(run.out, "fragment shader: solid\n"));
+  EXPECT_TRUE(contains(run.out, "sky camera frame: sky-sky (ego motion)\n"));
+  EXPECT_TRUE(contains(run.out, "eye: robot1\n"));
+  EXPECT_EQ(readPng(dir.file("every.png")).width, 320);
+  const json state = json::parse(readFile(dir.file("end.json")));
+  EXPECT_EQ(state["window"], (json{{"width", 512}, {"height", 512}}));
+  EXPECT_EQ(state["eye"], "robot1");
+  const json* sky = findNode(state, "sky");
+  ASSERT_TRUE(sky);
+  EXPECT_NE((*sky)["rbt"]["t"], (json{0.0, 0.25, 4.0})) << "the drags moved the sky camera";
+}
+
+TEST(Headless, ScriptFromStdin) {
+  TempDir dir;
+  const Pixel torso = partPixel("robot2");
+  const std::string script = "key p\nclick left " + std::to_string(torso.x) + " " + std::to_string(torso.y) + "\n";
+  const RunResult run = runHeadless({"--script", "-", "--state-out", "s.json"}, dir.path(), script);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "picking: left-click a part\npicked: robot2\n");
+  EXPECT_EQ(json::parse(readFile(dir.file("s.json")))["picked"], "robot2");
+}
+
+TEST(Headless, KeyEscEndsTheReplayAndTheStateIsStillWritten) {
+  TempDir dir;
+  writeFile(dir.file("e.txt"), "key v\nkey Esc\nkey v\n");
+  const RunResult run = runHeadless({"--script", "e.txt", "--state-out", "s.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "eye: robot1\n");
+  EXPECT_EQ(json::parse(readFile(dir.file("s.json")))["eye"], "robot1");
+  EXPECT_TRUE(contains(run.err, "e.txt:2: Esc")) << run.err;
+}
+
+TEST(Headless, KeySSavesANumberedScreenshotInTheWorkingDirectory) {
+  TempDir dir;
+  writeFile(dir.file("k.txt"), "key s\nkey s\n");
+  const RunResult run = runHeadless({"--size", "64x48", "--script", "k.txt"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "screenshot: screenshot-0000.png\nscreenshot: screenshot-0001.png\n");
+  EXPECT_EQ(readPng(dir.file("screenshot-0001.png")).height, 48);
+}
+
+TEST(Headless, CrowdNamesRobotsOneToN) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--crowd", "7", "--state-out", "s.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json state = json::parse(readFile(dir.file("s.json")));
+  std::set<std::string> robots;
+  for (const json& node : state["nodes"])
+    if (node["parent"] == "world" && node["name"].get<std::string>().rfind("robot", 0) == 0)
+      robots.insert(node["name"].get<std::string>());
+  EXPECT_EQ(robots, (std::set<std::string>{"robot1", "robot2", "robot3", "robot4", "robot5", "robot6", "robot7"}));
+}
+
+TEST(Headless, FramesReportTheMeanFrameTime) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--size", "320x240", "--frames", "3"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(std::regex_search(run.err, std::regex(R"(frames: 3, mean [0-9]+\.[0-9]{3} ms/frame \(320x240, .+\)\n)")))
+      << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
+// ---------------------------------------------------------------- malformed scripts: exit 2, nothing written
+
+struct BadScript {
+  const char* file;
+  const char* message;  // expected on stderr
+};
+
+void PrintTo(const BadScript& script, std::ostream* os) { *os << script.file; }  // for test names
+
+class HeadlessBadScript : public ::testing::TestWithParam<BadScript> {};
+
+TEST_P(HeadlessBadScript, ExitsTwoNamingTheLineAndWritesNothing) {
+  TempDir dir;
+  const std::string script = kScripts + "/" + GetParam().file;
+  const RunResult run = runHeadless({"--script", script, "--screenshot", "out.png", "--state-out", "out.json"}, dir.path());
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_EQ(run.err, "asst4-headless: " + script + ":" + GetParam().message + "\n");
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(dir.entries().empty()) << "a malformed script left files behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scripts, HeadlessBadScript,
+    ::testing::Values(
+        BadScript{"bad-unknown-event.txt",
+                  "3: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state), "
+                  "got 'jump 1 2'"},
+        BadScript{"bad-missing-numbers.txt", "2: expected 'click BUTTON X Y', got 'click left 10'"},
+        BadScript{"bad-not-a-number.txt", "4: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'"},
+        BadScript{"bad-trailing-junk.txt",
+                  "2: expected Y1 to be an integer in -100000..100000, got '4x' in 'drag left 1 2 3 4x'"},
+        BadScript{"bad-negative-size.txt", "3: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'"},
+        BadScript{"bad-huge-coordinate.txt",
+                  "2: expected X to be an integer in -100000..100000, got '100001' in 'click left 100001 5'"},
+        BadScript{"bad-overflow.txt",
+                  "2: expected X to be an integer in -100000..100000, got '99999999999999999999' in 'move "
+                  "99999999999999999999 1'"},
+        BadScript{"bad-button.txt", "2: expected BUTTON to be left, middle or right, got 'lft' in 'down lft 1 2'"},
+        BadScript{"bad-key.txt",
+                  "2: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
+                  "delete, hash), got 'ctrl' in 'key ctrl'"},
+        BadScript{"bad-steps.txt", "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
+        BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"}),
+    [](const ::testing::TestParamInfo<BadScript>& param) {
+      std::string name = param.param.file;
+      name = name.substr(0, name.find('.'));
+      for (char& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
+
+TEST(Headless, MalformedScriptOnStdinNamesStdin) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--script", "-", "--state-out", "s.json"}, dir.path(), "key p\nmove 1\n");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "asst4-headless: <stdin>:2: expected 'move X Y', got 'move 1'\n");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// Unreadable scripts are bad input, like malformed ones: exit 2, the path in the message.
+TEST(Headless, MissingScriptFileExitsTwoNamingThePath) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--script", "no-such-script.txt", "--state-out", "s.json"}, dir.path());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "asst4-headless: cannot read script 'no-such-script.txt': No such file or directory\n");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(Headless, DirectoryAsScriptExitsTwoNamingThePath) {
+  TempDir dir;
+  fs::create_directory(dir.file("adir"));
+  const RunResult run = runHeadless({"--script", "adir", "--state-out", "s.json"}, dir.path());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "cannot read script 'adir'")) << run.err;
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"adir"});
+}
+
+// ---------------------------------------------------------------- the command line
+
+TEST(Headless, BadOptionsPrintUsageAndExitTwo) {
+  TempDir dir;
+  const std::vector<std::vector<std::string>> bad{
+      {"--bogus"},           {"--size", "0x5"},     {"--size", "512"},   {"--shaders", "gl4"},
+      {"--pick", "maybe"},   {"--crowd", "0"},      {"--crowd", "5001"}, {"--crowd", "many"},
+      {"--frames", "0"},     {"--script"},          {"extra-argument"},  {"--shader-dir", "no-such-dir"},
+  };
+  for (std::vector<std::string> args : bad) {
+    args.insert(args.end(), {"--state-out", "s.json"});
+    const RunResult run = runHeadless(args, dir.path());
+    EXPECT_EQ(run.status, 2) << args[0] << ": " << run.err;
+    EXPECT_TRUE(contains(run.err, "Usage:")) << args[0] << ": " << run.err;
+    EXPECT_TRUE(contains(run.err, "--script")) << args[0];
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(Headless, HelpAndVersion) {
+  TempDir dir;
+  const RunResult help = runHeadless({"--help"}, dir.path());
+  EXPECT_EQ(help.status, 0);
+  for (const char* option : {"--size", "--shaders", "--shader-dir", "--pick", "--script", "--screenshot", "--state-out",
+                             "--crowd", "--frames", "--version"})
+    EXPECT_TRUE(contains(help.out, option)) << option;
+  const RunResult version = runHeadless({"--version"}, dir.path());
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out, "1.0.0\n");
+}
+
+// ---------------------------------------------------------------- runtime errors: exit 1, whole files only
+
+TEST(Headless, UnwritableStateOutExitsOne) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--state-out", "no-such-dir/s.json", "--screenshot", "shot.png"}, dir.path());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_TRUE(contains(run.err, "asst4-headless: cannot write 'no-such-dir/s.json'")) << run.err;
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"shot.png"});  // written before the state, and whole
+  EXPECT_EQ(readPng(dir.file("shot.png")).width, 512);
+}
+
+TEST(Headless, UnwritableScreenshotInTheScriptStopsTheRun) {
+  TempDir dir;
+  writeFile(dir.file("w.txt"), "state first.json\nscreenshot no-such-dir/x.png\nstate never.json\n");
+  const RunResult run = runHeadless({"--script", "w.txt", "--state-out", "end.json"}, dir.path());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_TRUE(contains(run.err, "asst4-headless: w.txt:2: ")) << run.err;
+  EXPECT_TRUE(contains(run.err, "no-such-dir/x.png")) << run.err;
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"w.txt", "first.json"}));
+}
+
+TEST(Headless, ScreenshotOfAMinimisedWindowExitsOne) {
+  TempDir dir;
+  writeFile(dir.file("m.txt"), "resize 0 0\n");
+  const RunResult run = runHeadless({"--script", "m.txt", "--screenshot", "shot.png"}, dir.path());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_TRUE(contains(run.err, "nothing to save")) << run.err;
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"m.txt"});
+}
+
+TEST(Headless, MissingShadersExitOneNamingTheFile) {
+  TempDir dir;
+  fs::create_directory(dir.file("empty"));
+  const RunResult run = runHeadless({"--shader-dir", "empty", "--state-out", "s.json"}, dir.path());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_TRUE(contains(run.err, "empty/basic-gl3.vshader")) << run.err;
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"empty"});
+}

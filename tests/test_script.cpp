@@ -1,0 +1,264 @@
+// Tests of the event-script parser (script.h): every event kind, the defaults, comments and blank
+// lines, and each malformed form with the exact "FILE:LINE: expected ..." message. No GL needed.
+#include "../script.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+// The message parseScript throws for text, or "" if it does not throw.
+std::string errorOf(const std::string& text, const std::string& file = "s.txt") {
+  try {
+    parseScript(text, file);
+  } catch (const ScriptError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ScriptEvent only(const std::string& line) {
+  const std::vector<ScriptEvent> events = parseScript(line, "s.txt");
+  EXPECT_EQ(events.size(), 1u) << line;
+  return events.empty() ? ScriptEvent() : events[0];
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- every event kind
+
+TEST(ScriptParse, KeyIsOnePrintableCharacter) {
+  const ScriptEvent e = only("key p");
+  EXPECT_EQ(e.type, ScriptEventType::Key);
+  EXPECT_EQ(e.key, 'p');
+  EXPECT_EQ(only("key P").key, 'P');  // single characters are taken literally, case and all
+  EXPECT_EQ(only("key ~").key, '~');
+  EXPECT_EQ(only("key 7").key, '7');
+}
+
+TEST(ScriptParse, KeyNames) {
+  EXPECT_EQ(only("key Esc").key, 27);
+  EXPECT_EQ(only("key esc").key, 27);
+  EXPECT_EQ(only("key ESCAPE").key, 27);
+  EXPECT_EQ(only("key space").key, ' ');
+  EXPECT_EQ(only("key tab").key, '\t');
+  EXPECT_EQ(only("key enter").key, '\r');  // what GLUT reports for Return
+  EXPECT_EQ(only("key return").key, '\r');
+  EXPECT_EQ(only("key backspace").key, 8);
+  EXPECT_EQ(only("key delete").key, 127);
+  EXPECT_EQ(only("key hash").key, '#');
+}
+
+TEST(ScriptParse, KeyDownAndKeyUp) {
+  const std::vector<ScriptEvent> events = parseScript("keydown space\nkeyup space\n", "s.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].type, ScriptEventType::KeyDown);
+  EXPECT_EQ(events[0].key, ' ');
+  EXPECT_EQ(events[1].type, ScriptEventType::KeyUp);
+  EXPECT_EQ(events[1].key, ' ');
+}
+
+TEST(ScriptParse, ClickWithEachButton) {
+  const ScriptEvent e = only("click left 250 300");
+  EXPECT_EQ(e.type, ScriptEventType::Click);
+  EXPECT_EQ(e.button, ScriptButton::Left);
+  EXPECT_EQ(e.x, 250);
+  EXPECT_EQ(e.y, 300);
+  EXPECT_EQ(only("click middle 1 2").button, ScriptButton::Middle);
+  EXPECT_EQ(only("click right 1 2").button, ScriptButton::Right);
+}
+
+TEST(ScriptParse, DragDefaultsToEightSteps) {
+  const ScriptEvent e = only("drag left 250 300 320 280");
+  EXPECT_EQ(e.type, ScriptEventType::Drag);
+  EXPECT_EQ(e.button, ScriptButton::Left);
+  EXPECT_EQ(e.x, 250);
+  EXPECT_EQ(e.y, 300);
+  EXPECT_EQ(e.x1, 320);
+  EXPECT_EQ(e.y1, 280);
+  EXPECT_EQ(e.steps, 8);
+}
+
+TEST(ScriptParse, DragWithSteps) {
+  EXPECT_EQ(only("drag right 0 0 10 10 3").steps, 3);
+  EXPECT_EQ(only("drag right 0 0 10 10 1").steps, 1);
+  EXPECT_EQ(only("drag right 0 0 10 10 10000").steps, 10000);
+}
+
+TEST(ScriptParse, DownMoveUp) {
+  const std::vector<ScriptEvent> events = parseScript("down right 100 100\nmove 120 90\nup right 120 90\n", "s.txt");
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0].type, ScriptEventType::Down);
+  EXPECT_EQ(events[0].button, ScriptButton::Right);
+  EXPECT_EQ(events[0].x, 100);
+  EXPECT_EQ(events[0].y, 100);
+  EXPECT_EQ(events[1].type, ScriptEventType::Move);
+  EXPECT_EQ(events[1].x, 120);
+  EXPECT_EQ(events[1].y, 90);
+  EXPECT_EQ(events[2].type, ScriptEventType::Up);
+  EXPECT_EQ(events[2].button, ScriptButton::Right);
+  EXPECT_EQ(events[2].x, 120);
+  EXPECT_EQ(events[2].y, 90);
+}
+
+TEST(ScriptParse, ResizeIncludingMinimised) {
+  const ScriptEvent e = only("resize 640 480");
+  EXPECT_EQ(e.type, ScriptEventType::Resize);
+  EXPECT_EQ(e.width, 640);
+  EXPECT_EQ(e.height, 480);
+  EXPECT_EQ(only("resize 0 0").width, 0);  // a minimised window
+  EXPECT_EQ(only("resize 16384 1").width, 16384);
+}
+
+TEST(ScriptParse, ScreenshotAndStateTakeAPath) {
+  const std::vector<ScriptEvent> events = parseScript("screenshot out/frame1.png\nstate out/state1.json\n", "s.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].type, ScriptEventType::Screenshot);
+  EXPECT_EQ(events[0].path, "out/frame1.png");
+  EXPECT_EQ(events[1].type, ScriptEventType::State);
+  EXPECT_EQ(events[1].path, "out/state1.json");
+}
+
+TEST(ScriptParse, CoordinatesMayBeNegativeOrOutsideTheWindowWithinLimits) {
+  const ScriptEvent e = only("move -100000 100000");
+  EXPECT_EQ(e.x, -100000);
+  EXPECT_EQ(e.y, 100000);
+  EXPECT_EQ(only("move -0 007").y, 7);
+}
+
+// ---------------------------------------------------------------- layout
+
+TEST(ScriptParse, EmptyScriptIsValid) {
+  EXPECT_TRUE(parseScript("", "s.txt").empty());
+  EXPECT_TRUE(parseScript("\n\n   \n\t\n", "s.txt").empty());
+  EXPECT_TRUE(parseScript("# only a comment\n   # another\n", "s.txt").empty());
+}
+
+TEST(ScriptParse, CommentsBlankLinesAndLineNumbers) {
+  const std::string text =
+      "# a script\n"
+      "\n"
+      "key p          # picking mode\n"
+      "   click\tleft  10   20   \n"
+      "move 1 2#no space before the comment\n";
+  const std::vector<ScriptEvent> events = parseScript(text, "dir/s.txt");
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0].line, 3);
+  EXPECT_EQ(events[1].line, 4);
+  EXPECT_EQ(events[2].line, 5);
+  EXPECT_EQ(events[1].x, 10);
+  EXPECT_EQ(events[1].y, 20);
+  EXPECT_EQ(events[2].y, 2);
+  EXPECT_EQ(events[1].file, "dir/s.txt");
+  EXPECT_EQ(events[1].where(), "dir/s.txt:4");
+}
+
+TEST(ScriptParse, WindowsLineEndingsAndNoFinalNewline) {
+  const std::vector<ScriptEvent> events = parseScript("key p\r\nclick left 1 2\r\nresize 3 4", "s.txt");
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[1].y, 2);
+  EXPECT_EQ(events[2].height, 4);
+}
+
+// ---------------------------------------------------------------- malformed lines, exact messages
+
+TEST(ScriptErrors, MissingNumbersNameTheForm) {
+  EXPECT_EQ(errorOf("key p\n\ndrag left 1 2\n"), "s.txt:3: expected 'drag BUTTON X0 Y0 X1 Y1 [STEPS]', got 'drag left 1 2'");
+  EXPECT_EQ(errorOf("click left 10"), "s.txt:1: expected 'click BUTTON X Y', got 'click left 10'");
+  EXPECT_EQ(errorOf("move 5"), "s.txt:1: expected 'move X Y', got 'move 5'");
+  EXPECT_EQ(errorOf("resize 640"), "s.txt:1: expected 'resize W H', got 'resize 640'");
+  EXPECT_EQ(errorOf("down left"), "s.txt:1: expected 'down BUTTON X Y', got 'down left'");
+  EXPECT_EQ(errorOf("up"), "s.txt:1: expected 'up BUTTON X Y', got 'up'");
+  EXPECT_EQ(errorOf("key"), "s.txt:1: expected 'key K', got 'key'");
+  EXPECT_EQ(errorOf("keydown"), "s.txt:1: expected 'keydown K', got 'keydown'");
+  EXPECT_EQ(errorOf("keyup"), "s.txt:1: expected 'keyup K', got 'keyup'");
+  EXPECT_EQ(errorOf("screenshot"), "s.txt:1: expected 'screenshot FILE', got 'screenshot'");
+  EXPECT_EQ(errorOf("state # the file went missing"), "s.txt:1: expected 'state FILE', got 'state'");
+}
+
+TEST(ScriptErrors, ExtraWordsAreTrailingJunk) {
+  EXPECT_EQ(errorOf("key p q"), "s.txt:1: expected 'key K', got 'key p q'");
+  EXPECT_EQ(errorOf("click left 1 2 3"), "s.txt:1: expected 'click BUTTON X Y', got 'click left 1 2 3'");
+  EXPECT_EQ(errorOf("drag left 1 2 3 4 5 6"),
+            "s.txt:1: expected 'drag BUTTON X0 Y0 X1 Y1 [STEPS]', got 'drag left 1 2 3 4 5 6'");
+  EXPECT_EQ(errorOf("screenshot a b.png"), "s.txt:1: expected 'screenshot FILE', got 'screenshot a b.png'");
+}
+
+TEST(ScriptErrors, UnknownEvent) {
+  EXPECT_EQ(errorOf("key p\njump 1 2\n", "x.txt"),
+            "x.txt:2: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, "
+            "state), got 'jump 1 2'");
+  EXPECT_NE(errorOf("Key p").find("s.txt:1: expected an event"), std::string::npos);  // names are lower case
+  EXPECT_NE(errorOf("250 300").find("s.txt:1: expected an event"), std::string::npos);
+}
+
+TEST(ScriptErrors, NonNumbers) {
+  EXPECT_EQ(errorOf("move 10 abc"), "s.txt:1: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'");
+  for (const char* bad : {"1.5", "+5", "0x10", "1e3", "--1", "-", "½"}) {
+    const std::string message = errorOf(std::string("click left ") + bad + " 2");
+    EXPECT_EQ(message.rfind("s.txt:1: expected X to be an integer in -100000..100000, got '", 0), 0u)
+        << bad << ": " << message;
+  }
+}
+
+TEST(ScriptErrors, TrailingJunkOnANumber) {
+  EXPECT_EQ(errorOf("drag left 1 2 3 4x"),
+            "s.txt:1: expected Y1 to be an integer in -100000..100000, got '4x' in 'drag left 1 2 3 4x'");
+  EXPECT_EQ(errorOf("resize 640x 480"), "s.txt:1: expected W to be an integer in 0..16384, got '640x' in 'resize 640x 480'");
+}
+
+TEST(ScriptErrors, NegativeOrTooLargeSize) {
+  EXPECT_EQ(errorOf("resize -640 480"), "s.txt:1: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'");
+  EXPECT_EQ(errorOf("resize 640 -1"), "s.txt:1: expected H to be an integer in 0..16384, got '-1' in 'resize 640 -1'");
+  EXPECT_EQ(errorOf("resize 16385 10"),
+            "s.txt:1: expected W to be an integer in 0..16384, got '16385' in 'resize 16385 10'");
+}
+
+TEST(ScriptErrors, HugeCoordinates) {
+  EXPECT_EQ(errorOf("click left 100001 5"),
+            "s.txt:1: expected X to be an integer in -100000..100000, got '100001' in 'click left 100001 5'");
+  EXPECT_EQ(errorOf("move 1 -100001"), "s.txt:1: expected Y to be an integer in -100000..100000, got '-100001' in 'move 1 -100001'");
+  // Beyond int: still the same message, never a wrapped-around value.
+  EXPECT_EQ(errorOf("drag left 0 0 99999999999999999999 0"),
+            "s.txt:1: expected X1 to be an integer in -100000..100000, got '99999999999999999999' in 'drag left 0 0 "
+            "99999999999999999999 0'");
+  EXPECT_EQ(errorOf("move 4294967296 0").rfind("s.txt:1: expected X to be an integer", 0), 0u);
+}
+
+TEST(ScriptErrors, DragSteps) {
+  EXPECT_EQ(errorOf("drag left 0 0 10 10 0"),
+            "s.txt:1: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'");
+  EXPECT_EQ(errorOf("drag left 0 0 10 10 10001").rfind("s.txt:1: expected STEPS to be an integer in 1..10000", 0), 0u);
+  EXPECT_EQ(errorOf("drag left 0 0 10 10 -3").rfind("s.txt:1: expected STEPS", 0), 0u);
+}
+
+TEST(ScriptErrors, BadButton) {
+  EXPECT_EQ(errorOf("click lft 1 2"), "s.txt:1: expected BUTTON to be left, middle or right, got 'lft' in 'click lft 1 2'");
+  EXPECT_EQ(errorOf("drag Left 1 2 3 4").rfind("s.txt:1: expected BUTTON to be left, middle or right, got 'Left'", 0), 0u);
+  EXPECT_EQ(errorOf("down 1 2 3").rfind("s.txt:1: expected BUTTON", 0), 0u);
+}
+
+TEST(ScriptErrors, BadKey) {
+  EXPECT_EQ(errorOf("key ctrl"),
+            "s.txt:1: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
+            "delete, hash), got 'ctrl' in 'key ctrl'");
+  EXPECT_EQ(errorOf("keydown pp").rfind("s.txt:1: expected K to be", 0), 0u);
+  EXPECT_EQ(errorOf("keyup \x01").rfind("s.txt:1: expected K to be", 0), 0u);  // not printable
+}
+
+TEST(ScriptErrors, TheFirstBadLineIsReported) {
+  EXPECT_EQ(errorOf("key p\n# fine\nclick left 1\nmove x y\n").rfind("s.txt:3: ", 0), 0u);
+}
+
+TEST(ScriptKeyName, NamesReadBack) {
+  for (unsigned char key : {static_cast<unsigned char>(27), static_cast<unsigned char>(' '),
+                            static_cast<unsigned char>('\t'), static_cast<unsigned char>('\r'),
+                            static_cast<unsigned char>(8), static_cast<unsigned char>(127),
+                            static_cast<unsigned char>('#'), static_cast<unsigned char>('p')}) {
+    EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
+  }
+  EXPECT_EQ(keyName(27), "Esc");
+  EXPECT_EQ(keyName('s'), "s");
+}
