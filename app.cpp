@@ -95,9 +95,11 @@ std::string App::helpText() {
          "  middle, left+right or space+left    translate along the eye's z\n";
 }
 
+// COURSE-CONVENTIONS: a picked part other than the eye moves about A; with nothing picked the sky
+// camera orbits the world origin in world-sky mode; everything else (a robot eye with nothing
+// picked, the picked node being the eye itself, sky-sky mode) is ego motion.
 App::Frame App::manipulationFrame() const {
-  const auto picked = pickedNode();
-  if (picked && picked != eyeNode()) return Frame::Object;
+  if (const auto picked = pickedNode()) return picked == eyeNode() ? Frame::Ego : Frame::Object;
   if (eyeNode() == scene_.sky && worldSky_) return Frame::WorldSky;
   return Frame::Ego;
 }
@@ -280,6 +282,9 @@ void App::setEye(const std::string& name) {
 }
 
 void App::mouse(MouseButton button, bool pressed, int x, int y) {
+  // An empty (minimised) window has no pixel to press on: such a press starts no drag, which would
+  // otherwise begin at a made-up point and jump when the window comes back. Releases still count.
+  if (pressed && (framebufferWidth_ < 1 || framebufferHeight_ < 1)) return;
   const Cvec2 p = toFramebuffer(x, y);
   const bool inside = p[0] >= 0 && p[1] >= 0 && p[0] < framebufferWidth_ && p[1] < framebufferHeight_;
   if (pressed && button == MouseButton::Left && pickingMode_) {
@@ -298,7 +303,7 @@ void App::mouse(MouseButton button, bool pressed, int x, int y) {
 
 void App::motion(int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
-  if (windowWidth_ < 1 || windowHeight_ < 1) return;
+  if (windowWidth_ < 1 || windowHeight_ < 1 || framebufferWidth_ < 1 || framebufferHeight_ < 1) return;
   if ((leftDown_ || middleDown_ || rightDown_) && !dragIgnored_) applyMotion(lastMouse_, p);
   lastMouse_ = p;
 }

@@ -15,6 +15,7 @@ asst4_test(test_offscreen test_offscreen.cpp)
 asst4_test(test_scenegraph test_scenegraph.cpp)
 asst4_test(test_render test_render.cpp)
 asst4_test(test_pick test_pick.cpp)
+asst4_test(test_manipulation test_manipulation.cpp)
 
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
