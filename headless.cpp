@@ -10,12 +10,14 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app.h"
 #include "image.h"
 #include "offscreen.h"
 #include "options.h"
+#include "posefile.h"
 #include "replay.h"
 #include "script.h"
 #include "statejson.h"
@@ -66,8 +68,8 @@ void runFrames(App& app, const OffscreenContext& context, int frames) {
 
 }  // namespace
 
-// Exit status: 0 done; 2 a bad command line or script (then nothing is replayed or written);
-// 1 a runtime error (GL, shaders, a file that cannot be written), at the first one.
+// Exit status: 0 done; 2 a bad command line, script or --pose file (then nothing is replayed or
+// written); 1 a runtime error (GL, shaders, a file that cannot be written), at the first one.
 int main(int argc, char** argv) {
   // ---- command line: usage and exit 2 for anything wrong
   HeadlessOptions options;
@@ -103,23 +105,38 @@ int main(int argc, char** argv) {
     }
   }
 
+  // ---- the app and its starting pose (--pose), also checked before anything runs; the context
+  // is declared first so that it outlives the app's GL objects
+  const AppOptions& appOptions = options.common.app;
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<App> app;
+  try {
+    app = std::make_unique<App>(appOptions, std::cout);
+    if (!options.common.pose.empty()) loadPoseFile(*app, options.common.pose);
+  } catch (const PoseError& e) {
+    std::cerr << "asst4-headless: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "asst4-headless: " << e.what() << '\n';
+    return 1;
+  }
+
   // ---- replay, then the final frame and state
   try {
-    const AppOptions& appOptions = options.common.app;
-    OffscreenContext context(appOptions.width, appOptions.height,
-                             appOptions.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
-    App app(appOptions, std::cout);
-    app.initGL();
-    runScript(app, context, events, std::cerr);
-    app.display();  // the frame the window would show at the end
+    context = std::make_unique<OffscreenContext>(
+        appOptions.width, appOptions.height,
+        appOptions.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+    app->initGL();
+    runScript(*app, *context, events, std::cerr);
+    app->display();  // the frame the window would show at the end
     checkGlErrors("the final frame");
-    if (options.frames > 0) runFrames(app, context, options.frames);
+    if (options.frames > 0) runFrames(*app, *context, options.frames);
     if (!options.screenshot.empty()) {
-      app.saveScreenshot(options.screenshot);
+      app->saveScreenshot(options.screenshot);
       std::cerr << "wrote " << options.screenshot << '\n';
     }
     if (!options.common.stateOut.empty()) {
-      writeFileAtomic(options.common.stateOut, stateToJson(app));
+      writeFileAtomic(options.common.stateOut, stateToJson(*app));
       std::cerr << "wrote " << options.common.stateOut << '\n';
     }
   } catch (const std::exception& e) {

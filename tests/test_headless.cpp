@@ -531,6 +531,38 @@ TEST(Headless, DirectoryAsScriptExitsTwoNamingThePath) {
   EXPECT_EQ(dir.entries(), std::set<std::string>{"adir"});
 }
 
+// ---------------------------------------------------------------- --pose: start from a saved state
+
+TEST(Headless, PoseRestoresTheStateAScriptLeft) {
+  const Session session;
+  TempDir dir;
+  ASSERT_EQ(runSession(dir, session).status, 0);
+  const RunResult run = runHeadless({"--pose", "out.json", "--state-out", "again.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json before = json::parse(readFile(dir.file("out.json")));
+  const json after = json::parse(readFile(dir.file("again.json")));
+  EXPECT_EQ(after["eye"], before["eye"]);
+  ASSERT_EQ(after["nodes"].size(), before["nodes"].size());
+  for (size_t i = 0; i < before["nodes"].size(); ++i) {
+    const json &b = before["nodes"][i], &a = after["nodes"][i];
+    ASSERT_EQ(a["name"], b["name"]);
+    for (const char* frame : {"rbt", "world"})
+      for (const char* part : {"t", "q"})
+        for (size_t k = 0; k < b[frame][part].size(); ++k)
+          EXPECT_NEAR(a[frame][part][k].get<double>(), b[frame][part][k].get<double>(), 1e-12)
+              << b["name"] << " " << frame << "." << part << "[" << k << "]";
+  }
+}
+
+TEST(Headless, BadPoseFileExitsTwoAndWritesNothing) {
+  TempDir dir;
+  writeFile(dir.file("pose.json"), "{ not json");
+  const RunResult run = runHeadless({"--pose", "pose.json", "--screenshot", "out.png", "--state-out", "s.json"}, dir.path());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "asst4-headless: pose.json: ")) << run.err;
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"pose.json"});
+}
+
 // ---------------------------------------------------------------- the command line
 
 TEST(Headless, BadOptionsPrintUsageAndExitTwo) {
