@@ -86,7 +86,20 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);  // usage on stderr, exit 2 for bad options (0 for --help / --version)
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
+    std::cerr << "asst4: " << e.what() << "\n\n" << cli.help();
+    return 2;
+  }
+  // The scene and a --pose need no GL: check them before asking for a display.
+  try {
+    g_app = std::make_unique<App>(g_options.app, std::cout);
+    if (!g_options.pose.empty()) loadPoseFile(*g_app, g_options.pose);
+  } catch (const PoseError& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+    return 2;  // bad input, as for a bad option
+  } catch (const std::exception& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+    return 1;
   }
   const char* xDisplay = std::getenv("DISPLAY");
   if (!xDisplay || !*xDisplay) {
@@ -124,9 +137,7 @@ int main(int argc, char** argv) {
 
   int status = 0;
   try {
-    g_app = std::make_unique<App>(g_options.app, std::cout);
     g_app->initGL();
-    if (!g_options.pose.empty()) loadPoseFile(*g_app, g_options.pose);
   } catch (const std::exception& e) {
     std::cerr << "asst4: " << e.what() << '\n';
     return 1;

@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <map>
 
 const char* const kVersion = "1.0.0";
 
@@ -31,18 +30,29 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
          },
          "window size WxH (default 512x512)")
       ->type_name("WxH");
-  static const std::map<std::string, ShaderVariant> shaderNames{{"gl2", ShaderVariant::Gl2}, {"gl3", ShaderVariant::Gl3}};
-  cli.add_option("--shaders", options.app.shaders,
-                 "gl2: GLSL 1.20 on a compatibility context; gl3: GLSL 1.50 on a 3.2 core context (default)")
-      ->transform(CLI::CheckedTransformer(shaderNames, CLI::ignore_case));
+  cli.add_option_function<std::string>(
+         "--shaders",
+         [&options](const std::string& name) {
+           options.app.shaders = name == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3;
+         },
+         "gl2: GLSL 1.20 on a compatibility context; gl3: GLSL 1.50 on a 3.2 core context (default)")
+      ->check(CLI::IsMember({"gl2", "gl3"}).description(""))
+      ->type_name("gl2|gl3");
   cli.add_option("--shader-dir", options.app.shaderDir, "folder with the shaders (default: next to the program)")
-      ->check(CLI::ExistingDirectory);
-  static const std::map<std::string, PickMethod> pickNames{{"id", PickMethod::IdPass}, {"ray", PickMethod::Ray}};
-  cli.add_option("--pick", options.app.pickMethod,
-                 "id: colour-ID pass read back with glReadPixels (default); ray: CPU ray cast")
-      ->transform(CLI::CheckedTransformer(pickNames, CLI::ignore_case));
-  cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end");
+      ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
+      ->type_name("DIR");
+  cli.add_option_function<std::string>(
+         "--pick",
+         [&options](const std::string& name) {
+           options.app.pickMethod = name == "ray" ? PickMethod::Ray : PickMethod::IdPass;
+         },
+         "id: colour-ID pass read back with glReadPixels (default); ray: CPU ray cast")
+      ->check(CLI::IsMember({"id", "ray"}).description(""))
+      ->type_name("id|ray");
+  cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end")
+      ->type_name("FILE.json");
   cli.add_option("--pose", options.pose, "start from the pose in this state file (written by --state-out)")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::Validator(CLI::ExistingFile).description(""))
+      ->type_name("FILE.json");
   cli.set_version_flag("--version", kVersion);
 }
