@@ -71,3 +71,6 @@ install(DIRECTORY shaders/ DESTINATION share/asst4/shaders)
 
 enable_testing()
 add_subdirectory(tests)
+if(ASST4_BENCH)
+  add_subdirectory(bench)  # asst4-bench, run by `make bench`; not a test
+endif()

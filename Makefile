@@ -47,7 +47,7 @@ test: build
 	cd "$(BUILD)" && ctest --output-on-failure -j$(JOBS)
 
 bench: build
-	"$(BUILD)/bench/asst4-bench"
+	"$(BUILD)/bench/asst4-bench" $(ARGS)
 
 fuzz:
 	@echo "fuzz targets: see issue 7"

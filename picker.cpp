@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace {
 int levels(int bits) { return (1 << bits) - 1; }  // largest value of a channel with that many bits
@@ -46,12 +47,13 @@ Picker::Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits b
     : bits_(bits), drawer_(initialRbt, curSS) {}
 
 bool Picker::visit(SgTransformNode& node) {
-  nodeStack_.push_back(node.shared_from_this());
+  pathEntries_.push_back({currentEntry_, &node});
+  currentEntry_ = static_cast<int>(pathEntries_.size()) - 1;
   return drawer_.visit(node);
 }
 
 bool Picker::postVisit(SgTransformNode& node) {
-  nodeStack_.pop_back();
+  currentEntry_ = pathEntries_[static_cast<size_t>(currentEntry_)].parent;
   return drawer_.postVisit(node);
 }
 
@@ -65,12 +67,13 @@ bool Picker::visit(SgShapeNode& node) {
       throw std::runtime_error("picking: the scene has more than " + std::to_string(bits_.maxId()) +
                                " pickable shapes, more than this framebuffer's " + std::to_string(bits_.r) + "/" +
                                std::to_string(bits_.g) + "/" + std::to_string(bits_.b) + " colour bits can number");
-    // The shape's parent is the nearest transform node on the stack: remember the whole path to it.
-    SgPath path;
-    path.reserve(nodeStack_.size());
-    for (const auto& n : nodeStack_) path.push_back(std::static_pointer_cast<SgTransformNode>(n));
-    addToMap(id, path);
+    // The shape's parent is the transform node being visited: remember the path to it.
+    idToEntry_.push_back(currentEntry_);
     idColor = idToColor(id, bits_);
+  }
+  if (culling_ && geometryShape && missesRay(*geometryShape)) {
+    ++numCulled_;
+    return true;  // numbered above like every other shape, just not drawn
   }
   const ShaderState& ss = drawer_.getCurSS();
   glUniform3f(ss.h_uIdColor, static_cast<float>(idColor[0]), static_cast<float>(idColor[1]),
@@ -78,16 +81,63 @@ bool Picker::visit(SgShapeNode& node) {
   return drawer_.visit(node);  // draws once; postVisit below draws nothing
 }
 
-bool Picker::postVisit(SgShapeNode& node) { return drawer_.postVisit(node); }
-
-void Picker::addToMap(long id, const SgPath& path) {
-  if (static_cast<long>(idToPath_.size()) < id) idToPath_.resize(static_cast<size_t>(id));
-  idToPath_[static_cast<size_t>(id - 1)] = path;
+void Picker::setCullRay(const PixelRay& ray) {
+  culling_ = true;
+  ray_ = ray;
 }
 
-const SgPath* Picker::find(long id) const {
-  if (id < 1 || id > static_cast<long>(idToPath_.size())) return nullptr;
-  return &idToPath_[static_cast<size_t>(id - 1)];
+// A point p of the shape drawn at the pixel has depth s in the sphere's depth range [d - r, d + r]
+// and lies within footprint(s) of the centre ray, so the sphere's centre is within r +
+// footprint(|d| + r) of the ray's line. Farther than that (with a factor 2 of slack for the
+// rasteriser's float and sub-pixel snapping), the shape cannot reach the pixel.
+bool Picker::missesRay(const MyShapeNode& shape) {
+  const Geometry* geometry = shape.getGeometry().get();
+  if (geometry->mesh().vertices.empty()) return true;  // nothing to draw
+  auto found = meshBounds_.find(geometry);
+  if (found == meshBounds_.end()) {
+    // Object-space sphere: centred on the vertices' bounding box, through the farthest vertex.
+    const auto& vertices = geometry->mesh().vertices;
+    Cvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const auto& v : vertices)
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], static_cast<double>(v.p[i]));
+        hi[i] = std::max(hi[i], static_cast<double>(v.p[i]));
+      }
+    Sphere sphere;
+    sphere.center = (lo + hi) * 0.5;
+    for (const auto& v : vertices)
+      sphere.radius = std::max(sphere.radius, norm(Cvec3(v.p[0], v.p[1], v.p[2]) - sphere.center));
+    found = meshBounds_.emplace(geometry, sphere).first;
+  }
+  const Sphere& objectSphere = found->second;
+  // To eye space: the affine matrix A may scale, the accumulated RBT does not. |A v| <= |A|_F |v|
+  // (Frobenius norm of A's linear part) bounds how far A stretches any radius.
+  const Matrix4 affine = shape.getAffineMatrix();
+  double frobenius2 = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) frobenius2 += affine(i, j) * affine(i, j);
+  const double radius = objectSphere.radius * std::sqrt(frobenius2);
+  const Cvec3 center = Cvec3(drawer_.getAccumRbt() * (affine * Cvec4(objectSphere.center, 1.0)));
+
+  const Cvec3 w = center - ray_.origin;
+  const double along = dot(w, ray_.direction) / norm2(ray_.direction);
+  const double distance = norm(w - ray_.direction * along);
+  const double depth = std::fabs(center[2]) + radius;  // |s| <= |d| + r for every point of the sphere
+  const double footprint = ray_.footprintAtEye + depth * ray_.footprintPerDepth;
+  return distance > radius + 2.0 * footprint;
+}
+
+bool Picker::postVisit(SgShapeNode& node) { return drawer_.postVisit(node); }
+
+SgPath Picker::pathOf(long id) const {
+  SgPath path;
+  if (id < 1 || id > static_cast<long>(idToEntry_.size())) return path;
+  for (int e = idToEntry_[static_cast<size_t>(id - 1)]; e >= 0; e = pathEntries_[static_cast<size_t>(e)].parent) {
+    SgTransformNode* node = pathEntries_[static_cast<size_t>(e)].node;
+    path.push_back(std::static_pointer_cast<SgTransformNode>(node->shared_from_this()));
+  }
+  std::reverse(path.begin(), path.end());  // root first
+  return path;
 }
 
 Cvec3 Picker::idToColor(long id, ColorBits bits) {
@@ -117,11 +167,11 @@ PickResult Picker::getRbtNodeAtXY(int x, int y) const {
   unsigned char pixel[4] = {0, 0, 0, 0};
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
   glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
-  const SgPath* path = find(colorToId(pixel, bits_));
-  if (!path || path->empty()) return {};
+  SgPath path = pathOf(colorToId(pixel, bits_));
+  if (path.empty()) return {};
   PickResult result;
-  result.node = std::dynamic_pointer_cast<SgRbtNode>(path->back());
-  if (result.node) result.path = *path;  // a shape under the root itself activates nothing
+  result.node = std::dynamic_pointer_cast<SgRbtNode>(path.back());
+  if (result.node) result.path = std::move(path);  // a shape under the root itself activates nothing
   return result;
 }
 
@@ -169,6 +219,38 @@ private:
   GLboolean depthMask_ = GL_TRUE;
 };
 
+// The eye-space point that framebuffer position (px, py) and NDC depth ndcZ unproject to.
+Cvec3 unproject(const Matrix4& invProjection, const GLint viewport[4], double px, double py, double ndcZ) {
+  const Cvec4 ndc(2.0 * (px - viewport[0]) / viewport[2] - 1.0, 2.0 * (py - viewport[1]) / viewport[3] - 1.0, ndcZ,
+                  1.0);
+  const Cvec4 eye = invProjection * ndc;
+  return Cvec3(eye) / eye[3];
+}
+
+// The rays through pixel (x, y)'s centre and corners, written as origin (z = 0) + depth * direction.
+PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
+  GLfloat m[16];
+  glGetUniformfv(pickSS.program, pickSS.h_uProjMatrix, m);  // exactly what the pass projects with
+  const Matrix4 invProjection = inv(Matrix4().readFromColumnMajorMatrix(m));
+  GLint viewport[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  auto rayThrough = [&](double px, double py) {
+    const Cvec3 a = unproject(invProjection, viewport, px, py, -1.0), b = unproject(invProjection, viewport, px, py, 1.0);
+    PixelRay ray;
+    ray.direction = (b - a) / (a[2] - b[2]);  // z component -1: one unit of depth per unit of s
+    ray.origin = a + ray.direction * a[2];    // back (or forward) along the ray to z = 0
+    return ray;
+  };
+  PixelRay ray = rayThrough(x + 0.5, y + 0.5);
+  // A pixel's rays at one depth form a parallelogram; its farthest points from the centre are corners,
+  // and opposite corners are equally far, so two corners suffice.
+  for (const PixelRay& corner : {rayThrough(x, y), rayThrough(x + 1.0, y)}) {
+    ray.footprintAtEye = std::max(ray.footprintAtEye, norm(corner.origin - ray.origin));
+    ray.footprintPerDepth = std::max(ray.footprintPerDepth, norm(corner.direction - ray.direction));
+  }
+  return ray;
+}
+
 }  // namespace
 
 PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
@@ -186,6 +268,7 @@ PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, cons
   glClearColor(0, 0, 0, 0);  // ID 0: nothing
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   Picker picker(invEyeRbt, pickSS, bits);
+  if (options.cullToRay && pickSS.h_uProjMatrix >= 0) picker.setCullRay(pixelRay(pickSS, x, y));
   root.accept(picker);
   glFlush();  // no swap: the ID image is never shown
   return picker.getRbtNodeAtXY(x, y);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "drawer.h"
@@ -29,6 +30,15 @@ struct ColorBits {
 };
 ColorBits queryColorBits();  // of the current draw framebuffer; needs a GL context
 
+// The pixel being picked, as a bundle of eye-space rays (PickOptions::cullToRay). The point at
+// depth s (= -z) on the ray through the pixel's centre is origin + s * direction; every point
+// that the pixel's rays reach at depth s lies within footprint(s) = footprintAtEye + s *
+// footprintPerDepth of it (its distance to the pixel's corners; footprintAtEye is 0 in perspective).
+struct PixelRay {
+  Cvec3 origin, direction;  // origin.z = 0, direction.z = -1
+  double footprintAtEye = 0, footprintPerDepth = 0;
+};
+
 class Picker : public SgNodeVisitor {
 public:
   Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits = ColorBits());
@@ -44,6 +54,12 @@ public:
 
   int numIds() const { return idCounter_; }
 
+  // From now on, shapes whose bounding sphere stays farther than the footprint from the ray are
+  // not drawn: they cannot reach the pixel. They still get their IDs, so the numbering (and so the
+  // pick) is the same as without culling.
+  void setCullRay(const PixelRay& ray);
+  int numCulled() const { return numCulled_; }
+
   // ID <-> colour: the ID's bits are split into the low r bits (red), next g (green), next b (blue);
   // each channel value k is written as k / (2^bits - 1), which the framebuffer stores exactly.
   static Cvec3 idToColor(long id, ColorBits bits);
@@ -52,25 +68,44 @@ public:
   static long colorToId(const unsigned char rgb[3], ColorBits bits);
 
 private:
-  void addToMap(long id, const SgPath& path);
-  const SgPath* find(long id) const;  // null if the ID was not assigned
+  SgPath pathOf(long id) const;  // empty if the ID was not assigned
+  bool missesRay(const MyShapeNode& shape);  // true only if no point of the shape can reach the pixel
 
-  std::vector<std::shared_ptr<SgNode>> nodeStack_;
-  std::vector<SgPath> idToPath_;  // index = ID - 1
+  struct Sphere {
+    Cvec3 center;
+    double radius = 0;
+  };
+
+  // Every transform node visit, with the index of its parent's entry (-1 for the root's): the path
+  // to a shape's parent is rebuilt from its entry only for the ID that was clicked, so the pass
+  // copies no paths and no shared_ptrs. The graph must not change before getRbtNodeAtXY.
+  struct PathEntry {
+    int parent;
+    SgTransformNode* node;
+  };
+  std::vector<PathEntry> pathEntries_;
+  int currentEntry_ = -1;       // the transform node being visited
+  std::vector<int> idToEntry_;  // index = ID - 1: the entry of the shape's parent transform node
   int idCounter_ = 0;
   ColorBits bits_;
   Drawer drawer_;
+  bool culling_ = false;
+  PixelRay ray_;
+  std::unordered_map<const Geometry*, Sphere> meshBounds_;  // object space, one per geometry
+  int numCulled_ = 0;
 };
 
 struct PickOptions {
   bool scissor = true;       // rasterise only the clicked pixel
+  bool cullToRay = false;    // skip shapes whose bounding sphere the pixel's ray misses (same answer)
 };
 
 // The whole ID pass: with pickSS already in use and its projection sent, turns off what alters
 // written colours (dithering, blending, multisampling, sRGB), clears the (1x1 scissored) pixel to ID
 // 0, draws the IDs, reads pixel (x, y) (framebuffer pixels, origin bottom-left), and restores the GL
-// state exactly. Never swaps buffers: the ID image is not seen. Throws std::runtime_error if the
-// scene has more pickable shapes than the framebuffer has IDs.
+// state exactly. Never swaps buffers: the ID image is not seen. With cullToRay, the projection is
+// read back from pickSS's uProjMatrix and the viewport from GL to build the pixel's ray. Throws
+// std::runtime_error if the scene has more pickable shapes than the framebuffer has IDs.
 PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
                           int y, int framebufferWidth, int framebufferHeight, const PickOptions& options = {});
 

@@ -1,0 +1,8 @@
+# asst4-bench: Google Benchmark timings of traversal, frames, picks and memory on OSMesa (see
+# README.md). Built with the project (ASST4_BENCH), run by `make bench`, never by ctest.
+find_package(benchmark REQUIRED)
+
+add_executable(asst4-bench asst4_bench.cpp bench_fixture.cpp flat_scene.cpp memory.cpp summary.cpp)
+asst4_link_offscreen(asst4-bench)
+target_link_libraries(asst4-bench PRIVATE benchmark::benchmark)
+add_dependencies(asst4-bench asst4_shaders)
