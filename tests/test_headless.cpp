@@ -8,6 +8,7 @@
 #include "../replay.h"
 #include "../script.h"
 #include "../statejson.h"
+#include "test_files.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -34,41 +35,6 @@ namespace {
 const std::string kHeadless = ASST4_HEADLESS;
 const std::string kScripts = ASST4_TEST_SCRIPTS;
 
-class TempDir {
-public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "test_headless-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed for " + tmpl);
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string path() const { return path_.string(); }
-  std::set<std::string> entries() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.insert(e.path().filename().string());
-    return names;
-  }
-
-private:
-  fs::path path_;
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void writeFile(const std::string& path, const std::string& contents) {
-  std::ofstream out(path, std::ios::binary);
-  out << contents;
-}
-
 struct RunResult {
   int status = -1;  // the exit status; -1 if killed by a signal
   std::string out, err;
@@ -77,7 +43,7 @@ struct RunResult {
 // Runs asst4-headless with args in directory cwd, stdinText on its stdin; captures stdout/stderr.
 RunResult runHeadless(const std::vector<std::string>& args, const std::string& cwd, const std::string& stdinText = "") {
   TempDir io;
-  writeFile(io.file("stdin"), stdinText);
+  writeWholeFile(io.file("stdin"), stdinText);
   const std::string outPath = io.file("stdout"), errPath = io.file("stderr"), inPath = io.file("stdin");
   std::vector<std::string> argvStrings{kHeadless};
   argvStrings.insert(argvStrings.end(), args.begin(), args.end());
@@ -102,8 +68,8 @@ RunResult runHeadless(const std::vector<std::string>& args, const std::string& c
   waitpid(pid, &status, 0);
   RunResult result;
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readFile(outPath);
-  result.err = readFile(errPath);
+  result.out = readWholeFile(outPath);
+  result.err = readWholeFile(errPath);
   return result;
 }
 
@@ -213,7 +179,7 @@ const char* const kSessionStdout =
     "picked: robot1\n";
 
 RunResult runSession(const TempDir& dir, const Session& session, const std::vector<std::string>& extra = {}) {
-  writeFile(dir.file("s.txt"), session.script());
+  writeWholeFile(dir.file("s.txt"), session.script());
   std::vector<std::string> args{"--script", "s.txt", "--screenshot", "out.png", "--state-out", "out.json"};
   args.insert(args.end(), extra.begin(), extra.end());
   return runHeadless(args, dir.path());
@@ -232,9 +198,9 @@ TEST(Headless, PickDragSessionIsDeterministic) {
   EXPECT_EQ(first.out, kSessionStdout);
   EXPECT_EQ(second.out, first.out);
   for (const char* name : {"mid.json", "out.json", "out.png"}) {
-    const std::string bytes = readFile(a.file(name));
+    const std::string bytes = readWholeFile(a.file(name));
     EXPECT_FALSE(bytes.empty()) << name;
-    EXPECT_TRUE(bytes == readFile(b.file(name))) << name << " differs between two runs";
+    EXPECT_TRUE(bytes == readWholeFile(b.file(name))) << name << " differs between two runs";
   }
   EXPECT_EQ(a.entries(), (std::set<std::string>{"s.txt", "mid.json", "out.json", "out.png"}));
 }
@@ -251,15 +217,15 @@ TEST(Headless, PickDragSessionMatchesTheAppInProcess) {
   app.initGL();
   session.replayDirectly(app);
   EXPECT_EQ(run.out, messages.str());
-  EXPECT_EQ(readFile(dir.file("out.json")), stateToJson(app));
+  EXPECT_EQ(readWholeFile(dir.file("out.json")), stateToJson(app));
   app.saveScreenshot(dir.file("in-process.png"));
-  EXPECT_TRUE(readFile(dir.file("out.png")) == readFile(dir.file("in-process.png")))
+  EXPECT_TRUE(readWholeFile(dir.file("out.png")) == readWholeFile(dir.file("in-process.png")))
       << "the runner's final frame differs from the in-process App's";
 
   // The events did something: the elbow turned, the robot moved, and the file says so.
-  const json mid = json::parse(readFile(dir.file("mid.json")));
+  const json mid = json::parse(readWholeFile(dir.file("mid.json")));
   EXPECT_EQ(mid["picked"], "robot1/right-elbow");
-  const json state = json::parse(readFile(dir.file("out.json")));
+  const json state = json::parse(readWholeFile(dir.file("out.json")));
   EXPECT_EQ(state["picked"], "robot1");
   const json* elbow = findNode(state, "robot1/right-elbow");
   const json* robot = findNode(state, "robot1");
@@ -278,7 +244,7 @@ TEST(Headless, RayPickingGivesTheSameSession) {
   ASSERT_EQ(byId.status, 0) << byId.err;
   ASSERT_EQ(byRay.status, 0) << byRay.err;
   EXPECT_EQ(byRay.out, kSessionStdout);
-  EXPECT_EQ(readFile(id.file("out.json")), readFile(ray.file("out.json")));
+  EXPECT_EQ(readWholeFile(id.file("out.json")), readWholeFile(ray.file("out.json")));
 }
 
 TEST(Headless, RunScriptMatchesDirectAppCalls) {
@@ -303,7 +269,7 @@ TEST(Headless, RunScriptMatchesDirectAppCalls) {
   context.resize(300, 200);
   direct.reshape(300, 200);
   EXPECT_EQ(replayedMessages.str(), directMessages.str());
-  EXPECT_EQ(readFile(dir.file("replayed.json")), stateToJson(direct));
+  EXPECT_EQ(readWholeFile(dir.file("replayed.json")), stateToJson(direct));
   EXPECT_EQ(stateToJson(replayed), stateToJson(direct));
 }
 
@@ -376,15 +342,15 @@ INSTANTIATE_TEST_SUITE_P(Shaders, HeadlessColours, ::testing::Values("gl2", "gl3
 
 TEST(Headless, ResizeInTheScriptResizesFramesAndState) {
   TempDir dir;
-  writeFile(dir.file("r.txt"), "resize 200 100\nscreenshot small.png\nstate small.json\nresize 0 0\nstate min.json\n");
+  writeWholeFile(dir.file("r.txt"), "resize 200 100\nscreenshot small.png\nstate small.json\nresize 0 0\nstate min.json\n");
   const RunResult run = runHeadless({"--script", "r.txt", "--state-out", "end.json"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   const Image img = readPng(dir.file("small.png"));
   EXPECT_EQ(img.width, 200);
   EXPECT_EQ(img.height, 100);
-  EXPECT_EQ(json::parse(readFile(dir.file("small.json")))["window"], (json{{"width", 200}, {"height", 100}}));
-  EXPECT_EQ(json::parse(readFile(dir.file("min.json")))["window"], (json{{"width", 0}, {"height", 0}}));
-  EXPECT_EQ(readFile(dir.file("end.json")), readFile(dir.file("min.json")));
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("small.json")))["window"], (json{{"width", 200}, {"height", 100}}));
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("min.json")))["window"], (json{{"width", 0}, {"height", 0}}));
+  EXPECT_EQ(readWholeFile(dir.file("end.json")), readWholeFile(dir.file("min.json")));
 }
 
 TEST(Headless, EveryEventKindRuns) {
@@ -396,7 +362,7 @@ TEST(Headless, EveryEventKindRuns) {
   EXPECT_TRUE(contains(run.out, "sky camera frame: sky-sky (ego motion)\n"));
   EXPECT_TRUE(contains(run.out, "eye: robot1\n"));
   EXPECT_EQ(readPng(dir.file("every.png")).width, 320);
-  const json state = json::parse(readFile(dir.file("end.json")));
+  const json state = json::parse(readWholeFile(dir.file("end.json")));
   EXPECT_EQ(state["window"], (json{{"width", 512}, {"height", 512}}));
   EXPECT_EQ(state["eye"], "robot1");
   const json* sky = findNode(state, "sky");
@@ -411,22 +377,22 @@ TEST(Headless, ScriptFromStdin) {
   const RunResult run = runHeadless({"--script", "-", "--state-out", "s.json"}, dir.path(), script);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "picking: left-click a part\npicked: robot2\n");
-  EXPECT_EQ(json::parse(readFile(dir.file("s.json")))["picked"], "robot2");
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("s.json")))["picked"], "robot2");
 }
 
 TEST(Headless, KeyEscEndsTheReplayAndTheStateIsStillWritten) {
   TempDir dir;
-  writeFile(dir.file("e.txt"), "key v\nkey Esc\nkey v\n");
+  writeWholeFile(dir.file("e.txt"), "key v\nkey Esc\nkey v\n");
   const RunResult run = runHeadless({"--script", "e.txt", "--state-out", "s.json"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "eye: robot1\n");
-  EXPECT_EQ(json::parse(readFile(dir.file("s.json")))["eye"], "robot1");
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("s.json")))["eye"], "robot1");
   EXPECT_TRUE(contains(run.err, "e.txt:2: Esc")) << run.err;
 }
 
 TEST(Headless, KeySSavesANumberedScreenshotInTheWorkingDirectory) {
   TempDir dir;
-  writeFile(dir.file("k.txt"), "key s\nkey s\n");
+  writeWholeFile(dir.file("k.txt"), "key s\nkey s\n");
   const RunResult run = runHeadless({"--size", "64x48", "--script", "k.txt"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "screenshot: screenshot-0000.png\nscreenshot: screenshot-0001.png\n");
@@ -437,7 +403,7 @@ TEST(Headless, CrowdNamesRobotsOneToN) {
   TempDir dir;
   const RunResult run = runHeadless({"--crowd", "7", "--state-out", "s.json"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
-  const json state = json::parse(readFile(dir.file("s.json")));
+  const json state = json::parse(readWholeFile(dir.file("s.json")));
   std::set<std::string> robots;
   for (const json& node : state["nodes"])
     if (node["parent"] == "world" && node["name"].get<std::string>().rfind("robot", 0) == 0)
@@ -539,8 +505,8 @@ TEST(Headless, PoseRestoresTheStateAScriptLeft) {
   ASSERT_EQ(runSession(dir, session).status, 0);
   const RunResult run = runHeadless({"--pose", "out.json", "--state-out", "again.json"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
-  const json before = json::parse(readFile(dir.file("out.json")));
-  const json after = json::parse(readFile(dir.file("again.json")));
+  const json before = json::parse(readWholeFile(dir.file("out.json")));
+  const json after = json::parse(readWholeFile(dir.file("again.json")));
   EXPECT_EQ(after["eye"], before["eye"]);
   ASSERT_EQ(after["nodes"].size(), before["nodes"].size());
   for (size_t i = 0; i < before["nodes"].size(); ++i) {
@@ -556,7 +522,7 @@ TEST(Headless, PoseRestoresTheStateAScriptLeft) {
 
 TEST(Headless, BadPoseFileExitsTwoAndWritesNothing) {
   TempDir dir;
-  writeFile(dir.file("pose.json"), "{ not json");
+  writeWholeFile(dir.file("pose.json"), "{ not json");
   const RunResult run = runHeadless({"--pose", "pose.json", "--screenshot", "out.png", "--state-out", "s.json"}, dir.path());
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "asst4-headless: pose.json: ")) << run.err;
@@ -607,7 +573,7 @@ TEST(Headless, UnwritableStateOutExitsOne) {
 
 TEST(Headless, UnwritableScreenshotInTheScriptStopsTheRun) {
   TempDir dir;
-  writeFile(dir.file("w.txt"), "state first.json\nscreenshot no-such-dir/x.png\nstate never.json\n");
+  writeWholeFile(dir.file("w.txt"), "state first.json\nscreenshot no-such-dir/x.png\nstate never.json\n");
   const RunResult run = runHeadless({"--script", "w.txt", "--state-out", "end.json"}, dir.path());
   EXPECT_EQ(run.status, 1);
   EXPECT_TRUE(contains(run.err, "asst4-headless: w.txt:2: ")) << run.err;
@@ -617,7 +583,7 @@ TEST(Headless, UnwritableScreenshotInTheScriptStopsTheRun) {
 
 TEST(Headless, ScreenshotOfAMinimisedWindowExitsOne) {
   TempDir dir;
-  writeFile(dir.file("m.txt"), "resize 0 0\n");
+  writeWholeFile(dir.file("m.txt"), "resize 0 0\n");
   const RunResult run = runHeadless({"--script", "m.txt", "--screenshot", "shot.png"}, dir.path());
   EXPECT_EQ(run.status, 1);
   EXPECT_TRUE(contains(run.err, "nothing to save")) << run.err;

@@ -3,6 +3,7 @@
 // offscreen.cpp and image.cpp; needs no display.
 #include "../image.h"
 #include "../offscreen.h"
+#include "test_files.h"
 
 #include <GL/glew.h>
 #include <gtest/gtest.h>
@@ -32,44 +33,6 @@ static void PrintTo(ColorFormat f, std::ostream* os) {
 
 namespace {
 
-// A fresh directory under the system temp dir, removed with its contents at the end.
-class TempDir {
-public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "test_offscreen-XXXXXX").string();
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed for " + tmpl);
-    path_ = buf.data();
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const fs::path& path() const { return path_; }
-  // Names of all entries, so tests can check that no temporary file was left behind.
-  std::set<std::string> entries() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.insert(e.path().filename().string());
-    return names;
-  }
-
-private:
-  fs::path path_;
-};
-
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void writeWholeFile(const std::string& path, const std::string& contents) {
-  std::ofstream out(path, std::ios::binary);
-  out << contents;
-}
 
 // A deterministic image with distinct rows and columns, so flips and strides show.
 Image testPattern(int w, int h) {

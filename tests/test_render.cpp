@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "scene.h"
+#include "test_files.h"
 #include "test_support.h"
 
 namespace {
@@ -17,12 +18,6 @@ class RenderTest : public ::testing::TestWithParam<ShaderVariant> {};
 bool isRed(const std::array<int, 3>& p) { return p[0] > 120 && p[1] < 40 && p[2] < 40; }
 bool isBlue(const std::array<int, 3>& p) { return p[2] > 120 && p[0] < 40 && p[1] < 40; }
 bool isGreen(const std::array<int, 3>& p) { return p[1] > 20 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
-
-std::string tempDir() {
-  char pattern[] = "/tmp/asst4-test-XXXXXX";
-  const char* dir = mkdtemp(pattern);
-  return dir ? dir : "/tmp";
-}
 
 }  // namespace
 
@@ -98,12 +93,14 @@ TEST_P(RenderTest, ReshapeKeepsSixtyDegreesOnTheNarrowSide) {
   EXPECT_EQ(img.height, 600);
   t.app->reshape(0, 0);  // minimised: nothing drawn, nothing breaks
   t.app->display();
-  EXPECT_THROW(t.app->saveScreenshot(tempDir() + "/none.png"), std::runtime_error);
+  const TempDir dir;
+  EXPECT_THROW(t.app->saveScreenshot(dir.file("none.png")), std::runtime_error);
 }
 
 TEST_P(RenderTest, ScreenshotWritesThePngOfTheFrame) {
   TestApp t(GetParam());
-  const std::string path = tempDir() + "/shot.png";
+  const TempDir dir;
+  const std::string path = dir.file("shot.png");
   EXPECT_EQ(t.app->saveScreenshot(path), path);
   const Image png = readPng(path);
   EXPECT_EQ(png.rgb, t.frame().rgb);
@@ -115,7 +112,8 @@ INSTANTIATE_TEST_SUITE_P(BothShaderVariants, RenderTest, ::testing::Values(Shade
 TEST(ShaderErrors, MissingShaderFileNamesThePath) {
   OffscreenContext context(64, 64, GlProfile::Core);
   AppOptions options;
-  options.shaderDir = tempDir();  // empty folder
+  const TempDir empty;
+  options.shaderDir = empty.path();
   std::ostringstream out;
   App app(options, out);
   try {
@@ -128,7 +126,8 @@ TEST(ShaderErrors, MissingShaderFileNamesThePath) {
 
 TEST(ShaderErrors, CompileErrorNamesTheFileAndShowsTheInfoLog) {
   OffscreenContext context(64, 64, GlProfile::Core);
-  const std::string dir = tempDir();
+  const TempDir temp;
+  const std::string dir = temp.path();
   for (const char* name : {"basic-gl3.vshader", "diffuse-gl3.fshader", "solid-gl3.fshader", "pick-gl3.fshader"}) {
     std::ifstream in(defaultShaderDir() + "/" + name);
     ASSERT_TRUE(in) << "shaders not found next to the test: " << defaultShaderDir();
