@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -133,11 +134,30 @@ void registerFramesAndPicks(BenchWorld& world, int robots, int size) {
     BenchScene& s = world.scene(robots, size);
     for (auto _ : state) s.frameGraph();
   });
-  if (size == kBenchSize)
+  if (size == kBenchSize) {
     add(benchKey("frame_flat", robots, size), [&world, robots, size](benchmark::State& state) {
       BenchScene& s = world.scene(robots, size);
       for (auto _ : state) s.frameFlat();
     });
+    // Drawer and flat frames in turns, timed separately: whatever else the machine does slows both
+    // alike, so their ratio holds steady when the separate timings above do not.
+    add(benchKey("frame_pair", robots, size), [&world, robots, size](benchmark::State& state) {
+      BenchScene& s = world.scene(robots, size);
+      using Clock = std::chrono::steady_clock;
+      Clock::duration drawer{}, flat{};
+      bool drawerFirst = true;  // alternated, so that neither always runs after the other
+      for (auto _ : state) {
+        for (int i = 0; i < 2; ++i) {
+          const bool drawerNow = (i == 0) == drawerFirst;
+          const auto start = Clock::now();
+          drawerNow ? s.frameGraph() : s.frameFlat();
+          (drawerNow ? drawer : flat) += Clock::now() - start;
+        }
+        drawerFirst = !drawerFirst;
+      }
+      state.counters["drawer_over_flat"] = std::chrono::duration<double>(drawer) / std::chrono::duration<double>(flat);
+    });
+  }
   for (const PickVariant& v : kPickVariants)
     add(benchKey(v.name, robots, size), [&world, robots, size, options = v.options](benchmark::State& state) {
       BenchScene& s = world.scene(robots, size);

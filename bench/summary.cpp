@@ -10,12 +10,16 @@ void SummaryReporter::ReportRuns(const std::vector<Run>& runs) {
   ConsoleReporter::ReportRuns(runs);
   for (const Run& run : runs) {
     if (run.error_occurred || run.iterations <= 0) continue;
-    const bool isFastest = run.run_type == Run::RT_Aggregate && run.aggregate_name == "min";
-    if (run.run_type != Run::RT_Iteration && !isFastest) continue;
-    if (run.run_type == Run::RT_Iteration && timings.count(run.run_name.function_name)) continue;
-    const double iterations = static_cast<double>(run.iterations);
-    timings[run.run_name.function_name] = {run.real_accumulated_time / iterations,
-                                           run.cpu_accumulated_time / iterations};
+    const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
+    const bool aggregate = run.run_type == Run::RT_Aggregate;
+    Timing& timing = timings[run.run_name.function_name];
+    if (single || (aggregate && run.aggregate_name == "min")) {
+      const double iterations = static_cast<double>(run.iterations);
+      timing.real = run.real_accumulated_time / iterations;
+      timing.cpu = run.cpu_accumulated_time / iterations;
+    }
+    if (single || (aggregate && run.aggregate_name == "median"))
+      for (const auto& [name, counter] : run.counters) timing.counters[name] = counter.value;
   }
 }
 
@@ -76,12 +80,18 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
   for (const auto& [robots, m] : memory)  // larger crowds, measured for memory only
     if (robots > largest) std::printf("| %d | %zu | | | | | | | %s |\n", robots, m.nodes, memoryCells(m, one).c_str());
 
+  auto pairRatio = [&timings](int r, int windowSize) {  // Drawer / flat, timed in turns (frame_pair)
+    const auto found = timings.find(benchKey("frame_pair", r, windowSize));
+    if (found == timings.end() || !found->second.counters.count("drawer_over_flat")) return kMissing;
+    return found->second.counters.at("drawer_over_flat");
+  };
   std::printf("\n### Frame (glFinish included), %dx%d\n\n", size, size);
-  std::printf("| scene | Drawer ms | flat GL calls ms | Drawer / flat | Drawer us/shape |\n|---|---:|---:|---:|---:|\n");
+  std::printf("| scene | Drawer ms | flat GL calls ms | Drawer / flat (in turns) | Drawer us/shape |\n"
+              "|---|---:|---:|---:|---:|\n");
   for (int r : crowds) {
     const double g = real(benchKey("frame_graph", r, size)), f = real(benchKey("frame_flat", r, size));
     std::printf("| %s | %s | %s | %s | %s |\n", sceneName(r).c_str(), cell(g * 1e3, 2).c_str(), cell(f * 1e3, 2).c_str(),
-                cell(ratio(g, f), 3).c_str(),
+                cell(pairRatio(r, size), 3).c_str(),
                 cell(g * 1e6 / static_cast<double>(world.scene(r, size).shapes), 2).c_str());
   }
 
@@ -102,7 +112,7 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
 
   const std::string big = sceneName(largest);
   const double traversal = ratio(cpu("traverse_graph/" + big), cpu("traverse_flat/" + big));
-  const double drawing = ratio(real(benchKey("frame_graph", largest, size)), real(benchKey("frame_flat", largest, size)));
+  const double drawing = pairRatio(largest, size);
   const double picking =
       ratio(real(benchKey("pick_scissor_cull", largest, size)), real(benchKey("frame_graph", largest, size)));
   auto verdict = [](double value, double target) { return std::isnan(value) ? "-" : value <= target ? "met" : "not met"; };

@@ -15,6 +15,7 @@
 // run least disturbed by others), or of the only one.
 struct Timing {
   double real = 0, cpu = 0;
+  std::map<std::string, double> counters;  // the median over repetitions (ratios have no useful minimum)
 };
 
 // Prints as the console reporter does, and keeps each benchmark's timing by name.
