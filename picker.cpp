@@ -235,7 +235,8 @@ PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
   GLint viewport[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, viewport);
   auto rayThrough = [&](double px, double py) {
-    const Cvec3 a = unproject(invProjection, viewport, px, py, -1.0), b = unproject(invProjection, viewport, px, py, 1.0);
+    const Cvec3 a = unproject(invProjection, viewport, px, py, -1.0);
+    const Cvec3 b = unproject(invProjection, viewport, px, py, 1.0);
     PixelRay ray;
     ray.direction = (b - a) / (a[2] - b[2]);  // z component -1: one unit of depth per unit of s
     ray.origin = a + ray.direction * a[2];    // back (or forward) along the ray to z = 0

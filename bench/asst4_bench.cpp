@@ -94,11 +94,11 @@ void registerScene(BenchWorld& world, int robots) {
   };
   const std::string scene = sceneName(robots);
   add("traverse_visit_only/" + scene, [&world, robots](benchmark::State& state) {
-    BenchScene& s = world.scene(robots, kBenchSize);
+    BenchScene& s = world.scene(robots);
     for (auto _ : state) benchmark::DoNotOptimize(countNodesWithVisitor(*s.app->scene().world));
   });
   add("traverse_graph/" + scene, [&world, robots](benchmark::State& state) {
-    BenchScene& s = world.scene(robots, kBenchSize);
+    BenchScene& s = world.scene(robots);
     for (auto _ : state) {
       s.traverseGraph();
       benchmark::DoNotOptimize(s.mvms.data());
@@ -106,7 +106,7 @@ void registerScene(BenchWorld& world, int robots) {
     }
   });
   add("traverse_flat/" + scene, [&world, robots](benchmark::State& state) {
-    BenchScene& s = world.scene(robots, kBenchSize);
+    BenchScene& s = world.scene(robots);
     for (auto _ : state) {
       s.traverseFlat();
       benchmark::DoNotOptimize(s.mvms.data());
@@ -114,7 +114,7 @@ void registerScene(BenchWorld& world, int robots) {
     }
   });
   add("traverse_chains/" + scene, [&world, robots](benchmark::State& state) {
-    BenchScene& s = world.scene(robots, kBenchSize);
+    BenchScene& s = world.scene(robots);
     for (auto _ : state) {
       s.traverseChains();
       benchmark::DoNotOptimize(s.mvms.data());
@@ -123,26 +123,27 @@ void registerScene(BenchWorld& world, int robots) {
   });
 }
 
-void registerFramesAndPicks(BenchWorld& world, int robots, int size) {
+void registerFramesAndPicks(BenchWorld& world, int robots) {
+  const int size = world.size();
   auto add = [](const std::string& name, auto body) {
     benchmark::RegisterBenchmark(name.c_str(), body)
         ->UseRealTime()  // llvmpipe rasterises in its own threads
         ->Unit(benchmark::kMillisecond)
         ->ComputeStatistics("min", fastest);
   };
-  add(benchKey("frame_graph", robots, size), [&world, robots, size](benchmark::State& state) {
-    BenchScene& s = world.scene(robots, size);
+  add(benchKey("frame_graph", robots, size), [&world, robots](benchmark::State& state) {
+    BenchScene& s = world.scene(robots);
     for (auto _ : state) s.frameGraph();
   });
   if (size == kBenchSize) {
-    add(benchKey("frame_flat", robots, size), [&world, robots, size](benchmark::State& state) {
-      BenchScene& s = world.scene(robots, size);
+    add(benchKey("frame_flat", robots, size), [&world, robots](benchmark::State& state) {
+      BenchScene& s = world.scene(robots);
       for (auto _ : state) s.frameFlat();
     });
     // Drawer and flat frames in turns, timed separately: whatever else the machine does slows both
     // alike, so their ratio holds steady when the separate timings above do not.
-    add(benchKey("frame_pair", robots, size), [&world, robots, size](benchmark::State& state) {
-      BenchScene& s = world.scene(robots, size);
+    add(benchKey("frame_pair", robots, size), [&world, robots](benchmark::State& state) {
+      BenchScene& s = world.scene(robots);
       using Clock = std::chrono::steady_clock;
       Clock::duration drawer{}, flat{};
       bool drawerFirst = true;  // alternated, so that neither always runs after the other
@@ -159,8 +160,8 @@ void registerFramesAndPicks(BenchWorld& world, int robots, int size) {
     });
   }
   for (const PickVariant& v : kPickVariants)
-    add(benchKey(v.name, robots, size), [&world, robots, size, options = v.options](benchmark::State& state) {
-      BenchScene& s = world.scene(robots, size);
+    add(benchKey(v.name, robots, size), [&world, robots, options = v.options](benchmark::State& state) {
+      BenchScene& s = world.scene(robots);
       const auto pixel = s.pickPixel();
       for (auto _ : state) benchmark::DoNotOptimize(s.pick(pixel[0], pixel[1], options));
     });
@@ -196,8 +197,10 @@ int main(int argc, char** argv) {
   for (int s : sizes)
     if (s < 1) return std::cerr << "asst4-bench: window sizes must be >= 1\n", 2;
   if (crowds.empty() || sizes.empty()) return std::cerr << "asst4-bench: --crowd or --sizes is empty\n", 2;
-  std::sort(crowds.begin(), crowds.end());
-  crowds.erase(std::unique(crowds.begin(), crowds.end()), crowds.end());
+  for (auto* list : {&crowds, &sizes}) {
+    std::sort(list->begin(), list->end());
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
   if (!hasMinTime) args.push_back(minTime);
   if (!hasRepetitions) args.push_back(repetitions);
   if (!hasAggregates) args.push_back(aggregatesOnly);
@@ -213,24 +216,36 @@ int main(int argc, char** argv) {
     for (int r : crowds) memory[r] = measureSceneMemory(r);
     memory[10 * crowds.back()] = measureSceneMemory(10 * crowds.back());  // is memory still linear?
 
-    BenchWorld world(kBenchSize);
-    char date[32];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof date, "%Y-%m-%d", std::localtime(&now));
-    std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(),
-                cpuModel().c_str(), world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
-    for (int r : crowds)
-      if (!checkBaselines(world.scene(r, kBenchSize), r)) return 1;
-
-    for (int r : crowds) registerScene(world, r);
-    for (int r : crowds) registerFramesAndPicks(world, r, kBenchSize);
-    for (int size : sizes)
-      if (size != kBenchSize) registerFramesAndPicks(world, crowds.back(), size);
     SummaryReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    if (std::find(sizes.begin(), sizes.end(), kBenchSize) == sizes.end()) sizes.push_back(kBenchSize);
-    std::sort(sizes.begin(), sizes.end());
-    printTables(reporter.timings, world, crowds, sizes, memory);
+    std::map<int, SceneCounts> counts;
+    {
+      BenchWorld world(kBenchSize);
+      char date[32];
+      const std::time_t now = std::time(nullptr);
+      std::strftime(date, sizeof date, "%Y-%m-%d", std::localtime(&now));
+      std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(),
+                  cpuModel().c_str(), world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
+      for (int r : crowds) {
+        if (!checkBaselines(world.scene(r), r)) return 1;
+        counts[r] = {world.scene(r).nodes, world.scene(r).shapes};
+      }
+      for (int r : crowds) registerScene(world, r);
+      for (int r : crowds) registerFramesAndPicks(world, r);
+      benchmark::RunSpecifiedBenchmarks(&reporter);
+      benchmark::ClearRegisteredBenchmarks();
+    }
+    for (int size : sizes) {  // the window-size sweep, one context at a time
+      if (size == kBenchSize) continue;
+      BenchWorld world(size);
+      registerFramesAndPicks(world, crowds.back());
+      benchmark::RunSpecifiedBenchmarks(&reporter);
+      benchmark::ClearRegisteredBenchmarks();
+    }
+    if (std::find(sizes.begin(), sizes.end(), kBenchSize) == sizes.end()) {
+      sizes.push_back(kBenchSize);  // the sweep's table shows the main run's 512x512 row too
+      std::sort(sizes.begin(), sizes.end());
+    }
+    printTables(reporter.timings, counts, crowds, sizes, memory);
   } catch (const std::exception& e) {
     std::cerr << "asst4-bench: " << e.what() << '\n';
     return 1;

@@ -46,8 +46,10 @@ void BenchScene::frameFlat() {
   sendProjectionMatrix(ss, app->projection());
   const RigTForm invEye = app->viewRbt();
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
-  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
-  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]),
+              static_cast<float>(light1[2]));
+  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]),
+              static_cast<float>(light2[2]));
   flat->draw(invEye, ss);
   glFinish();
 }
@@ -78,28 +80,26 @@ std::array<int, 2> BenchScene::pickPixel() const {
   return best;
 }
 
-BenchWorld::BenchWorld(int size) : context_(std::make_unique<OffscreenContext>(size, size, GlProfile::Core)) {}
+BenchWorld::BenchWorld(int size)
+    : size_(size), context_(std::make_unique<OffscreenContext>(size, size, GlProfile::Core)) {}
 
 BenchWorld::~BenchWorld() { scenes_.clear(); }  // GL objects go before the context
 
-BenchScene& BenchWorld::scene(int robots, int size) {
+BenchScene& BenchWorld::scene(int robots) {
   auto& slot = scenes_[robots];
-  if (!slot) {
-    slot = std::make_unique<BenchScene>();
-    AppOptions options;
-    options.width = options.height = size;
-    options.robots = robots;
-    slot->app = std::make_unique<App>(options, slot->out);
-    slot->app->initGL();
-    slot->app->keyboard('a');  // hide the arcball: the frame is the scene graph alone
-    const std::string dir = defaultShaderDir();
-    slot->diffuseSS = std::make_unique<ShaderState>(dir + "/basic-gl3.vshader", dir + "/diffuse-gl3.fshader");
-    slot->pickSS = std::make_unique<ShaderState>(dir + "/basic-gl3.vshader", dir + "/pick-gl3.fshader");
-    slot->flat = std::make_unique<FlatScene>(*slot->app->scene().world);
-    slot->nodes = listPaths(slot->app->scene().world).size();
-    slot->shapes = slot->flat->numShapes();
-  }
-  if (context_->width() != size || context_->height() != size) context_->resize(size, size);
-  slot->app->reshape(size, size);
+  if (slot) return *slot;
+  slot = std::make_unique<BenchScene>();
+  AppOptions options;
+  options.width = options.height = size_;
+  options.robots = robots;
+  slot->app = std::make_unique<App>(options, slot->out);
+  slot->app->initGL();
+  slot->app->keyboard('a');  // hide the arcball: the frame is the scene graph alone
+  const std::string dir = defaultShaderDir();
+  slot->diffuseSS = std::make_unique<ShaderState>(dir + "/basic-gl3.vshader", dir + "/diffuse-gl3.fshader");
+  slot->pickSS = std::make_unique<ShaderState>(dir + "/basic-gl3.vshader", dir + "/pick-gl3.fshader");
+  slot->flat = std::make_unique<FlatScene>(*slot->app->scene().world);
+  slot->nodes = listPaths(slot->app->scene().world).size();
+  slot->shapes = slot->flat->numShapes();
   return *slot;
 }

@@ -47,15 +47,18 @@ struct BenchScene {
   std::array<int, 2> pickPixel() const;
 };
 
+// One context and window size: each window size gets a world of its own (made after the previous
+// one is gone), so that no measurement renders into a buffer left larger by another size.
 class BenchWorld {
 public:
   explicit BenchWorld(int size);  // creates the context (size x size, core profile)
   ~BenchWorld();
-  // The scene with that many robots (built on first use), the context and app at size x size.
-  BenchScene& scene(int robots, int size);
+  BenchScene& scene(int robots);  // the scene with that many robots, built on first use
   const OffscreenContext& context() const { return *context_; }
+  int size() const { return size_; }
 
 private:
+  int size_;
   std::unique_ptr<OffscreenContext> context_;
   std::map<int, std::unique_ptr<BenchScene>> scenes_;
 };

@@ -52,8 +52,9 @@ std::string memoryCells(const SceneMemory& m, const SceneMemory& one) {
 
 }  // namespace
 
-void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world, const std::vector<int>& crowds,
-                 const std::vector<int>& sizes, const std::map<int, SceneMemory>& memory) {
+void printTables(const std::map<std::string, Timing>& timings, const std::map<int, SceneCounts>& counts,
+                 const std::vector<int>& crowds, const std::vector<int>& sizes,
+                 const std::map<int, SceneMemory>& memory) {
   auto real = [&timings](const std::string& name) {  // what a user waits for, GL threads included
     const auto found = timings.find(name);
     return found == timings.end() ? kMissing : found->second.real;
@@ -69,7 +70,7 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
   std::printf("| scene | nodes | visit only | graph | flat | chains | graph / flat | graph / chains "
               "| heap B/node | RSS B/node |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int r : crowds) {
-    const double nodes = static_cast<double>(world.scene(r, size).nodes);
+    const double nodes = static_cast<double>(counts.at(r).nodes);
     const std::string s = sceneName(r);
     const double v = cpu("traverse_visit_only/" + s) * 1e9 / nodes, g = cpu("traverse_graph/" + s) * 1e9 / nodes;
     const double f = cpu("traverse_flat/" + s) * 1e9 / nodes, c = cpu("traverse_chains/" + s) * 1e9 / nodes;
@@ -90,9 +91,9 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
               "|---|---:|---:|---:|---:|\n");
   for (int r : crowds) {
     const double g = real(benchKey("frame_graph", r, size)), f = real(benchKey("frame_flat", r, size));
-    std::printf("| %s | %s | %s | %s | %s |\n", sceneName(r).c_str(), cell(g * 1e3, 2).c_str(), cell(f * 1e3, 2).c_str(),
-                cell(pairRatio(r, size), 3).c_str(),
-                cell(g * 1e6 / static_cast<double>(world.scene(r, size).shapes), 2).c_str());
+    std::printf("| %s | %s | %s | %s | %s |\n", sceneName(r).c_str(), cell(g * 1e3, 2).c_str(),
+                cell(f * 1e3, 2).c_str(), cell(pairRatio(r, size), 3).c_str(),
+                cell(g * 1e6 / static_cast<double>(counts.at(r).shapes), 2).c_str());
   }
 
   auto pickRow = [&](int r, int windowSize, const std::string& label) {
@@ -104,7 +105,8 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
     }
     std::printf("\n");
   };
-  const char* header = "| frame ms | no scissor | 1x1 scissor | cull | scissor + cull |\n|---|---:|---:|---:|---:|---:|\n";
+  const char* header =
+      "| frame ms | no scissor | 1x1 scissor | cull | scissor + cull |\n|---|---:|---:|---:|---:|---:|\n";
   std::printf("\n### Pick: ms (and pick / frame), %dx%d\n\n| scene %s", size, size, header);
   for (int r : crowds) pickRow(r, size, sceneName(r));
   std::printf("\n### Pick vs window size, scene %s\n\n| window %s", sceneName(largest).c_str(), header);
@@ -115,9 +117,12 @@ void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world
   const double drawing = pairRatio(largest, size);
   const double picking =
       ratio(real(benchKey("pick_scissor_cull", largest, size)), real(benchKey("frame_graph", largest, size)));
-  auto verdict = [](double value, double target) { return std::isnan(value) ? "-" : value <= target ? "met" : "not met"; };
+  auto line = [](const char* what, double value, int decimals, double target) {
+    const char* verdict = std::isnan(value) ? "-" : value <= target ? "met" : "not met";
+    std::printf("- %s: %s (target <= %.2f: %s)\n", what, cell(value, decimals).c_str(), target, verdict);
+  };
   std::printf("\n### Targets, scene %s, %dx%d\n\n", big.c_str(), size, size);
-  std::printf("- traversal graph / flat: %s (target <= 1.3: %s)\n", cell(traversal, 2).c_str(), verdict(traversal, 1.3));
-  std::printf("- frame Drawer / flat GL calls: %s (target <= 1.05: %s)\n", cell(drawing, 3).c_str(), verdict(drawing, 1.05));
-  std::printf("- pick (scissor + cull) / frame: %s (target <= 0.25: %s)\n", cell(picking, 3).c_str(), verdict(picking, 0.25));
+  line("traversal graph / flat", traversal, 2, 1.3);
+  line("frame Drawer / flat GL calls", drawing, 3, 1.05);
+  line("pick (scissor + cull) / frame", picking, 3, 0.25);
 }

@@ -28,7 +28,12 @@ public:
 // The statistic SummaryReporter looks for: ComputeStatistics("min", fastest).
 double fastest(const std::vector<double>& values);
 
-// crowds sorted ascending; sizes of the window sweep (on the largest crowd); memory by robot count,
-// including 1 (the baseline that the per-node figures are measured from).
-void printTables(const std::map<std::string, Timing>& timings, BenchWorld& world, const std::vector<int>& crowds,
-                 const std::vector<int>& sizes, const std::map<int, SceneMemory>& memory);
+struct SceneCounts {
+  size_t nodes = 0, shapes = 0;
+};
+
+// crowds sorted ascending, with their node counts; sizes of the window sweep (on the largest crowd);
+// memory by robot count, including 1 (the baseline that the per-node figures are measured from).
+void printTables(const std::map<std::string, Timing>& timings, const std::map<int, SceneCounts>& counts,
+                 const std::vector<int>& crowds, const std::vector<int>& sizes,
+                 const std::map<int, SceneMemory>& memory);
