@@ -170,7 +170,9 @@ PickResult App::pick(PickMethod method, int x, int y) {
   glViewport(0, 0, framebufferWidth_, framebufferHeight_);
   glUseProgram(pickSS_->program);
   sendProjectionMatrix(*pickSS_, projection());
-  return pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_);
+  PickOptions options;
+  options.cullToRay = true;  // same answer (tests/test_pick_cull.cpp), a fraction of the vertex work
+  return pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_, options);
 }
 
 PickResult App::pickAt(int x, int y) {
