@@ -77,6 +77,19 @@ void keyboard(unsigned char key, int, int) {
 
 void keyboardUp(unsigned char key, int, int) { g_app->keyboardUp(key); }
 
+// When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
+// an X error (GLXBadFBConfig) inside glutCreateWindow and Xlib's default handler exits the program
+// there, naming only the X request: say what was missing on the way out.
+bool g_windowCreated = false;
+void explainFailedWindow() {
+  if (g_windowCreated) return;
+  std::cerr << "asst4: could not create the window's OpenGL "
+            << (g_options.app.shaders == ShaderVariant::Gl3 ? "3.2 core profile context: the driver may not offer "
+                                                               "OpenGL 3.2; try --shaders gl2 (OpenGL 2.1)"
+                                                             : "2.1 context: the driver may not offer OpenGL 2.1")
+            << ".\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,7 +129,9 @@ int main(int argc, char** argv) {
   }
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
   glutInitWindowSize(g_options.app.width, g_options.app.height);
+  std::atexit(explainFailedWindow);
   glutCreateWindow("Robots and Part Picking");
+  g_windowCreated = true;
 
   glewExperimental = GL_TRUE;  // core profiles need it for GLEW to load every entry point
   const GLenum glewStatus = glewInit();

@@ -14,6 +14,9 @@
 const char* shaderSuffix(ShaderVariant v) { return v == ShaderVariant::Gl2 ? "gl2" : "gl3"; }
 
 std::string readTextFile(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))  // would open, then read as an empty file
+    throw ShaderError("cannot read shader file '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ShaderError("cannot read shader file '" + path + "' (use --shader-dir to point at the shaders folder)");
   std::ostringstream text;

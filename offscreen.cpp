@@ -240,7 +240,7 @@ OffscreenContext::~OffscreenContext() {
   bool current = OSMesaGetCurrentContext() == asContext(ctx_);
   if (!current && !buffer_.empty()) {
     const GLenum type = format_ == ColorFormat::RGB565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    current = OSMesaMakeCurrent(asContext(ctx_), buffer_.data(), type, width_, height_) == GL_TRUE;
+    current = OSMesaMakeCurrent(asContext(ctx_), buffer_.data(), type, bufferWidth_, bufferHeight_) == GL_TRUE;
   }
   if (current && vao_ != 0 && glDeleteVertexArrays) {
     glBindVertexArray(0);
@@ -251,7 +251,20 @@ OffscreenContext::~OffscreenContext() {
 }
 
 void OffscreenContext::resize(int width, int height) {
-  bind(std::max(width, 1), std::max(height, 1), "resize");
+  width = std::max(width, 1);
+  height = std::max(height, 1);
+  if (width > bufferWidth_ || height > bufferHeight_) {  // grow; see offscreen.h for why never shrink
+    GLint maxSize = 0;
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxSize);
+    const auto grown = [maxSize](int wanted, int had) {
+      return wanted <= had ? had : std::max(wanted, std::min(had + had / 2, static_cast<int>(maxSize)));
+    };
+    bind(grown(width, bufferWidth_), grown(height, bufferHeight_), "resize");
+  } else if (OSMesaGetCurrentContext() != asContext(ctx_)) {
+    bind(bufferWidth_, bufferHeight_, "resize");  // the same size again: Mesa keeps nothing extra
+  }
+  width_ = width;
+  height_ = height;
 }
 
 void OffscreenContext::bind(int width, int height, const char* step) {
@@ -273,8 +286,8 @@ void OffscreenContext::bind(int width, int height, const char* step) {
                              "use a smaller size.");
   }
   buffer_.swap(fresh);
-  width_ = width;
-  height_ = height;
+  bufferWidth_ = width;
+  bufferHeight_ = height;
   // Row 0 of the buffer is the bottom row, matching glReadPixels (the default; set
   // explicitly because readFramebuffer's flip relies on it).
   OSMesaPixelStore(OSMESA_Y_UP, 1);

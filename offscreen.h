@@ -36,10 +36,15 @@ public:
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
-  // Reallocates the colour buffer at the new size and makes the context current on
-  // it. Width and height are clamped to >= 1 (OSMesa cannot bind an empty buffer).
-  // GL objects (textures, buffers, shaders, the VAO) survive; pixel contents do not.
-  // The viewport is not changed: callers set it, as they would on a window reshape.
+  // Makes the colour buffer width x height and the context current on it. Width and
+  // height are clamped to >= 1 (OSMesa cannot bind an empty buffer). GL objects
+  // (textures, buffers, shaders, the VAO) survive; pixel contents do not. The viewport
+  // is not changed: callers set it, as they would on a window reshape.
+  // The buffer OSMesa renders into only grows (by at least half when it must): a smaller
+  // size is the lower-left corner of it, which is where the viewport, glReadPixels and
+  // readFramebuffer work (y is up). Reason: Mesa 22's OSMesa keeps the colour and depth
+  // textures of every buffer size it was bound at until the context is destroyed, so
+  // rebinding on every resize grew memory without bound (0.3 MB per resize at 200x200).
   void resize(int width, int height);
 
   int width() const { return width_; }
@@ -53,13 +58,15 @@ public:
   std::string renderer() const;
 
 private:
-  // Allocates a width x height buffer and makes the context current on it; on
-  // success it replaces buffer_/width_/height_, on failure (throws) nothing changes.
+  // Allocates a width x height buffer and makes the context current on it; on success
+  // it replaces buffer_/bufferWidth_/bufferHeight_, on failure (throws) nothing changes.
   void bind(int width, int height, const char* step);
 
   void* ctx_ = nullptr;                // OSMesaContext, kept opaque so this header needs no GL headers
   std::vector<unsigned char> buffer_;  // the colour buffer OSMesa renders into
-  int width_ = 1;
+  int bufferWidth_ = 1;                // its size, at least width_ x height_
+  int bufferHeight_ = 1;
+  int width_ = 1;                      // the size asked for
   int height_ = 1;
   GlProfile profile_;
   ColorFormat format_;

@@ -3,18 +3,37 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 
 const char* const kVersion = "1.0.0";
 
 namespace {
+// A whole decimal integer, optionally negative (so "-5" is out of range rather than malformed); no
+// '+', spaces or junk. std::from_chars, not sscanf("%d"), whose overflow is undefined: it read
+// 4294967301 as 5. A number too large for an int is reported as out of range (`huge`).
+bool parseInteger(const std::string& text, int& value, bool& huge) {
+  if (text.empty() || (text[0] != '-' && !std::isdigit(static_cast<unsigned char>(text[0])))) return false;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error == std::errc::result_out_of_range) {
+    const bool digitsOnly = std::all_of(text.begin() + (text[0] == '-'), text.end(),
+                                        [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+    huge = digitsOnly;
+    return huge;
+  }
+  return error == std::errc() && end == text.data() + text.size();
+}
+
 // "WxH" with 1 <= W, H <= 16384.
 std::string parseSize(const std::string& text, AppOptions& app) {
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+  bool huge = false;
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos || !parseInteger(text.substr(0, x), w, huge) || !parseInteger(text.substr(x + 1), h, huge))
     return "expected WxH, e.g. 512x512, got '" + text + "'";
-  if (w < 1 || h < 1 || w > 16384 || h > 16384) return "width and height must be 1..16384, got '" + text + "'";
+  if (huge || w < 1 || h < 1 || w > 16384 || h > 16384)
+    return "width and height must be 1..16384, got '" + text + "'";
   app.width = w;
   app.height = h;
   return "";

@@ -1,6 +1,7 @@
 // Pose files (see posefile.h), read with nlohmann-json.
 #include "posefile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -52,7 +53,10 @@ void applyPose(App& app, const std::string& text, const std::string& fileName) {
     const auto q = numbers(entry["rbt"], "q", 4, where + " ('" + name + "').rbt");
     const Quat rotation(q[0], q[1], q[2], q[3]);
     if (!(norm(rotation) > 1e-12)) throw PoseError(where + " ('" + name + "').rbt: \"q\" is zero, not a rotation");
-    updates.emplace_back(rbtNode, RigTForm(Cvec3(t[0], t[1], t[2]), normalize(rotation)));
+    // Scaled by its largest component before normalising: |q| of a finite q can overflow (q =
+    // (1e200, 0, 0, 0) is the identity, but its norm is infinite and q / |q| would be zero).
+    const double largest = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
+    updates.emplace_back(rbtNode, RigTForm(Cvec3(t[0], t[1], t[2]), normalize(rotation * (1.0 / largest))));
   }
   std::string eye;
   if (pose.contains("eye")) {
