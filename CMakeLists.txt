@@ -12,6 +12,7 @@ endif()
 
 option(ASST4_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ASST4_BENCH "Build the benchmarks (needs libbenchmark-dev)" ON)
+option(ASST4_FUZZ "Build the libFuzzer targets in fuzz/ (clang only: CC=clang CXX=clang++; make fuzz)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
@@ -26,6 +27,13 @@ find_package(GTest REQUIRED)
 set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ASST4_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++ (std::regex's std::function) when
+  # ASan instruments it; the plain build keeps the warning.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()
+if(ASST4_FUZZ)  # everything instrumented for libFuzzer; fuzz/CMakeLists.txt links the fuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -73,4 +81,7 @@ enable_testing()
 add_subdirectory(tests)
 if(ASST4_BENCH)
   add_subdirectory(bench)  # asst4-bench, run by `make bench`; not a test
+endif()
+if(ASST4_FUZZ)
+  add_subdirectory(fuzz)  # fuzz_script, fuzz_pose: run by `make fuzz`
 endif()

@@ -1,14 +1,30 @@
 # Convenience front end for the CMake build: install dependencies, configure, build,
-# run (window if an X display answers, else offscreen), test and benchmark.
+# run (window if an X display answers, else offscreen), test (the suite, then again under
+# AddressSanitizer + UBSan), benchmark, fuzz and soak.
 # Relies on GNU make, scripts/install-deps.sh and CMake/CTest; CMakeLists.txt is the build.
 
 BUILD ?= build
 JOBS ?= 2
 ARGS ?=
 HEADLESS_SHOT := out/default-scene.png
+ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := fuzz_script fuzz_pose
+SOAK_EVENTS ?= 1000000
+SOAK_SEED ?= 20240607
+
+# The sanitizer suite's settings: any report fails the test that produced it. LeakSanitizer's
+# suppressions cover third-party libraries only (tests/sanitizers/lsan.supp).
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0
+# The window tests (window_*) use Mesa's GLX driver, which is unloaded at exit, so LeakSanitizer
+# cannot name the frames of the driver's own leaks there; they run with ASan's other checks only.
+SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
-.PHONY: deps configure build run test bench fuzz clean
+.PHONY: deps configure build run test sanitize bench fuzz soak clean
 
 deps:
 	@scripts/install-deps.sh
@@ -43,14 +59,52 @@ run: build
 	"$(BUILD)/asst4-headless" --screenshot "$(HEADLESS_SHOT)"; \
 	echo "Wrote $(HEADLESS_SHOT)"
 
+# The one command that proves everything: the suite (with the valgrind run, the short soak and
+# the fuzz regressions), then the same suite built with ASan + UBSan.
 test: build
 	cd "$(BUILD)" && ctest --output-on-failure -j$(JOBS)
+	$(MAKE) --no-print-directory sanitize
+
+# The suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build directory.
+sanitize: deps
+	@if [ ! -f "$(ASAN_BUILD)/CMakeCache.txt" ]; then \
+	  cmake -S . -B "$(ASAN_BUILD)" -DASST4_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASST4_BENCH=OFF; \
+	fi
+	cmake --build "$(ASAN_BUILD)" -j$(JOBS)
+	cd "$(ASAN_BUILD)" && $(SANITIZER_ENV) ctest --output-on-failure -j$(JOBS) -E '^window_'
+	cd "$(ASAN_BUILD)" && $(SANITIZER_ENV_WINDOW) ctest --output-on-failure -R '^window_'
 
 bench: build
 	"$(BUILD)/bench/asst4-bench" $(ARGS)
 
-fuzz:
-	@echo "fuzz targets: see issue 7"
+# libFuzzer targets (clang) for the files the programs read: event scripts and pose files. Each
+# runs FUZZ_SECONDS on a working copy of its seed corpus (tests/fuzz/corpus/TARGET, which stays
+# small). A crash stops here: add the input it names to tests/fuzz/regressions/TARGET.
+fuzz: deps
+	@if [ ! -f "$(FUZZ_BUILD)/CMakeCache.txt" ]; then \
+	  CC=clang CXX=clang++ cmake -S . -B "$(FUZZ_BUILD)" -DASST4_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASST4_BENCH=OFF; \
+	fi
+	cmake --build "$(FUZZ_BUILD)" -j$(JOBS) --target $(FUZZ_TARGETS)
+	@set -e; for target in $(FUZZ_TARGETS); do \
+	  corpus="$(FUZZ_BUILD)/corpus/$$target"; artifacts="$(FUZZ_BUILD)/artifacts/$$target"; \
+	  mkdir -p "$$corpus" "$$artifacts"; cp tests/fuzz/corpus/$$target/* tests/fuzz/regressions/$$target/* "$$corpus"/; \
+	  echo "fuzz: $$target for $(FUZZ_SECONDS) s"; \
+	  if ! "$(FUZZ_BUILD)/fuzz/$$target" -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	      -print_final_stats=1 -dict=fuzz/$$target.dict -artifact_prefix="$$artifacts/" "$$corpus" \
+	      >"$(FUZZ_BUILD)/$$target.log" 2>&1; then \
+	    grep -E "ERROR|SUMMARY|contract|Test unit written" "$(FUZZ_BUILD)/$$target.log" || tail -20 "$(FUZZ_BUILD)/$$target.log"; \
+	    echo "fuzz: $$target crashed; the input is in $$artifacts (log: $(FUZZ_BUILD)/$$target.log)."; \
+	    echo "      Fix the bug, then add the input to tests/fuzz/regressions/$$target/."; \
+	    exit 1; \
+	  fi; \
+	  grep -E "^stat::number_of_executed_units|^stat::new_units_added|^stat::peak_rss_mb" "$(FUZZ_BUILD)/$$target.log" \
+	    | sed "s/^/fuzz: $$target: /"; \
+	done
+
+# The long soak: SOAK_EVENTS random events (default 10^6) with seed SOAK_SEED through the headless
+# runner; `make test` runs 10^4 of them.
+soak: build
+	"$(BUILD)/tests/asst4-soak" --events $(SOAK_EVENTS) --seed $(SOAK_SEED)
 
 clean:
 	rm -rf "$(BUILD)"

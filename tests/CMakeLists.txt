@@ -29,3 +29,34 @@ asst4_test(test_headless test_headless.cpp ${PROJECT_SOURCE_DIR}/replay.cpp)
 target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                  ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_dependencies(test_headless asst4-headless)
+
+# Reliability (issue 7). The fuzz targets' own checks replayed without libFuzzer on their seed
+# corpus and on every input a fuzzer crashed with (tests/fuzz/regressions/TARGET).
+foreach(target fuzz_script fuzz_pose)
+  add_executable(${target}_replay ${PROJECT_SOURCE_DIR}/fuzz/${target}.cpp ${PROJECT_SOURCE_DIR}/fuzz/standalone_main.cpp)
+  asst4_link_offscreen(${target}_replay)
+  add_test(NAME ${target}_regressions COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+                                                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+endforeach()
+# The short soaks (make soak runs 10^6 events).
+add_executable(asst4-soak soak/soak.cpp ${PROJECT_SOURCE_DIR}/replay.cpp)
+asst4_link_offscreen(asst4-soak)
+add_dependencies(asst4-soak asst4_shaders)
+add_test(NAME soak_short COMMAND asst4-soak --events 10000 --frame-every 20)
+add_test(NAME soak_short_gl2 COMMAND asst4-soak --events 3000 --frame-every 20 --shaders gl2 --seed 7)
+set_tests_properties(soak_short soak_short_gl2 PROPERTIES TIMEOUT 600)
+# Ownership and flat memory; valgrind over a headless session (not in a sanitizer build, which
+# valgrind cannot run); bad inputs to both programs.
+asst4_test(test_memory sanitizers/test_memory.cpp)
+if(NOT ASST4_SANITIZE)
+  add_test(NAME valgrind_headless_session
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/valgrind_headless.sh $<TARGET_FILE:asst4-headless>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(valgrind_headless_session PROPERTIES TIMEOUT 600)
+endif()
+asst4_test(test_bad_inputs test_bad_inputs.cpp)
+target_compile_definitions(test_bad_inputs PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
+                           ASST4_WINDOW="$<TARGET_FILE:asst4>" ASST4_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
+add_dependencies(test_bad_inputs asst4-headless asst4)
+add_test(NAME window_bad_gl_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs_window.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)
