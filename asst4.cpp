@@ -19,6 +19,26 @@ namespace {
 
 std::unique_ptr<App> g_app;  // GLUT callbacks take no user pointer: the one global, owning the app
 CommonOptions g_options;
+GLuint g_vao = 0;      // core profiles draw only with a vertex array object bound
+int g_exitStatus = 0;
+
+// Writes --state-out and frees the app's GL objects while the window's context is still current.
+// Runs on Esc and when the window is closed: freeglut destroys the window and its context before
+// glutMainLoop returns, so afterwards would be too late for the GL objects.
+void shutDown() {
+  if (!g_app) return;
+  if (!g_options.stateOut.empty()) {
+    try {
+      writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+    } catch (const std::exception& e) {
+      std::cerr << "asst4: " << e.what() << '\n';
+      g_exitStatus = 1;
+    }
+  }
+  g_app.reset();
+  if (g_vao) glDeleteVertexArrays(1, &g_vao);
+  g_vao = 0;
+}
 
 void reportErrors(void (*action)()) {
   try {
@@ -34,11 +54,13 @@ void refresh() {
 }
 
 void display() {
+  if (!g_app) return;  // shut down; freeglut may still deliver this iteration's events
   reportErrors([] { g_app->display(); });
   glutSwapBuffers();
 }
 
 void reshape(int w, int h) {
+  if (!g_app) return;
   g_app->reshape(w, h);  // X11 freeglut: window and framebuffer pixels agree
   refresh();
 }
@@ -49,6 +71,7 @@ MouseButton toButton(int button) {
 }
 
 void mouse(int button, int state, int x, int y) {
+  if (!g_app) return;
   if (button != GLUT_LEFT_BUTTON && button != GLUT_MIDDLE_BUTTON && button != GLUT_RIGHT_BUTTON) return;  // wheel
   try {
     g_app->mouse(toButton(button), state == GLUT_DOWN, x, y);
@@ -59,13 +82,16 @@ void mouse(int button, int state, int x, int y) {
 }
 
 void motion(int x, int y) {
+  if (!g_app) return;
   g_app->motion(x, y);
   refresh();
 }
 
 void keyboard(unsigned char key, int, int) {
+  if (!g_app) return;
   try {
     if (g_app->keyboard(key) == KeyAction::Quit) {
+      shutDown();
       glutLeaveMainLoop();
       return;
     }
@@ -75,7 +101,9 @@ void keyboard(unsigned char key, int, int) {
   refresh();
 }
 
-void keyboardUp(unsigned char key, int, int) { g_app->keyboardUp(key); }
+void keyboardUp(unsigned char key, int, int) {
+  if (g_app) g_app->keyboardUp(key);
+}
 
 // When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
 // an X error (GLXBadFBConfig) inside glutCreateWindow and Xlib's default handler exits the program
@@ -144,13 +172,11 @@ int main(int argc, char** argv) {
               << ". Try --shaders gl2 (or gl3).\n";
     return 1;
   }
-  GLuint vao = 0;  // core profiles draw only with a vertex array object bound
   if (GLEW_VERSION_3_0) {
-    glGenVertexArrays(1, &vao);
-    glBindVertexArray(vao);
+    glGenVertexArrays(1, &g_vao);
+    glBindVertexArray(g_vao);
   }
 
-  int status = 0;
   try {
     g_app->initGL();
   } catch (const std::exception& e) {
@@ -165,18 +191,9 @@ int main(int argc, char** argv) {
   glutMotionFunc(motion);
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
+  glutCloseFunc(shutDown);
   glutSetWindowTitle(g_app->title().c_str());
   glutMainLoop();
-
-  if (!g_options.stateOut.empty()) {
-    try {
-      writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
-    } catch (const std::exception& e) {
-      std::cerr << "asst4: " << e.what() << '\n';
-      status = 1;
-    }
-  }
-  g_app.reset();  // frees GL objects while the context still exists
-  if (vao) glDeleteVertexArrays(1, &vao);
-  return status;
+  shutDown();  // if the loop ended some other way; a no-op after Esc or a close
+  return g_exitStatus;
 }
