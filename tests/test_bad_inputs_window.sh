@@ -15,15 +15,9 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-display=""
-for n in $(seq 141 190); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "no free X display number"; exit 1; }
-Xvfb "$display" -screen 0 640x480x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=$display
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
+# shellcheck source=window/xvfb.sh
+source "$(dirname "$0")/window/xvfb.sh"
+start_xvfb 141 190 640x480x24 "$work/xvfb.log"
 cd "$work"
 
 status=0

@@ -31,6 +31,7 @@
 #include "replay.h"
 #include "script.h"
 #include "statejson.h"
+#include "../memory_probe.h"
 
 namespace fs = std::filesystem;
 
@@ -38,19 +39,6 @@ namespace {
 
 constexpr double kUnitTolerance = 1e-9;
 constexpr double kGrowthLimitMb = 20.0;  // generous: a real leak over 10^6 events is far larger
-// AddressSanitizer keeps freed memory in quarantine (256 MB by default), so resident memory says
-// nothing about leaks there; LeakSanitizer checks those instead.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kResidentMemoryIsMeaningful = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kResidentMemoryIsMeaningful = false;
-#else
-constexpr bool kResidentMemoryIsMeaningful = true;
-#endif
-#else
-constexpr bool kResidentMemoryIsMeaningful = true;
-#endif
 
 struct Settings {
   long events = 10000;
@@ -70,12 +58,6 @@ struct Figures {
   double worstUnit = 0, worstOrthonormal = 0;
 };
 
-double residentMb() {
-  std::ifstream statm("/proc/self/statm");
-  long size = 0, resident = 0;
-  statm >> size >> resident;
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
 
 // ---------------------------------------------------------------- random events
 

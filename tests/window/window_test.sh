@@ -17,16 +17,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# A free display number: no lock file and no socket.
-display=""
-for n in $(seq 90 140); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "no free X display number"; exit 1; }
-Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=$display
-for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
+start_xvfb 90 140 1024x768x24 "$work/xvfb.log"
 
 cd "$work"
 "$build/asst4" --state-out "$work/state.json" >"$work/out.txt" 2>"$work/err.txt" &
