@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
                  "build/asst4-headless to render offscreen.\n";
     return 1;
   }
+  keepFreedMemoryForMesa();
   int glutArgc = 1;
   glutInit(&glutArgc, argv);
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);

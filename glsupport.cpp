@@ -3,6 +3,7 @@
 
 #include "scenegraph.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -128,6 +129,8 @@ void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const 
 void sendColor(const ShaderState& ss, const Cvec3& color) {
   glUniform3f(ss.h_uColor, static_cast<float>(color[0]), static_cast<float>(color[1]), static_cast<float>(color[2]));
 }
+
+void keepFreedMemoryForMesa() { mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024); }
 
 void checkGlErrors(const char* where) {
   const GLenum error = glGetError();

@@ -47,5 +47,11 @@ std::string defaultShaderDir();
 void sendProjectionMatrix(const ShaderState& ss, const Matrix4& projection);
 void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const Matrix4& nmvm);
 
+// Mesa's llvmpipe allocates and frees blocks of ~64 KB on every draw. With glibc's default trim
+// threshold, a free at the top of the heap hands the memory back to the kernel and the next draw
+// faults it in again: frames of a 200-robot crowd took 56-68 ms instead of 18-20 ms (measured,
+// llvmpipe 512x512). Raises the threshold to 64 MB; call once at start-up, before GL exists.
+void keepFreedMemoryForMesa();
+
 // Throws std::runtime_error("<where>: GL error 0x...") if GL has recorded an error.
 void checkGlErrors(const char* where);

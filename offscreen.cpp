@@ -3,6 +3,8 @@
 // (e.g. -Wl,--no-as-needed -lOSMesa -lGLEW -lGL) so GL calls reach OSMesa.
 #include "offscreen.h"
 
+#include "glsupport.h"
+
 #include <GL/glew.h>
 // glxew.h is included only for the declarations of glXGetProcAddress(ARB), so the
 // compiler checks that the forwarding definitions below match their prototypes.
@@ -105,6 +107,7 @@ bool parseVersion(const std::string& v, int& major, int& minor) {
 
 OffscreenContext::OffscreenContext(int width, int height, GlProfile profile, ColorFormat format)
     : width_(std::max(width, 1)), height_(std::max(height, 1)), profile_(profile), format_(format) {
+  keepFreedMemoryForMesa();
   const std::string who = prefix(profile, format);
   const bool core = profile == GlProfile::Core;
   const int neededMajor = core ? 3 : 2;
