@@ -21,6 +21,7 @@
 
 #include "../image.h"
 #include "test_files.h"
+#include "test_process.h"
 
 namespace fs = std::filesystem;
 
@@ -39,50 +40,11 @@ std::set<std::string> entriesOf(const std::string& folder) {
 
 bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
 
-struct Outcome {
-  int status = -1;  // exit status; -1 if a signal ended it
-  std::string out, err;
-};
+using Outcome = ProcessResult;
 
-// Runs program with args in directory cwd, with extra environment variables (NAME=value) and
-// DISPLAY removed, so that the window program never reaches a real display.
 Outcome runProgram(const std::string& program, const std::vector<std::string>& args, const std::string& cwd,
-        const std::vector<std::string>& extraEnv = {}) {
-  TempDir io;
-  const std::string outPath = io.file("out"), errPath = io.file("err");
-  std::vector<std::string> argStrings{program};
-  argStrings.insert(argStrings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argStrings) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> envStrings;
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "DISPLAY=", 8) != 0) envStrings.emplace_back(*e);
-  envStrings.insert(envStrings.end(), extraEnv.begin(), extraEnv.end());
-  std::vector<char*> envp;
-  for (std::string& e : envStrings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {  // the child: async-signal-safe calls only
-    const int in = open("/dev/null", O_RDONLY);
-    const int out = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(126);
-    dup2(in, 0);
-    dup2(out, 1);
-    dup2(err, 2);
-    execve(argv[0], argv.data(), envp.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  Outcome r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readWholeFile(outPath);
-  r.err = readWholeFile(errPath);
-  return r;
+                   const std::vector<std::string>& extraEnv = {}) {
+  return runProcess(program, args, cwd, "", extraEnv);
 }
 
 Outcome headless(const std::vector<std::string>& args, const std::string& cwd, const std::vector<std::string>& env = {}) {

@@ -9,6 +9,7 @@
 #include "../script.h"
 #include "../statejson.h"
 #include "test_files.h"
+#include "test_process.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -35,42 +36,11 @@ namespace {
 const std::string kHeadless = ASST4_HEADLESS;
 const std::string kScripts = ASST4_TEST_SCRIPTS;
 
-struct RunResult {
-  int status = -1;  // the exit status; -1 if killed by a signal
-  std::string out, err;
-};
+using RunResult = ProcessResult;
 
 // Runs asst4-headless with args in directory cwd, stdinText on its stdin; captures stdout/stderr.
 RunResult runHeadless(const std::vector<std::string>& args, const std::string& cwd, const std::string& stdinText = "") {
-  TempDir io;
-  writeWholeFile(io.file("stdin"), stdinText);
-  const std::string outPath = io.file("stdout"), errPath = io.file("stderr"), inPath = io.file("stdin");
-  std::vector<std::string> argvStrings{kHeadless};
-  argvStrings.insert(argvStrings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : argvStrings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {  // child: only async-signal-safe calls from here on
-    const int in = open(inPath.c_str(), O_RDONLY);
-    const int out = open(outPath.c_str(), O_WRONLY | O_TRUNC | O_CREAT, 0644);
-    const int err = open(errPath.c_str(), O_WRONLY | O_TRUNC | O_CREAT, 0644);
-    if (in < 0 || out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(126);
-    dup2(in, 0);
-    dup2(out, 1);
-    dup2(err, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  RunResult result;
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readWholeFile(outPath);
-  result.err = readWholeFile(errPath);
-  return result;
+  return runProcess(kHeadless, args, cwd, stdinText);
 }
 
 bool contains(const std::string& haystack, const std::string& needle) {
