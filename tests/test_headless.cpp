@@ -219,6 +219,12 @@ TEST(Headless, RayPickingGivesTheSameSession) {
 
 TEST(Headless, RunScriptMatchesDirectAppCalls) {
   TempDir dir;
+  // The session's `state mid.json` is relative: keep it in the temporary folder, not the caller's.
+  struct WorkIn {
+    fs::path previous = fs::current_path();
+    explicit WorkIn(const std::string& folder) { fs::current_path(folder); }
+    ~WorkIn() { fs::current_path(previous); }
+  } workIn(dir.path());
   const Session session;
   const std::string text = session.script() + "resize 300 200\nstate " + dir.file("replayed.json") + "\n";
   const std::vector<ScriptEvent> events = parseScript(text, "session.txt");
