@@ -1,5 +1,7 @@
-# Robots and Part Picking: the window program (freeglut + GLEW), the headless runner and the tests
-# (OSMesa + GLEW), built from one core library. Debian packages: scripts/install-deps.sh.
+# Robots and Part Picking. The window program `asst4` needs OpenGL, GLUT (freeglut), GLEW, libpng
+# and the header-only nlohmann_json and CLI11, found with CMake's own find modules. The headless
+# runner (OSMesa, through pkg-config), the tests (GoogleTest) and the benchmarks (Google Benchmark)
+# are optional: see docs/building.md. Debian packages: scripts/install-deps.sh.
 cmake_minimum_required(VERSION 3.18)
 project(robots_and_part_picking VERSION 1.0.0 LANGUAGES CXX)
 
@@ -10,19 +12,36 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_TESTING "Build the test suite (needs GoogleTest and OSMesa); make test turns it on" OFF)
+option(ASST4_BENCH "Build the benchmarks (needs Google Benchmark and OSMesa)" OFF)
 option(ASST4_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(ASST4_BENCH "Build the benchmarks (needs libbenchmark-dev)" ON)
-option(ASST4_FUZZ "Build the libFuzzer targets in fuzz/ (clang only: CC=clang CXX=clang++; make fuzz)" OFF)
+option(ASST4_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only: CC=clang CXX=clang++; make fuzz)" OFF)
 
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
-pkg_check_modules(GLUT REQUIRED IMPORTED_TARGET glut)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(OpenGL REQUIRED)
+find_package(GLUT REQUIRED)
+find_package(GLEW REQUIRED)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
+
+# OSMesa is needed by the headless runner, the tests and the benchmarks only.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_FOUND)
+  set(ASST4_HEADLESS_DEFAULT ON)
+else()
+  set(ASST4_HEADLESS_DEFAULT OFF)
+endif()
+option(ASST4_HEADLESS "Build asst4-headless, the offscreen (OSMesa) runner" ${ASST4_HEADLESS_DEFAULT})
+if((BUILD_TESTING OR ASST4_BENCH OR ASST4_FUZZ) AND NOT ASST4_HEADLESS)
+  message(FATAL_ERROR "The tests, benchmarks and fuzz targets run on OSMesa: install it (libosmesa6-dev, "
+                      "with pkg-config) or configure with -DBUILD_TESTING=OFF -DASST4_BENCH=OFF.")
+endif()
+if(ASST4_HEADLESS AND NOT OSMESA_FOUND)
+  message(FATAL_ERROR "ASST4_HEADLESS needs OSMesa through pkg-config (Debian: libosmesa6-dev pkg-config).")
+endif()
 
 set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(ASST4_SANITIZE)
@@ -32,28 +51,26 @@ if(ASST4_SANITIZE)
   # ASan instruments it; the plain build keeps the warning.
   add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
-if(ASST4_FUZZ)  # everything instrumented for libFuzzer; fuzz/CMakeLists.txt links the fuzzer's main
+if(ASST4_FUZZ)  # everything instrumented for libFuzzer; tests/fuzz/CMakeLists.txt links the fuzzer's main
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Everything but the GL context: scene graph, drawing, picking, manipulation, state dump, options.
-add_library(asst4_core STATIC
-  app.cpp geometry.cpp glsupport.cpp image.cpp options.cpp picker.cpp posefile.cpp scene.cpp scenegraph.cpp script.cpp statejson.cpp)
-target_include_directories(asst4_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(asst4_core PUBLIC ${ASST4_WARNINGS})
-target_link_libraries(asst4_core PUBLIC PkgConfig::GLEW PkgConfig::PNG nlohmann_json::nlohmann_json CLI11::CLI11)
+# Files on disk: PNG images, whole-file reads, atomic replacement. Used by the app (screenshots).
+add_library(asst4_files STATIC files/image.cpp)
+target_include_directories(asst4_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(asst4_files PUBLIC ${ASST4_WARNINGS})
+target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
 
-# The OSMesa context. libOSMesa must come ahead of libGL (GLEW pulls libGL in), and GLEW's GLX
-# lookups are routed to OSMesaGetProcAddress inside offscreen.cpp (see PLATFORM.md).
-# asst4_link_offscreen(target) puts libOSMesa first on the target's link line.
-add_library(asst4_offscreen STATIC offscreen.cpp)
-target_link_libraries(asst4_offscreen PUBLIC asst4_core PkgConfig::OSMESA)
-function(asst4_link_offscreen target)
-  target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed" asst4_offscreen)
-endfunction()
+# The course's code: scene graph, drawing, picking, manipulation, the app's state. No GL context.
+add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp picker.cpp scene.cpp scenegraph.cpp)
+target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
-# The shaders are found next to the executables.
+# What a session reads and writes: the command line, the state file and pose files.
+add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/statejson.cpp)
+target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The shaders are found next to the executables (build/shaders).
 set(ASST4_SHADERS basic-gl2.vshader basic-gl3.vshader diffuse-gl2.fshader diffuse-gl3.fshader
   solid-gl2.fshader solid-gl3.fshader pick-gl2.fshader pick-gl3.fshader)
 set(ASST4_SHADER_COPIES)
@@ -64,24 +81,39 @@ foreach(shader ${ASST4_SHADERS})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader})
   list(APPEND ASST4_SHADER_COPIES ${CMAKE_BINARY_DIR}/shaders/${shader})
 endforeach()
-add_custom_target(asst4_shaders ALL DEPENDS ${ASST4_SHADER_COPIES})
+add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
+# The window program.
 add_executable(asst4 asst4.cpp)
-target_link_libraries(asst4 PRIVATE asst4_core PkgConfig::GLUT OpenGL::GL)
+target_link_libraries(asst4 PRIVATE asst4_session GLUT::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
-
-add_executable(asst4-headless headless.cpp replay.cpp)
-asst4_link_offscreen(asst4-headless)
-add_dependencies(asst4-headless asst4_shaders)
-
-install(TARGETS asst4 asst4-headless RUNTIME DESTINATION bin)
+install(TARGETS asst4 RUNTIME DESTINATION bin)
 install(DIRECTORY shaders/ DESTINATION share/asst4/shaders)
 
-enable_testing()
-add_subdirectory(tests)
+if(ASST4_HEADLESS)
+  # The headless runner's parts: the OSMesa context, the event-script parser and the replayer.
+  # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
+  # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
+  add_library(asst4_headless STATIC headless/offscreen.cpp headless/replay.cpp headless/script.cpp)
+  target_link_libraries(asst4_headless PUBLIC asst4_session PkgConfig::OSMESA)
+  function(asst4_link_headless target)
+    target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
+                                            asst4_headless)
+    add_dependencies(${target} asst4_shaders)
+  endfunction()
+
+  add_executable(asst4-headless headless/main.cpp)
+  asst4_link_headless(asst4-headless)
+  install(TARGETS asst4-headless RUNTIME DESTINATION bin)
+endif()
+
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 if(ASST4_BENCH)
   add_subdirectory(bench)  # asst4-bench, run by `make bench`; not a test
 endif()
 if(ASST4_FUZZ)
-  add_subdirectory(fuzz)  # fuzz_script, fuzz_pose: run by `make fuzz`
+  add_subdirectory(tests/fuzz)  # fuzz_script, fuzz_pose: run by `make fuzz`
 endif()

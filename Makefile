@@ -1,7 +1,7 @@
-# Convenience front end for the CMake build: install dependencies, configure, build,
-# run (window if an X display answers, else offscreen), test (the suite, then again under
-# AddressSanitizer + UBSan), benchmark, fuzz and soak.
-# Relies on GNU make, scripts/install-deps.sh and CMake/CTest; CMakeLists.txt is the build.
+# Front end for the CMake build: install dependencies, configure, build, run (the window if an X
+# display answers, else one frame offscreen), test (the suite, then again under AddressSanitizer +
+# UBSan), benchmark, fuzz and soak. Relies on GNU make, scripts/install-deps.sh and CMake/CTest;
+# CMakeLists.txt is the build.
 
 BUILD ?= build
 JOBS ?= 2
@@ -9,10 +9,14 @@ ARGS ?=
 HEADLESS_SHOT := out/default-scene.png
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
+WINDOW_ONLY_BUILD ?= build-window-only
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_script fuzz_pose
 SOAK_EVENTS ?= 1000000
 SOAK_SEED ?= 20240607
+
+# What `make test` turns on: the suite and the benchmarks (built so that they keep compiling).
+TEST_CONFIG := -DBUILD_TESTING=ON -DASST4_BENCH=ON -DASST4_HEADLESS=ON
 
 # The sanitizer suite's settings: any report fails the test that produced it. LeakSanitizer's
 # suppressions cover third-party libraries only (tests/sanitizers/lsan.supp).
@@ -24,24 +28,29 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_af
 SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
-.PHONY: deps configure build run test sanitize bench fuzz soak clean
+.PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean
 
 deps:
-	@scripts/install-deps.sh
+	@scripts/install-deps.sh all
+deps-window:
+	@scripts/install-deps.sh window
+deps-headless:
+	@scripts/install-deps.sh headless
 
-# Configure once; later builds let CMake re-run itself when CMakeLists.txt changes.
-# (Depends on deps so that cmake exists, also under make -j.)
-configure: deps
+# Configure once with the defaults (the window program, and the headless runner where OSMesa is
+# installed); later builds let CMake re-run itself when CMakeLists.txt changes.
+configure: deps-window
 	@if [ ! -f "$(BUILD)/CMakeCache.txt" ]; then \
 	  cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release; \
 	fi
 
-build: deps configure
-	cmake --build "$(BUILD)" -j$(JOBS)
+# The window program and what it links, nothing else.
+build: configure
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4
 
-# The window program needs an X server that answers. With DISPLAY set, ask it with
-# xset or xdpyinfo when one of them is installed (otherwise trust DISPLAY); without
-# one, render the default scene with the headless (OSMesa) program instead.
+# The window program needs an X server that answers. With DISPLAY set, ask it with xset or
+# xdpyinfo when one of them is installed (otherwise trust DISPLAY); without one, build the
+# headless (OSMesa) program and render the default scene with it instead.
 run: build
 	@set -e; reason=""; \
 	if [ -z "$$DISPLAY" ]; then \
@@ -55,26 +64,42 @@ run: build
 	  exec "$(BUILD)/asst4" $(ARGS); \
 	fi; \
 	echo "No display available ($$reason): rendering the default scene offscreen instead."; \
+	scripts/install-deps.sh headless; \
+	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=ON >/dev/null; \
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-headless; \
 	mkdir -p "$(dir $(HEADLESS_SHOT))"; \
-	"$(BUILD)/asst4-headless" --screenshot "$(HEADLESS_SHOT)"; \
-	echo "Wrote $(HEADLESS_SHOT)"
+	"$(BUILD)/asst4-headless" --screenshot "$(HEADLESS_SHOT)"
 
 # The one command that proves everything: the suite (with the valgrind run, the short soak and
 # the fuzz regressions), then the same suite built with ASan + UBSan.
-test: build
+test: deps
+	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG)
+	cmake --build "$(BUILD)" -j$(JOBS)
 	cd "$(BUILD)" && ctest --output-on-failure -j$(JOBS)
 	$(MAKE) --no-print-directory sanitize
 
 # The suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build directory.
 sanitize: deps
 	@if [ ! -f "$(ASAN_BUILD)/CMakeCache.txt" ]; then \
-	  cmake -S . -B "$(ASAN_BUILD)" -DASST4_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASST4_BENCH=OFF; \
+	  cmake -S . -B "$(ASAN_BUILD)" -DASST4_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DASST4_HEADLESS=ON; \
 	fi
 	cmake --build "$(ASAN_BUILD)" -j$(JOBS)
 	cd "$(ASAN_BUILD)" && $(SANITIZER_ENV) ctest --output-on-failure -j$(JOBS) -E '^window_'
 	cd "$(ASAN_BUILD)" && $(SANITIZER_ENV_WINDOW) ctest --output-on-failure -R '^window_'
 
-bench: build
+# The window program configured and built as a student without GoogleTest, Google Benchmark or
+# OSMesa would: proves that none of them is needed for it. CI (.ci/run) runs it after make test.
+window-only: deps-window
+	rm -rf "$(WINDOW_ONLY_BUILD)"
+	cmake -S . -B "$(WINDOW_ONLY_BUILD)" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DASST4_BENCH=OFF \
+	  -DASST4_HEADLESS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON
+	cmake --build "$(WINDOW_ONLY_BUILD)" -j$(JOBS)
+	@test -x "$(WINDOW_ONLY_BUILD)/asst4" && echo "window-only: $(WINDOW_ONLY_BUILD)/asst4 built without GoogleTest, Google Benchmark or OSMesa"
+
+bench: deps
+	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release -DASST4_BENCH=ON -DASST4_HEADLESS=ON
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-bench
 	"$(BUILD)/bench/asst4-bench" $(ARGS)
 
 # libFuzzer targets (clang) for the files the programs read: event scripts and pose files. Each
@@ -82,15 +107,15 @@ bench: build
 # small). A crash stops here: add the input it names to tests/fuzz/regressions/TARGET.
 fuzz: deps
 	@if [ ! -f "$(FUZZ_BUILD)/CMakeCache.txt" ]; then \
-	  CC=clang CXX=clang++ cmake -S . -B "$(FUZZ_BUILD)" -DASST4_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DASST4_BENCH=OFF; \
+	  CC=clang CXX=clang++ cmake -S . -B "$(FUZZ_BUILD)" -DASST4_FUZZ=ON -DASST4_HEADLESS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo; \
 	fi
 	cmake --build "$(FUZZ_BUILD)" -j$(JOBS) --target $(FUZZ_TARGETS)
 	@set -e; for target in $(FUZZ_TARGETS); do \
 	  corpus="$(FUZZ_BUILD)/corpus/$$target"; artifacts="$(FUZZ_BUILD)/artifacts/$$target"; \
 	  mkdir -p "$$corpus" "$$artifacts"; cp tests/fuzz/corpus/$$target/* tests/fuzz/regressions/$$target/* "$$corpus"/; \
 	  echo "fuzz: $$target for $(FUZZ_SECONDS) s"; \
-	  if ! "$(FUZZ_BUILD)/fuzz/$$target" -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	      -print_final_stats=1 -dict=fuzz/$$target.dict -artifact_prefix="$$artifacts/" "$$corpus" \
+	  if ! "$(FUZZ_BUILD)/tests/fuzz/$$target" -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	      -print_final_stats=1 -dict=tests/fuzz/$$target.dict -artifact_prefix="$$artifacts/" "$$corpus" \
 	      >"$(FUZZ_BUILD)/$$target.log" 2>&1; then \
 	    grep -E "ERROR|SUMMARY|contract|Test unit written" "$(FUZZ_BUILD)/$$target.log" || tail -20 "$(FUZZ_BUILD)/$$target.log"; \
 	    echo "fuzz: $$target crashed; the input is in $$artifacts (log: $(FUZZ_BUILD)/$$target.log)."; \
@@ -103,8 +128,10 @@ fuzz: deps
 
 # The long soak: SOAK_EVENTS random events (default 10^6) with seed SOAK_SEED through the headless
 # runner; `make test` runs 10^4 of them.
-soak: build
+soak: deps
+	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG)
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-soak
 	"$(BUILD)/tests/asst4-soak" --events $(SOAK_EVENTS) --seed $(SOAK_SEED)
 
 clean:
-	rm -rf "$(BUILD)"
+	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)"

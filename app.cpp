@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "arcball.h"
-#include "image.h"
+#include "files/image.h"
 
 namespace {
 const double kNear = -0.1, kFar = -50.0;  // eye looks down -z

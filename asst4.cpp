@@ -10,10 +10,10 @@
 #include <memory>
 
 #include "app.h"
-#include "image.h"
-#include "options.h"
-#include "posefile.h"
-#include "statejson.h"
+#include "files/image.h"
+#include "session/options.h"
+#include "session/posefile.h"
+#include "session/statejson.h"
 
 namespace {
 

@@ -3,6 +3,5 @@
 find_package(benchmark REQUIRED)
 
 add_executable(asst4-bench asst4_bench.cpp bench_fixture.cpp flat_scene.cpp memory.cpp summary.cpp)
-asst4_link_offscreen(asst4-bench)
+asst4_link_headless(asst4-bench)
 target_link_libraries(asst4-bench PRIVATE benchmark::benchmark)
-add_dependencies(asst4-bench asst4_shaders)

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "bench_fixture.h"
-#include "image.h"
+#include "files/image.h"
 #include "memory.h"
 #include "summary.h"
 

@@ -11,7 +11,7 @@
 
 #include "app.h"
 #include "flat_scene.h"
-#include "offscreen.h"
+#include "headless/offscreen.h"
 
 constexpr int kBenchSize = 512;  // the window of every measurement but the window-size sweep
 

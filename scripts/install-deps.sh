@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
-# Installs the Debian/Ubuntu packages this project needs to build, test and run, but
-# only those that are missing. Relies on dpkg-query and apt-get (and sudo when not root).
+# Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
+# missing. Usage: install-deps.sh [window|headless|all]  (default: all). Relies on dpkg-query and
+# apt-get (and sudo when not root).
 set -euo pipefail
 
-# Everything the build, the tests (headless OSMesa and Xvfb), the benchmarks and the
-# sanitizer/valgrind runs use. Keep this the only list.
-PACKAGES="build-essential cmake pkg-config freeglut3-dev libglew-dev libosmesa6-dev \
-libgl1-mesa-dri libpng-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev \
-valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# The window program: compiler, CMake, OpenGL (Mesa), freeglut, GLEW, libpng, and the header-only
+# nlohmann_json and CLI11.
+WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
+# The headless runner adds OSMesa, found through pkg-config.
+HEADLESS="$WINDOW pkg-config libosmesa6-dev"
+# The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
+# the sanitizer build and the fuzzers (clang with its runtime).
+ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+
+case "${1:-all}" in
+  window) PACKAGES=$WINDOW ;;
+  headless) PACKAGES=$HEADLESS ;;
+  all) PACKAGES=$ALL ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless or all" >&2; exit 2 ;;
+esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "install-deps: dpkg-query not found. This script supports Debian/Ubuntu only;" \
-       "install these packages by other means: $PACKAGES" >&2
+       "install these packages by other means: $PACKAGES (docs/building.md lists them)" >&2
   exit 1
 fi
 
@@ -26,11 +37,11 @@ for pkg in $PACKAGES; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "dependencies: all present"
+  echo "dependencies (${1:-all}): all present"
   exit 0
 fi
 
-echo "dependencies: installing missing packages: ${missing[*]}"
+echo "dependencies (${1:-all}): installing missing packages: ${missing[*]}"
 
 if [ "$(id -u)" -eq 0 ]; then
   as_root=()

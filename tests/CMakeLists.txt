@@ -1,11 +1,12 @@
 # Tests: one GoogleTest executable per area, all headless (OSMesa where GL is needed).
+find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(asst4_test name)
   add_executable(${name} ${ARGN})
-  asst4_link_offscreen(${name})
+  asst4_link_headless(${name})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
-  add_dependencies(${name} asst4_shaders)
   # Run from the build tree so that the shaders next to the executables are found.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -25,23 +26,23 @@ asst4_test(test_pose test_pose.cpp)
 
 # The headless runner: the script parser, and the real asst4-headless run as a child process.
 asst4_test(test_script test_script.cpp)
-asst4_test(test_headless test_headless.cpp ${PROJECT_SOURCE_DIR}/replay.cpp)
+asst4_test(test_headless test_headless.cpp)
 target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                  ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_dependencies(test_headless asst4-headless)
 
-# Reliability (issue 7). The fuzz targets' own checks replayed without libFuzzer on their seed
+# Reliability. The fuzz targets' own checks replayed without libFuzzer on their seed
 # corpus and on every input a fuzzer crashed with (tests/fuzz/regressions/TARGET).
 foreach(target fuzz_script fuzz_pose)
-  add_executable(${target}_replay ${PROJECT_SOURCE_DIR}/fuzz/${target}.cpp ${PROJECT_SOURCE_DIR}/fuzz/standalone_main.cpp)
-  asst4_link_offscreen(${target}_replay)
+  add_executable(${target}_replay fuzz/${target}.cpp fuzz/standalone_main.cpp)
+  asst4_link_headless(${target}_replay)
   add_test(NAME ${target}_regressions COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
                                                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
 endforeach()
 # The short soaks (make soak runs 10^6 events).
-add_executable(asst4-soak soak/soak.cpp ${PROJECT_SOURCE_DIR}/replay.cpp)
-asst4_link_offscreen(asst4-soak)
-add_dependencies(asst4-soak asst4_shaders)
+add_executable(asst4-soak soak/soak.cpp)
+asst4_link_headless(asst4-soak)
+target_include_directories(asst4-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME soak_short COMMAND asst4-soak --events 10000 --frame-every 20)
 add_test(NAME soak_short_gl2 COMMAND asst4-soak --events 3000 --frame-every 20 --shaders gl2 --seed 7)
 set_tests_properties(soak_short soak_short_gl2 PROPERTIES TIMEOUT 600)
@@ -58,5 +59,5 @@ asst4_test(test_bad_inputs test_bad_inputs.cpp)
 target_compile_definitions(test_bad_inputs PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                            ASST4_WINDOW="$<TARGET_FILE:asst4>" ASST4_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
 add_dependencies(test_bad_inputs asst4-headless asst4)
-add_test(NAME window_bad_gl_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs_window.sh ${CMAKE_BINARY_DIR})
+add_test(NAME window_bad_gl_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/bad_gl_version.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)

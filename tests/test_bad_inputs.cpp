@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "../image.h"
-#include "test_files.h"
-#include "test_process.h"
+#include "files/image.h"
+#include "support/test_files.h"
+#include "support/test_process.h"
 
 namespace fs = std::filesystem;
 

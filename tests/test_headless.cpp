@@ -2,14 +2,14 @@
 // stdout, files written or not), checked against the App driven in-process on an OSMesa context.
 // Pixels to click are found by projecting a part's centre with the App's own eye and projection,
 // never hard-coded. Relies on ASST4_HEADLESS and ASST4_TEST_SCRIPTS from tests/CMakeLists.txt.
-#include "../app.h"
-#include "../image.h"
-#include "../offscreen.h"
-#include "../replay.h"
-#include "../script.h"
-#include "../statejson.h"
-#include "test_files.h"
-#include "test_process.h"
+#include "app.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
+#include "headless/replay.h"
+#include "headless/script.h"
+#include "session/statejson.h"
+#include "support/test_files.h"
+#include "support/test_process.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

@@ -3,10 +3,10 @@
 // drives them. Expected values are computed here, independently of app.cpp: world frames come from
 // walking the scene graph in this file, screen points from App::projection() and the GL viewport
 // mapping, and the arcball's rotation is rebuilt from the screen points as an axis-angle.
-#include "../app.h"
-#include "../arcball.h"
-#include "../image.h"
-#include "../offscreen.h"
+#include "app.h"
+#include "arcball.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
 
 #include <gtest/gtest.h>
 

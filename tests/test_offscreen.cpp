@@ -1,9 +1,9 @@
 // Tests of the platform layer: OSMesa contexts (both profiles, both colour formats),
 // framebuffer readback, and the PNG / atomic-file helpers. Relies on GoogleTest,
 // offscreen.cpp and image.cpp; needs no display.
-#include "../image.h"
-#include "../offscreen.h"
-#include "test_files.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
+#include "support/test_files.h"
 
 #include <GL/glew.h>
 #include <gtest/gtest.h>

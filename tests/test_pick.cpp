@@ -9,7 +9,7 @@
 #include "glsupport.h"
 #include "picker.h"
 #include "scene.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace {
 

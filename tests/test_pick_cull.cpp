@@ -12,7 +12,7 @@
 
 #include "app.h"
 #include "glsupport.h"
-#include "offscreen.h"
+#include "headless/offscreen.h"
 #include "picker.h"
 
 namespace {

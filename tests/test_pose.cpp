@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "app.h"
-#include "posefile.h"
-#include "statejson.h"
+#include "session/posefile.h"
+#include "session/statejson.h"
 
 namespace {
 

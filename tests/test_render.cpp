@@ -8,8 +8,8 @@
 #include <sys/stat.h>
 
 #include "scene.h"
-#include "test_files.h"
-#include "test_support.h"
+#include "support/test_files.h"
+#include "support/test_support.h"
 
 namespace {
 

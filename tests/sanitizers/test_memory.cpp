@@ -9,8 +9,8 @@
 #include <unistd.h>
 #include <vector>
 
-#include "../test_support.h"
-#include "../memory_probe.h"
+#include "support/test_support.h"
+#include "support/memory_probe.h"
 
 namespace {
 

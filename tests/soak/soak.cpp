@@ -26,12 +26,12 @@
 
 #include "app.h"
 #include "arcball.h"
-#include "offscreen.h"
-#include "posefile.h"
-#include "replay.h"
-#include "script.h"
-#include "statejson.h"
-#include "../memory_probe.h"
+#include "headless/offscreen.h"
+#include "session/posefile.h"
+#include "headless/replay.h"
+#include "headless/script.h"
+#include "session/statejson.h"
+#include "support/memory_probe.h"
 
 namespace fs = std::filesystem;
 

@@ -1,7 +1,7 @@
 // OSMesa context creation and GLEW set-up for headless rendering (see offscreen.h).
 // Relies on Mesa's libOSMesa and Debian's GLEW 2.2; link libOSMesa ahead of libGL
 // (e.g. -Wl,--no-as-needed -lOSMesa -lGLEW -lGL) so GL calls reach OSMesa.
-#include "offscreen.h"
+#include "headless/offscreen.h"
 
 #include "glsupport.h"
 

@@ -1,7 +1,7 @@
 // Framebuffer readback, PNG encode/decode and atomic file writes (see image.h).
 // Relies on libpng 1.6 (low-level API, setjmp error handling), POSIX file calls
 // (open/write/fsync/rename/link/unlink) and GL 1.1 (glReadPixels) through GLEW's header.
-#include "image.h"
+#include "files/image.h"
 
 #include <GL/glew.h>
 #include <png.h>

@@ -1,5 +1,5 @@
 // Shared command-line options (see options.h).
-#include "options.h"
+#include "session/options.h"
 
 #include <CLI/CLI.hpp>
 

@@ -14,13 +14,13 @@
 #include <sstream>
 
 #include "app.h"
-#include "image.h"
-#include "offscreen.h"
-#include "options.h"
-#include "posefile.h"
-#include "replay.h"
-#include "script.h"
-#include "statejson.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
+#include "session/options.h"
+#include "session/posefile.h"
+#include "headless/replay.h"
+#include "headless/script.h"
+#include "session/statejson.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // State dump (see statejson.h), with nlohmann-json.
-#include "statejson.h"
+#include "session/statejson.h"
 
 #include <map>
 #include <nlohmann/json.hpp>

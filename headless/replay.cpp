@@ -1,13 +1,13 @@
 // Replaying a script on the App (see replay.h).
-#include "replay.h"
+#include "headless/replay.h"
 
 #include <cmath>
 #include <ostream>
 
 #include "app.h"
-#include "image.h"
-#include "offscreen.h"
-#include "statejson.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
+#include "session/statejson.h"
 
 namespace {
 

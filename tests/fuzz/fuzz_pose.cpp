@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "app.h"
-#include "posefile.h"
-#include "statejson.h"
+#include "session/posefile.h"
+#include "session/statejson.h"
 
 namespace {
 

@@ -15,8 +15,8 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-# shellcheck source=window/xvfb.sh
-source "$(dirname "$0")/window/xvfb.sh"
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 start_xvfb 141 190 640x480x24 "$work/xvfb.log"
 cd "$work"
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "script.h"
+#include "headless/script.h"
 
 class App;
 class OffscreenContext;

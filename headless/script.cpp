@@ -1,7 +1,7 @@
 // Event-script parser (see script.h): splits each line into words, checks the word count against
 // the event's form and every number strictly (std::from_chars: no signs but '-', no trailing junk,
 // no overflow, then the range).
-#include "script.h"
+#include "headless/script.h"
 
 #include <algorithm>
 #include <cctype>

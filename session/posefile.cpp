@@ -1,5 +1,5 @@
 // Pose files (see posefile.h), read with nlohmann-json.
-#include "posefile.h"
+#include "session/posefile.h"
 
 #include <algorithm>
 #include <cmath>

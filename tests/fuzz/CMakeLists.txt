@@ -3,6 +3,6 @@
 # standalone_main.cpp to replay the corpus and the regressions under CTest.
 foreach(target fuzz_script fuzz_pose)
   add_executable(${target} ${target}.cpp)
-  asst4_link_offscreen(${target})
+  asst4_link_headless(${target})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

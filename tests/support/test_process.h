@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "test_files.h"
+#include "support/test_files.h"
 
 extern char** environ;
 

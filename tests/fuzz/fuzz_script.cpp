@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "script.h"
+#include "headless/script.h"
 
 namespace {
 

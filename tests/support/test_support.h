@@ -11,8 +11,8 @@
 
 #include "app.h"
 #include "arcball.h"
-#include "image.h"
-#include "offscreen.h"
+#include "files/image.h"
+#include "headless/offscreen.h"
 
 struct TestApp {
   std::ostringstream out;  // what the app prints ("picked: ...")
