@@ -1,8 +1,6 @@
 // Shader loading and uniform helpers (see glsupport.h).
 #include "glsupport.h"
 
-#include "scenegraph.h"
-
 #include <malloc.h>
 #include <unistd.h>
 
@@ -128,6 +126,57 @@ void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const 
 
 void sendColor(const ShaderState& ss, const Cvec3& color) {
   glUniform3f(ss.h_uColor, static_cast<float>(color[0]), static_cast<float>(color[1]), static_cast<float>(color[2]));
+}
+
+namespace {
+
+// glGetError can hold several flags; drain them all. Bounded, so that a broken context that reports
+// errors forever cannot hang us.
+void drainGlErrors() {
+  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {
+  }
+}
+
+// glewGetErrorString has no text for the GLX codes ("Unknown error"), so name them.
+std::string glewStatusText(GLenum status) {
+  switch (status) {
+    case GLEW_OK: return "GLEW_OK";
+    case GLEW_ERROR_NO_GL_VERSION: return "GLEW_ERROR_NO_GL_VERSION (glGetString(GL_VERSION) gave nothing)";
+    case GLEW_ERROR_GL_VERSION_10_ONLY: return "GLEW_ERROR_GL_VERSION_10_ONLY (OpenGL 1.1 or later needed)";
+    case GLEW_ERROR_GLX_VERSION_11_ONLY: return "GLEW_ERROR_GLX_VERSION_11_ONLY";
+    case GLEW_ERROR_NO_GLX_DISPLAY: return "GLEW_ERROR_NO_GLX_DISPLAY";
+    default:
+      return "GLEW error " + std::to_string(status) + " (" +
+             reinterpret_cast<const char*>(glewGetErrorString(status)) + ")";
+  }
+}
+
+std::string glVersionString() {
+  const GLubyte* s = glGetString(GL_VERSION);
+  return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("(none)");
+}
+
+}  // namespace
+
+GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
+  const bool core = variant == ShaderVariant::Gl3;
+  glewExperimental = GL_TRUE;
+  const GLenum status = glewInit();
+  drainGlErrors();
+  const bool glxOnly = status == GLEW_ERROR_NO_GLX_DISPLAY || status == GLEW_ERROR_GLX_VERSION_11_ONLY;
+  const bool versionLoaded = core ? GLEW_VERSION_3_2 : GLEW_VERSION_2_1;
+  if (!versionLoaded || (status != GLEW_OK && !glxOnly)) {
+    throw GlSetupError(std::string("OpenGL ") + (core ? "3.2 core profile" : "2.1") + " is needed, the context gives '" +
+                       glVersionString() + "' (glewInit: " + glewStatusText(status) + ")");
+  }
+  if (!GLEW_VERSION_3_0) return 0;
+  if (!glGenVertexArrays || !glBindVertexArray)
+    throw GlSetupError("OpenGL " + glVersionString() + " but GLEW did not load glGenVertexArrays/glBindVertexArray");
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  if (vao == 0 || glGetError() != GL_NO_ERROR) throw GlSetupError("creating and binding the vertex array object failed");
+  return vao;
 }
 
 void keepFreedMemoryForMesa() { mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024); }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cvec.h"
 #include "matrix4.h"
 
 // The two shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
@@ -46,6 +47,21 @@ std::string defaultShaderDir();
 
 void sendProjectionMatrix(const ShaderState& ss, const Matrix4& projection);
 void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const Matrix4& nmvm);
+void sendColor(const ShaderState& ss, const Cvec3& color);  // sets uColor
+
+struct GlSetupError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Sets up the context just made current, for either program: loads the GL entry points with GLEW
+// (glewExperimental, which a core profile needs), clears the errors glewInit leaves behind, and on
+// OpenGL 3.0 and later creates and binds the one vertex array object everything draws with (a core
+// profile draws only with one bound; see docs/platform.md). Returns that VAO (0 below 3.0), which
+// the caller deletes while the context is still current. Throws GlSetupError when the entry points
+// of `variant`'s OpenGL (3.2 core for Gl3, 2.1 for Gl2) were not loaded, naming the version needed,
+// the context's and GLEW's status. GLEW's GLX part failing alone (as under OSMesa, which has no X
+// display) is not an error.
+GLuint setUpGlewAndVertexArray(ShaderVariant variant);
 
 // Mesa's llvmpipe allocates and frees blocks of ~64 KB on every draw. With glibc's default trim
 // threshold, a free at the top of the heap hands the memory back to the kernel and the next draw

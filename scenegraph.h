@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "cvec.h"
+#include "glsupport.h"
 #include "matrix4.h"
 #include "rigtform.h"
 
-struct ShaderState;
-void sendColor(const ShaderState& ss, const Cvec3& color);  // sets uColor (glsupport.cpp)
 class SgTransformNode;
 class SgShapeNode;
 

@@ -25,6 +25,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // Debian's GLEW resolves every entry point through glXGetProcAddressARB, which under
 // OSMesa (no X display, no GLX context) would give null pointers. Defining the two
@@ -55,28 +56,10 @@ const char* formatName(ColorFormat f) {
   return f == ColorFormat::RGB565 ? "RGB565" : "RGBA8";
 }
 
+std::string neededVersion(GlProfile p) { return p == GlProfile::Core ? "3.2" : "2.1"; }
+
 std::string prefix(GlProfile p, ColorFormat f) {
   return std::string("OffscreenContext (") + profileName(p) + " profile, " + formatName(f) + "): ";
-}
-
-// glGetError can hold several flags; drain them all. Bounded so a broken context
-// that reports errors forever cannot hang us.
-void drainGlErrors() {
-  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {
-  }
-}
-
-// glewGetErrorString has no text for the GLX codes ("Unknown error"), so name them.
-std::string glewStatusText(GLenum status) {
-  switch (status) {
-    case GLEW_ERROR_NO_GL_VERSION: return "GLEW_ERROR_NO_GL_VERSION (glGetString(GL_VERSION) gave nothing)";
-    case GLEW_ERROR_GL_VERSION_10_ONLY: return "GLEW_ERROR_GL_VERSION_10_ONLY (OpenGL 1.1 or later needed)";
-    case GLEW_ERROR_GLX_VERSION_11_ONLY: return "GLEW_ERROR_GLX_VERSION_11_ONLY";
-    case GLEW_ERROR_NO_GLX_DISPLAY: return "GLEW_ERROR_NO_GLX_DISPLAY";
-    default:
-      return "GLEW error " + std::to_string(status) + " (" +
-             reinterpret_cast<const char*>(glewGetErrorString(status)) + ")";
-  }
 }
 
 std::string glString(GLenum name) {
@@ -103,132 +86,109 @@ bool parseVersion(const std::string& v, int& major, int& minor) {
   return number(minor);
 }
 
-}  // namespace
-
-OffscreenContext::OffscreenContext(int width, int height, GlProfile profile, ColorFormat format)
-    : width_(std::max(width, 1)), height_(std::max(height, 1)), profile_(profile), format_(format) {
-  keepFreedMemoryForMesa();
-  const std::string who = prefix(profile, format);
+// Creates a context of the profile, format and version asked for, with a 24-bit depth buffer.
+OSMesaContext createContext(const std::string& who, GlProfile profile, ColorFormat format) {
   const bool core = profile == GlProfile::Core;
-  const int neededMajor = core ? 3 : 2;
-  const int neededMinor = core ? 2 : 1;
-
   const int attribs[] = {
       OSMESA_FORMAT, format == ColorFormat::RGB565 ? OSMESA_RGB_565 : OSMESA_RGBA,
       OSMESA_DEPTH_BITS, 24,
       OSMESA_STENCIL_BITS, 0,
       OSMESA_ACCUM_BITS, 0,
       OSMESA_PROFILE, core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
-      OSMESA_CONTEXT_MAJOR_VERSION, neededMajor,
-      OSMESA_CONTEXT_MINOR_VERSION, neededMinor,
+      OSMESA_CONTEXT_MAJOR_VERSION, core ? 3 : 2,
+      OSMESA_CONTEXT_MINOR_VERSION, core ? 2 : 1,
       0};
-  ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!ctx_) {
-    throw std::runtime_error(
-        who + "OSMesaCreateContextAttribs failed for OpenGL " + std::to_string(neededMajor) + "." +
-        std::to_string(neededMinor) +
-        " with a 24-bit depth buffer. Is Mesa's OSMesa installed (Debian: libosmesa6 "
-        "libosmesa6-dev), and is the program linked with -lOSMesa ahead of -lGL?");
+  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!context) {
+    throw std::runtime_error(who + "OSMesaCreateContextAttribs failed for OpenGL " + neededVersion(profile) +
+                             " with a 24-bit depth buffer. Is Mesa's OSMesa installed (Debian: libosmesa6 "
+                             "libosmesa6-dev), and is the program linked with -lOSMesa ahead of -lGL?");
   }
+  return context;
+}
 
-  // Everything after context creation can fail; release the context before rethrowing
-  // since the destructor will not run for a half-constructed object.
+// The current context's GL_VERSION is at least the one asked for, and a core profile has the core
+// bit. glGetString and glGetIntegerv are OpenGL 1.0, so this needs no GLEW: a GL_VERSION that
+// cannot be read means GL calls go to libGL instead of OSMesa.
+void checkContextVersion(const std::string& who, GlProfile profile) {
+  const bool core = profile == GlProfile::Core;
+  const std::string version = glString(GL_VERSION);
+  int major = 0, minor = 0;
+  if (!parseVersion(version, major, minor)) {
+    throw std::runtime_error(who + "cannot read the OpenGL version: GL_VERSION is '" + version +
+                             "'. GL calls are probably not reaching OSMesa: link -lOSMesa ahead of -lGL.");
+  }
+  const int neededMajor = core ? 3 : 2, neededMinor = core ? 2 : 1;
+  if (major < neededMajor || (major == neededMajor && minor < neededMinor)) {
+    throw std::runtime_error(who + "OpenGL " + neededVersion(profile) + " is needed but the context is " +
+                             version + " (renderer '" + glString(GL_RENDERER) +
+                             "'). Update Mesa (Debian 12's Mesa 22.3 gives 4.5).");
+  }
+  if (core) {
+    GLint mask = 0;
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+    if (!(mask & GL_CONTEXT_CORE_PROFILE_BIT))
+      throw std::runtime_error(who + "asked for a core profile but got " + version + " without the core profile bit set.");
+  }
+}
+
+// The entry points the program relies on. A null here means GLEW's lookups did not reach
+// OSMesaGetProcAddress.
+void checkEntryPoints(const std::string& who, GlProfile profile) {
+  struct Entry {
+    const char* name;
+    const void* fn;
+  };
+  std::vector<Entry> needed = {
+      {"glCreateShader", reinterpret_cast<const void*>(glCreateShader)},
+      {"glShaderSource", reinterpret_cast<const void*>(glShaderSource)},
+      {"glCompileShader", reinterpret_cast<const void*>(glCompileShader)},
+      {"glCreateProgram", reinterpret_cast<const void*>(glCreateProgram)},
+      {"glAttachShader", reinterpret_cast<const void*>(glAttachShader)},
+      {"glLinkProgram", reinterpret_cast<const void*>(glLinkProgram)},
+      {"glUseProgram", reinterpret_cast<const void*>(glUseProgram)},
+      {"glGetUniformLocation", reinterpret_cast<const void*>(glGetUniformLocation)},
+      {"glUniformMatrix4fv", reinterpret_cast<const void*>(glUniformMatrix4fv)},
+      {"glGenBuffers", reinterpret_cast<const void*>(glGenBuffers)},
+      {"glBindBuffer", reinterpret_cast<const void*>(glBindBuffer)},
+      {"glBufferData", reinterpret_cast<const void*>(glBufferData)},
+      {"glVertexAttribPointer", reinterpret_cast<const void*>(glVertexAttribPointer)},
+      {"glEnableVertexAttribArray", reinterpret_cast<const void*>(glEnableVertexAttribArray)},
+  };
+  if (profile == GlProfile::Core)  // the picker reads the colour buffer's bit depths with it
+    needed.push_back({"glGetFramebufferAttachmentParameteriv",
+                      reinterpret_cast<const void*>(glGetFramebufferAttachmentParameteriv)});
+  std::string missing;
+  for (const Entry& e : needed) {
+    if (!e.fn) missing += std::string(missing.empty() ? "" : ", ") + e.name;
+  }
+  if (!missing.empty()) {
+    throw std::runtime_error(who + "GLEW left these entry points null: " + missing +
+                             ". glXGetProcAddressARB is not reaching OSMesaGetProcAddress: "
+                             "link offscreen.cpp into the executable and -lOSMesa ahead of -lGL.");
+  }
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext(int width, int height, GlProfile profile, ColorFormat format)
+    : width_(std::max(width, 1)), height_(std::max(height, 1)), profile_(profile), format_(format) {
+  keepFreedMemoryForMesa();
+  const std::string who = prefix(profile, format);
+  ctx_ = createContext(who, profile, format);
+  // Everything after context creation can fail; release the context before rethrowing, since the
+  // destructor does not run for a half-constructed object.
   try {
     bind(width_, height_, "making the new context current");
-
-    // GLEW under a core profile: the extension string is not available the legacy
-    // way, so GLEW must be told to load entry points regardless (glewExperimental).
-    // Its probing leaves a GL error behind (seen in both profiles), which we clear.
-    // Under OSMesa glewInit returns GLEW_ERROR_NO_GLX_DISPLAY after loading the GL
-    // entry points (its GLX part finds no display): accepted below once the GL
-    // version check passes.
-    if (core) glewExperimental = GL_TRUE;
-    const GLenum glewStatus = glewInit();
-    drainGlErrors();
-    const bool glxOnly =
-        glewStatus == GLEW_ERROR_NO_GLX_DISPLAY || glewStatus == GLEW_ERROR_GLX_VERSION_11_ONLY;
-    const bool versionOk = core ? GLEW_VERSION_3_2 : GLEW_VERSION_2_0;
-    if (glewStatus != GLEW_OK && !(glxOnly && versionOk)) {
-      throw std::runtime_error(
-          who + "glewInit failed: " + glewStatusText(glewStatus) + " (GL_VERSION '" +
-          glString(GL_VERSION) +
-          "'). Check that libOSMesa is linked ahead of libGL (-Wl,--no-as-needed -lOSMesa "
-          "-lGLEW -lGL) and that offscreen.cpp's glXGetProcAddress forwarding is linked in.");
+    checkContextVersion(who, profile);
+    try {
+      vao_ = setUpGlewAndVertexArray(profile == GlProfile::Core ? ShaderVariant::Gl3 : ShaderVariant::Gl2);
+    } catch (const GlSetupError& e) {
+      throw std::runtime_error(who + e.what() +
+                               ". Check that libOSMesa is linked ahead of libGL (-Wl,--no-as-needed -lOSMesa "
+                               "-lGLEW -lGL) and that offscreen.cpp's glXGetProcAddress forwarding is linked in.");
     }
-
-    const std::string version = glString(GL_VERSION);
-    int major = 0, minor = 0;
-    if (!parseVersion(version, major, minor)) {
-      throw std::runtime_error(who + "cannot read the OpenGL version: GL_VERSION is '" + version +
-                               "'. GL calls are probably not reaching OSMesa: link -lOSMesa "
-                               "ahead of -lGL.");
-    }
-    if (major < neededMajor || (major == neededMajor && minor < neededMinor)) {
-      throw std::runtime_error(who + "OpenGL " + std::to_string(neededMajor) + "." +
-                               std::to_string(neededMinor) + " is needed but the context is " +
-                               version + " (renderer '" + glString(GL_RENDERER) +
-                               "'). Update Mesa (Debian 12's Mesa 22.3 gives 4.5).");
-    }
-    if (!versionOk) {
-      throw std::runtime_error(who + "GL_VERSION is " + version + " but GLEW did not load the " +
-                               (core ? "OpenGL 3.2" : "OpenGL 2.0") +
-                               " entry points; the GLEW/OSMesa link order is likely wrong.");
-    }
-    if (core) {
-      GLint mask = 0;
-      glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
-      if (!(mask & GL_CONTEXT_CORE_PROFILE_BIT)) {
-        throw std::runtime_error(who + "asked for a core profile but got " + version +
-                                 " without the core profile bit set.");
-      }
-    }
-
-    // The entry points the program relies on. A null here means GLEW's lookups did
-    // not reach OSMesaGetProcAddress.
-    struct Entry {
-      const char* name;
-      const void* fn;
-    };
-    const Entry needed[] = {
-        {"glCreateShader", reinterpret_cast<const void*>(glCreateShader)},
-        {"glShaderSource", reinterpret_cast<const void*>(glShaderSource)},
-        {"glCompileShader", reinterpret_cast<const void*>(glCompileShader)},
-        {"glCreateProgram", reinterpret_cast<const void*>(glCreateProgram)},
-        {"glAttachShader", reinterpret_cast<const void*>(glAttachShader)},
-        {"glLinkProgram", reinterpret_cast<const void*>(glLinkProgram)},
-        {"glUseProgram", reinterpret_cast<const void*>(glUseProgram)},
-        {"glGetUniformLocation", reinterpret_cast<const void*>(glGetUniformLocation)},
-        {"glUniformMatrix4fv", reinterpret_cast<const void*>(glUniformMatrix4fv)},
-        {"glGenBuffers", reinterpret_cast<const void*>(glGenBuffers)},
-        {"glBindBuffer", reinterpret_cast<const void*>(glBindBuffer)},
-        {"glBufferData", reinterpret_cast<const void*>(glBufferData)},
-        {"glVertexAttribPointer", reinterpret_cast<const void*>(glVertexAttribPointer)},
-        {"glEnableVertexAttribArray", reinterpret_cast<const void*>(glEnableVertexAttribArray)},
-    };
-    std::string missing;
-    for (const Entry& e : needed) {
-      if (!e.fn) missing += std::string(missing.empty() ? "" : ", ") + e.name;
-    }
-    if (core) {
-      if (!glGenVertexArrays) missing += std::string(missing.empty() ? "" : ", ") + "glGenVertexArrays";
-      if (!glBindVertexArray) missing += std::string(missing.empty() ? "" : ", ") + "glBindVertexArray";
-      if (!glGetFramebufferAttachmentParameteriv)
-        missing += std::string(missing.empty() ? "" : ", ") + "glGetFramebufferAttachmentParameteriv";
-    }
-    if (!missing.empty()) {
-      throw std::runtime_error(who + "GLEW left these entry points null: " + missing +
-                               ". glXGetProcAddressARB is not reaching OSMesaGetProcAddress: "
-                               "link offscreen.cpp into the executable and -lOSMesa ahead of -lGL.");
-    }
-
-    // Core profile draws and glVertexAttribPointer need a bound vertex array object.
-    if (core) {
-      glGenVertexArrays(1, &vao_);
-      glBindVertexArray(vao_);
-      if (vao_ == 0 || glGetError() != GL_NO_ERROR) {
-        throw std::runtime_error(who + "creating/binding the vertex array object failed.");
-      }
-    }
+    checkEntryPoints(who, profile);
   } catch (...) {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(asContext(ctx_));

@@ -1,6 +1,6 @@
 // Headless OpenGL: an OSMesa context (software rendering into main memory) for the
 // headless program and the tests. Relies on libOSMesa and GLEW; never link this into
-// the GLUT window program (see PLATFORM.md: one GL path per executable).
+// the GLUT window program (see docs/platform.md: one GL path per executable).
 #pragma once
 
 #include <string>
@@ -8,8 +8,9 @@
 
 // Which kind of context to ask for.
 //   Compatibility: legacy + modern GL (2.1 or later), runs the GLSL 1.20 shaders.
-//   Core: a 3.2+ core profile context, runs GLSL 1.50 shaders; a vertex array
-//         object is created and bound for the lifetime of the context.
+//   Core: a 3.2+ core profile context, runs GLSL 1.50 shaders.
+// On OpenGL 3.0 and later (a core profile always) a vertex array object is created and bound
+// for the lifetime of the context (setUpGlewAndVertexArray, glsupport.h).
 enum class GlProfile { Compatibility, Core };
 
 // Colour buffer layout. RGB565 exists to test code (e.g. colour picking) against a
@@ -70,5 +71,5 @@ private:
   int height_ = 1;
   GlProfile profile_;
   ColorFormat format_;
-  unsigned int vao_ = 0;               // core profile only: the one bound VAO
+  unsigned int vao_ = 0;               // the one bound VAO; 0 below OpenGL 3.0
 };
