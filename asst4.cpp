@@ -12,7 +12,6 @@
 #include "app.h"
 #include "files/image.h"
 #include "session/options.h"
-#include "session/posefile.h"
 #include "session/statejson.h"
 
 namespace {
@@ -118,37 +117,16 @@ void explainFailedWindow() {
             << ".\n";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Our options first, so --help and bad options need no display.
-  CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
-  addCommonOptions(cli, g_options);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
-    std::cerr << "asst4: " << e.what() << "\n\n" << cli.help();
-    return 2;
-  }
-  // The scene and a --pose need no GL: check them before asking for a display.
-  try {
-    g_app = std::make_unique<App>(g_options.app, std::cout);
-    if (!g_options.pose.empty()) loadPoseFile(*g_app, g_options.pose);
-  } catch (const PoseError& e) {
-    std::cerr << "asst4: " << e.what() << '\n';
-    return 2;  // bad input, as for a bad option
-  } catch (const std::exception& e) {
-    std::cerr << "asst4: " << e.what() << '\n';
-    return 1;
-  }
+bool haveDisplay() {
   const char* xDisplay = std::getenv("DISPLAY");
-  if (!xDisplay || !*xDisplay) {
-    std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
-                 "build/asst4-headless to render offscreen.\n";
-    return 1;
-  }
-  keepFreedMemoryForMesa();
+  if (xDisplay && *xDisplay) return true;
+  std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
+               "build/asst4-headless to render offscreen.\n";
+  return false;
+}
+
+// Opens the window with the context the shaders need (a 3.2 core profile for gl3) and makes it current.
+void createWindow(char** argv) {
   int glutArgc = 1;
   glutInit(&glutArgc, argv);
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
@@ -161,31 +139,26 @@ int main(int argc, char** argv) {
   std::atexit(explainFailedWindow);
   glutCreateWindow("Robots and Part Picking");
   g_windowCreated = true;
+}
 
-  glewExperimental = GL_TRUE;  // core profiles need it for GLEW to load every entry point
-  const GLenum glewStatus = glewInit();
-  while (glGetError() != GL_NO_ERROR) {
-  }  // glewInit can leave GL_INVALID_ENUM behind on core profiles
-  const bool versionOk = g_options.app.shaders == ShaderVariant::Gl3 ? GLEW_VERSION_3_2 : GLEW_VERSION_2_1;
-  if (glewStatus != GLEW_OK || !versionOk) {
-    std::cerr << "asst4: OpenGL " << (g_options.app.shaders == ShaderVariant::Gl3 ? "3.2 core" : "2.1")
-              << " is needed, the driver gives " << glGetString(GL_VERSION)
-              << ". Try --shaders gl2 (or gl3).\n";
+// GLEW, the VAO, then the app's shaders and geometry on the window's context. Returns 0 or 1.
+int initGl() {
+  try {
+    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
+  } catch (const GlSetupError& e) {
+    std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
     return 1;
   }
-  if (GLEW_VERSION_3_0) {
-    glGenVertexArrays(1, &g_vao);
-    glBindVertexArray(g_vao);
-  }
-
   try {
     g_app->initGL();
   } catch (const std::exception& e) {
     std::cerr << "asst4: " << e.what() << '\n';
     return 1;
   }
-  std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
-            << "Press h for help.\n";
+  return 0;
+}
+
+void registerCallbacks() {
   glutDisplayFunc(display);
   glutReshapeFunc(reshape);
   glutMouseFunc(mouse);
@@ -193,6 +166,23 @@ int main(int argc, char** argv) {
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
   glutCloseFunc(shutDown);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Our options and the app first, so that --help, bad options and a bad --pose need no display.
+  CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
+  addCommonOptions(cli, g_options);
+  if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
+  if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
+  if (!haveDisplay()) return 1;
+  keepFreedMemoryForMesa();
+  createWindow(argv);
+  if (const int status = initGl(); status != 0) return status;
+  std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
+            << "Press h for help.\n";
+  registerCallbacks();
   glutSetWindowTitle(g_app->title().c_str());
   glutMainLoop();
   shutDown();  // if the loop ended some other way; a no-op after Esc or a close

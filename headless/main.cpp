@@ -17,7 +17,6 @@
 #include "files/image.h"
 #include "headless/offscreen.h"
 #include "session/options.h"
-#include "session/posefile.h"
 #include "headless/replay.h"
 #include "headless/script.h"
 #include "session/statejson.h"
@@ -66,15 +65,8 @@ void runFrames(App& app, const OffscreenContext& context, int frames) {
   std::cerr << report.str();
 }
 
-}  // namespace
-
-// Exit status: 0 done; 2 a bad command line, script or --pose file (then nothing is replayed or
-// written); 1 a runtime error (GL, shaders, a file that cannot be written), at the first one.
-int main(int argc, char** argv) {
-  // ---- command line: usage and exit 2 for anything wrong
-  HeadlessOptions options;
-  CLI::App cli{"Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
-               "needed), writes the final frame as PNG and the scene's state as JSON."};
+// The options of asst4-headless: the window's, and what to replay and write.
+void addHeadlessOptions(CLI::App& cli, HeadlessOptions& options) {
   addCommonOptions(cli, options.common);
   cli.add_option("--script", options.script,
                  "events to replay, one per line (key p, click left X Y, drag left X0 Y0 X1 Y1 [STEPS], ...); - = stdin")
@@ -86,59 +78,60 @@ int main(int argc, char** argv) {
   cli.add_option("--frames", options.frames, "draw N frames at the end and report the mean frame time on stderr")
       ->type_name("N")
       ->check(CLI::Range(1, 1000000));
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
-    std::cerr << "asst4-headless: " << e.what() << "\n\n" << cli.help();
-    return 2;
-  }
+}
 
-  // ---- the script, read and checked completely before anything runs
-  std::vector<ScriptEvent> events;
-  if (!options.script.empty()) {
-    try {
-      events = parseScript(readScriptText(options.script), options.script == "-" ? "<stdin>" : options.script);
-    } catch (const std::exception& e) {
-      std::cerr << "asst4-headless: " << e.what() << '\n';
-      return 2;
-    }
-  }
-
-  // ---- the app and its starting pose (--pose), also checked before anything runs; the context
-  // is declared first so that it outlives the app's GL objects
-  const AppOptions& appOptions = options.common.app;
-  std::unique_ptr<OffscreenContext> context;
-  std::unique_ptr<App> app;
+// The script, read and checked completely before anything runs. Returns 0, or 2 after reporting.
+int readEvents(const std::string& script, std::vector<ScriptEvent>& events) {
+  if (script.empty()) return 0;
   try {
-    app = std::make_unique<App>(appOptions, std::cout);
-    if (!options.common.pose.empty()) loadPoseFile(*app, options.common.pose);
-  } catch (const PoseError& e) {
-    std::cerr << "asst4-headless: " << e.what() << '\n';
-    return 2;
+    events = parseScript(readScriptText(script), script == "-" ? "<stdin>" : script);
   } catch (const std::exception& e) {
     std::cerr << "asst4-headless: " << e.what() << '\n';
-    return 1;
+    return 2;
   }
+  return 0;
+}
 
-  // ---- replay, then the final frame and state
+// Replays the events, draws the final frame (the one the window would show at the end) and writes
+// what was asked for. Throws at the first error.
+void replayAndWrite(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
+                    const HeadlessOptions& options) {
+  runScript(app, context, events, std::cerr);
+  app.display();
+  checkGlErrors("the final frame");
+  if (options.frames > 0) runFrames(app, context, options.frames);
+  if (!options.screenshot.empty()) {
+    app.saveScreenshot(options.screenshot);
+    std::cerr << "wrote " << options.screenshot << '\n';
+  }
+  if (!options.common.stateOut.empty()) {
+    writeFileAtomic(options.common.stateOut, stateToJson(app));
+    std::cerr << "wrote " << options.common.stateOut << '\n';
+  }
+}
+
+}  // namespace
+
+// Exit status: 0 done; 2 a bad command line, script or --pose file (then nothing is replayed or
+// written); 1 a runtime error (GL, shaders, a file that cannot be written), at the first one.
+int main(int argc, char** argv) {
+  HeadlessOptions options;
+  CLI::App cli{"Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
+               "needed), writes the final frame as PNG and the scene's state as JSON."};
+  addHeadlessOptions(cli, options);
+  if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;
+  std::vector<ScriptEvent> events;
+  if (const int status = readEvents(options.script, events); status != 0) return status;
+  std::unique_ptr<OffscreenContext> context;  // declared first, so that it outlives the app's GL objects
+  std::unique_ptr<App> app;
+  if (const int status = createApp(options.common, std::cout, "asst4-headless", app); status != 0) return status;
   try {
+    const AppOptions& appOptions = options.common.app;
     context = std::make_unique<OffscreenContext>(
         appOptions.width, appOptions.height,
         appOptions.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
     app->initGL();
-    runScript(*app, *context, events, std::cerr);
-    app->display();  // the frame the window would show at the end
-    checkGlErrors("the final frame");
-    if (options.frames > 0) runFrames(*app, *context, options.frames);
-    if (!options.screenshot.empty()) {
-      app->saveScreenshot(options.screenshot);
-      std::cerr << "wrote " << options.screenshot << '\n';
-    }
-    if (!options.common.stateOut.empty()) {
-      writeFileAtomic(options.common.stateOut, stateToJson(*app));
-      std::cerr << "wrote " << options.common.stateOut << '\n';
-    }
+    replayAndWrite(*app, *context, events, options);
   } catch (const std::exception& e) {
     std::cout.flush();
     std::cerr << "asst4-headless: " << e.what() << '\n';

@@ -6,13 +6,16 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <iostream>
+
+#include "session/posefile.h"
 
 const char* const kVersion = "1.0.0";
 
 namespace {
 // A whole decimal integer, optionally negative (so "-5" is out of range rather than malformed); no
-// '+', spaces or junk. std::from_chars, not sscanf("%d"), whose overflow is undefined: it read
-// 4294967301 as 5. A number too large for an int is reported as out of range (`huge`).
+// '+', spaces or junk. std::from_chars, because it reports overflow (sscanf's "%d" leaves it
+// undefined). A number too large for an int is reported as out of range (`huge`).
 bool parseInteger(const std::string& text, int& value, bool& huge) {
   if (text.empty() || (text[0] != '-' && !std::isdigit(static_cast<unsigned char>(text[0])))) return false;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -74,4 +77,30 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
       ->check(CLI::Validator(CLI::ExistingFile).description(""))
       ->type_name("FILE.json");
   cli.set_version_flag("--version", kVersion);
+}
+
+int parseCommandLine(CLI::App& cli, int argc, char** argv, const std::string& program) {
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
+    std::cerr << program << ": " << e.what() << "\n\n" << cli.help();
+    return 2;
+  }
+  return -1;
+}
+
+int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
+              std::unique_ptr<App>& app) {
+  try {
+    app = std::make_unique<App>(options.app, out);
+    if (!options.pose.empty()) loadPoseFile(*app, options.pose);
+  } catch (const PoseError& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
 }
