@@ -1,27 +1,23 @@
 // Shader loading and uniform helpers (see glsupport.h).
 #include "glsupport.h"
 
+#include "files/image.h"
+
 #include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <vector>
 
 const char* shaderSuffix(ShaderVariant v) { return v == ShaderVariant::Gl2 ? "gl2" : "gl3"; }
 
-std::string readTextFile(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))  // would open, then read as an empty file
-    throw ShaderError("cannot read shader file '" + path + "': it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ShaderError("cannot read shader file '" + path + "' (use --shader-dir to point at the shaders folder)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ShaderError("error while reading shader file '" + path + "'");
-  return text.str();
+std::string readShaderFile(const std::string& path) {
+  try {
+    return readWholeFile(path, "shader file");
+  } catch (const std::runtime_error& e) {
+    throw ShaderError(std::string(e.what()) + " (use --shader-dir to point at the shaders folder)");
+  }
 }
 
 namespace {
@@ -38,7 +34,7 @@ std::string infoLog(GLuint object, bool isProgram) {
 }
 
 GLuint compileShader(GLenum type, const std::string& path) {
-  const std::string source = readTextFile(path);
+  const std::string source = readShaderFile(path);
   const GLuint shader = glCreateShader(type);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);

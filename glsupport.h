@@ -38,8 +38,8 @@ struct ShaderError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads a whole text file; throws ShaderError naming the path if it cannot be read.
-std::string readTextFile(const std::string& path);
+// Reads a whole shader file; throws ShaderError naming the path if it cannot be read.
+std::string readShaderFile(const std::string& path);
 
 // The shader directory next to the running executable (build tree: <exe dir>/shaders; installed:
 // <exe dir>/../share/asst4/shaders), whichever exists; "shaders" if neither does.

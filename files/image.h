@@ -1,5 +1,5 @@
-// Screenshots and files on disk: framebuffer readback, PNG read/write (libpng), and
-// atomic file replacement (POSIX rename/link). Relies on a current GL context only
+// Screenshots and files on disk: framebuffer readback, PNG read/write (libpng), whole-file
+// reads and atomic file replacement (POSIX rename/link). Relies on a current GL context only
 // for readFramebuffer; usable from both the window and the headless programs.
 #pragma once
 
@@ -32,6 +32,10 @@ Image readFramebuffer(int width, int height);
 // Message on failure: "cannot write 'path': <OS error>".
 void writeFileAtomic(const std::string& path, const std::string& contents);
 
+// The whole of the file at `path` ("-": standard input), as bytes. Message on failure:
+// "cannot read <what> 'path': <OS error>", or "...: it is a directory".
+std::string readWholeFile(const std::string& path, const std::string& what = "file");
+
 // Encodes `img` as an 8-bit RGB PNG and writes it to `path` like writeFileAtomic.
 // Message on failure, e.g.: "cannot write screenshot 'x/y.png': No such file or directory".
 void writePngAtomic(const std::string& path, const Image& img);
@@ -46,6 +50,7 @@ void writePngAtomic(const std::string& path, const Image& img);
 // Needs a filesystem with hard links (not FAT). Returns the path written.
 std::string writePngNoOverwrite(const std::string& pattern, const Image& img);
 
-// Reads a PNG into 8-bit RGB: palette and grey images are expanded, 16-bit samples
-// reduced to 8, alpha is dropped (not composited). Throws naming the path on any error.
+// Reads a PNG into 8-bit RGB: palette and grey images are expanded, 16-bit samples reduced to
+// 8 (as sRGB unless a gAMA chunk says otherwise), alpha is dropped (not composited). Throws
+// naming the path on any error.
 Image readPng(const std::string& path);

@@ -4,10 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -29,21 +26,6 @@ struct HeadlessOptions {
   std::string screenshot;  // the final frame
   int frames = 0;          // benchmark frames to draw at the end
 };
-
-// The whole of a file, or of stdin for "-". Throws std::runtime_error naming the path.
-std::string readScriptText(const std::string& path) {
-  FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error("cannot read script '" + path + "': " + std::strerror(errno));
-  std::string text;
-  char buffer[65536];
-  size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
-  const bool failed = std::ferror(f) != 0;
-  const int error = errno;
-  if (f != stdin) std::fclose(f);
-  if (failed) throw std::runtime_error("cannot read script '" + path + "': " + std::strerror(error));
-  return text;
-}
 
 // Draws `frames` frames and reports their mean time on stderr. Throws if there is nothing to draw.
 void runFrames(App& app, const OffscreenContext& context, int frames) {
@@ -84,7 +66,7 @@ void addHeadlessOptions(CLI::App& cli, HeadlessOptions& options) {
 int readEvents(const std::string& script, std::vector<ScriptEvent>& events) {
   if (script.empty()) return 0;
   try {
-    events = parseScript(readScriptText(script), script == "-" ? "<stdin>" : script);
+    events = parseScript(readWholeFile(script, "script"), script == "-" ? "<stdin>" : script);
   } catch (const std::exception& e) {
     std::cerr << "asst4-headless: " << e.what() << '\n';
     return 2;

@@ -3,13 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 #include "app.h"
+#include "files/image.h"
 
 using json = nlohmann::json;
 
@@ -69,9 +68,11 @@ void applyPose(App& app, const std::string& text, const std::string& fileName) {
 }
 
 void loadPoseFile(App& app, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PoseError("cannot read pose file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  applyPose(app, text.str(), path);
+  std::string text;
+  try {
+    text = readWholeFile(path, "pose file");
+  } catch (const std::runtime_error& e) {
+    throw PoseError(e.what());
+  }
+  applyPose(app, text, path);
 }

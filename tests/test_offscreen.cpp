@@ -8,7 +8,11 @@
 #include <GL/glew.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -33,6 +37,49 @@ static void PrintTo(ColorFormat f, std::ostream* os) {
 
 namespace {
 
+
+// A PNG file built byte by byte, without libpng, so that readPng meets the formats it must convert:
+// IHDR, PLTE when `palette` is given, one IDAT holding the scanlines uncompressed (a zlib stream of
+// one stored deflate block) and IEND. Each of `rows` is a scanline without its filter byte.
+std::string handMadePng(int width, int height, int bitDepth, int colorType, const std::vector<std::string>& rows,
+                        const std::string& palette = "") {
+  const auto crc32 = [](const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char c : bytes) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xFFFFFFFFu;
+  };
+  const auto bigEndian = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data + bigEndian(crc32(type + data));
+  };
+  std::string raw;
+  for (const std::string& row : rows) raw += '\0' + row;  // filter type 0: none
+  std::uint32_t a = 1, b = 0;  // Adler-32 of the uncompressed data
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  const auto length = static_cast<std::uint16_t>(raw.size());
+  const std::string zlib = std::string{'\x78', '\x01', '\x01', static_cast<char>(length & 0xFF), static_cast<char>(length >> 8),
+                                       static_cast<char>(~length & 0xFF), static_cast<char>((~length >> 8) & 0xFF)} +
+                           raw + bigEndian((b << 16) | a);
+  const std::string header = bigEndian(static_cast<std::uint32_t>(width)) + bigEndian(static_cast<std::uint32_t>(height)) +
+                             std::string{static_cast<char>(bitDepth), static_cast<char>(colorType), 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + (palette.empty() ? "" : chunk("PLTE", palette)) +
+         chunk("IDAT", zlib) + chunk("IEND", "");
+}
+
+std::vector<unsigned char> bytes(std::initializer_list<int> values) {
+  std::vector<unsigned char> out;
+  for (int v : values) out.push_back(static_cast<unsigned char>(v));
+  return out;
+}
 
 // A deterministic image with distinct rows and columns, so flips and strides show.
 Image testPattern(int w, int h) {
@@ -487,6 +534,52 @@ TEST(Png, ReadErrorsNameThePath) {
       EXPECT_NE(std::string(e.what()).find("'" + path + "'"), std::string::npos) << e.what();
     }
   }
+}
+
+// Each PNG colour type is read as 8-bit RGB: grey replicated, palette indices looked up, 16-bit
+// samples scaled to 8 (no gamma chunk: taken as sRGB), alpha dropped rather than composited.
+TEST(Png, EveryColourTypeIsReadAsEightBitRgb) {
+  struct Case {
+    const char* name;
+    int width, bitDepth, colorType;
+    std::string row, palette;
+    std::vector<unsigned char> rgb;
+  };
+  const std::vector<Case> cases = {
+      {"grey 8", 2, 8, 0, std::string("\x00\xc8", 2), "", bytes({0, 0, 0, 200, 200, 200})},
+      {"grey 1", 3, 1, 0, "\xa0", "", bytes({255, 255, 255, 0, 0, 0, 255, 255, 255})},
+      {"grey+alpha 8", 2, 8, 4, std::string("\x32\x00\x3c\xff", 4), "", bytes({50, 50, 50, 60, 60, 60})},
+      {"palette 8", 2, 8, 3, std::string("\x01\x00", 2), "\x0a\x14\x1e\x28\x32\x3c", bytes({40, 50, 60, 10, 20, 30})},
+      {"rgb 16", 2, 16, 2, std::string("\x12\x12\x80\x80\xff\xff\x00\x00\x00\x00\x00\x00", 12), "",
+       bytes({0x12, 0x80, 0xff, 0, 0, 0})},
+      {"rgba 8", 2, 8, 6, std::string("\xc8\x64\x32\x00\x01\x02\x03\x80", 8), "", bytes({200, 100, 50, 1, 2, 3})},
+  };
+  TempDir dir;
+  for (const Case& c : cases) {
+    const std::string path = dir.file("in.png");
+    writeWholeFile(path, handMadePng(c.width, 1, c.bitDepth, c.colorType, {c.row}, c.palette));
+    try {
+      const Image img = readPng(path);
+      EXPECT_EQ(img.width, c.width) << c.name;
+      EXPECT_EQ(img.height, 1) << c.name;
+      EXPECT_EQ(img.rgb, c.rgb) << c.name;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << c.name << ": " << e.what();
+    }
+  }
+}
+
+// The temporary file comes from mkstemp (mode 0600); what is left under the final name has the
+// mode of any new file, 0666 minus the umask.
+TEST(AtomicFile, TheFileGetsTheUsualPermissions) {
+  TempDir dir;
+  const mode_t saved = umask(022);
+  writeFileAtomic(dir.file("state.json"), "{}");
+  writePngAtomic(dir.file("shot.png"), testPattern(2, 2));
+  const std::string numbered = writePngNoOverwrite(dir.file("shot-%d.png"), testPattern(2, 2));
+  umask(saved);
+  for (const std::string& path : {dir.file("state.json"), dir.file("shot.png"), numbered})
+    EXPECT_EQ(fs::status(path).permissions(), fs::perms(0644)) << path;
 }
 
 TEST(AtomicFile, WritesAndReplaces) {

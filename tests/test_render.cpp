@@ -3,9 +3,6 @@
 // differently; eye cycling; shader errors name the file.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-#include <sys/stat.h>
 
 #include "scene.h"
 #include "support/test_files.h"
@@ -129,12 +126,9 @@ TEST(ShaderErrors, CompileErrorNamesTheFileAndShowsTheInfoLog) {
   const TempDir temp;
   const std::string dir = temp.path();
   for (const char* name : {"basic-gl3.vshader", "diffuse-gl3.fshader", "solid-gl3.fshader", "pick-gl3.fshader"}) {
-    std::ifstream in(defaultShaderDir() + "/" + name);
-    ASSERT_TRUE(in) << "shaders not found next to the test: " << defaultShaderDir();
-    std::ofstream copy(dir + "/" + name);
-    copy << in.rdbuf();
+    writeWholeFile(dir + "/" + name, readWholeFile(defaultShaderDir() + "/" + name, "shader"));
   }
-  std::ofstream(dir + "/diffuse-gl3.fshader") << "#version 150\nvoid main() { this is not glsl; }\n";
+  writeWholeFile(dir + "/diffuse-gl3.fshader", "#version 150\nvoid main() { this is not glsl; }\n");
   AppOptions options;
   options.shaderDir = dir;
   std::ostringstream out;

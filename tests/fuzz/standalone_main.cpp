@@ -4,11 +4,12 @@
 // sanitizer builds. A broken contract aborts; exit 0 means every input passed.
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
+
+#include "files/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
@@ -29,12 +30,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (const fs::path& path : inputs) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      std::fprintf(stderr, "cannot read %s\n", path.c_str());
+    std::string bytes;
+    try {
+      bytes = readWholeFile(path.string(), "input");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
       return 2;
     }
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::fprintf(stderr, "%s (%zu bytes)\n", path.c_str(), bytes.size());
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
   }

@@ -1,14 +1,15 @@
 // File helpers shared by the tests: a temporary directory removed with its contents at the end,
-// and whole-file reads and writes.
+// and whole-file writes (reads: readWholeFile in files/image.h).
 #pragma once
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <string>
+
+#include "files/image.h"
 
 class TempDir {
 public:
@@ -36,11 +37,6 @@ public:
 private:
   std::filesystem::path path_;
 };
-
-inline std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 inline void writeWholeFile(const std::string& path, const std::string& contents) {
   std::ofstream out(path, std::ios::binary);
