@@ -4,9 +4,10 @@
 // after every event: everything finite, every rotation unit, every accumulated frame orthonormal,
 // and memory flat after a warm-up. Frames are drawn every --frame-every events (picks always use
 // the real ID pass). Usage: asst4-soak [--events N] [--seed S] [--frame-every N] [--home-every N]
-// [--shaders gl2|gl3] (or ASST4_SOAK_EVENTS / ASST4_SOAK_SEED); exit 0 clean, 1 a broken
-// invariant, 2 bad usage.
+// [--shaders gl2|gl3] (or ASST4_SOAK_EVENTS / ASST4_SOAK_SEED), parsed with CLI11; exit 0 clean,
+// 1 a broken invariant, 2 bad usage.
 #include <GL/glew.h>
+#include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,7 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -27,6 +28,7 @@
 #include "app.h"
 #include "arcball.h"
 #include "headless/offscreen.h"
+#include "session/options.h"
 #include "session/posefile.h"
 #include "headless/replay.h"
 #include "headless/script.h"
@@ -42,7 +44,7 @@ constexpr double kGrowthLimitMb = 20.0;  // generous: a real leak over 10^6 even
 
 struct Settings {
   long events = 10000;
-  unsigned long long seed = 20240607;
+  long long seed = 20240607;
   long frameEvery = 50;
   long homeEvery = 100;  // events between reloads of the starting pose
   ShaderVariant shaders = ShaderVariant::Gl3;
@@ -267,35 +269,27 @@ void checkJson(const nlohmann::json& j, const std::string& where) {
 
 // ---------------------------------------------------------------- the run
 
-long parseNumber(const std::string& text, const char* what) {
-  size_t end = 0;
-  long value = -1;
-  try {
-    value = std::stol(text, &end);
-  } catch (const std::exception&) {
-    end = 0;
-  }
-  if (end != text.size() || value < 0) throw std::invalid_argument(std::string(what) + ": not a count: '" + text + "'");
-  return value;
-}
-
-Settings parseSettings(int argc, char** argv) {
-  Settings s;
-  if (const char* env = std::getenv("ASST4_SOAK_EVENTS")) s.events = parseNumber(env, "ASST4_SOAK_EVENTS");
-  if (const char* env = std::getenv("ASST4_SOAK_SEED")) s.seed = static_cast<unsigned long long>(parseNumber(env, "ASST4_SOAK_SEED"));
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-    const std::string value = argv[++i];
-    if (arg == "--events") s.events = parseNumber(value, "--events");
-    else if (arg == "--seed") s.seed = static_cast<unsigned long long>(parseNumber(value, "--seed"));
-    else if (arg == "--frame-every") s.frameEvery = std::max(1L, parseNumber(value, "--frame-every"));
-    else if (arg == "--home-every") s.homeEvery = std::max(1L, parseNumber(value, "--home-every"));
-    else if (arg == "--shaders" && (value == "gl2" || value == "gl3"))
-      s.shaders = value == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3;
-    else throw std::invalid_argument("unknown option " + arg + " " + value);
-  }
-  return s;
+void addSettings(CLI::App& cli, Settings& s) {
+  constexpr long kMost = std::numeric_limits<long>::max();
+  cli.add_option("--events", s.events, "events to replay")
+      ->envname("ASST4_SOAK_EVENTS")
+      ->check(CLI::Range(0L, kMost))
+      ->capture_default_str();
+  cli.add_option("--seed", s.seed, "seed of the random events")
+      ->envname("ASST4_SOAK_SEED")
+      ->check(CLI::Range(0LL, std::numeric_limits<long long>::max()))
+      ->capture_default_str();
+  cli.add_option("--frame-every", s.frameEvery, "draw a frame every N events")
+      ->check(CLI::Range(1L, kMost))
+      ->capture_default_str();
+  cli.add_option("--home-every", s.homeEvery, "reload the starting pose every N events")
+      ->check(CLI::Range(1L, kMost))
+      ->capture_default_str();
+  cli.add_option_function<std::string>(
+         "--shaders", [&s](const std::string& name) { s.shaders = name == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3; },
+         "GLSL 1.20 on a compatibility context, or GLSL 1.50 on a 3.2 core one (default)")
+      ->check(CLI::IsMember({"gl2", "gl3"}).description(""))
+      ->type_name("gl2|gl3");
 }
 
 // Replays one generated event (a drag is several script events, replayed together so that the
@@ -339,7 +333,7 @@ int soak(const Settings& settings) {
     std::ostringstream out;  // what the App prints; emptied after every event
     App app(options, out);
     app.initGL();
-    EventMaker maker(settings.seed, figures);
+    EventMaker maker(static_cast<unsigned long long>(settings.seed), figures);
     const std::string startingPose = stateToJson(app);
     const long warmUp = std::max(1L, settings.events / 5);
     checkApp(app, figures);
@@ -393,12 +387,8 @@ int soak(const Settings& settings) {
 
 int main(int argc, char** argv) {
   Settings settings;
-  try {
-    settings = parseSettings(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "asst4-soak: " << e.what()
-              << "\nusage: asst4-soak [--events N] [--seed S] [--frame-every N] [--home-every N] [--shaders gl2|gl3]\n";
-    return 2;
-  }
+  CLI::App cli{"asst4-soak: random events through the headless runner, with the scene's invariants checked"};
+  addSettings(cli, settings);
+  if (const int status = parseCommandLine(cli, argc, argv, "asst4-soak"); status >= 0) return status;
   return soak(settings);
 }
