@@ -1,29 +1,23 @@
 // Shader loading and uniform helpers (see glsupport.h).
 #include "glsupport.h"
 
-#include "scenegraph.h"
+#include "files/image.h"
 
 #include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <vector>
 
 const char* shaderSuffix(ShaderVariant v) { return v == ShaderVariant::Gl2 ? "gl2" : "gl3"; }
 
-std::string readTextFile(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))  // would open, then read as an empty file
-    throw ShaderError("cannot read shader file '" + path + "': it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ShaderError("cannot read shader file '" + path + "' (use --shader-dir to point at the shaders folder)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ShaderError("error while reading shader file '" + path + "'");
-  return text.str();
+std::string readShaderFile(const std::string& path) {
+  try {
+    return readWholeFile(path, "shader file");
+  } catch (const std::runtime_error& e) {
+    throw ShaderError(std::string(e.what()) + " (use --shader-dir to point at the shaders folder)");
+  }
 }
 
 namespace {
@@ -40,7 +34,7 @@ std::string infoLog(GLuint object, bool isProgram) {
 }
 
 GLuint compileShader(GLenum type, const std::string& path) {
-  const std::string source = readTextFile(path);
+  const std::string source = readShaderFile(path);
   const GLuint shader = glCreateShader(type);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
@@ -128,6 +122,57 @@ void sendModelViewNormalMatrix(const ShaderState& ss, const Matrix4& mvm, const 
 
 void sendColor(const ShaderState& ss, const Cvec3& color) {
   glUniform3f(ss.h_uColor, static_cast<float>(color[0]), static_cast<float>(color[1]), static_cast<float>(color[2]));
+}
+
+namespace {
+
+// glGetError can hold several flags; drain them all. Bounded, so that a broken context that reports
+// errors forever cannot hang us.
+void drainGlErrors() {
+  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {
+  }
+}
+
+// glewGetErrorString has no text for the GLX codes ("Unknown error"), so name them.
+std::string glewStatusText(GLenum status) {
+  switch (status) {
+    case GLEW_OK: return "GLEW_OK";
+    case GLEW_ERROR_NO_GL_VERSION: return "GLEW_ERROR_NO_GL_VERSION (glGetString(GL_VERSION) gave nothing)";
+    case GLEW_ERROR_GL_VERSION_10_ONLY: return "GLEW_ERROR_GL_VERSION_10_ONLY (OpenGL 1.1 or later needed)";
+    case GLEW_ERROR_GLX_VERSION_11_ONLY: return "GLEW_ERROR_GLX_VERSION_11_ONLY";
+    case GLEW_ERROR_NO_GLX_DISPLAY: return "GLEW_ERROR_NO_GLX_DISPLAY";
+    default:
+      return "GLEW error " + std::to_string(status) + " (" +
+             reinterpret_cast<const char*>(glewGetErrorString(status)) + ")";
+  }
+}
+
+std::string glVersionString() {
+  const GLubyte* s = glGetString(GL_VERSION);
+  return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("(none)");
+}
+
+}  // namespace
+
+GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
+  const bool core = variant == ShaderVariant::Gl3;
+  glewExperimental = GL_TRUE;
+  const GLenum status = glewInit();
+  drainGlErrors();
+  const bool glxOnly = status == GLEW_ERROR_NO_GLX_DISPLAY || status == GLEW_ERROR_GLX_VERSION_11_ONLY;
+  const bool versionLoaded = core ? GLEW_VERSION_3_2 : GLEW_VERSION_2_1;
+  if (!versionLoaded || (status != GLEW_OK && !glxOnly)) {
+    throw GlSetupError(std::string("OpenGL ") + (core ? "3.2 core profile" : "2.1") + " is needed, the context gives '" +
+                       glVersionString() + "' (glewInit: " + glewStatusText(status) + ")");
+  }
+  if (!GLEW_VERSION_3_0) return 0;
+  if (!glGenVertexArrays || !glBindVertexArray)
+    throw GlSetupError("OpenGL " + glVersionString() + " but GLEW did not load glGenVertexArrays/glBindVertexArray");
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  if (vao == 0 || glGetError() != GL_NO_ERROR) throw GlSetupError("creating and binding the vertex array object failed");
+  return vao;
 }
 
 void keepFreedMemoryForMesa() { mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024); }
