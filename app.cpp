@@ -76,7 +76,30 @@ std::string App::title() const {
                   manipulatedNode()->getName();
   if (!pickedNode() && eyeNode() == scene_.sky) t += worldSky_ ? " (world-sky)" : " (sky-sky)";
   if (pickingMode_) t += " | picking: click a part";
+  if (idView_ != IdView::Off) t += " | ID view: " + underCursorText();
   return t;
+}
+
+std::string App::underCursorText() const {
+  if (!cursorKnown_) return "move the mouse over the frame";
+  const Cvec2 p = toFramebuffer(cursorX_, cursorY_);
+  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_)
+    return "the mouse is outside the window";
+  const long id = underCursor_.id;
+  if (id == 0) return "ID 0: nothing (background or ground)";
+  // The colour the pass writes: channel levels k of 2^bits - 1 (on 8 bits, the bytes read back).
+  const Cvec3 c = Picker::idToColor(id, idBits_);
+  const int bits[3] = {idBits_.r, idBits_.g, idBits_.b};
+  std::string levels, maxima;
+  for (int i = 0; i < 3; ++i) {
+    const long top = (1L << bits[i]) - 1;
+    levels += (i ? ", " : "") + std::to_string(std::lround(c[i] * static_cast<double>(top)));
+    maxima += (i ? ", " : "") + std::to_string(top);
+  }
+  const bool sameBits = bits[0] == bits[1] && bits[1] == bits[2];
+  return "ID " + std::to_string(id) + " = RGB (" + levels + ")/" +
+         (sameBits ? std::to_string((1L << bits[0]) - 1) : "(" + maxima + ")") + " -> " +
+         (underCursor_.node ? underCursor_.node->getName() : std::string("no node"));
 }
 
 std::string App::helpText() {
@@ -89,6 +112,10 @@ std::string App::helpText() {
          "  m      with the sky camera as eye and nothing picked: world-sky (orbit) / sky-sky (ego)\n"
          "  p      picking: the next left click picks a part (background or ground: the eye)\n"
          "  a      show / hide the arcball\n"
+         "  c      ID view: the picker's ID frame (raw, then brightened, then off); the title names the ID\n"
+         "         and the part under the mouse\n"
+         "  t      axis triads, x red, y green, z blue: C(l) of the part that moves (thick), its parent's C(s)\n"
+         "         (thin), A = (C(l))_T (C(e))_R (long, dashed), the eye's C(e) (lower-left corner)\n"
          "Mouse (moves the picked part, or the eye when nothing is picked):\n"
          "  left drag                           rotate (arcball about the part's joint)\n"
          "  right drag                          translate in the eye's x/y\n"
@@ -105,6 +132,21 @@ App::Frame App::manipulationFrame() const {
 }
 
 bool App::arcballInUse() const { return manipulationFrame() != Frame::Ego; }
+
+App::ManipulationFrames App::manipulationFrames() const {
+  const Frame frame = manipulationFrame();
+  const SgPath& path = frame == Frame::Object ? pickedPath_ : eyePath_;
+  const RigTForm eye = eyeRbt();
+  ManipulationFrames f;
+  f.l = accumRbt(path);
+  f.s = accumRbt(path, 1);
+  switch (frame) {
+    case Frame::Object: f.a = transFact(f.l) * linFact(eye); break;  // A = (C(l))_T (C(e))_R
+    case Frame::WorldSky: f.a = linFact(eye); break;                // the world's origin, the eye's axes
+    case Frame::Ego: f.a = eye; break;
+  }
+  return f;
+}
 
 Cvec3 App::arcballCenterWorld() const {
   return manipulationFrame() == Frame::Object ? accumRbt(pickedPath_).getTranslation() : Cvec3();
@@ -142,9 +184,50 @@ void App::display() {
   glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
                static_cast<float>(kClearColor[2]), 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (idView_ != IdView::Off && pickSS_) {
+    drawIdView();  // the ID frame replaces the scene
+    return;
+  }
   const ShaderState& ss = activeShader_ == 0 ? *diffuseSS_ : *solidSS_;
   drawScene(ss);
   if (showArcball_ && arcballInUse()) drawArcball(ss);
+  if (showTriads_) drawTriads();
+}
+
+// The ID pass over the whole frame, through the picker's own code (drawIdFrame): what a click at
+// any pixel reads. Brightened reads it back, decodes each pixel and shows its ID's bright colour.
+void App::drawIdView() {
+  usePickShader();
+  const bool brighten = idView_ == IdView::Brightened && canShowBrightenedIds();
+  std::vector<long> ids;
+  drawIdFrame(*scene_.world, viewRbt(), *pickSS_, [&](const Picker& picker) {
+    if (brighten) ids = readIdFrame(picker, framebufferWidth_, framebufferHeight_);
+  });
+  if (brighten) showBrightenedIds(ids, framebufferWidth_, framebufferHeight_);
+}
+
+// Over the scene (depth cleared: joints sit inside the parts they move), outlines first. C(e)'s
+// origin is the viewpoint, where nothing can be seen: its axes are drawn at a point one unit in
+// front of the eye, in the lower-left corner. Frames at or behind the near plane are not drawn.
+void App::drawTriads() {
+  const ShaderState& ss = *solidSS_;
+  glUseProgram(ss.program);
+  sendProjectionMatrix(ss, projection());
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const ManipulationFrames f = manipulationFrames();
+  const RigTForm invEye = viewRbt();
+  const double cornerPixel = getScreenToEyeScale(-1.0, fovY(), framebufferHeight_);
+  const Cvec3 corner((kEyeTriadInset - (framebufferWidth_ - 1) / 2.0) * cornerPixel,
+                     (kEyeTriadInset - (framebufferHeight_ - 1) / 2.0) * cornerPixel, -1.0);
+  const std::pair<RigTForm, const TriadLook*> triads[] = {
+      {invEye * f.s, &kParentTriad}, {invEye * f.l, &kPartTriad}, {invEye * f.a, &kAuxiliaryTriad},
+      {RigTForm(corner), &kEyeTriad}};
+  for (const bool outline : {true, false})
+    for (const auto& [frameInEye, look] : triads) {
+      const double z = frameInEye.getTranslation()[2];
+      if (z >= kNear) continue;
+      drawTriad(ss, *scene_.cube, frameInEye, getScreenToEyeScale(z, fovY(), framebufferHeight_), *look, outline);
+    }
 }
 
 std::string App::saveScreenshot(const std::string& path) {
@@ -167,12 +250,43 @@ PickResult App::pick(PickMethod method, int x, int y) {
   if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};
   if (method == PickMethod::Ray || !pickSS_)
     return pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
-  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
-  glUseProgram(pickSS_->program);
-  sendProjectionMatrix(*pickSS_, projection());
+  usePickShader();
   PickOptions options;
   options.cullToRay = true;  // same answer (tests/test_pick_cull.cpp), a fraction of the vertex work
   return pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_, options);
+}
+
+void App::usePickShader() {
+  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+  glUseProgram(pickSS_->program);
+  sendProjectionMatrix(*pickSS_, projection());
+}
+
+void App::setCursor(int x, int y) {
+  cursorKnown_ = true;
+  cursorX_ = x;
+  cursorY_ = y;
+}
+
+void App::updateUnderCursor() {
+  underCursor_ = {};
+  if (idView_ == IdView::Off || !pickSS_ || !cursorKnown_) return;
+  idBits_ = queryColorBits();
+  underCursor_ = pick(PickMethod::IdPass, cursorX_, cursorY_);  // exactly what a click there picks
+}
+
+void App::cycleIdView() {
+  if (idView_ == IdView::Off) {
+    idView_ = IdView::Raw;
+    out_ << "ID view: raw, the colours the picker reads (small IDs are dark reds, nearly black); c again "
+            "brightens them\n";
+  } else if (idView_ == IdView::Raw && canShowBrightenedIds()) {
+    idView_ = IdView::Brightened;
+    out_ << "ID view: brightened, each ID in a colour of its own (the title keeps the raw colour)\n";
+  } else {
+    idView_ = IdView::Off;
+    out_ << "ID view: off\n";
+  }
 }
 
 PickResult App::pickAt(int x, int y) {
@@ -198,6 +312,7 @@ void App::reshape(int windowWidth, int windowHeight, int framebufferWidth, int f
   windowHeight_ = std::max(0, windowHeight);
   framebufferWidth_ = framebufferWidth < 0 ? windowWidth_ : framebufferWidth;
   framebufferHeight_ = framebufferHeight < 0 ? windowHeight_ : framebufferHeight;
+  updateUnderCursor();
 }
 
 Cvec2 App::toFramebuffer(int x, int y) const {
@@ -248,12 +363,20 @@ KeyAction App::keyboard(unsigned char key) {
       showArcball_ = !showArcball_;
       out_ << "arcball: " << (showArcball_ ? "shown" : "hidden") << '\n';
       break;
+    case 'c':
+      cycleIdView();
+      break;
+    case 't':
+      showTriads_ = !showTriads_;
+      out_ << "triads: " << (showTriads_ ? "shown (h tells which is which)" : "hidden") << '\n';
+      break;
     case ' ':
       spaceDown_ = true;
       break;
     default:
       break;
   }
+  updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
   out_.flush();
   return KeyAction::None;
 }
@@ -301,6 +424,8 @@ void App::mouse(MouseButton button, bool pressed, int x, int y) {
   }
   if (!leftDown_ && !middleDown_ && !rightDown_) dragIgnored_ = false;
   lastMouse_ = p;
+  setCursor(x, y);
+  updateUnderCursor();
 }
 
 void App::motion(int x, int y) {
@@ -308,6 +433,13 @@ void App::motion(int x, int y) {
   if (windowWidth_ < 1 || windowHeight_ < 1 || framebufferWidth_ < 1 || framebufferHeight_ < 1) return;
   if ((leftDown_ || middleDown_ || rightDown_) && !dragIgnored_) applyMotion(lastMouse_, p);
   lastMouse_ = p;
+  setCursor(x, y);
+  updateUnderCursor();
+}
+
+void App::passiveMotion(int x, int y) {
+  setCursor(x, y);
+  updateUnderCursor();
 }
 
 void App::applyMotion(const Cvec2& from, const Cvec2& to) {
@@ -343,29 +475,12 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
     return;
   }
 
-  switch (frame) {
-    case Frame::Object: {
-      // A = (C(l))_T (C(e))_R: the node's origin, the eye's axes; A_s = inv(C(s)) A relates it to
-      // the parent s, whose frame the node's RBT L is written in: L <- A_s M inv(A_s) L.
-      const auto node = pickedNode();
-      const RigTForm a = transFact(accumRbt(pickedPath_)) * linFact(eye);
-      const RigTForm aS = inv(accumRbt(pickedPath_, 1)) * a;
-      node->setRbt(doMtoOwrtA(m, node->getRbt(), aS));
-      break;
-    }
-    case Frame::WorldSky: {
-      // Orbit about the world origin with the eye's axes; inverted so the scene follows the mouse.
-      const RigTForm a = linFact(eye);
-      const RigTForm aS = inv(accumRbt(eyePath_, 1)) * a;
-      eyeNode()->setRbt(doMtoOwrtA(inv(m), eyeNode()->getRbt(), aS));
-      break;
-    }
-    case Frame::Ego: {
-      // Move in the eye's own frame; rotation inverted: dragging right turns the head right.
-      if (rotate) m = inv(m);
-      const RigTForm aS = inv(accumRbt(eyePath_, 1)) * eye;
-      eyeNode()->setRbt(doMtoOwrtA(m, eyeNode()->getRbt(), aS));
-      break;
-    }
-  }
+  // Task 3: M is applied about the auxiliary frame A, expressed in the parent's frame s, to the RBT
+  // L that the node stores relative to s: A_s = inv(C(s)) A, L <- A_s M inv(A_s) L. The world-sky
+  // orbit is inverted so that the scene follows the mouse, an ego rotation so that dragging right
+  // turns the head right.
+  if (frame == Frame::WorldSky || (frame == Frame::Ego && rotate)) m = inv(m);
+  const ManipulationFrames f = manipulationFrames();
+  const auto node = manipulatedNode();
+  node->setRbt(doMtoOwrtA(m, node->getRbt(), inv(f.s) * f.a));
 }

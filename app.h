@@ -12,6 +12,7 @@
 #include "glsupport.h"
 #include "picker.h"
 #include "scene.h"
+#include "views.h"
 
 enum class MouseButton { Left, Middle, Right };
 enum class PickMethod { IdPass, Ray };
@@ -45,7 +46,8 @@ public:
   KeyAction keyboard(unsigned char key);
   void keyboardUp(unsigned char key);
   void mouse(MouseButton button, bool pressed, int x, int y);
-  void motion(int x, int y);
+  void motion(int x, int y);          // with a button down
+  void passiveMotion(int x, int y);   // with no button down: only the ID view's title follows it
   void display();  // draws the normal frame into the current (back) buffer; the caller swaps
 
   // ---- actions also reachable from scripts and tests ----
@@ -58,7 +60,7 @@ public:
   void setEye(const std::string& name);          // precondition: canBeEye(name)
 
   // ---- state ----
-  std::string title() const;
+  std::string title() const;  // with the ID view on, it names the ID and the part under the cursor
   const Scene& scene() const { return scene_; }
   const std::shared_ptr<SgRbtNode>& eyeNode() const { return eyes_[eyeIndex_]; }
   const SgPath& eyePath() const { return eyePath_; }
@@ -77,6 +79,16 @@ public:
   bool worldSkyMode() const { return worldSky_; }
   bool solidShading() const { return activeShader_ == 1; }
   bool arcballVisible() const { return showArcball_; }
+  IdView idView() const { return idView_; }                  // c
+  bool triadsVisible() const { return showTriads_; }         // t
+  const PickResult& underCursor() const { return underCursor_; }  // ID view: the pick at the cursor
+  // Task 3's frames for the next drag: l the manipulated node, s its parent, A the auxiliary frame
+  // its motion is applied about (with nothing picked: l is the eye, and A the world-sky orbit's
+  // linFact(C(e)) or the ego motion's C(e)).
+  struct ManipulationFrames {
+    RigTForm l, s, a;
+  };
+  ManipulationFrames manipulationFrames() const;
   const AppOptions& options() const { return options_; }
   static std::string helpText();
 
@@ -88,6 +100,13 @@ private:
   Cvec2 toFramebuffer(int x, int y) const;  // window (top-left origin) -> framebuffer, GL origin
   void drawScene(const ShaderState& ss);
   void drawArcball(const ShaderState& ss);
+  void usePickShader();  // the ID pass's program, projection and viewport
+  void drawIdView();
+  void drawTriads();
+  void cycleIdView();
+  void updateUnderCursor();  // the ID view's pick at the last cursor position
+  void setCursor(int x, int y);
+  std::string underCursorText() const;
   void applyMotion(const Cvec2& from, const Cvec2& to);
   void setPicked(const PickResult& result);
 
@@ -105,6 +124,12 @@ private:
   bool leftDown_ = false, middleDown_ = false, rightDown_ = false;
   bool dragIgnored_ = false;  // the press that picked: its drag manipulates nothing
   Cvec2 lastMouse_;           // framebuffer coordinates of the last press / motion
+  IdView idView_ = IdView::Off;
+  bool showTriads_ = false;
+  bool cursorKnown_ = false;  // a mouse event has told where the cursor is: (cursorX_, cursorY_)
+  int cursorX_ = 0, cursorY_ = 0;
+  PickResult underCursor_;
+  ColorBits idBits_;  // of the framebuffer underCursor_ was read from
 
   std::unique_ptr<ShaderState> diffuseSS_, solidSS_, pickSS_;
 };

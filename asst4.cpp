@@ -82,8 +82,23 @@ void mouse(int button, int state, int x, int y) {
 
 void motion(int x, int y) {
   if (!g_app) return;
-  g_app->motion(x, y);
+  try {
+    g_app->motion(x, y);
+  } catch (const std::exception& e) {  // e.g. the ID view's pick on a framebuffer with too few IDs
+    std::cerr << "error: " << e.what() << '\n';
+  }
   refresh();
+}
+
+// No button down: nothing moves and the frame stays; only the ID view's title follows the mouse.
+void passiveMotion(int x, int y) {
+  if (!g_app) return;
+  try {
+    g_app->passiveMotion(x, y);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+  }
+  glutSetWindowTitle(g_app->title().c_str());
 }
 
 void keyboard(unsigned char key, int, int) {
@@ -163,6 +178,7 @@ void registerCallbacks() {
   glutReshapeFunc(reshape);
   glutMouseFunc(mouse);
   glutMotionFunc(motion);
+  glutPassiveMotionFunc(passiveMotion);
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
   glutCloseFunc(shutDown);

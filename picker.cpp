@@ -167,9 +167,11 @@ PickResult Picker::getRbtNodeAtXY(int x, int y) const {
   unsigned char pixel[4] = {0, 0, 0, 0};
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
   glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
-  SgPath path = pathOf(colorToId(pixel, bits_));
-  if (path.empty()) return {};
+  const long id = colorToId(pixel, bits_);
+  SgPath path = pathOf(id);
   PickResult result;
+  result.id = path.empty() ? 0 : id;
+  if (path.empty()) return result;
   result.node = std::dynamic_pointer_cast<SgRbtNode>(path.back());
   if (result.node) result.path = std::move(path);  // a shape under the root itself activates nothing
   return result;
@@ -254,25 +256,44 @@ PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
 
 }  // namespace
 
-PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
-                          int y, int framebufferWidth, int framebufferHeight, const PickOptions& options) {
-  if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
+namespace {
+
+// The ID pass shared by picking and the ID view. pixel: the one framebuffer pixel the pass is for
+// (origin bottom-left), or null for the whole viewport (then options are ignored).
+void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, const int* pixel,
+               const PickOptions& options, const std::function<void(const Picker&)>& readBack) {
   const ColorBits bits = queryColorBits();
   PickStateGuard guard;
   guard.prepare();
-  if (options.scissor) {
+  if (pixel && options.scissor) {
     glEnable(GL_SCISSOR_TEST);  // glClear and the draws below touch only the clicked pixel
-    glScissor(x, y, 1, 1);
+    glScissor(pixel[0], pixel[1], 1, 1);
   } else {
     glDisable(GL_SCISSOR_TEST);
   }
   glClearColor(0, 0, 0, 0);  // ID 0: nothing
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   Picker picker(invEyeRbt, pickSS, bits);
-  if (options.cullToRay && pickSS.h_uProjMatrix >= 0) picker.setCullRay(pixelRay(pickSS, x, y));
+  if (pixel && options.cullToRay && pickSS.h_uProjMatrix >= 0) picker.setCullRay(pixelRay(pickSS, pixel[0], pixel[1]));
   root.accept(picker);
-  glFlush();  // no swap: the ID image is never shown
-  return picker.getRbtNodeAtXY(x, y);
+  glFlush();  // no swap: the ID image is never shown by the pass itself
+  readBack(picker);
+}
+
+}  // namespace
+
+PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
+                          int y, int framebufferWidth, int framebufferHeight, const PickOptions& options) {
+  if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
+  const int pixel[2] = {x, y};
+  PickResult result;
+  runIdPass(root, invEyeRbt, pickSS, pixel, options, [&](const Picker& picker) { result = picker.getRbtNodeAtXY(x, y); });
+  return result;
+}
+
+void drawIdFrame(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS,
+                 const std::function<void(const Picker&)>& readBack) {
+  runIdPass(root, invEyeRbt, pickSS, nullptr, PickOptions(), readBack);
 }
 
 namespace {
@@ -317,9 +338,12 @@ PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTF
   double best = std::numeric_limits<double>::infinity();
   const SgPath* bestPath = nullptr;
   bool bestPickable = false;
+  long id = 0, bestId = 0;  // numbered as the Picker numbers them: pickable shapes in traversal order
   const auto visits = listPaths(root);
   for (const auto& visit : visits) {
+    if (!visit.shape) continue;
     const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
+    if (!shape || shape->isPickable()) ++id;
     if (!shape) continue;
     const Matrix4 toEye = rigTFormToMatrix(invEye * accumRbt(visit.path)) * shape->getAffineMatrix();
     const Mesh& mesh = shape->getGeometry()->mesh();
@@ -333,11 +357,13 @@ PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTF
         best = t;
         bestPath = &visit.path;
         bestPickable = shape->isPickable();
+        bestId = bestPickable ? id : 0;
       }
     }
   }
   if (!bestPath || !bestPickable) return {};
   PickResult result;
+  result.id = bestId;
   result.node = std::dynamic_pointer_cast<SgRbtNode>(bestPath->back());
   if (result.node) result.path = *bestPath;
   return result;

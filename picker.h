@@ -5,6 +5,7 @@
 // the same answer (the tests' oracle, and `--pick ray` for users without pixel read-back).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -20,6 +21,7 @@ using MyShapeNode = SgGeometryShapeNode<Geometry>;
 struct PickResult {
   std::shared_ptr<SgRbtNode> node;
   SgPath path;  // root .. node
+  long id = 0;   // the ID at the pixel: 1, 2, ... in draw order; 0 for the background and the ground
   explicit operator bool() const { return node != nullptr; }
 };
 
@@ -53,6 +55,7 @@ public:
   PickResult getRbtNodeAtXY(int x, int y) const;
 
   int numIds() const { return idCounter_; }
+  ColorBits colorBits() const { return bits_; }  // how IDs are written as colours
 
   // From now on, shapes whose bounding sphere stays farther than the footprint from the ray are
   // not drawn: they cannot reach the pixel. They still get their IDs, so the numbering (and so the
@@ -109,7 +112,15 @@ struct PickOptions {
 PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
                           int y, int framebufferWidth, int framebufferHeight, const PickOptions& options = {});
 
+// The same pass over the whole viewport, for showing the ID frame on screen (App's ID view): the
+// same state, shader and IDs, no scissor and no culling. readBack(picker) runs once the IDs are
+// drawn, while the pass's state still holds (e.g. to read the frame back); then the GL state is
+// restored. With pickSS in use and its projection sent; never swaps buffers.
+void drawIdFrame(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS,
+                 const std::function<void(const Picker&)>& readBack);
+
 // The ray from the eye through the centre of framebuffer pixel (x, y), intersected with every
-// shape's front-facing triangles in world space; the nearest hit wins. Same answer type.
+// shape's front-facing triangles in world space; the nearest hit wins. Same answer type; the ID is
+// counted as the Picker numbers shapes (pickable shapes in traversal order, from 1).
 PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
                        const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight);

@@ -20,7 +20,8 @@ MouseButton toMouseButton(ScriptButton b) {
   return MouseButton::Left;
 }
 
-// Which buttons are down, so that `move` is delivered only during a drag, as glutMotionFunc is.
+// Which buttons are down: `move` is a drag's motion (glutMotionFunc) while one is, and a passive
+// motion (glutPassiveMotionFunc) while none is.
 class ButtonState {
 public:
   void set(ScriptButton b, bool pressed) { down_[static_cast<int>(b)] = pressed; }
@@ -70,6 +71,7 @@ bool replay(App& app, OffscreenContext& context, const ScriptEvent& e, ButtonSta
       return true;
     case ScriptEventType::Move:
       if (buttons.any()) app.motion(e.x, e.y);
+      else app.passiveMotion(e.x, e.y);
       return true;
     case ScriptEventType::Resize:
       context.resize(e.width, e.height);

@@ -11,7 +11,7 @@
 //   keydown K / keyup K                press / release only (e.g. keydown space ... keyup space)
 //   click BUTTON X Y                   press and release at (X, Y)
 //   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
-//   down BUTTON X Y / move X Y / up BUTTON X Y
+//   down BUTTON X Y / move X Y / up BUTTON X Y   (move with no button down: a passive motion)
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
 //   screenshot FILE                    the current frame as PNG (FILE: one word, no spaces)
 //   state FILE                         the scene's state as JSON

@@ -1,11 +1,11 @@
-// Soak test: a long run of random events (keys, picks at random pixels, drags with every button
-// combination, resizes down to 1x1 and 0x0, screenshots, state files) replayed through the
-// headless runner (replay.h) on one App and one OSMesa context, with the scene's invariants checked
-// after every event: everything finite, every rotation unit, every accumulated frame orthonormal,
-// and memory flat after a warm-up. Frames are drawn every --frame-every events (picks always use
-// the real ID pass). Usage: asst4-soak [--events N] [--seed S] [--frame-every N] [--home-every N]
-// [--shaders gl2|gl3] (or ASST4_SOAK_EVENTS / ASST4_SOAK_SEED), parsed with CLI11; exit 0 clean,
-// 1 a broken invariant, 2 bad usage.
+// Soak test: a long run of random events (keys, the teaching views, picks at random pixels, passive
+// mouse motion, drags with every button combination, resizes down to 1x1 and 0x0, screenshots,
+// state files) replayed through the headless runner (replay.h) on one App and one OSMesa context,
+// with the scene's invariants checked after every event: everything finite, every rotation unit,
+// every accumulated frame orthonormal, and memory flat after a warm-up. Frames are drawn every
+// --frame-every events (picks always use the real ID pass). Usage: asst4-soak [--events N]
+// [--seed S] [--frame-every N] [--home-every N] [--shaders gl2|gl3] (or ASST4_SOAK_EVENTS /
+// ASST4_SOAK_SEED), parsed with CLI11; exit 0 clean, 1 a broken invariant, 2 bad usage.
 #include <GL/glew.h>
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -121,7 +121,7 @@ private:
   void key(std::vector<ScriptEvent>& out) {
     // The window's keys (Esc would quit, so it is not among them), space held and released,
     // and keys the window ignores.
-    static const char kKeys[] = {'p', 'v', 'm', 'f', 'a', 'h', 's', ' ', 'x', 'q', '1'};
+    static const char kKeys[] = {'p', 'v', 'm', 'f', 'a', 'h', 's', 'c', 't', ' ', 'x', 'q', '1'};
     const char k = kKeys[uniform(0, sizeof kKeys - 1)];
     if (k == 's' && !chance(0.05)) return key(out);  // screenshots are slow: fewer of them
     if (k == ' ') {
@@ -131,6 +131,11 @@ private:
     }
     if (k == 's') ++figures_.screenshots;
     ++figures_.keys;
+    if (chance(0.3)) {  // the mouse wanders with no button down (the ID view's title follows it)
+      ScriptEvent& move = single(out, ScriptEventType::Move);
+      move.x = coordinate(400);
+      move.y = coordinate(400);
+    }
   }
 
   // p and a left click: at a random pixel, or (half of the time) near where a random part's
