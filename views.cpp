@@ -5,8 +5,6 @@
 
 #include <cmath>
 
-#include "scenegraph.h"
-
 namespace {
 const Cvec3 kOutlineColor(0.08, 0.08, 0.08);
 const double kOutlinePixels = 1.5;  // how far the outline reaches beyond an axis, on every side

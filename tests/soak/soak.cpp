@@ -83,8 +83,10 @@ public:
     std::vector<ScriptEvent> out;
     const int width = app.windowWidth(), height = app.windowHeight();
     const int kind = uniform(0, 99);
-    if (kind < 30) {
+    if (kind < 25) {
       key(out);
+    } else if (kind < 30) {
+      hover(out, width, height);
     } else if (kind < 45) {
       pick(out, app);
     } else if (kind < 90) {
@@ -131,11 +133,13 @@ private:
     }
     if (k == 's') ++figures_.screenshots;
     ++figures_.keys;
-    if (chance(0.3)) {  // the mouse wanders with no button down (the ID view's title follows it)
-      ScriptEvent& move = single(out, ScriptEventType::Move);
-      move.x = coordinate(400);
-      move.y = coordinate(400);
-    }
+  }
+
+  // The mouse moving with no button down (the ID view's title follows it).
+  void hover(std::vector<ScriptEvent>& out, int width, int height) {
+    ScriptEvent& move = single(out, ScriptEventType::Move);
+    move.x = coordinate(width);
+    move.y = coordinate(height);
   }
 
   // p and a left click: at a random pixel, or (half of the time) near where a random part's
