@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The real GLUT window under Xvfb, driven by real X events (xdotool): p + click picks a part, a
-# click on the sky picks nothing, v switches the eye, s writes a screenshot, Esc quits and
-# --state-out is written. Usage: window_test.sh BUILD_DIR
+# click on the sky picks nothing, the ID view's title follows the mouse, v switches the eye, s
+# writes a screenshot, Esc quits and --state-out is written. Usage: window_test.sh BUILD_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd)
 for tool in Xvfb xdotool; do
@@ -45,6 +45,16 @@ timeout 5 xdotool search --name "manipulating: robot1" >/dev/null || fail "title
 # A right drag moves the picked robot; the state file at exit shows where it went.
 xdotool mousemove --window "$window" 34 173 mousedown 3 mousemove --window "$window" 90 173 \
   mousemove --window "$window" 134 173 mouseup 3
+# The ID view (c): with no button down, the title follows the mouse and names the ID and the part
+# under it. robot2's torso centre (2, 1, 0) is at (477, 173).
+xdo key --window "$window" c
+expect_line "ID view: raw, the colours the picker reads (small IDs are dark reds, nearly black); c again brightens them"
+xdotool mousemove --window "$window" 477 173
+timeout 5 xdotool search --name "ID view: ID [0-9]+ = RGB \([0-9]+, 0, 0\)/255 -> robot2$" >/dev/null ||
+  fail "the ID view's title does not name robot2 under the mouse: $(xdotool getwindowname "$window")"
+xdo key --window "$window" c
+xdo key --window "$window" c
+expect_line "ID view: off"
 xdo key --window "$window" p
 xdotool mousemove --window "$window" 256 8 click 1
 expect_line "picked: none (eye: sky)"
