@@ -18,6 +18,7 @@ asst4_test(test_render test_render.cpp)
 asst4_test(test_pick test_pick.cpp)
 asst4_test(test_pick_cull test_pick_cull.cpp)
 asst4_test(test_views test_views.cpp)  # the teaching views: the ID view and the triads
+target_compile_definitions(test_views PRIVATE ASST4_DOCS="${PROJECT_SOURCE_DIR}/docs")
 asst4_test(test_manipulation test_manipulation.cpp)
 
 # The real window program under Xvfb, driven by X events (xdotool).

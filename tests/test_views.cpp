@@ -1,8 +1,9 @@
 // The teaching views (keys c and t): the ID view shows the IDs the picker reads at every pixel
 // (checked against the ray-cast oracle), raw and brightened, and changes no pick; the title names
-// the ID and the part under the cursor, also from a script's passive `move`; triads of C(l), C(s),
-// A and C(e) sit at those frames' projected origins with x red, y green, z blue along the
-// projected axes; switching the views off gives the normal frame back exactly.
+// the ID and the part under the cursor, also from a script's passive `move` and as
+// docs/id-view-demo.txt says; triads of C(l), C(s), A and C(e) sit at those frames' projected
+// origins with x red, y green, z blue along the projected axes; switching the views off gives the
+// normal frame back exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <tuple>
 
 #include "headless/replay.h"
+#include "files/image.h"
 #include "headless/script.h"
 #include "picker.h"
 #include "scene.h"
@@ -221,6 +223,23 @@ TEST(IdView, AScriptMoveWithNoButtonDownIsAPassiveMotion) {
   // With a button down, the same event is still a drag's motion: the sky camera orbits.
   runScript(*t.app, *t.context, parseScript("down left " + at + "\nmove 300 200\nup left 300 200\n", "drag.txt"), log);
   EXPECT_FALSE(sameRbts(allRbts(*t.app), pose));
+}
+
+TEST(IdView, TheDocumentedDemoShowsTheTitleItPromises) {
+  const std::string script = readWholeFile(std::string(ASST4_DOCS) + "/id-view-demo.txt");
+  const size_t from = script.find("\"... | "), to = script.find('"', from + 1);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string promised = script.substr(from + 6, to - from - 6);  // "ID view: ID ..."
+  TestApp t;
+  std::ostringstream log;
+  runScript(*t.app, *t.context, parseScript(script, "id-view-demo.txt"), log);
+  EXPECT_EQ(t.app->idView(), IdView::Brightened);
+  const std::string title = t.app->title();
+  ASSERT_GE(title.size(), promised.size());
+  EXPECT_EQ(title.substr(title.size() - promised.size()), promised);
+  const PickResult ray = t.app->pick(PickMethod::Ray, 109, 206);  // where the script moves the mouse
+  EXPECT_NE(promised.find("ID " + std::to_string(ray.id) + " = "), std::string::npos) << promised;
 }
 
 // ---------------------------------------------------------------- triads
