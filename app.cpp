@@ -180,14 +180,14 @@ void App::drawArcball(const ShaderState& ss) {
 
 void App::display() {
   if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !diffuseSS_) return;  // minimised, or no GL yet
+  if (idView_ != IdView::Off && pickSS_) {
+    drawIdView();  // the ID frame instead of the scene; the pass clears and sets the viewport itself
+    return;
+  }
   glViewport(0, 0, framebufferWidth_, framebufferHeight_);
   glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
                static_cast<float>(kClearColor[2]), 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (idView_ != IdView::Off && pickSS_) {
-    drawIdView();  // the ID frame replaces the scene
-    return;
-  }
   const ShaderState& ss = activeShader_ == 0 ? *diffuseSS_ : *solidSS_;
   drawScene(ss);
   if (showArcball_ && arcballInUse()) drawArcball(ss);

@@ -48,7 +48,7 @@ public:
   void mouse(MouseButton button, bool pressed, int x, int y);
   void motion(int x, int y);          // with a button down
   void passiveMotion(int x, int y);   // with no button down: only the ID view's title follows it
-  void display();  // draws the normal frame into the current (back) buffer; the caller swaps
+  void display();  // draws the frame (or the ID view) into the current (back) buffer; the caller swaps
 
   // ---- actions also reachable from scripts and tests ----
   PickResult pickAt(int x, int y);               // as p + left click at window (x, y); outside: ignored

@@ -254,10 +254,6 @@ PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
   return ray;
 }
 
-}  // namespace
-
-namespace {
-
 // The ID pass shared by picking and the ID view. pixel: the one framebuffer pixel the pass is for
 // (origin bottom-left), or null for the whole viewport (then options are ignored).
 void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, const int* pixel,
@@ -287,7 +283,8 @@ PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, cons
   if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
   const int pixel[2] = {x, y};
   PickResult result;
-  runIdPass(root, invEyeRbt, pickSS, pixel, options, [&](const Picker& picker) { result = picker.getRbtNodeAtXY(x, y); });
+  runIdPass(root, invEyeRbt, pickSS, pixel, options,
+            [&](const Picker& picker) { result = picker.getRbtNodeAtXY(x, y); });
   return result;
 }
 

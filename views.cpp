@@ -45,8 +45,9 @@ void showBrightenedIds(const std::vector<long>& ids, int width, int height) {
   std::vector<unsigned char> rgba(ids.size() * 4);
   for (size_t i = 0; i < ids.size(); ++i) {
     const Cvec3 c = brightIdColor(ids[i]);
-    for (int k = 0; k < 3; ++k) rgba[4 * i + static_cast<size_t>(k)] = static_cast<unsigned char>(std::lround(c[k] * 255));
-    rgba[4 * i + 3] = 255;
+    unsigned char* pixel = &rgba[4 * i];
+    for (int k = 0; k < 3; ++k) pixel[k] = static_cast<unsigned char>(std::lround(c[k] * 255));
+    pixel[3] = 255;
   }
   GLint readFramebuffer = 0, texture = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);

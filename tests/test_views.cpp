@@ -33,7 +33,9 @@ long shownId(const Image& img, int x, int y, ColorBits bits) {
 
 bool samePick(const PickResult& a, const PickResult& b) { return a.node == b.node && a.path == b.path && a.id == b.id; }
 
-std::string describe(const PickResult& r) { return (r ? r.node->getName() : "none") + " (ID " + std::to_string(r.id) + ")"; }
+std::string describe(const PickResult& r) {
+  return (r ? r.node->getName() : "none") + " (ID " + std::to_string(r.id) + ")";
+}
 
 std::vector<RigTForm> allRbts(const App& app) {
   std::vector<RigTForm> rbts;
@@ -259,7 +261,8 @@ int countAlong(const Image& img, const std::array<double, 2>& from, const std::a
                const Rgb& color) {
   int count = 0;
   for (int k = lo; k <= hi; ++k) {
-    const int x = static_cast<int>(std::lround(from[0] + dir[0] * k)), y = static_cast<int>(std::lround(from[1] + dir[1] * k));
+    const int x = static_cast<int>(std::lround(from[0] + dir[0] * k));
+    const int y = static_cast<int>(std::lround(from[1] + dir[1] * k));
     if (x >= 0 && y >= 0 && x < img.width && y < img.height && pixelAt(img, x, y) == color) ++count;
   }
   return count;
@@ -307,7 +310,8 @@ TEST_P(TriadTest, PartParentAndAuxiliaryFramesOfAPickedPart) {
   // that no axis of A runs through C(s).
   const auto elbow = t.app->pickedNode();
   elbow->setRbt(RigTForm(elbow->getRbt().getTranslation(), Quat::makeZRotation(-50) * Quat::makeXRotation(40)));
-  const auto shoulder = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(t.app->scene().world, "robot1/right-shoulder"));
+  const auto shoulder =
+      std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(t.app->scene().world, "robot1/right-shoulder"));
   shoulder->setRbt(RigTForm(shoulder->getRbt().getTranslation(), Quat::makeZRotation(35)));
   const Image off = t.frame();
   t.app->keyboard('t');
