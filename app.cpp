@@ -127,7 +127,7 @@ void App::drawArcball(const ShaderState& ss) {
   const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
   if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
   // Sized in world units so that it keeps its screen radius at the centre's depth.
-  const double screenRadius = std::max(1.0, 0.25 * std::min(framebufferWidth_, framebufferHeight_));
+  const double screenRadius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
   const double radius = getScreenToEyeScale(center[2], fovY(), framebufferHeight_) * screenRadius;
   const Matrix4 mvm = Matrix4::makeTranslation(center) * Matrix4::makeScale(Cvec3(radius, radius, radius));
   sendModelViewNormalMatrix(ss, mvm, normalMatrix(mvm));
@@ -332,7 +332,7 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
     } else {
       if (!centerInFront) return;  // an arcball behind the eye turns nothing
       const Cvec2 c = getScreenSpaceCoord(center, projection(), framebufferWidth_, framebufferHeight_);
-      const double radius = std::max(1.0, 0.25 * std::min(framebufferWidth_, framebufferHeight_));
+      const double radius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
       m = RigTForm(arcballRotation(arcballSpherePoint(from, c, radius), arcballSpherePoint(to, c, radius)));
     }
   } else if (translateXY) {

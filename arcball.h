@@ -2,13 +2,13 @@
 // pixel indices with the origin at the bottom-left (GL's), pixel i's centre at i.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "cvec.h"
 #include "matrix4.h"
 #include "quat.h"
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEpsilon = 1e-8;
 
 // Vertical field of view for a window: 60 degrees, widened when the window is taller than wide so
@@ -29,6 +29,11 @@ inline Cvec2 getScreenSpaceCoord(const Cvec3& p, const Matrix4& projection, int 
 // depth, -2 z tan(fovy / 2), over the window's height in pixels.
 inline double getScreenToEyeScale(double z, double fovyDegrees, int height) {
   return -(z * std::tan(fovyDegrees * kPi / 360.0)) * 2.0 / height;
+}
+
+// The arcball's screen radius in pixels: a quarter of the framebuffer's smaller side, at least 1.
+inline double arcballScreenRadius(int framebufferWidth, int framebufferHeight) {
+  return std::max(1.0, 0.25 * std::min(framebufferWidth, framebufferHeight));
 }
 
 // The point of the unit arcball sphere under screen point p, for a ball of screen radius r centred

@@ -8,8 +8,6 @@
 #include "glsupport.h"
 
 namespace {
-const double kPi = 3.14159265358979323846;
-
 Cvec3f toFloat(const Cvec3& v) {
   return Cvec3f(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }

@@ -8,8 +8,9 @@
 
 #include "cvec.h"
 
-namespace math_detail {
 constexpr double kPi = 3.14159265358979323846;
+
+namespace math_detail {
 inline double degToRad(double deg) { return deg * (kPi / 180.0); }
 }  // namespace math_detail
 

@@ -7,6 +7,7 @@
 #include "arcball.h"
 #include "files/image.h"
 #include "headless/offscreen.h"
+#include "support/window_pixel.h"
 
 #include <gtest/gtest.h>
 
@@ -28,10 +29,6 @@ constexpr double kDegPerRad = 180.0 / kPi;
 constexpr int kSize = 512;  // the course's window
 
 // ---------------------------------------------------------------- harness
-
-struct Pixel {  // window coordinates as GLUT reports them: origin top-left
-  int x, y;
-};
 
 AppOptions appOptions(int width, int height) {
   AppOptions options;
@@ -122,30 +119,14 @@ Cvec3 toEye(const App& app, const Cvec3& world) {
   return Cvec3(inv(snapshot(app).world.at(app.eyeNode()->getName())) * Cvec4(world, 1.0));
 }
 
-// GL pixel coordinates (origin bottom-left, pixel i's centre at i) of a world point: clip = P * eye
-// point, NDC = clip / w, and the viewport maps NDC -1..1 onto the pixel edges 0..size, so a pixel
-// coordinate is (NDC + 1) * size / 2 - 1/2.
+// GL pixel coordinates of a world point, seen through the independent scene walk's eye frame.
 Cvec2 toScreen(const App& app, const Cvec3& world) {
-  const Cvec3 e = toEye(app, world);
-  if (e[2] >= 0) throw std::runtime_error("toScreen: the point is behind the eye");
-  const Cvec4 clip = app.projection() * Cvec4(e, 1.0);
-  const double w = app.framebufferWidth(), h = app.framebufferHeight();
-  return Cvec2((clip[0] / clip[3] + 1) * w / 2 - 0.5, (clip[1] / clip[3] + 1) * h / 2 - 0.5);
+  return glPixelOfEyePoint(toEye(app, world), app.projection(), app.framebufferWidth(), app.framebufferHeight());
 }
-
-// Window pixel nearest a GL pixel point, and back (y_gl = height - y - 1).
-Pixel windowPixel(const App& app, const Cvec2& gl) {
-  return {static_cast<int>(std::lround(gl[0])), app.windowHeight() - 1 - static_cast<int>(std::lround(gl[1]))};
-}
-Cvec2 glPoint(const App& app, const Pixel& p) { return Cvec2(p.x, app.windowHeight() - 1 - p.y); }
 
 // Eye-space length of one pixel at eye-space depth z: the frustum's height there over the height.
 double pixelSizeAt(const App& app, double z) {
   return -z * 2.0 * std::tan(app.fovY() * kPi / 360.0) / app.framebufferHeight();
-}
-
-double arcballScreenRadius(const App& app) {
-  return std::max(1.0, 0.25 * std::min(app.framebufferWidth(), app.framebufferHeight()));
 }
 
 // ---------------------------------------------------------------- input
@@ -162,7 +143,7 @@ void clickToPick(App& app, const Pixel& p) {
 
 // p + a click on the projected centre of the shape under `joint`.
 void pickPart(App& app, const std::string& joint) {
-  const Pixel p = windowPixel(app, toScreen(app, shapePoint(app, joint, Cvec3(0, 0, 0))));
+  const Pixel p = nearestWindowPixel(app, toScreen(app, shapePoint(app, joint, Cvec3(0, 0, 0))));
   if (p.x < 0 || p.y < 0 || p.x >= app.windowWidth() || p.y >= app.windowHeight())
     throw std::runtime_error("test set-up: " + joint + " is off screen from " + app.eyeNode()->getName());
   clickToPick(app, p);
@@ -256,7 +237,8 @@ void checkElbowDrag(App& app, const std::string& joint, const Cvec2& pressOffset
   const RigTForm cs = before.world.at(parentName(app, joint));                      // C(s)
   const Quat eyeRotation = before.world.at(app.eyeNode()->getName()).getRotation();  // R_eye
   const Cvec2 center = toScreen(app, cl.getTranslation());
-  const Pixel press = windowPixel(app, center + pressOffset), release = windowPixel(app, center + releaseOffset);
+  const Pixel press = nearestWindowPixel(app, center + pressOffset);
+  const Pixel release = nearestWindowPixel(app, center + releaseOffset);
 
   drag(app, MouseButton::Left, press, release);
   const Snapshot after = snapshot(app);
@@ -265,7 +247,8 @@ void checkElbowDrag(App& app, const std::string& joint, const Cvec2& pressOffset
   EXPECT_LT(distance(after.world.at(joint).getTranslation(), cl.getTranslation()), 1e-9)
       << "the joint's world origin moved: it must turn about its own origin";
 
-  const Quat q = expectedArcball(glPoint(app, press), glPoint(app, release), center, arcballScreenRadius(app));
+  const double radius = arcballScreenRadius(app.framebufferWidth(), app.framebufferHeight());
+  const Quat q = expectedArcball(glPoint(app, press), glPoint(app, release), center, radius);
   ASSERT_GT(rotationAngleDegrees(q), 5.0) << "test set-up: the drag should turn the arcball noticeably";
   const Quat expected = eyeRotation * q * inv(eyeRotation) * cl.getRotation();
   EXPECT_LT(rotationDistance(after.world.at(joint).getRotation(), expected), 1e-9)
@@ -316,7 +299,7 @@ TEST(PickedJoint, PickingSetsTheManipulatedNodeAndTheBackgroundResetsItToTheEye)
   // The click that picks does not also drag: moving before releasing it changes nothing.
   const Snapshot before = snapshot(app);
   app.keyboard('p');
-  const Pixel knee = windowPixel(app, toScreen(app, shapePoint(app, "robot2/right-knee", Cvec3(0, 0, 0))));
+  const Pixel knee = nearestWindowPixel(app, toScreen(app, shapePoint(app, "robot2/right-knee", Cvec3(0, 0, 0))));
   app.mouse(MouseButton::Left, true, knee.x, knee.y);
   app.motion(knee.x + 40, knee.y + 30);
   app.mouse(MouseButton::Left, false, knee.x + 40, knee.y + 30);
@@ -333,7 +316,7 @@ TEST(PickedJoint, PickingSetsTheManipulatedNodeAndTheBackgroundResetsItToTheEye)
 TEST(PickedRobot, RightDragMovesItInTheEyesXYPlaneByTheDraggedScreenDistance) {
   Harness h;
   App& app = h.app;
-  const Pixel torso = windowPixel(app, toScreen(app, originOf(app, "robot1")));
+  const Pixel torso = nearestWindowPixel(app, toScreen(app, originOf(app, "robot1")));
   clickToPick(app, torso);
   ASSERT_TRUE(app.pickedNode());
   ASSERT_EQ(app.manipulatedNode()->getName(), "robot1");
@@ -358,7 +341,7 @@ TEST(PickedRobot, RightDragMovesItInTheEyesXYPlaneByTheDraggedScreenDistance) {
 TEST(PickedRobot, MiddleLeftRightAndSpaceLeftDragsMoveItAlongTheEyesZ) {
   Harness h;
   App& app = h.app;
-  clickToPick(app, windowPixel(app, toScreen(app, originOf(app, "robot2"))));
+  clickToPick(app, nearestWindowPixel(app, toScreen(app, originOf(app, "robot2"))));
   ASSERT_EQ(app.manipulatedNode()->getName(), "robot2");
   for (int variant = 0; variant < 3; ++variant) {
     SCOPED_TRACE(variant == 0 ? "middle" : variant == 1 ? "left+right" : "space+left");
@@ -412,7 +395,7 @@ void checkScreenSpaceMotion(const EyeCase& eyeCase, Cvec2& rightDragMotion) {
   {
     const Snapshot before = snapshot(app);
     const Cvec2 start = toScreen(app, originOf(app, eyeCase.part));
-    const Pixel from = windowPixel(app, start + Cvec2(5, -8));
+    const Pixel from = nearestWindowPixel(app, start + Cvec2(5, -8));
     drag(app, MouseButton::Right, from, {from.x + 30, from.y - 20}, 3);
     expectOnlyChanged(before, snapshot(app), eyeCase.part);
     rightDragMotion = toScreen(app, originOf(app, eyeCase.part)) - start;
@@ -427,8 +410,8 @@ void checkScreenSpaceMotion(const EyeCase& eyeCase, Cvec2& rightDragMotion) {
     const Cvec2 tip = toScreen(app, shapePoint(app, eyeCase.part, tipLocal));
     const Cvec2 radial = (tip - center) * (1.0 / distance(tip, center));
     const Cvec2 along(-radial[1], radial[0]);
-    const Pixel from = windowPixel(app, tip);
-    const Pixel to = windowPixel(app, tip + along * 16.0);
+    const Pixel from = nearestWindowPixel(app, tip);
+    const Pixel to = nearestWindowPixel(app, tip + along * 16.0);
     const Cvec2 dragged = glPoint(app, to) - glPoint(app, from);
     drag(app, MouseButton::Left, from, to, 4);
     expectOnlyChanged(before, snapshot(app), eyeCase.part);
@@ -489,9 +472,10 @@ TEST(SkyCamera, WorldSkyOrbitKeepsItsDistanceToTheOriginAndTheSceneFollowsTheMou
   {
     const Cvec2 center = toScreen(app, Cvec3());
     const Cvec2 robot = toScreen(app, originOf(app, "robot1"));
-    ASSERT_GT(distance(robot, center), arcballScreenRadius(app));
+    ASSERT_GT(distance(robot, center), arcballScreenRadius(app.framebufferWidth(), app.framebufferHeight()));
     const Cvec2 radial = (robot - center) * (1.0 / distance(robot, center));
-    const Pixel from = windowPixel(app, robot), to = windowPixel(app, robot + Cvec2(-radial[1], radial[0]) * 20.0);
+    const Pixel from = nearestWindowPixel(app, robot);
+    const Pixel to = nearestWindowPixel(app, robot + Cvec2(-radial[1], radial[0]) * 20.0);
     const Cvec2 dragged = glPoint(app, to) - glPoint(app, from);
     drag(app, MouseButton::Left, from, to, 4);
     const Cvec2 moved = toScreen(app, originOf(app, "robot1")) - robot;
@@ -501,8 +485,8 @@ TEST(SkyCamera, WorldSkyOrbitKeepsItsDistanceToTheOriginAndTheSceneFollowsTheMou
 
   const Snapshot before = snapshot(app);
   const Cvec2 originOnScreen = toScreen(app, Cvec3());
-  drag(app, MouseButton::Left, windowPixel(app, originOnScreen + Cvec2(20, 10)),
-       windowPixel(app, originOnScreen + Cvec2(-40, 60)), 6);
+  drag(app, MouseButton::Left, nearestWindowPixel(app, originOnScreen + Cvec2(20, 10)),
+       nearestWindowPixel(app, originOnScreen + Cvec2(-40, 60)), 6);
   const Snapshot after = snapshot(app);
   expectOnlyChanged(before, after, "sky");
   EXPECT_NEAR(std::sqrt(dot(originOf(app, "sky"), originOf(app, "sky"))), distanceBefore, 1e-9);
@@ -605,7 +589,7 @@ TEST(RandomDrags, AMillionKeepEveryRotationUnitAndEveryFrameOrthonormal) {
           const std::string& part = parts[static_cast<size_t>(uniform(0, static_cast<int>(parts.size()) - 1))];
           const Cvec3 centre = shapePoint(app, part, Cvec3(0, 0, 0));
           if (toEye(app, centre)[2] < -0.2) {
-            const Pixel p = windowPixel(app, toScreen(app, centre));
+            const Pixel p = nearestWindowPixel(app, toScreen(app, centre));
             if (p.x >= 0 && p.y >= 0 && p.x < size && p.y < size) target = p;
           }
           clickToPick(app, target);
@@ -779,7 +763,7 @@ TEST(Degenerate, OutsideTheBallTheDragTurnsAboutTheViewAxisByTwiceTheSweptAngle)
 TEST(Degenerate, FarOutsideTheWindowMovesABoundedAmount) {
   Harness h;
   App& app = h.app;
-  clickToPick(app, windowPixel(app, toScreen(app, originOf(app, "robot1"))));
+  clickToPick(app, nearestWindowPixel(app, toScreen(app, originOf(app, "robot1"))));
   ASSERT_EQ(app.manipulatedNode()->getName(), "robot1");
   const Cvec3 start = originOf(app, "robot1");
   const double pixel = pixelSizeAt(app, toEye(app, start)[2]);

@@ -79,8 +79,8 @@ TEST(Picking, ClickingAPartActivatesItsJointAndTheTorsoTheRobot) {
        {"robot1", "robot1/neck", "robot1/right-shoulder", "robot1/right-elbow", "robot1/left-hip", "robot1/left-knee",
         "robot1/right-hip", "robot1/right-knee", "robot2", "robot2/neck", "robot2/left-shoulder", "robot2/left-elbow",
         "robot2/left-hip", "robot2/left-knee", "robot2/right-hip", "robot2/right-knee"}) {
-    const auto pixel = t.windowPixelOf(t.shapeCenter(joint));
-    EXPECT_EQ(t.clickPick(pixel[0], pixel[1]), "picked: " + joint + "\n");
+    const auto pixel = windowPixelOf(*t.app, shapeCenter(*t.app, joint));
+    EXPECT_EQ(t.clickPick(pixel.x, pixel.y), "picked: " + joint + "\n");
     ASSERT_NE(t.app->pickedNode(), nullptr) << joint;
     EXPECT_EQ(t.app->pickedNode()->getName(), joint);
     EXPECT_EQ(t.app->manipulatedNode()->getName(), joint);
@@ -91,15 +91,15 @@ TEST(Picking, ClickingAPartActivatesItsJointAndTheTorsoTheRobot) {
 
 TEST(Picking, BackgroundAndGroundActivateNothingSoTheEyeIsManipulated) {
   TestApp t;
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
-  t.clickPick(torso[0], torso[1]);
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
+  t.clickPick(torso.x, torso.y);
   ASSERT_NE(t.app->pickedNode(), nullptr);
   EXPECT_EQ(t.clickPick(256, 5), "picked: none (eye: sky)\n");  // sky above the robots
   EXPECT_EQ(t.app->pickedNode(), nullptr);
   EXPECT_EQ(t.app->manipulatedNode(), t.app->scene().sky);
-  const auto ground = t.windowPixelOf(Cvec3(0, kGroundY, -2));
-  t.clickPick(torso[0], torso[1]);
-  EXPECT_EQ(t.clickPick(ground[0], ground[1]), "picked: none (eye: sky)\n");
+  const auto ground = windowPixelOf(*t.app, Cvec3(0, kGroundY, -2));
+  t.clickPick(torso.x, torso.y);
+  EXPECT_EQ(t.clickPick(ground.x, ground.y), "picked: none (eye: sky)\n");
   EXPECT_EQ(t.app->pickedNode(), nullptr);
   t.app->keyboard('v');
   EXPECT_EQ(t.clickPick(256, 5), "picked: none (eye: robot1)\n");
@@ -107,8 +107,8 @@ TEST(Picking, BackgroundAndGroundActivateNothingSoTheEyeIsManipulated) {
 
 TEST(Picking, AClickOutsideTheWindowIsIgnored) {
   TestApp t;
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot2"));
-  t.clickPick(torso[0], torso[1]);
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2"));
+  t.clickPick(torso.x, torso.y);
   t.app->keyboard('p');
   t.out.str("");
   for (const auto& p : {std::array<int, 2>{-1, 100}, {100, -1}, {512, 100}, {100, 512}, {-100000, 100000}}) {
@@ -124,18 +124,18 @@ TEST(Picking, AClickOutsideTheWindowIsIgnored) {
 
 TEST(Picking, TheClickThatPicksDoesNotManipulate) {
   TestApp t;
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
   const RigTForm before = t.app->scene().robots[0]->getRbt();
   t.app->keyboard('p');
-  t.app->mouse(MouseButton::Left, true, torso[0], torso[1]);
-  t.app->motion(torso[0] + 40, torso[1] + 30);  // still the picking press
-  t.app->mouse(MouseButton::Left, false, torso[0] + 40, torso[1] + 30);
+  t.app->mouse(MouseButton::Left, true, torso.x, torso.y);
+  t.app->motion(torso.x + 40, torso.y + 30);  // still the picking press
+  t.app->mouse(MouseButton::Left, false, torso.x + 40, torso.y + 30);
   EXPECT_EQ(rigTFormToMatrix(t.app->scene().robots[0]->getRbt())(0, 3), rigTFormToMatrix(before)(0, 3));
   EXPECT_EQ(t.app->scene().robots[0]->getRbt().getRotation(), before.getRotation());
   // The next drag does.
-  t.app->mouse(MouseButton::Right, true, torso[0], torso[1]);
-  t.app->motion(torso[0] + 40, torso[1]);
-  t.app->mouse(MouseButton::Right, false, torso[0] + 40, torso[1]);
+  t.app->mouse(MouseButton::Right, true, torso.x, torso.y);
+  t.app->motion(torso.x + 40, torso.y);
+  t.app->mouse(MouseButton::Right, false, torso.x + 40, torso.y);
   EXPECT_GT(t.app->scene().robots[0]->getRbt().getTranslation()[0], before.getTranslation()[0]);
 }
 
@@ -171,8 +171,8 @@ TEST(Picking, TheIdPassLeavesNoTrace) {
     glScissor(3, 4, 50, 60);
     glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
     const GlStateSnapshot state;
-    const auto elbow = t.windowPixelOf(t.shapeCenter("robot2/left-elbow"));
-    EXPECT_EQ(describe(t.app->pick(PickMethod::IdPass, elbow[0], elbow[1])), "robot2/left-elbow");
+    const auto elbow = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2/left-elbow"));
+    EXPECT_EQ(describe(t.app->pick(PickMethod::IdPass, elbow.x, elbow.y)), "robot2/left-elbow");
     EXPECT_TRUE(GlStateSnapshot() == state);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     glDisable(GL_BLEND);
@@ -183,28 +183,28 @@ TEST(Picking, TheIdPassLeavesNoTrace) {
 
 TEST(Picking, TheFrameAfterAPickEqualsTheFrameWithoutOne) {
   TestApp t;
-  const auto head = t.windowPixelOf(t.shapeCenter("robot1/neck"));
-  t.clickPick(head[0], head[1]);
+  const auto head = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/neck"));
+  t.clickPick(head.x, head.y);
   const Image drawn = t.frame();  // picked head, highlighted
-  t.clickPick(head[0], head[1]);  // same state again, through a second ID pass
+  t.clickPick(head.x, head.y);  // same state again, through a second ID pass
   EXPECT_EQ(t.frame().rgb, drawn.rgb);
 }
 
 TEST(Picking, ThePickedPartIsHighlightedUntilTheNextPick) {
   TestApp t;
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
-  const auto head2 = t.windowPixelOf(t.shapeCenter("robot2/neck"));
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
+  const auto head2 = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2/neck"));
   const Image plainFrame = t.frame();
-  const auto plain = pixelAt(plainFrame, torso[0], torso[1]);
-  t.clickPick(torso[0], torso[1]);
+  const auto plain = pixelAt(plainFrame, torso.x, torso.y);
+  t.clickPick(torso.x, torso.y);
   const Image lit = t.frame();
-  const auto tinted = pixelAt(lit, torso[0], torso[1]);
+  const auto tinted = pixelAt(lit, torso.x, torso.y);
   EXPECT_GT(tinted[1] + tinted[2], plain[1] + plain[2] + 60);  // pulled towards white
   EXPECT_GE(tinted[0], plain[0] - 2);
-  const auto otherArm = t.windowPixelOf(t.shapeCenter("robot1/right-elbow"));
-  EXPECT_EQ(pixelAt(lit, otherArm[0], otherArm[1]), pixelAt(plainFrame, otherArm[0], otherArm[1]));
-  t.clickPick(head2[0], head2[1]);
-  EXPECT_EQ(pixelAt(t.frame(), torso[0], torso[1]), plain);
+  const auto otherArm = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/right-elbow"));
+  EXPECT_EQ(pixelAt(lit, otherArm.x, otherArm.y), pixelAt(plainFrame, otherArm.x, otherArm.y));
+  t.clickPick(head2.x, head2.y);
+  EXPECT_EQ(pixelAt(t.frame(), torso.x, torso.y), plain);
 }
 
 TEST(Picking, SharedSubtreeInADagPicksThePathThatWasClicked) {
@@ -228,8 +228,8 @@ TEST(Picking, SharedSubtreeInADagPicksThePathThatWasClicked) {
   sendProjectionMatrix(pickSS, projection);
   for (const auto& robot : {robotA, robotB}) {
     const Cvec3 center = (robot->getRbt() * arm->getRbt()).getTranslation();
-    const Cvec2 s = getScreenSpaceCoord(center, projection, 512, 512);
-    const int x = static_cast<int>(std::lround(s[0])), y = static_cast<int>(std::lround(s[1]));
+    const Cvec2 s = glPixelOfEyePoint(center, projection, 512, 512);
+    const int x = nearestPixelIndex(s[0]), y = nearestPixelIndex(s[1]);
     const PickResult id = pickWithIdPass(*world, inv(eye), pickSS, x, y, 512, 512);
     const PickResult ray = pickWithRay(world, eye, projection, x, y, 512, 512);
     ASSERT_TRUE(id) << robot->getName();

@@ -23,13 +23,13 @@ TEST_P(RenderTest, DefaultSceneShowsRobotColoursGroundAndSky) {
   const Image img = t.frame();
   ASSERT_EQ(img.width, 512);
   ASSERT_EQ(img.height, 512);
-  const auto torso1 = t.windowPixelOf(t.shapeCenter("robot1"));
-  const auto torso2 = t.windowPixelOf(t.shapeCenter("robot2"));
-  EXPECT_TRUE(isRed(pixelAt(img, torso1[0], torso1[1])));
-  EXPECT_TRUE(isBlue(pixelAt(img, torso2[0], torso2[1])));
+  const auto torso1 = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
+  const auto torso2 = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2"));
+  EXPECT_TRUE(isRed(pixelAt(img, torso1.x, torso1.y)));
+  EXPECT_TRUE(isBlue(pixelAt(img, torso2.x, torso2.y)));
   // The ground: straight below the middle of the scene, near the bottom edge.
-  const auto ground = t.windowPixelOf(Cvec3(0, kGroundY, -2.0));
-  EXPECT_TRUE(isGreen(pixelAt(img, ground[0], ground[1])));
+  const auto ground = windowPixelOf(*t.app, Cvec3(0, kGroundY, -2.0));
+  EXPECT_TRUE(isGreen(pixelAt(img, ground.x, ground.y)));
   const std::array<int, 3> clear{128, 200, 255};
   EXPECT_EQ(pixelAt(img, 0, 0), clear);
   EXPECT_EQ(pixelAt(img, 511, 0), clear);
@@ -40,12 +40,12 @@ TEST_P(RenderTest, RotatingAJointChangesTheFrame) {
   const Image before = t.frame();
   auto knee = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(t.app->scene().world, "robot1/right-knee"));
   ASSERT_NE(knee, nullptr);
-  const auto shin = t.windowPixelOf(t.shapeCenter("robot1/right-knee"));
+  const auto shin = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/right-knee"));
   knee->setRbt(knee->getRbt() * RigTForm(Quat::makeXRotation(80)));
   const Image after = t.frame();
   EXPECT_NE(before.rgb, after.rgb);
-  EXPECT_TRUE(isRed(pixelAt(before, shin[0], shin[1])));
-  EXPECT_FALSE(isRed(pixelAt(after, shin[0], shin[1])));  // the shin swung away from where it hung
+  EXPECT_TRUE(isRed(pixelAt(before, shin.x, shin.y)));
+  EXPECT_FALSE(isRed(pixelAt(after, shin.x, shin.y)));  // the shin swung away from where it hung
 }
 
 TEST_P(RenderTest, SolidShaderDrawsUnlitColours) {
@@ -53,9 +53,9 @@ TEST_P(RenderTest, SolidShaderDrawsUnlitColours) {
   t.app->keyboard('f');
   EXPECT_TRUE(t.app->solidShading());
   const Image img = t.frame();
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
   const std::array<int, 3> red{255, 0, 0};
-  EXPECT_EQ(pixelAt(img, torso[0], torso[1]), red);
+  EXPECT_EQ(pixelAt(img, torso.x, torso.y), red);
 }
 
 TEST_P(RenderTest, EyeCyclesSkyRobot1Robot2AndTheViewIsTheInverseOfTheEyesFrame) {

@@ -17,8 +17,8 @@ namespace {
 
 // p and a click at the centre of the shape under parentName: the name the App reports.
 std::string pickPart(TestApp& t, const std::string& parentName) {
-  const auto pixel = t.windowPixelOf(t.shapeCenter(parentName));
-  return t.clickPick(pixel[0], pixel[1]);
+  const auto pixel = windowPixelOf(*t.app, shapeCenter(*t.app, parentName));
+  return t.clickPick(pixel.x, pixel.y);
 }
 
 }  // namespace

@@ -16,8 +16,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -26,7 +26,6 @@
 #include <vector>
 
 #include "app.h"
-#include "arcball.h"
 #include "headless/offscreen.h"
 #include "session/options.h"
 #include "session/posefile.h"
@@ -34,6 +33,7 @@
 #include "headless/script.h"
 #include "session/statejson.h"
 #include "support/memory_probe.h"
+#include "support/window_pixel.h"
 
 namespace fs = std::filesystem;
 
@@ -62,17 +62,6 @@ struct Figures {
 
 
 // ---------------------------------------------------------------- random events
-
-// The window pixel (origin top-left) where a world point is drawn, if it is in front of the eye.
-bool windowPixelOf(const App& app, const Cvec3& world, int& x, int& y) {
-  const Cvec3 p = Cvec3(app.viewRbt() * Cvec4(world, 1.0));
-  if (p[2] > -0.1 || app.framebufferWidth() < 1 || app.framebufferHeight() < 1) return false;
-  const Cvec2 s = getScreenSpaceCoord(p, app.projection(), app.framebufferWidth(), app.framebufferHeight());
-  if (!(std::abs(s[0]) < 1e6 && std::abs(s[1]) < 1e6)) return false;
-  x = static_cast<int>(std::lround(s[0]));
-  y = app.windowHeight() - 1 - static_cast<int>(std::lround(s[1]));
-  return true;
-}
 
 class EventMaker {
 public:
@@ -146,10 +135,12 @@ private:
       for (const auto& visit : listPaths(app.scene().world))
         if (visit.shape)
           centres.push_back(Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1)));
-      int x = 0, y = 0;
-      if (windowPixelOf(app, centres[static_cast<size_t>(uniform(0, static_cast<int>(centres.size()) - 1))], x, y)) {
-        click.x = std::clamp(x + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
-        click.y = std::clamp(y + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
+      try {
+        const Pixel p = windowPixelOf(app, centres[static_cast<size_t>(uniform(0, static_cast<int>(centres.size()) - 1))]);
+        click.x = std::clamp(p.x + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
+        click.y = std::clamp(p.y + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
+      } catch (const std::runtime_error&) {
+        // behind the eye or minimised: the random pixel stays
       }
     }
     ++figures_.picks;

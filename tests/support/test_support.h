@@ -1,5 +1,5 @@
-// Helpers shared by the GL tests: an App on an OSMesa context, projecting world points to the
-// window pixels a user would click, and reading pixels of the frame.
+// Helpers shared by the GL tests: an App on an OSMesa context, clicking it, and reading pixels of
+// the frame. Where to click: support/window_pixel.h.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <string>
 
 #include "app.h"
-#include "arcball.h"
 #include "files/image.h"
 #include "headless/offscreen.h"
+#include "support/window_pixel.h"
 
 struct TestApp {
   std::ostringstream out;  // what the app prints ("picked: ...")
@@ -37,22 +37,6 @@ struct TestApp {
   Image frame() {
     app->display();
     return readFramebuffer(app->framebufferWidth(), app->framebufferHeight());
-  }
-
-  // Window pixel (origin top-left, as GLUT reports) where a world point appears.
-  std::array<int, 2> windowPixelOf(const Cvec3& world) const {
-    const Cvec3 eyePoint = Cvec3(app->viewRbt() * Cvec4(world, 1.0));
-    const Cvec2 s = getScreenSpaceCoord(eyePoint, app->projection(), app->framebufferWidth(), app->framebufferHeight());
-    return {static_cast<int>(std::lround(s[0])), app->windowHeight() - 1 - static_cast<int>(std::lround(s[1]))};
-  }
-
-  // The world-space centre of the first shape directly under the named transform node.
-  Cvec3 shapeCenter(const std::string& parentName) const {
-    for (const auto& visit : listPaths(app->scene().world))
-      if (visit.shape && visit.path.back()->getName() == parentName)
-        return Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1));
-    ADD_FAILURE() << "no shape under " << parentName;
-    return Cvec3();
   }
 
   // p, then a left click at window (x, y); returns the line the app printed.
