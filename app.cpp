@@ -95,7 +95,7 @@ std::string App::helpText() {
          "  middle, left+right or space+left    translate along the eye's z\n";
 }
 
-// COURSE-CONVENTIONS: a picked part other than the eye moves about A; with nothing picked the sky
+// The course's conventions (docs/course.md): a picked part other than the eye moves about A; with nothing picked the sky
 // camera orbits the world origin in world-sky mode; everything else (a robot eye with nothing
 // picked, the picked node being the eye itself, sky-sky mode) is ego motion.
 App::Frame App::manipulationFrame() const {

@@ -121,8 +121,5 @@ inline Cvec<T, n> normalize(const Cvec<T, n>& v) {
 typedef Cvec<double, 2> Cvec2;
 typedef Cvec<double, 3> Cvec3;
 typedef Cvec<double, 4> Cvec4;
-typedef Cvec<float, 2> Cvec2f;
 typedef Cvec<float, 3> Cvec3f;
-typedef Cvec<float, 4> Cvec4f;
 typedef Cvec<int, 2> Cvec2i;
-typedef Cvec<int, 3> Cvec3i;

@@ -65,8 +65,8 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant);
 
 // Mesa's llvmpipe allocates and frees blocks of ~64 KB on every draw. With glibc's default trim
 // threshold, a free at the top of the heap hands the memory back to the kernel and the next draw
-// faults it in again: frames of a 200-robot crowd took 56-68 ms instead of 18-20 ms (measured,
-// llvmpipe 512x512). Raises the threshold to 64 MB; call once at start-up, before GL exists.
+// faults it in again, which makes the frames of a large crowd several times slower (see
+// docs/platform.md). Raises the threshold to 64 MB; call once at start-up, before GL exists.
 void keepFreedMemoryForMesa();
 
 // Throws std::runtime_error("<where>: GL error 0x...") if GL has recorded an error.

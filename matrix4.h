@@ -99,23 +99,6 @@ class Matrix4 {
     return r;
   }
 
-  // Frustum: [left,right] x [bottom,top] is the window on the plane z = nearClip. nearClip, farClip are eye-space
-  // z values, so NEGATIVE with farClip < nearClip < 0. Clip w = -z; x,y rows send the window to [-1,1]; the z row
-  // (a z + b)/(-z) with a = -(f+n)/(f-n), b = 2fn/(f-n) gives -1 at z = n and +1 at z = f (standard GL depth,
-  // glDepthFunc(GL_LESS), glClearDepth(1)).
-  static Matrix4 makeProjection(double top, double bottom, double left, double right, double nearClip,
-                                double farClip) {
-    assert(right != left && top != bottom && "makeProjection: empty window");
-    assert(farClip < nearClip && nearClip < 0 && "makeProjection: need farClip < nearClip < 0");
-    Matrix4 r = makeZero();
-    r(0, 0) = -2.0 * nearClip / (right - left);
-    r(0, 2) = (right + left) / (right - left);
-    r(1, 1) = -2.0 * nearClip / (top - bottom);
-    r(1, 2) = (top + bottom) / (top - bottom);
-    setDepthRows(r, nearClip, farClip);
-    return r;
-  }
-
   // Symmetric perspective: fovy (degrees) is the full vertical field of view, aspectRatio = width/height,
   // zNear, zFar NEGATIVE eye-space z (e.g. -0.1, -50). f = 1/tan(fovy/2) so y = |z| tan(fovy/2) maps to NDC 1.
   static Matrix4 makeProjection(double fovy, double aspectRatio, double zNear, double zFar) {

@@ -71,10 +71,8 @@ bool Picker::visit(SgShapeNode& node) {
     idToEntry_.push_back(currentEntry_);
     idColor = idToColor(id, bits_);
   }
-  if (culling_ && geometryShape && missesRay(*geometryShape)) {
-    ++numCulled_;
+  if (culling_ && geometryShape && missesRay(*geometryShape))
     return true;  // numbered above like every other shape, just not drawn
-  }
   const ShaderState& ss = drawer_.getCurSS();
   glUniform3f(ss.h_uIdColor, static_cast<float>(idColor[0]), static_cast<float>(idColor[1]),
               static_cast<float>(idColor[2]));

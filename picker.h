@@ -52,13 +52,10 @@ public:
   // there. Call after the traversal. Outside the framebuffer: an empty result.
   PickResult getRbtNodeAtXY(int x, int y) const;
 
-  int numIds() const { return idCounter_; }
-
   // From now on, shapes whose bounding sphere stays farther than the footprint from the ray are
   // not drawn: they cannot reach the pixel. They still get their IDs, so the numbering (and so the
   // pick) is the same as without culling.
   void setCullRay(const PixelRay& ray);
-  int numCulled() const { return numCulled_; }
 
   // ID <-> colour: the ID's bits are split into the low r bits (red), next g (green), next b (blue);
   // each channel value k is written as k / (2^bits - 1), which the framebuffer stores exactly.
@@ -92,7 +89,6 @@ private:
   bool culling_ = false;
   PixelRay ray_;
   std::unordered_map<const Geometry*, Sphere> meshBounds_;  // object space, one per geometry
-  int numCulled_ = 0;
 };
 
 struct PickOptions {

@@ -57,9 +57,6 @@ inline Matrix4 rigTFormToMatrix(const RigTForm& tform) {
 inline RigTForm doMtoOwrtA(const RigTForm& M, const RigTForm& O, const RigTForm& A) {
   return A * M * inv(A) * O;
 }
-inline Matrix4 doMtoOwrtA(const Matrix4& M, const Matrix4& O, const Matrix4& A) {
-  return A * M * inv(A) * O;
-}
 
 // True iff all 7 stored numbers (3 translation, 4 quaternion) are finite (no inf / nan).
 inline bool isFinite(const RigTForm& tform) {

@@ -16,7 +16,7 @@ struct Scene {
   std::shared_ptr<Geometry> cube, sphere, groundGeometry;
 };
 
-// Scene constants (COURSE-CONVENTIONS): lights in world space, the sky camera's start.
+// Scene constants (docs/course.md): lights in world space, the sky camera's start.
 const Cvec3 kLight1(2.0, 3.0, 14.0), kLight2(-2.0, -3.0, -5.0);
 const Cvec3 kSkyStart(0.0, 0.25, 4.0);
 const Cvec3 kClearColor(128 / 255.0, 200 / 255.0, 255 / 255.0);

@@ -45,7 +45,7 @@ public:
   // size is the lower-left corner of it, which is where the viewport, glReadPixels and
   // readFramebuffer work (y is up). Reason: Mesa 22's OSMesa keeps the colour and depth
   // textures of every buffer size it was bound at until the context is destroyed, so
-  // rebinding on every resize grew memory without bound (0.3 MB per resize at 200x200).
+  // binding a new buffer on every resize would grow memory without bound.
   void resize(int width, int height);
 
   int width() const { return width_; }

@@ -197,7 +197,6 @@ TEST(RigTForm, DoMtoOwrtAEqualsAMAinvOAsMatrices) {
     const Matrix4 mm = rigTFormToMatrix(m), om = rigTFormToMatrix(o), am = rigTFormToMatrix(a);
     const Matrix4 expect = am * mm * inv(am) * om;  // general 4x4 algebra
     expectNear(rigTFormToMatrix(doMtoOwrtA(m, o, a)), expect, 1e-9);
-    expectNear(doMtoOwrtA(mm, om, am), expect, 1e-9);
   }
   // Hand value: rotating about a frame A at (5,0,0) spins an object at the origin around A's origin.
   const RigTForm aFrame(Cvec3(5, 0, 0));
@@ -252,15 +251,6 @@ TEST(Projection, FovyProjectionMapsNearFarAndFovEdge) {
   EXPECT_NEAR(ndc(p * Cvec4(0, -halfH / 2, z, 1))[1], -0.5, kTol);
   // Depth increases monotonically with distance.
   EXPECT_LT(ndc(p * Cvec4(0, 0, -1, 1))[2], ndc(p * Cvec4(0, 0, -2, 1))[2]);
-}
-
-TEST(Projection, FrustumProjectionMapsWindowCornersToNdcCube) {
-  const double t = 0.3, b = -0.1, l = -0.4, r = 0.2, n = -0.5, f = -20;
-  const Matrix4 p = Matrix4::makeProjection(t, b, l, r, n, f);
-  expectNear(ndc(p * Cvec4(l, b, n, 1)), Cvec3(-1, -1, -1));
-  expectNear(ndc(p * Cvec4(r, t, n, 1)), Cvec3(1, 1, -1));
-  const double s = f / n;  // the window scaled out to the far plane along rays through the eye
-  expectNear(ndc(p * Cvec4(r * s, b * s, f, 1)), Cvec3(1, -1, 1), 1e-9);
 }
 
 TEST(NormalMatrix, IsInverseTransposeOfLinearPartAndKeepsNormalsPerpendicular) {

@@ -90,7 +90,8 @@ TEST(OffscreenMemory, ManyResizesKeepMemoryFlat) {
     ASSERT_EQ(pixelAt(img, w - 1, 0), (std::array<int, 3>{255, 0, 0})) << w << "x" << h;  // top right
     ASSERT_EQ(pixelAt(img, 0, h - 1), (std::array<int, 3>{0, 0, 255})) << w << "x" << h;
   }
-  // Rebinding OSMesa at each new size kept every old buffer: ~150 MB for these 300 sizes.
+  // OSMesa keeps the buffers of every size it was bound at (offscreen.h): a context that bound a
+  // new buffer at each of these 300 sizes would grow by far more than this limit.
   if (kResidentMemoryIsMeaningful) {
     EXPECT_LT(residentMb() - before, 30.0) << "resident memory grew with the resizes";
   }
