@@ -61,7 +61,8 @@ TEST(PoseFile, MalformedFilesAreErrorsThatChangeNothing) {
       {replace("\"name\": \"robot1/left-knee\"", "\"name\": \"robot1/left-tentacle\""), "no node called 'robot1/left-tentacle'"},
       {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,1.0]"), "array of 3 numbers"},
       {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,\"nan\",0.0]"), "not a finite number"},
-      {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,1e999,0.0]"), ""},  // either not JSON or not finite
+      // nlohmann-json refuses a number beyond a double's range as a parse error
+      {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,1e999,0.0]"), "not valid JSON"},
       {replace("\"t\": [0.0,0.25,4.0],\n    \"q\": [1.0,0.0,0.0,0.0]", "\"t\": [0.0,0.25,4.0],\n    \"q\": [0.0,0.0,0.0,0.0]"), "is zero"},
       {replace("\"eye\": \"sky\"", "\"eye\": \"robot1/neck\""), "not the sky or a robot"},
   };
@@ -75,9 +76,15 @@ TEST(PoseFile, MalformedFilesAreErrorsThatChangeNothing) {
     } catch (const PoseError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind("bad.json", 0), 0u) << what;
+      ASSERT_FALSE(message.empty());  // an empty message would match every error
       EXPECT_NE(what.find(message), std::string::npos) << what;
     }
     expectSamePose(allRbts(a.fresh), before);
   }
-  EXPECT_THROW(loadPoseFile(a.fresh, "/nonexistent/pose.json"), PoseError);
+  try {
+    loadPoseFile(a.fresh, "/nonexistent/pose.json");
+    ADD_FAILURE() << "loaded a file that does not exist";
+  } catch (const PoseError& e) {
+    EXPECT_STREQ(e.what(), "cannot read pose file '/nonexistent/pose.json': No such file or directory");
+  }
 }
