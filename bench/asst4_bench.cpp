@@ -167,11 +167,15 @@ void registerFramesAndPicks(BenchWorld& world, int robots) {
     });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct BenchArguments {
   std::vector<int> crowds{2, 10, 100, 1000}, sizes{256, 512, 1024};
-  std::vector<char*> args{argv[0]};
+  std::vector<char*> benchmarkArgs;  // argv[0] and Google Benchmark's flags
+};
+
+// Takes our --crowd= and --sizes= out of the command line and adds defaults for the Google
+// Benchmark flags it does not set. Returns 0, or 2 after saying what is wrong.
+int parseArguments(int argc, char** argv, BenchArguments& a) {
+  a.benchmarkArgs = {argv[0]};
   // Defaults that keep `make bench` short (about a minute) and steady on a shared machine; the
   // same flags on the command line take precedence.
   static char minTime[] = "--benchmark_min_time=0.1", repetitions[] = "--benchmark_repetitions=3",
@@ -180,9 +184,9 @@ int main(int argc, char** argv) {
   bool hasMinTime = false, hasRepetitions = false, hasAggregates = false, hasInterleave = false;
   try {
     for (int i = 1; i < argc; ++i) {
-      if (std::strncmp(argv[i], "--crowd=", 8) == 0) crowds = parseList(argv[i] + 8);
-      else if (std::strncmp(argv[i], "--sizes=", 8) == 0) sizes = parseList(argv[i] + 8);
-      else args.push_back(argv[i]);
+      if (std::strncmp(argv[i], "--crowd=", 8) == 0) a.crowds = parseList(argv[i] + 8);
+      else if (std::strncmp(argv[i], "--sizes=", 8) == 0) a.sizes = parseList(argv[i] + 8);
+      else a.benchmarkArgs.push_back(argv[i]);
       hasMinTime = hasMinTime || std::strncmp(argv[i], "--benchmark_min_time", 20) == 0;
       hasRepetitions = hasRepetitions || std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
       hasAggregates = hasAggregates || std::strstr(argv[i], "aggregates_only") != nullptr;
@@ -192,64 +196,79 @@ int main(int argc, char** argv) {
     std::cerr << "asst4-bench: --crowd and --sizes take comma-separated numbers, e.g. --crowd=2,10,100\n";
     return 2;
   }
-  for (int r : crowds)
+  for (int r : a.crowds)
     if (r < 1) return std::cerr << "asst4-bench: crowd sizes must be >= 1\n", 2;
-  for (int s : sizes)
+  for (int s : a.sizes)
     if (s < 1) return std::cerr << "asst4-bench: window sizes must be >= 1\n", 2;
-  if (crowds.empty() || sizes.empty()) return std::cerr << "asst4-bench: --crowd or --sizes is empty\n", 2;
-  for (auto* list : {&crowds, &sizes}) {
+  if (a.crowds.empty() || a.sizes.empty()) return std::cerr << "asst4-bench: --crowd or --sizes is empty\n", 2;
+  for (auto* list : {&a.crowds, &a.sizes}) {
     std::sort(list->begin(), list->end());
     list->erase(std::unique(list->begin(), list->end()), list->end());
   }
-  if (!hasMinTime) args.push_back(minTime);
-  if (!hasRepetitions) args.push_back(repetitions);
-  if (!hasAggregates) args.push_back(aggregatesOnly);
-  if (!hasInterleave) args.push_back(interleave);
-  int benchArgc = static_cast<int>(args.size());
-  benchmark::Initialize(&benchArgc, args.data());
-  if (benchmark::ReportUnrecognizedArguments(benchArgc, args.data())) return 2;
+  if (!hasMinTime) a.benchmarkArgs.push_back(minTime);
+  if (!hasRepetitions) a.benchmarkArgs.push_back(repetitions);
+  if (!hasAggregates) a.benchmarkArgs.push_back(aggregatesOnly);
+  if (!hasInterleave) a.benchmarkArgs.push_back(interleave);
+  return 0;
+}
 
+// Memory first, before GL exists, so that the RSS deltas are the scene graph's alone; then the
+// timings at the main size, the window-size sweep, and the tables. Returns 0, or 1 if a baseline
+// check fails; throws on other errors.
+int runAll(std::vector<int> crowds, std::vector<int> sizes) {
+  std::map<int, SceneMemory> memory;
+  memory[1] = measureSceneMemory(1);
+  for (int r : crowds) memory[r] = measureSceneMemory(r);
+  memory[10 * crowds.back()] = measureSceneMemory(10 * crowds.back());  // is memory still linear?
+
+  SummaryReporter reporter;
+  std::map<int, SceneCounts> counts;
+  {
+    BenchWorld world(kBenchSize);
+    char date[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%d", std::localtime(&now));
+    std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(),
+                cpuModel().c_str(), world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
+    for (int r : crowds) {
+      if (!checkBaselines(world.scene(r), r)) return 1;
+      counts[r] = {world.scene(r).nodes, world.scene(r).shapes};
+    }
+    for (int r : crowds) registerScene(world, r);
+    for (int r : crowds) registerFramesAndPicks(world, r);
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::ClearRegisteredBenchmarks();
+  }
+  for (int size : sizes) {  // the window-size sweep, one context at a time
+    if (size == kBenchSize) continue;
+    BenchWorld world(size);
+    registerFramesAndPicks(world, crowds.back());
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::ClearRegisteredBenchmarks();
+  }
+  if (std::find(sizes.begin(), sizes.end(), kBenchSize) == sizes.end()) {
+    sizes.push_back(kBenchSize);  // the sweep's table shows the main run's 512x512 row too
+    std::sort(sizes.begin(), sizes.end());
+  }
+  printTables(reporter.timings, counts, crowds, sizes, memory);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  BenchArguments arguments;
+  if (const int status = parseArguments(argc, argv, arguments); status != 0) return status;
+  int benchArgc = static_cast<int>(arguments.benchmarkArgs.size());
+  benchmark::Initialize(&benchArgc, arguments.benchmarkArgs.data());
+  if (benchmark::ReportUnrecognizedArguments(benchArgc, arguments.benchmarkArgs.data())) return 2;
+  int status = 0;
   try {
-    // Memory first, before GL exists, so that the RSS deltas are the scene graph's alone.
-    std::map<int, SceneMemory> memory;
-    memory[1] = measureSceneMemory(1);
-    for (int r : crowds) memory[r] = measureSceneMemory(r);
-    memory[10 * crowds.back()] = measureSceneMemory(10 * crowds.back());  // is memory still linear?
-
-    SummaryReporter reporter;
-    std::map<int, SceneCounts> counts;
-    {
-      BenchWorld world(kBenchSize);
-      char date[32];
-      const std::time_t now = std::time(nullptr);
-      std::strftime(date, sizeof date, "%Y-%m-%d", std::localtime(&now));
-      std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(),
-                  cpuModel().c_str(), world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
-      for (int r : crowds) {
-        if (!checkBaselines(world.scene(r), r)) return 1;
-        counts[r] = {world.scene(r).nodes, world.scene(r).shapes};
-      }
-      for (int r : crowds) registerScene(world, r);
-      for (int r : crowds) registerFramesAndPicks(world, r);
-      benchmark::RunSpecifiedBenchmarks(&reporter);
-      benchmark::ClearRegisteredBenchmarks();
-    }
-    for (int size : sizes) {  // the window-size sweep, one context at a time
-      if (size == kBenchSize) continue;
-      BenchWorld world(size);
-      registerFramesAndPicks(world, crowds.back());
-      benchmark::RunSpecifiedBenchmarks(&reporter);
-      benchmark::ClearRegisteredBenchmarks();
-    }
-    if (std::find(sizes.begin(), sizes.end(), kBenchSize) == sizes.end()) {
-      sizes.push_back(kBenchSize);  // the sweep's table shows the main run's 512x512 row too
-      std::sort(sizes.begin(), sizes.end());
-    }
-    printTables(reporter.timings, counts, crowds, sizes, memory);
+    status = runAll(arguments.crowds, arguments.sizes);
   } catch (const std::exception& e) {
     std::cerr << "asst4-bench: " << e.what() << '\n';
     return 1;
   }
   benchmark::Shutdown();
-  return 0;
+  return status;
 }

@@ -299,6 +299,69 @@ void replay(App& app, OffscreenContext& context, const std::vector<ScriptEvent>&
   }
 }
 
+// What one run measured, for the summary.
+struct RunResult {
+  long done = 0;  // events replayed
+  double warmRss = 0, endRss = 0;
+};
+
+// One App and one context through settings.events random events, checking the invariants after
+// each. Throws SoakFailure (or any error of the app) at the first broken one; `result` holds how
+// far it got.
+void runEvents(const Settings& settings, Figures& figures, RunResult& result) {
+  AppOptions options;
+  options.width = options.height = 256;
+  options.shaders = settings.shaders;
+  OffscreenContext context(options.width, options.height,
+                           settings.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+  std::ostringstream out;  // what the App prints; emptied after every event
+  App app(options, out);
+  app.initGL();
+  EventMaker maker(static_cast<unsigned long long>(settings.seed), figures);
+  const std::string startingPose = stateToJson(app);
+  const long warmUp = std::max(1L, settings.events / 5);
+  checkApp(app, figures);
+  for (; result.done < settings.events; ++result.done) {
+    const long done = result.done;
+    const std::vector<ScriptEvent> events = maker.next(app);
+    replay(app, context, events, out, figures);
+    if (events.back().type == ScriptEventType::Click && out.str().find("picked: robot") != std::string::npos)
+      ++figures.pickHits;
+    out.str("");
+    checkApp(app, figures);
+    if (fs::exists("screenshot-0000.png")) fs::remove("screenshot-0000.png");  // written by 's'
+    if (done % settings.frameEvery == 0) {
+      app.display();
+      glFlush();  // what the window's swap does; without it OSMesa queues the frames' commands
+      checkGlErrors("soak frame");
+      ++figures.frames;
+    }
+    if (done % 5000 == 0) checkJson(nlohmann::json::parse(stateToJson(app)), "");
+    // Random translations drift the robots and the eye out of sight: every so often the user
+    // loads the starting pose again (--pose), so that picks keep finding parts.
+    if (done % settings.homeEvery == 0) applyPose(app, startingPose, "start.json");
+    if (done + 1 == warmUp) result.warmRss = residentMb();
+  }
+  checkJson(nlohmann::json::parse(stateToJson(app)), "");
+  result.endRss = residentMb();
+  if (kResidentMemoryIsMeaningful)
+    require(result.endRss - result.warmRss < kGrowthLimitMb,
+            "memory grew by " + std::to_string(result.endRss - result.warmRss) + " MB after warm-up");
+}
+
+void printSummary(const RunResult& r, const Figures& figures, double seconds, bool clean) {
+  std::printf("soak: %ld events in %.1f s: %ld keys (%ld screenshots, %ld of a minimised window refused), "
+              "%ld picks (%ld hit a robot), %ld drags (%ld of a picked part), %ld resizes, %ld state files, %ld frames\n",
+              r.done, seconds, figures.keys, figures.screenshots, figures.minimisedScreenshots, figures.picks,
+              figures.pickHits, figures.drags, figures.partDrags, figures.resizes, figures.states, figures.frames);
+  std::printf("soak: worst | |q| - 1 | = %.3g, worst orthonormality error = %.3g (limit %g)\n", figures.worstUnit,
+              figures.worstOrthonormal, kUnitTolerance);
+  std::printf("soak: resident memory %.1f MB after warm-up, %.1f MB at the end (growth %+.2f MB, limit %.0f%s)\n",
+              r.warmRss, r.endRss, r.endRss - r.warmRss, kGrowthLimitMb,
+              kResidentMemoryIsMeaningful ? "" : "; not checked under AddressSanitizer");
+  std::printf("soak: %s\n", clean ? "clean" : "FAILED");
+}
+
 int soak(const Settings& settings) {
   std::cout << "soak: " << settings.events << " events, seed " << settings.seed << " (rerun: --seed "
             << settings.seed << " --events " << settings.events << "), a frame every " << settings.frameEvery
@@ -311,66 +374,20 @@ int soak(const Settings& settings) {
   fs::current_path(work);
 
   Figures figures;
+  RunResult result;
   int status = 0;
-  long done = 0;
-  double warmRss = 0, endRss = 0;
   const auto start = std::chrono::steady_clock::now();
   try {
-    AppOptions options;
-    options.width = options.height = 256;
-    options.shaders = settings.shaders;
-    OffscreenContext context(options.width, options.height,
-                             settings.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
-    std::ostringstream out;  // what the App prints; emptied after every event
-    App app(options, out);
-    app.initGL();
-    EventMaker maker(static_cast<unsigned long long>(settings.seed), figures);
-    const std::string startingPose = stateToJson(app);
-    const long warmUp = std::max(1L, settings.events / 5);
-    checkApp(app, figures);
-    for (; done < settings.events; ++done) {
-      const std::vector<ScriptEvent> events = maker.next(app);
-      replay(app, context, events, out, figures);
-      if (events.back().type == ScriptEventType::Click && out.str().find("picked: robot") != std::string::npos)
-        ++figures.pickHits;
-      out.str("");
-      checkApp(app, figures);
-      if (fs::exists("screenshot-0000.png")) fs::remove("screenshot-0000.png");  // written by 's'
-      if (done % settings.frameEvery == 0) {
-        app.display();
-        glFlush();  // what the window's swap does; without it OSMesa queues the frames' commands
-        checkGlErrors("soak frame");
-        ++figures.frames;
-      }
-      if (done % 5000 == 0) checkJson(nlohmann::json::parse(stateToJson(app)), "");
-      // Random translations drift the robots and the eye out of sight: every so often the user
-      // loads the starting pose again (--pose), so that picks keep finding parts.
-      if (done % settings.homeEvery == 0) applyPose(app, startingPose, "start.json");
-      if (done + 1 == warmUp) warmRss = residentMb();
-    }
-    checkJson(nlohmann::json::parse(stateToJson(app)), "");
-    endRss = residentMb();
-    if (kResidentMemoryIsMeaningful)
-      require(endRss - warmRss < kGrowthLimitMb, "memory grew by " + std::to_string(endRss - warmRss) + " MB after warm-up");
+    runEvents(settings, figures, result);
   } catch (const std::exception& e) {
-    std::cout << "soak: FAILED at event " << done << " (seed " << settings.seed << "): " << e.what() << std::endl;
+    std::cout << "soak: FAILED at event " << result.done << " (seed " << settings.seed << "): " << e.what() << std::endl;
     status = 1;
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   fs::current_path(home);
   std::error_code ignored;
   fs::remove_all(work, ignored);
-
-  std::printf("soak: %ld events in %.1f s: %ld keys (%ld screenshots, %ld of a minimised window refused), "
-              "%ld picks (%ld hit a robot), %ld drags (%ld of a picked part), %ld resizes, %ld state files, %ld frames\n",
-              done, elapsed.count(), figures.keys, figures.screenshots, figures.minimisedScreenshots, figures.picks,
-              figures.pickHits, figures.drags, figures.partDrags, figures.resizes, figures.states, figures.frames);
-  std::printf("soak: worst | |q| - 1 | = %.3g, worst orthonormality error = %.3g (limit %g)\n", figures.worstUnit,
-              figures.worstOrthonormal, kUnitTolerance);
-  std::printf("soak: resident memory %.1f MB after warm-up, %.1f MB at the end (growth %+.2f MB, limit %.0f%s)\n",
-              warmRss, endRss, endRss - warmRss, kGrowthLimitMb,
-              kResidentMemoryIsMeaningful ? "" : "; not checked under AddressSanitizer");
-  std::printf("soak: %s\n", status == 0 ? "clean" : "FAILED");
+  printSummary(result, figures, elapsed.count(), status == 0);
   return status;
 }
 
