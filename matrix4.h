@@ -8,8 +8,9 @@
 
 #include "cvec.h"
 
-namespace math_detail {
 constexpr double kPi = 3.14159265358979323846;
+
+namespace math_detail {
 inline double degToRad(double deg) { return deg * (kPi / 180.0); }
 }  // namespace math_detail
 
@@ -95,23 +96,6 @@ class Matrix4 {
   static Matrix4 makeTranslation(const Cvec3& t) {
     Matrix4 r;
     for (int i = 0; i < 3; ++i) r(i, 3) = t[i];
-    return r;
-  }
-
-  // Frustum: [left,right] x [bottom,top] is the window on the plane z = nearClip. nearClip, farClip are eye-space
-  // z values, so NEGATIVE with farClip < nearClip < 0. Clip w = -z; x,y rows send the window to [-1,1]; the z row
-  // (a z + b)/(-z) with a = -(f+n)/(f-n), b = 2fn/(f-n) gives -1 at z = n and +1 at z = f (standard GL depth,
-  // glDepthFunc(GL_LESS), glClearDepth(1)).
-  static Matrix4 makeProjection(double top, double bottom, double left, double right, double nearClip,
-                                double farClip) {
-    assert(right != left && top != bottom && "makeProjection: empty window");
-    assert(farClip < nearClip && nearClip < 0 && "makeProjection: need farClip < nearClip < 0");
-    Matrix4 r = makeZero();
-    r(0, 0) = -2.0 * nearClip / (right - left);
-    r(0, 2) = (right + left) / (right - left);
-    r(1, 1) = -2.0 * nearClip / (top - bottom);
-    r(1, 2) = (top + bottom) / (top - bottom);
-    setDepthRows(r, nearClip, farClip);
     return r;
   }
 
