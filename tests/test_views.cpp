@@ -12,12 +12,14 @@
 #include <sstream>
 #include <tuple>
 
-#include "headless/replay.h"
+#include "arcball.h"
 #include "files/image.h"
+#include "headless/replay.h"
 #include "headless/script.h"
 #include "picker.h"
 #include "scene.h"
 #include "support/test_support.h"
+#include "support/window_pixel.h"
 
 namespace {
 
@@ -156,11 +158,11 @@ TEST(IdView, DoesNotChangeWhatPickingReturnsOrWhatADragDoes) {
       }
     }
     // A click picks the same part, and the drag after it moves it exactly as without the view.
-    const auto elbow = t.windowPixelOf(t.shapeCenter("robot1/right-elbow"));
-    EXPECT_EQ(t.clickPick(elbow[0], elbow[1]), "picked: robot1/right-elbow\n");
-    t.app->mouse(MouseButton::Left, true, elbow[0], elbow[1]);
-    for (int k = 1; k <= 8; ++k) t.app->motion(elbow[0] + 5 * k, elbow[1] - 4 * k);
-    t.app->mouse(MouseButton::Left, false, elbow[0] + 40, elbow[1] - 32);
+    const auto elbow = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/right-elbow"));
+    EXPECT_EQ(t.clickPick(elbow.x, elbow.y), "picked: robot1/right-elbow\n");
+    t.app->mouse(MouseButton::Left, true, elbow.x, elbow.y);
+    for (int k = 1; k <= 8; ++k) t.app->motion(elbow.x + 5 * k, elbow.y - 4 * k);
+    t.app->mouse(MouseButton::Left, false, elbow.x + 40, elbow.y - 32);
     if (view == IdView::Off) posedWithout = allRbts(*t.app);
     else EXPECT_TRUE(sameRbts(allRbts(*t.app), posedWithout));
   }
@@ -174,13 +176,13 @@ TEST(IdView, TheTitleNamesTheIdAndThePartUnderTheCursor) {
   const std::vector<RigTForm> pose = allRbts(*t.app);
   for (const std::string joint : {"robot1", "robot1/neck", "robot1/right-elbow", "robot1/left-knee", "robot2",
                                   "robot2/left-shoulder", "robot2/right-hip"}) {
-    const auto pixel = t.windowPixelOf(t.shapeCenter(joint));
-    const PickResult ray = t.app->pick(PickMethod::Ray, pixel[0], pixel[1]);  // the oracle
+    const auto pixel = windowPixelOf(*t.app, shapeCenter(*t.app, joint));
+    const PickResult ray = t.app->pick(PickMethod::Ray, pixel.x, pixel.y);  // the oracle
     ASSERT_TRUE(ray) << joint;
     ASSERT_EQ(ray.node->getName(), joint);
     ASSERT_GT(ray.id, 0);
     ASSERT_LT(ray.id, 256);  // so on 8/8/8 the ID is all red: (id, 0, 0)
-    t.app->passiveMotion(pixel[0], pixel[1]);
+    t.app->passiveMotion(pixel.x, pixel.y);
     const std::string expected =
         "ID view: ID " + std::to_string(ray.id) + " = RGB (" + std::to_string(ray.id) + ", 0, 0)/255 -> " + joint;
     EXPECT_NE(t.app->title().find(expected), std::string::npos) << t.app->title();
@@ -188,8 +190,8 @@ TEST(IdView, TheTitleNamesTheIdAndThePartUnderTheCursor) {
   }
   t.app->passiveMotion(256, 5);  // the sky
   EXPECT_NE(t.app->title().find("ID view: ID 0: nothing (background or ground)"), std::string::npos);
-  const auto ground = t.windowPixelOf(Cvec3(0, kGroundY, -2));
-  t.app->passiveMotion(ground[0], ground[1]);
+  const auto ground = windowPixelOf(*t.app, Cvec3(0, kGroundY, -2));
+  t.app->passiveMotion(ground.x, ground.y);
   EXPECT_NE(t.app->title().find("ID view: ID 0: nothing"), std::string::npos);
   t.app->passiveMotion(-3, 40);
   EXPECT_NE(t.app->title().find("ID view: the mouse is outside the window"), std::string::npos);
@@ -203,21 +205,21 @@ TEST(IdView, TheTitleNamesTheIdAndThePartUnderTheCursor) {
 TEST(IdView, TheTitleFollowsTheSceneUnderAStillCursor) {
   TestApp t;
   t.app->keyboard('c');
-  const auto torso = t.windowPixelOf(t.shapeCenter("robot1"));
-  t.app->passiveMotion(torso[0], torso[1]);
+  const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
+  t.app->passiveMotion(torso.x, torso.y);
   const std::string title = t.app->title();
   EXPECT_EQ(title.substr(title.size() - 9), "-> robot1") << title;
   EXPECT_EQ(t.app->underCursor().node, t.app->scene().robots[0]);
   t.app->keyboard('v');  // the eye is robot1 now: the cursor is over the sky
   EXPECT_EQ(t.app->underCursor().node, nullptr);
-  EXPECT_EQ(t.app->underCursor().id, t.app->pick(PickMethod::Ray, torso[0], torso[1]).id);
+  EXPECT_EQ(t.app->underCursor().id, t.app->pick(PickMethod::Ray, torso.x, torso.y).id);
 }
 
 TEST(IdView, AScriptMoveWithNoButtonDownIsAPassiveMotion) {
   TestApp t;
-  const auto elbow = t.windowPixelOf(t.shapeCenter("robot1/right-elbow"));
+  const auto elbow = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/right-elbow"));
   const std::vector<RigTForm> pose = allRbts(*t.app);
-  const std::string at = std::to_string(elbow[0]) + " " + std::to_string(elbow[1]);
+  const std::string at = std::to_string(elbow.x) + " " + std::to_string(elbow.y);
   std::ostringstream log;
   runScript(*t.app, *t.context, parseScript("key c\nmove " + at + "\n", "hover.txt"), log);
   EXPECT_NE(t.app->title().find("-> robot1/right-elbow"), std::string::npos) << t.app->title();
@@ -250,9 +252,8 @@ namespace {
 
 // Window position (origin top-left, not rounded) of a world point; precondition: in front of the eye.
 std::array<double, 2> windowPoint(const TestApp& t, const Cvec3& world) {
-  const Cvec3 p = Cvec3(t.app->viewRbt() * Cvec4(world, 1.0));
-  const Cvec2 s = getScreenSpaceCoord(p, t.app->projection(), t.app->framebufferWidth(), t.app->framebufferHeight());
-  return {s[0], t.app->windowHeight() - 1 - s[1]};
+  const Cvec2 gl = glPixelOf(*t.app, world);
+  return {gl[0], t.app->windowHeight() - 1 - gl[1]};
 }
 
 // How many of the pixels from `from` along unit window direction `dir`, at distances lo..hi, are
@@ -304,8 +305,8 @@ class TriadTest : public ::testing::TestWithParam<ShaderVariant> {};
 
 TEST_P(TriadTest, PartParentAndAuxiliaryFramesOfAPickedPart) {
   TestApp t(GetParam());
-  const auto elbowPixel = t.windowPixelOf(t.shapeCenter("robot1/right-elbow"));
-  ASSERT_EQ(t.clickPick(elbowPixel[0], elbowPixel[1]), "picked: robot1/right-elbow\n");
+  const auto elbowPixel = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/right-elbow"));
+  ASSERT_EQ(t.clickPick(elbowPixel.x, elbowPixel.y), "picked: robot1/right-elbow\n");
   // Turn the elbow so that C(l)'s axes differ from A's (which are the eye's), and the shoulder so
   // that no axis of A runs through C(s).
   const auto elbow = t.app->pickedNode();
@@ -353,8 +354,8 @@ TEST_P(TriadTest, WithNothingPickedTheWorldSkyOrbitsFramesSitAtTheWorldOrigin) {
 
 TEST_P(TriadTest, ManipulationFramesAreTheAssignmentsFromAnyEye) {
   TestApp t(GetParam());
-  const auto elbowPixel = t.windowPixelOf(t.shapeCenter("robot2/left-elbow"));
-  t.clickPick(elbowPixel[0], elbowPixel[1]);
+  const auto elbowPixel = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2/left-elbow"));
+  t.clickPick(elbowPixel.x, elbowPixel.y);
   t.app->keyboard('v');  // eye: robot1, turned so that its axes are not the world's
   t.app->scene().robots[0]->setRbt(RigTForm(Cvec3(-2, 1, 0), Quat::makeYRotation(-80) * Quat::makeXRotation(-12)));
   const auto& world = t.app->scene().world;
@@ -388,8 +389,8 @@ namespace {
 // A fresh app with robot2's head picked: highlighted, with its arcball.
 std::unique_ptr<TestApp> appWithAPick(ShaderVariant variant) {
   auto t = std::make_unique<TestApp>(variant);
-  const auto head = t->windowPixelOf(t->shapeCenter("robot2/neck"));
-  t->clickPick(head[0], head[1]);
+  const auto head = windowPixelOf(*t->app, shapeCenter(*t->app, "robot2/neck"));
+  t->clickPick(head.x, head.y);
   return t;
 }
 }  // namespace
