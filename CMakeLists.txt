@@ -67,8 +67,17 @@ add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp picker.cpp scen
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/statejson.cpp)
+add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/statefile.cpp session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
+add_library(asst4_compare STATIC compare/imagecompare.cpp compare/statecompare.cpp)
+target_link_libraries(asst4_compare PUBLIC asst4_session)
+add_executable(asst4-compare compare/main.cpp)
+# OpenGL::GL only resolves files/image.cpp's framebuffer readback, which asst4-compare never calls:
+# it makes no context and needs no display.
+target_link_libraries(asst4-compare PRIVATE asst4_compare OpenGL::GL)
+install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
 # The shaders are found next to the executables (build/shaders).
 set(ASST4_SHADERS basic-gl2.vshader basic-gl3.vshader diffuse-gl2.fshader diffuse-gl3.fshader
@@ -95,7 +104,7 @@ if(ASST4_HEADLESS)
   # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
   # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
   add_library(asst4_headless STATIC headless/offscreen.cpp headless/replay.cpp headless/script.cpp)
-  target_link_libraries(asst4_headless PUBLIC asst4_session PkgConfig::OSMESA)
+  target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
                                             asst4_headless)

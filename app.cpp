@@ -13,6 +13,15 @@ namespace {
 const double kNear = -0.1, kFar = -50.0;  // eye looks down -z
 const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
 const Cvec3 kArcballColor(0.85, 0.85, 0.85);
+
+// writePngNoOverwrite's pattern for `s` in folder dir ("" = the working directory); a '%' in the
+// folder's name is doubled so that it stays a literal.
+std::string screenshotPattern(const std::string& dir) {
+  std::string pattern;
+  for (char c : dir) pattern += c == '%' ? std::string("%%") : std::string(1, c);
+  if (!pattern.empty() && pattern.back() != '/') pattern += '/';
+  return pattern + "screenshot-%04d.png";
+}
 }  // namespace
 
 App::App(const AppOptions& options, std::ostream& out)
@@ -33,13 +42,19 @@ App::App(const AppOptions& options, std::ostream& out)
 
 App::~App() = default;
 
-void App::initGL() {
-  const std::string dir = options_.shaderDir.empty() ? defaultShaderDir() : options_.shaderDir;
-  const std::string suffix = shaderSuffix(options_.shaders);
+std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options) {
+  const std::string dir = options.shaderDir.empty() ? defaultShaderDir() : options.shaderDir;
+  const std::string suffix = shaderSuffix(options.shaders);
   const std::string vertex = dir + "/basic-" + suffix + ".vshader";
-  diffuseSS_ = std::make_unique<ShaderState>(vertex, dir + "/diffuse-" + suffix + ".fshader");
-  solidSS_ = std::make_unique<ShaderState>(vertex, dir + "/solid-" + suffix + ".fshader");
-  pickSS_ = std::make_unique<ShaderState>(vertex, dir + "/pick-" + suffix + ".fshader");
+  auto shaders = std::make_shared<AppShaders>();
+  shaders->diffuse = std::make_unique<ShaderState>(vertex, dir + "/diffuse-" + suffix + ".fshader");
+  shaders->solid = std::make_unique<ShaderState>(vertex, dir + "/solid-" + suffix + ".fshader");
+  shaders->pick = std::make_unique<ShaderState>(vertex, dir + "/pick-" + suffix + ".fshader");
+  return shaders;
+}
+
+void App::initGL(std::shared_ptr<const AppShaders> shaders) {
+  shaders_ = shaders ? std::move(shaders) : loadAppShaders(options_);
 
   glEnable(GL_DEPTH_TEST);
   // The depth test keeps the fragment nearest the eye: find which end of NDC z the near plane
@@ -179,8 +194,8 @@ void App::drawArcball(const ShaderState& ss) {
 }
 
 void App::display() {
-  if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !diffuseSS_) return;  // minimised, or no GL yet
-  if (idView_ != IdView::Off && pickSS_) {
+  if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !shaders_) return;  // minimised, or no GL yet
+  if (idView_ != IdView::Off && shaders_) {
     drawIdView();  // the ID frame instead of the scene; the pass clears and sets the viewport itself
     return;
   }
@@ -188,7 +203,7 @@ void App::display() {
   glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
                static_cast<float>(kClearColor[2]), 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const ShaderState& ss = activeShader_ == 0 ? *diffuseSS_ : *solidSS_;
+  const ShaderState& ss = activeShader_ == 0 ? *shaders_->diffuse : *shaders_->solid;
   drawScene(ss);
   if (showArcball_ && arcballInUse()) drawArcball(ss);
   if (showTriads_) drawTriads();
@@ -200,7 +215,7 @@ void App::drawIdView() {
   usePickShader();
   const bool brighten = idView_ == IdView::Brightened && canShowBrightenedIds();
   std::vector<long> ids;
-  drawIdFrame(*scene_.world, viewRbt(), *pickSS_, [&](const Picker& picker) {
+  drawIdFrame(*scene_.world, viewRbt(), *shaders_->pick, [&](const Picker& picker) {
     if (brighten) ids = readIdFrame(picker, framebufferWidth_, framebufferHeight_);
   });
   if (brighten) showBrightenedIds(ids, framebufferWidth_, framebufferHeight_);
@@ -210,7 +225,7 @@ void App::drawIdView() {
 // origin is the viewpoint, where nothing can be seen: its axes are drawn at a point one unit in
 // front of the eye, in the lower-left corner. Frames at or behind the near plane are not drawn.
 void App::drawTriads() {
-  const ShaderState& ss = *solidSS_;
+  const ShaderState& ss = *shaders_->solid;
   glUseProgram(ss.program);
   sendProjectionMatrix(ss, projection());
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -231,13 +246,13 @@ void App::drawTriads() {
 }
 
 std::string App::saveScreenshot(const std::string& path) {
-  if (!diffuseSS_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
+  if (!shaders_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
   if (framebufferWidth_ < 1 || framebufferHeight_ < 1)
     throw std::runtime_error("screenshot: the window is " + std::to_string(windowWidth_) + "x" +
                              std::to_string(windowHeight_) + ", nothing to save");
   display();
   const Image image = readFramebuffer(framebufferWidth_, framebufferHeight_);
-  if (path.empty()) return writePngNoOverwrite("screenshot-%04d.png", image);
+  if (path.empty()) return writePngNoOverwrite(screenshotPattern(options_.screenshotDir), image);
   writePngAtomic(path, image);
   return path;
 }
@@ -248,18 +263,18 @@ PickResult App::pick(PickMethod method, int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
   const int px = static_cast<int>(p[0]), py = static_cast<int>(p[1]);
   if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};
-  if (method == PickMethod::Ray || !pickSS_)
+  if (method == PickMethod::Ray || !shaders_)
     return pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
   usePickShader();
   PickOptions options;
   options.cullToRay = true;  // same answer (tests/test_pick_cull.cpp), a fraction of the vertex work
-  return pickWithIdPass(*scene_.world, viewRbt(), *pickSS_, px, py, framebufferWidth_, framebufferHeight_, options);
+  return pickWithIdPass(*scene_.world, viewRbt(), *shaders_->pick, px, py, framebufferWidth_, framebufferHeight_, options);
 }
 
 void App::usePickShader() {
   glViewport(0, 0, framebufferWidth_, framebufferHeight_);
-  glUseProgram(pickSS_->program);
-  sendProjectionMatrix(*pickSS_, projection());
+  glUseProgram(shaders_->pick->program);
+  sendProjectionMatrix(*shaders_->pick, projection());
 }
 
 void App::setCursor(int x, int y) {
@@ -270,7 +285,7 @@ void App::setCursor(int x, int y) {
 
 void App::updateUnderCursor() {
   underCursor_ = {};
-  if (idView_ == IdView::Off || !pickSS_ || !cursorKnown_) return;
+  if (idView_ == IdView::Off || !shaders_ || !cursorKnown_) return;
   idBits_ = queryColorBits();
   underCursor_ = pick(PickMethod::IdPass, cursorX_, cursorY_);  // exactly what a click there picks
 }

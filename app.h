@@ -23,7 +23,18 @@ struct AppOptions {
   std::string shaderDir;                         // empty: defaultShaderDir()
   PickMethod pickMethod = PickMethod::IdPass;
   int robots = 2;                                // the benchmarks' crowds use more
+  std::string screenshotDir;                     // where `s` saves screenshot-NNNN.png; empty: the working directory
 };
+
+// The three programs the app draws with: diffuse-lit, solid colour and the pick pass. They hold
+// no app state (every uniform is set before each draw), so Apps used in turn on one context can
+// share one set, as the headless batch does: it compiles them, and llvmpipe its draw code, once.
+struct AppShaders {
+  std::unique_ptr<ShaderState> diffuse, solid, pick;
+};
+// Loads options' variant from options' shader folder. Throws ShaderError naming the file, with
+// the GL info log. Needs a current context; the programs belong to it.
+std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options);
 
 // What the window should do after a key.
 enum class KeyAction { None, Quit };
@@ -36,9 +47,9 @@ public:
   App(const App&) = delete;
   App& operator=(const App&) = delete;
 
-  // Loads the shaders (throws ShaderError naming the file, with the GL info log) and sets the GL
-  // state the frames need. Needs a current context.
-  void initGL();
+  // Loads the shaders (throws ShaderError naming the file, with the GL info log), or takes a set
+  // already loaded on this context, and sets the GL state the frames need. Needs a current context.
+  void initGL(std::shared_ptr<const AppShaders> shaders = nullptr);
 
   // ---- events ----
   // framebuffer size defaults to the window size; on HiDPI displays it is larger.
@@ -131,5 +142,5 @@ private:
   PickResult underCursor_;
   ColorBits idBits_;  // of the framebuffer underCursor_ was read from
 
-  std::unique_ptr<ShaderState> diffuseSS_, solidSS_, pickSS_;
+  std::shared_ptr<const AppShaders> shaders_;  // null until initGL
 };

@@ -5,3 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(asst4-bench asst4_bench.cpp bench_fixture.cpp flat_scene.cpp memory.cpp summary.cpp)
 asst4_link_headless(asst4-bench)
 target_link_libraries(asst4-bench PRIVATE benchmark::benchmark)
+
+# asst4-startup: a headless run's start-up cost by phase (process, context, shaders, first frame).
+add_executable(asst4-startup startup.cpp)
+asst4_link_headless(asst4-startup)

@@ -92,3 +92,23 @@ std::string stateToJson(const App& app) {
   writeCompactLeaves(state, 0, text);
   return text + "\n";
 }
+
+SceneState captureState(const App& app) {
+  SceneState state;
+  state.hasWindow = state.hasEye = state.hasPicked = true;
+  state.width = app.windowWidth();
+  state.height = app.windowHeight();
+  state.eye = app.eyeNode()->getName();
+  state.picked = app.pickedNode() ? app.pickedNode()->getName() : "";
+  for (const SgPathVisit& visit : listPaths(app.scene().world)) {
+    if (visit.shape) continue;
+    NodeState node;
+    node.name = visit.path.back()->getName();
+    node.parent = visit.path.size() > 1 ? visit.path[visit.path.size() - 2]->getName() : "";
+    node.hasRbt = node.hasWorld = true;
+    node.rbt = visit.path.back()->getRbt();
+    node.world = accumRbt(visit.path);
+    state.nodes.push_back(std::move(node));
+  }
+  return state;
+}

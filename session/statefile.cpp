@@ -1,0 +1,115 @@
+// State files read back (see statefile.h), with nlohmann-json.
+#include "session/statefile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "files/image.h"
+
+using json = nlohmann::json;
+
+namespace {
+
+// The n finite numbers of j[key], or a StateFileError saying where.
+std::vector<double> numbers(const json& j, const char* key, size_t n, const std::string& where) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_array() || j[key].size() != n)
+    throw StateFileError(where + ": \"" + key + "\" must be an array of " + std::to_string(n) + " numbers");
+  std::vector<double> values;
+  for (const auto& v : j[key]) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      throw StateFileError(where + ": \"" + key + "\" has a value that is not a finite number");
+    values.push_back(v.get<double>());
+  }
+  return values;
+}
+
+// {"t": [x, y, z], "q": [w, x, y, z]} with q normalised.
+RigTForm rigTForm(const json& j, const std::string& where) {
+  const auto t = numbers(j, "t", 3, where);
+  const auto q = numbers(j, "q", 4, where);
+  const Quat rotation(q[0], q[1], q[2], q[3]);
+  if (!(norm(rotation) > 1e-12)) throw StateFileError(where + ": \"q\" is zero, not a rotation");
+  // Scaled by its largest component before normalising: |q| of a finite q can overflow (q =
+  // (1e200, 0, 0, 0) is the identity, but its norm is infinite and q / |q| would be zero).
+  const double largest = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
+  return RigTForm(Cvec3(t[0], t[1], t[2]), normalize(rotation * (1.0 / largest)));
+}
+
+NodeState node(const json& entry, const std::string& where) {
+  if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
+    throw StateFileError(where + ": needs a \"name\" string");
+  NodeState n;
+  n.name = entry["name"].get<std::string>();
+  const std::string named = where + " ('" + n.name + "')";
+  if (entry.contains("parent")) {
+    const json& parent = entry["parent"];
+    if (!parent.is_null() && !parent.is_string()) throw StateFileError(named + ": \"parent\" must be a name or null");
+    if (parent.is_string()) n.parent = parent.get<std::string>();
+  }
+  if ((n.hasRbt = entry.contains("rbt"))) n.rbt = rigTForm(entry["rbt"], named + ".rbt");
+  if ((n.hasWorld = entry.contains("world"))) n.world = rigTForm(entry["world"], named + ".world");
+  return n;
+}
+
+void readTopLevel(const json& state, const std::string& fileName, SceneState& s) {
+  if ((s.hasEye = state.contains("eye"))) {
+    if (!state["eye"].is_string()) throw StateFileError(fileName + ": \"eye\" must be a node name");
+    s.eye = state["eye"].get<std::string>();
+  }
+  if ((s.hasPicked = state.contains("picked"))) {
+    const json& picked = state["picked"];
+    if (!picked.is_null() && !picked.is_string()) throw StateFileError(fileName + ": \"picked\" must be a name or null");
+    if (picked.is_string()) s.picked = picked.get<std::string>();
+  }
+  if ((s.hasWindow = state.contains("window"))) {
+    const json& w = state["window"];
+    const auto size = [&](const char* key) {
+      if (!w.is_object() || !w.contains(key) || !w[key].is_number_integer() || w[key].get<long long>() < 0 ||
+          w[key].get<long long>() > 1000000)
+        throw StateFileError(fileName + ": \"window\" needs \"width\" and \"height\", whole numbers 0..1000000");
+      return static_cast<int>(w[key].get<long long>());
+    };
+    s.width = size("width");
+    s.height = size("height");
+  }
+}
+
+}  // namespace
+
+SceneState parseStateFile(const std::string& text, const std::string& fileName) {
+  const json state = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (state.is_discarded())
+    throw StateFileError(fileName + ": not valid JSON (expected a state file written by --state-out)");
+  if (!state.is_object() || !state.contains("format") || state["format"] != 1)
+    throw StateFileError(fileName + ": expected \"format\": 1 (a state file written by --state-out)");
+  if (!state.contains("nodes") || !state["nodes"].is_array()) throw StateFileError(fileName + ": no \"nodes\" array");
+  SceneState s;
+  readTopLevel(state, fileName, s);
+  for (size_t i = 0; i < state["nodes"].size(); ++i)
+    s.nodes.push_back(node(state["nodes"][i], fileName + ": nodes[" + std::to_string(i) + "]"));
+  return s;
+}
+
+SceneState readStateFile(const std::string& path) {
+  std::string text;
+  try {
+    text = readWholeFile(path, "state file");
+  } catch (const std::runtime_error& e) {
+    throw StateFileError(e.what());
+  }
+  return parseStateFile(text, path);
+}
+
+void requireCompleteState(const SceneState& state, const std::string& fileName) {
+  const std::string written = " (every state file written by --state-out has it)";
+  if (!state.hasWindow) throw StateFileError(fileName + ": no \"window\"" + written);
+  if (!state.hasEye) throw StateFileError(fileName + ": no \"eye\"" + written);
+  if (!state.hasPicked) throw StateFileError(fileName + ": no \"picked\"" + written);
+  if (state.nodes.empty()) throw StateFileError(fileName + ": \"nodes\" is empty" + written);
+  for (size_t i = 0; i < state.nodes.size(); ++i) {
+    const NodeState& n = state.nodes[i];
+    if (!n.hasRbt || !n.hasWorld)
+      throw StateFileError(fileName + ": nodes[" + std::to_string(i) + "] ('" + n.name + "'): needs an \"rbt\" and a \"world\"" + written);
+  }
+}

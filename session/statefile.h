@@ -1,0 +1,47 @@
+// State files read back: the poses, eye, picked node and window of a state JSON (format 1) written
+// by --state-out or a script's `state` line, checked completely. Used by --pose (posefile.h), by
+// the compare command and by scripts' `expect state`. Needs no App and no GL.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rigtform.h"
+
+// A file that is not a readable state file of format 1: "FILE: what is wrong".
+struct StateFileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeState {
+  std::string name;
+  std::string parent;          // "" for the world (the root)
+  bool hasRbt = false, hasWorld = false;
+  RigTForm rbt;                // the node's RBT relative to its parent; rotation normalised
+  RigTForm world;              // getPathAccumRbt(world, node); rotation normalised
+};
+
+struct SceneState {
+  bool hasWindow = false;
+  int width = 0, height = 0;   // the window (0 x 0: minimised)
+  bool hasEye = false;
+  std::string eye;             // the eye node's name
+  bool hasPicked = false;      // the file has a "picked" entry
+  std::string picked;          // "" = nothing picked (null)
+  std::vector<NodeState> nodes;  // in the file's order (depth first)
+};
+
+// Parses and checks a state file's text: JSON with "format": 1 and a "nodes" array whose entries
+// each have a "name"; "parent", "rbt" and "world", where present, must be well formed (t: 3 finite
+// numbers, q: 4 finite numbers, not all zero). "eye" must be a string, "picked" a string or null,
+// "window" two integers. The shapes and geometries are not read. Throws StateFileError naming
+// fileName and the entry at fault.
+SceneState parseStateFile(const std::string& text, const std::string& fileName);
+
+// Reads the file and parses it; an unreadable file is a StateFileError naming the path.
+SceneState readStateFile(const std::string& path);
+
+// Checks that a parsed state has everything a comparison needs (the window, the eye, "picked", and
+// every node's RBT and world frame), as every file written by the programs does.
+void requireCompleteState(const SceneState& state, const std::string& fileName);
