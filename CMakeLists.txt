@@ -103,7 +103,8 @@ if(ASST4_HEADLESS)
   # The headless runner's parts: the OSMesa context, the event-script parser and the replayer.
   # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
   # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
-  add_library(asst4_headless STATIC headless/offscreen.cpp headless/replay.cpp headless/script.cpp)
+  add_library(asst4_headless STATIC headless/batch.cpp headless/expect.cpp headless/offscreen.cpp headless/replay.cpp
+              headless/run.cpp headless/script.cpp)
   target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"

@@ -1,4 +1,4 @@
-// Replaying a script on the App (see replay.h).
+// Replaying a script on the App (see replay.h): events, expectations and --strict's checks.
 #include "headless/replay.h"
 
 #include <cmath>
@@ -31,73 +31,167 @@ private:
   bool down_[3] = {false, false, false};
 };
 
-// Replays one event; false if it quits (Esc).
-bool replay(App& app, OffscreenContext& context, const ScriptEvent& e, ButtonState& buttons, std::ostream& log) {
-  const MouseButton button = toMouseButton(e.button);
+// One replay: the events in order, the failures found so far, and the pick --strict waits to see
+// an `expect picked` for.
+class Replayer {
+public:
+  Replayer(App& app, OffscreenContext& context, const ExpectedFiles& expected, const ReplaySettings& settings,
+           std::ostream& log)
+      : app_(app), context_(context), expected_(expected), settings_(settings), log_(log) {}
+
+  // Replays one event; false if it quits (Esc).
+  bool replay(const ScriptEvent& e);
+  // After the last event replayed: the expectations that Esc (at quitAt) kept from being reached,
+  // and a pick that activated nothing with no `expect picked` after it.
+  void finish(const std::vector<ScriptEvent>& events, size_t replayed, const ScriptEvent* quitAt);
+
+  ReplayOutcome outcome;
+
+private:
+  void fail(const ScriptEvent& e, const std::string& what, bool strict);
+  void press(const ScriptEvent& e, ScriptButton b, int x, int y);
+  void release(ScriptButton b, int x, int y);
+  void expect(const ScriptEvent& e);
+  void resolvePendingPick();
+
+  App& app_;
+  OffscreenContext& context_;
+  const ExpectedFiles& expected_;
+  const ReplaySettings& settings_;
+  std::ostream& log_;
+  ButtonState buttons_;
+  const ScriptEvent* pickedNothing_ = nullptr;  // --strict: the last pick, if it activated nothing
+};
+
+void Replayer::fail(const ScriptEvent& e, const std::string& what, bool strict) {
+  const std::string message = e.where() + ": failed: " + (strict ? "(--strict) " : "") + what;
+  log_ << message << '\n';
+  outcome.failures.push_back(message);
+  (strict ? outcome.strictFailures : outcome.expectationFailures) += 1;
+}
+
+void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
+  if (settings_.strict && (x < 0 || y < 0 || x >= app_.windowWidth() || y >= app_.windowHeight())) {
+    const char* what = e.type == ScriptEventType::Click ? "click" : e.type == ScriptEventType::Drag ? "drag" : "press";
+    fail(e,
+         std::string(what) + " at (" + std::to_string(x) + ", " + std::to_string(y) + ") starts outside the " +
+             std::to_string(app_.windowWidth()) + "x" + std::to_string(app_.windowHeight()) + " window",
+         true);
+  }
+  const bool picking = b == ScriptButton::Left && app_.pickingMode();
+  buttons_.set(b, true);
+  app_.mouse(toMouseButton(b), true, x, y);
+  if (!picking || app_.pickingMode()) return;  // no pick happened
+  resolvePendingPick();
+  if (settings_.strict && !app_.pickedNode()) pickedNothing_ = &e;
+}
+
+void Replayer::release(ScriptButton b, int x, int y) {
+  buttons_.set(b, false);
+  app_.mouse(toMouseButton(b), false, x, y);
+}
+
+void Replayer::resolvePendingPick() {
+  if (!pickedNothing_) return;
+  fail(*pickedNothing_, "the pick activated nothing, and no 'expect picked' line follows it", true);
+  pickedNothing_ = nullptr;
+}
+
+void Replayer::expect(const ScriptEvent& e) {
+  ++outcome.expectations;
+  if (e.expect == ExpectKind::Picked) pickedNothing_ = nullptr;  // the line says what the pick should do
+  const std::string diffPath =
+      outputPath(settings_.outDir, "expect-" + std::to_string(e.line) + "-diff.png");
+  const ExpectationResult r = checkExpectation(app_, e, expected_, diffPath, log_);
+  if (!r.passed) fail(e, "expected " + r.expected + ", saw " + r.seen, false);
+}
+
+bool Replayer::replay(const ScriptEvent& e) {
   switch (e.type) {
     case ScriptEventType::Key: {
-      const bool quit = app.keyboard(e.key) == KeyAction::Quit;
+      const bool quit = app_.keyboard(e.key) == KeyAction::Quit;
       if (quit) return false;  // the window closes before the key is released
-      app.keyboardUp(e.key);
+      app_.keyboardUp(e.key);
       return true;
     }
     case ScriptEventType::KeyDown:
-      return app.keyboard(e.key) != KeyAction::Quit;
+      return app_.keyboard(e.key) != KeyAction::Quit;
     case ScriptEventType::KeyUp:
-      app.keyboardUp(e.key);
+      app_.keyboardUp(e.key);
       return true;
     case ScriptEventType::Click:
-      buttons.set(e.button, true);
-      app.mouse(button, true, e.x, e.y);
-      buttons.set(e.button, false);
-      app.mouse(button, false, e.x, e.y);
+      press(e, e.button, e.x, e.y);
+      release(e.button, e.x, e.y);
       return true;
     case ScriptEventType::Drag: {
-      buttons.set(e.button, true);
-      app.mouse(button, true, e.x, e.y);
+      press(e, e.button, e.x, e.y);
       const double dx = static_cast<double>(e.x1) - e.x, dy = static_cast<double>(e.y1) - e.y;
       for (int i = 1; i <= e.steps; ++i) {
         const double t = static_cast<double>(i) / e.steps;
-        app.motion(static_cast<int>(std::lround(e.x + dx * t)), static_cast<int>(std::lround(e.y + dy * t)));
+        app_.motion(static_cast<int>(std::lround(e.x + dx * t)), static_cast<int>(std::lround(e.y + dy * t)));
       }
-      buttons.set(e.button, false);
-      app.mouse(button, false, e.x1, e.y1);
+      release(e.button, e.x1, e.y1);
       return true;
     }
     case ScriptEventType::Down:
+      press(e, e.button, e.x, e.y);
+      return true;
     case ScriptEventType::Up:
-      buttons.set(e.button, e.type == ScriptEventType::Down);
-      app.mouse(button, e.type == ScriptEventType::Down, e.x, e.y);
+      release(e.button, e.x, e.y);
       return true;
     case ScriptEventType::Move:
-      if (buttons.any()) app.motion(e.x, e.y);
-      else app.passiveMotion(e.x, e.y);
+      if (buttons_.any()) app_.motion(e.x, e.y);
+      else app_.passiveMotion(e.x, e.y);
       return true;
     case ScriptEventType::Resize:
-      context.resize(e.width, e.height);
-      app.reshape(e.width, e.height);
+      context_.resize(e.width, e.height);
+      app_.reshape(e.width, e.height);
       return true;
-    case ScriptEventType::Screenshot:
-      app.saveScreenshot(e.path);
-      log << "wrote " << e.path << '\n';
+    case ScriptEventType::Screenshot: {
+      const std::string path = outputPath(settings_.outDir, e.path);
+      app_.saveScreenshot(path);
+      log_ << "wrote " << path << '\n';
       return true;
-    case ScriptEventType::State:
-      writeFileAtomic(e.path, stateToJson(app));
-      log << "wrote " << e.path << '\n';
+    }
+    case ScriptEventType::State: {
+      const std::string path = outputPath(settings_.outDir, e.path);
+      writeFileAtomic(path, stateToJson(app_));
+      log_ << "wrote " << path << '\n';
+      return true;
+    }
+    case ScriptEventType::Expect:
+      expect(e);
       return true;
   }
   return true;
 }
 
+void Replayer::finish(const std::vector<ScriptEvent>& events, size_t replayed, const ScriptEvent* quitAt) {
+  for (size_t i = replayed; i < events.size(); ++i) {
+    if (events[i].type != ScriptEventType::Expect) continue;
+    ++outcome.expectations;
+    fail(events[i], expectationText(events[i]) + " was not reached: Esc at " + quitAt->where() + " closed the window",
+         false);
+  }
+  resolvePendingPick();
+  outcome.replayed = replayed;
+}
+
 }  // namespace
 
-size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log) {
-  ButtonState buttons;
+std::string outputPath(const std::string& outDir, const std::string& path) {
+  if (outDir.empty()) return path;
+  return outDir.back() == '/' ? outDir + path : outDir + "/" + path;
+}
+
+ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
+                           const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log) {
+  Replayer replayer(app, context, expected, settings, log);
   for (size_t i = 0; i < events.size(); ++i) {
     const ScriptEvent& e = events[i];
     bool goOn = true;
     try {
-      goOn = replay(app, context, e, buttons, log);
+      goOn = replayer.replay(e);
     } catch (const std::exception& error) {
       throw ReplayError(e.where() + ": " + error.what());
     }
@@ -106,8 +200,15 @@ size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEv
       log << e.where() << ": Esc closes the window";
       if (rest > 0) log << "; " << rest << (rest == 1 ? " event after it is" : " events after it are") << " not replayed";
       log << '\n';
-      return i + 1;
+      replayer.finish(events, i + 1, &e);
+      return replayer.outcome;
     }
   }
-  return events.size();
+  replayer.finish(events, events.size(), nullptr);
+  return replayer.outcome;
+}
+
+size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log) {
+  const ExpectedFiles expected = loadExpectedFiles(events, app);
+  return replayScript(app, context, events, expected, ReplaySettings(), log).replayed;
 }

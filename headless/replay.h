@@ -5,8 +5,10 @@
 #include <cstddef>
 #include <iosfwd>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "headless/expect.h"
 #include "headless/script.h"
 
 class App;
@@ -24,9 +26,40 @@ struct ReplayError : std::runtime_error {
 //  - down / up: app.mouse; move: app.motion while a button is down (GLUT reports no motion
 //    without one, so neither do we);
 //  - resize: context.resize(W, H) (at least 1x1) and app.reshape(W, H);
-//  - screenshot: app.saveScreenshot(FILE); state: the state JSON, written atomically.
-// Frames are drawn only where a screenshot needs one. What the App prints goes to the App's own
+//  - screenshot: app.saveScreenshot(FILE); state: the state JSON, written atomically;
+//  - expect: checkExpectation (expect.h), with the expected files loaded by loadExpectedFiles.
+// Frames are drawn only where a screenshot or an expect image needs one. What the App prints goes to the App's own
 // stream; the replayer's notes (files written, Esc) go to log. Esc (KeyAction::Quit) ends the
 // replay as it closes the window. Returns the number of events replayed. Throws ReplayError at
 // the first event that fails; events before it have taken effect.
+// Failed expectations are written to log as they happen (see replayScript) and not counted here.
 size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log);
+
+struct ReplaySettings {
+  // Every file the script writes (screenshot, state, an expect image's diff) goes under this
+  // folder: "" = the paths as written, relative to the working directory. The caller has made it.
+  std::string outDir;
+  // --strict: a click, drag or press that starts outside the window fails, and so does a pick that
+  // activates nothing unless an `expect picked` line follows it before the next pick.
+  bool strict = false;
+};
+
+struct ReplayOutcome {
+  size_t replayed = 0;                // events replayed; Esc stops the replay
+  int expectations = 0;               // expect lines in the script, reached or not
+  int expectationFailures = 0;        // ... that failed, or were not reached because of Esc
+  int strictFailures = 0;
+  std::vector<std::string> failures;  // "FILE:LINE: failed: ...", in the order found
+  bool passed() const { return failures.empty(); }
+};
+
+// Replays events like runScript and checks the script's expectations as it reaches them, with
+// `expected` from loadExpectedFiles. A failed expectation does not stop the replay: each failure
+// is written to log when found ("s.txt:4: failed: expected picked robot1, saw picked none") and
+// kept in the outcome. Expectations after an Esc fail as not reached. Throws ReplayError for a
+// runtime error, as runScript does (failures found before it have been written to log).
+ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
+                           const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log);
+
+// Where a file the script names lands: path itself without an output folder, else outDir/path.
+std::string outputPath(const std::string& outDir, const std::string& path);

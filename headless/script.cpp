@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace {
@@ -38,6 +39,21 @@ const EventForm kForms[] = {
     {"resize", ScriptEventType::Resize, "resize W H", 3, 3},
     {"screenshot", ScriptEventType::Screenshot, "screenshot FILE", 2, 2},
     {"state", ScriptEventType::State, "state FILE", 2, 2},
+    {"expect", ScriptEventType::Expect, "expect picked|eye|mode|state|image ...", 2, 5},  // parseExpect checks
+};
+
+struct ExpectForm {
+  const char* name;
+  ExpectKind kind;
+  const char* usage;
+  int minWords, maxWords;  // including "expect" and the kind
+};
+const ExpectForm kExpectForms[] = {
+    {"picked", ExpectKind::Picked, "expect picked NAME|none", 3, 3},
+    {"eye", ExpectKind::Eye, "expect eye NAME", 3, 3},
+    {"mode", ExpectKind::Mode, "expect mode world-sky|sky-sky", 3, 3},
+    {"state", ExpectKind::State, "expect state FILE [TRANSLATION_TOL [ANGLE_TOL_DEGREES]]", 3, 5},
+    {"image", ExpectKind::Image, "expect image FILE [MAX_FRACTION]", 3, 4},
 };
 
 std::string lowercase(std::string s) {
@@ -71,6 +87,19 @@ public:
     if (error != std::errc() || end != last || value < lo || value > hi) failWord(index, expected);
     return value;
   }
+  // A decimal number (1e-6, 0.5, 2; std::from_chars: no '+', no hex, no junk) in lo..hi.
+  double number(size_t index, const char* what, double lo, double hi) const {
+    const std::string& word = words_[index];
+    std::ostringstream expected;
+    expected << what << " to be a number in " << lo << ".." << hi;
+    double value = 0;
+    const char* last = word.data() + word.size();
+    const auto [end, error] = std::from_chars(word.data(), last, value, std::chars_format::general);
+    if (error != std::errc() || end != last || !std::isfinite(value) || value < lo || value > hi)
+      failWord(index, expected.str());
+    return value;
+  }
+
   int coordinate(size_t index, const char* what) const {
     return integer(index, what, -kMaxScriptCoordinate, kMaxScriptCoordinate);
   }
@@ -115,6 +144,37 @@ std::vector<std::string> splitWords(const std::string& s) {
   return words;
 }
 
+void parseExpect(const LineParser& p, const std::vector<std::string>& words, ScriptEvent& e) {
+  const ExpectForm* form = nullptr;
+  for (const ExpectForm& f : kExpectForms)
+    if (words[1] == f.name) form = &f;
+  if (!form) p.failWord(1, "what to expect: picked, eye, mode, state or image");
+  const int count = static_cast<int>(words.size());
+  if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
+  e.expect = form->kind;
+  switch (form->kind) {
+    case ExpectKind::Picked:
+      e.name = words[2] == "none" ? "" : words[2];
+      break;
+    case ExpectKind::Eye:
+      e.name = words[2];
+      break;
+    case ExpectKind::Mode:
+      if (words[2] != "world-sky" && words[2] != "sky-sky") p.failWord(2, "the mode to be world-sky or sky-sky");
+      e.worldSky = words[2] == "world-sky";
+      break;
+    case ExpectKind::State:
+      e.path = words[2];
+      if (count > 3) e.translationTolerance = p.number(3, "TRANSLATION_TOL", 0, kMaxTranslationTolerance);
+      if (count > 4) e.angleTolerance = p.number(4, "ANGLE_TOL_DEGREES", 0, kMaxAngleTolerance);
+      break;
+    case ExpectKind::Image:
+      e.path = words[2];
+      if (count > 3) e.maxFraction = p.number(3, "MAX_FRACTION", 0, 1);
+      break;
+  }
+}
+
 ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vector<std::string>& words) {
   ScriptEvent e;
   e.type = form.type;
@@ -151,6 +211,9 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
     case ScriptEventType::State:
       e.path = p.word(1);
       break;
+    case ScriptEventType::Expect:
+      parseExpect(p, words, e);
+      break;
   }
   return e;
 }
@@ -172,9 +235,11 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
     for (const EventForm& f : kForms)
       if (words[0] == f.name) form = &f;
     if (!form)
-      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state)");
+      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state) or expect");
     const int count = static_cast<int>(words.size());
-    if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
+    if (form->type != ScriptEventType::Expect && (count < form->minWords || count > form->maxWords))
+      p.fail(std::string("'") + form->usage + "'");
+    if (form->type == ScriptEventType::Expect && count < 2) p.fail(std::string("'") + form->usage + "'");
 
     ScriptEvent e = parseLine(p, *form, words);
     e.file = fileName;
@@ -195,4 +260,30 @@ std::string keyName(unsigned char key) {
     case '#': return "hash";
     default: return std::string(1, static_cast<char>(key));
   }
+}
+
+namespace {
+// Shortest text that reads back as the same double.
+std::string shortest(double v) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, v);
+  return std::string(text, result.ptr);
+}
+}  // namespace
+
+std::string expectationText(const ScriptEvent& e) {
+  switch (e.expect) {
+    case ExpectKind::Picked: return "expect picked " + (e.name.empty() ? std::string("none") : e.name);
+    case ExpectKind::Eye: return "expect eye " + e.name;
+    case ExpectKind::Mode: return std::string("expect mode ") + (e.worldSky ? "world-sky" : "sky-sky");
+    case ExpectKind::State: {
+      std::string text = "expect state " + e.path;
+      if (e.translationTolerance) text += " " + shortest(*e.translationTolerance);
+      if (e.angleTolerance) text += " " + shortest(*e.angleTolerance);
+      return text;
+    }
+    case ExpectKind::Image:
+      return "expect image " + e.path + (e.maxFraction ? " " + shortest(*e.maxFraction) : std::string());
+  }
+  return "expect";
 }

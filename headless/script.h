@@ -2,6 +2,7 @@
 // anything is replayed (replay.h replays it). Pure text processing: no GL, no App.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,18 +16,28 @@
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
 //   screenshot FILE                    the current frame as PNG (FILE: one word, no spaces)
 //   state FILE                         the scene's state as JSON
+//   expect picked NAME|none            what the last pick activated (a node's name, or nothing)
+//   expect eye NAME                    the eye (sky, robot1, ...)
+//   expect mode world-sky|sky-sky      the sky camera's frame
+//   expect state FILE [T [A]]          every node within T world units and A degrees of a state file
+//   expect image FILE [F]              at most a fraction F of the frame's pixels differ from a PNG
 // K is one printable character (p, v, m, f, a, h, s, ...) or a name: Esc (esc, escape), space,
 // tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment).
 // BUTTON is left, middle or right. Numbers are decimal integers (optional '-'), nothing else;
-// coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). '#' starts a comment; blank
-// lines are ignored.
+// coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). T, A and F are decimal
+// numbers (1e-6, 0.5, 2): T in 0..1e6, A in 0..180, F in 0..1; left out, the comparison's defaults
+// apply (compare/). '#' starts a comment; blank lines are ignored. What an expectation means, and
+// when its files are read, is headless/expect.h's; the parser only checks its form.
 constexpr int kMaxScriptCoordinate = 100000;
 constexpr int kMaxScriptWindowSize = 16384;
 constexpr int kMaxDragSteps = 10000;
 constexpr int kDefaultDragSteps = 8;
+constexpr double kMaxTranslationTolerance = 1e6;
+constexpr double kMaxAngleTolerance = 180;
 
-enum class ScriptEventType { Key, KeyDown, KeyUp, Click, Drag, Down, Move, Up, Resize, Screenshot, State };
+enum class ScriptEventType { Key, KeyDown, KeyUp, Click, Drag, Down, Move, Up, Resize, Screenshot, State, Expect };
 enum class ScriptButton { Left, Middle, Right };
+enum class ExpectKind { Picked, Eye, Mode, State, Image };
 
 struct ScriptEvent {
   ScriptEventType type = ScriptEventType::Key;
@@ -38,7 +49,13 @@ struct ScriptEvent {
   int x1 = 0, y1 = 0;                           // Drag's end
   int steps = kDefaultDragSteps;                // Drag
   int width = 0, height = 0;                    // Resize
-  std::string path;                             // Screenshot, State
+  std::string path;                             // Screenshot, State; Expect State / Image: the file
+  ExpectKind expect = ExpectKind::Picked;       // Expect
+  std::string name;                             // Expect Picked ("" = none), Eye: a node's name
+  bool worldSky = true;                         // Expect Mode
+  std::optional<double> translationTolerance;   // Expect State: T, A (unset: the defaults)
+  std::optional<double> angleTolerance;
+  std::optional<double> maxFraction;            // Expect Image: F (unset: the default)
 
   std::string where() const { return file + ":" + std::to_string(line); }  // "s.txt:3"
 };
@@ -54,3 +71,7 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
 
 // The script's spelling of a key, for messages: "p", "Esc", "space", ...
 std::string keyName(unsigned char key);
+
+// An expectation's line as the script would write it ("expect picked none", "expect state a.json
+// 0.001"), for messages. Precondition: e.type == Expect.
+std::string expectationText(const ScriptEvent& e);

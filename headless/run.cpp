@@ -1,0 +1,206 @@
+// One run of asst4-headless (see run.h).
+#include "headless/run.h"
+
+#include <GL/glew.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "files/image.h"
+#include "headless/expect.h"
+#include "headless/offscreen.h"
+#include "headless/replay.h"
+#include "headless/script.h"
+#include "session/posefile.h"
+#include "session/statejson.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bad input found before anything runs: exit 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The script's text; "-" is stdin. Throws BadInput naming the path.
+std::string readScript(const std::string& path) {
+  try {
+    return readWholeFile(path, "script");
+  } catch (const std::runtime_error& e) {
+    throw BadInput(e.what());
+  }
+}
+
+// With an output folder, every output path must stay inside it: relative, with no "..", and not
+// one of the names the caller keeps for itself. `what` names the path in the message.
+void checkOutputPath(const RunOptions& options, const std::string& path, const std::string& what) {
+  if (options.outDir.empty()) return;
+  const fs::path p(path);
+  if (p.is_absolute()) throw BadInput(what + ": '" + path + "' is absolute, but with --out-dir outputs are written under it");
+  for (const auto& part : p)
+    if (part == "..") throw BadInput(what + ": '" + path + "' leaves --out-dir (it has '..')");
+  for (const std::string& reserved : options.reservedNames)
+    if (p.lexically_normal() == fs::path(reserved))
+      throw BadInput(what + ": '" + path + "' is where --batch keeps the script's " + reserved);
+}
+
+void checkOutputPaths(const RunOptions& options, const std::vector<ScriptEvent>& events) {
+  checkOutputPath(options, options.screenshot, "--screenshot");
+  checkOutputPath(options, options.common.stateOut, "--state-out");
+  for (const ScriptEvent& e : events)
+    if (e.type == ScriptEventType::Screenshot || e.type == ScriptEventType::State) checkOutputPath(options, e.path, e.where());
+}
+
+// Draws `frames` frames and reports their mean time on err. Throws if there is nothing to draw.
+void runFrames(App& app, const OffscreenContext& context, int frames, std::ostream& err) {
+  if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
+    throw std::runtime_error("--frames: the window is " + std::to_string(app.windowWidth()) + "x" +
+                             std::to_string(app.windowHeight()) + " (minimised), nothing to draw");
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < frames; ++i) {
+    app.display();
+    glFinish();  // the frame is done only when the renderer is
+  }
+  const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+  checkGlErrors("--frames");
+  std::ostringstream report;
+  report << "frames: " << frames << ", mean " << std::fixed << std::setprecision(3) << elapsed.count() / frames
+         << " ms/frame (" << app.framebufferWidth() << "x" << app.framebufferHeight() << ", " << context.renderer()
+         << ")\n";
+  err << report.str();
+}
+
+// What a run reads and checks before anything replays.
+struct Prepared {
+  std::vector<ScriptEvent> events;
+  std::unique_ptr<App> app;
+  ExpectedFiles expected;
+};
+
+// The script, the app with its --pose, the expected files and the output paths. Throws BadInput.
+Prepared prepare(const RunOptions& options, std::ostream& out) {
+  Prepared p;
+  try {
+    if (!options.script.empty())
+      p.events = parseScript(readScript(options.script), options.script == "-" ? "<stdin>" : options.script);
+    checkOutputPaths(options, p.events);
+    AppOptions appOptions = options.common.app;
+    appOptions.screenshotDir = options.outDir;
+    p.app = std::make_unique<App>(appOptions, out);
+    if (!options.common.pose.empty()) loadPoseFile(*p.app, options.common.pose);
+    p.expected = loadExpectedFiles(p.events, *p.app);
+  } catch (const BadInput&) {
+    throw;
+  } catch (const ScriptError& e) {
+    throw BadInput(e.what());
+  } catch (const StateFileError& e) {
+    throw BadInput(e.what());
+  }
+  return p;
+}
+
+// "s.txt: 1 of 5 expectations failed, 1 --strict failure", "s.txt: all 5 expectations passed";
+// nothing if the script has no expectations and --strict found nothing.
+void printTally(const RunOptions& options, const ReplayOutcome& r, std::ostream& err) {
+  std::vector<std::string> parts;
+  const std::string n = std::to_string(r.expectations);
+  if (r.expectations > 0 && r.expectationFailures > 0)
+    parts.push_back(std::to_string(r.expectationFailures) + " of " + n + " expectations failed");
+  else if (r.expectations > 0)
+    parts.push_back(r.expectations == 1 ? "1 expectation passed" : "all " + n + " expectations passed");
+  if (r.strictFailures > 0)
+    parts.push_back(std::to_string(r.strictFailures) + " --strict failure" + (r.strictFailures == 1 ? "" : "s"));
+  if (parts.empty()) return;
+  err << (options.script == "-" ? "<stdin>" : options.script) << ": " << parts[0];
+  for (size_t i = 1; i < parts.size(); ++i) err << ", " << parts[i];
+  err << '\n';
+}
+
+// Replays and writes the final outputs. Throws for a runtime error.
+ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, std::ostream& err) {
+  if (!options.outDir.empty()) {
+    std::error_code error;
+    fs::create_directories(options.outDir, error);
+    if (error) throw std::runtime_error("cannot make --out-dir '" + options.outDir + "': " + error.message());
+  }
+  const AppOptions& appOptions = options.common.app;
+  OffscreenContext& context = gl.context(appOptions);
+  p.app->initGL(gl.shaders(appOptions));
+  ReplaySettings settings;
+  settings.outDir = options.outDir;
+  settings.strict = options.strict;
+  const ReplayOutcome outcome = replayScript(*p.app, context, p.events, p.expected, settings, err);
+  p.app->display();  // the frame the window would show at the end
+  checkGlErrors("the final frame");
+  if (options.frames > 0) runFrames(*p.app, context, options.frames, err);
+  if (!options.screenshot.empty()) {
+    const std::string path = outputPath(options.outDir, options.screenshot);
+    p.app->saveScreenshot(path);
+    err << "wrote " << path << '\n';
+  }
+  if (!options.common.stateOut.empty()) {
+    const std::string path = outputPath(options.outDir, options.common.stateOut);
+    writeFileAtomic(path, stateToJson(*p.app));
+    err << "wrote " << path << '\n';
+  }
+  return outcome;
+}
+
+}  // namespace
+
+RunGl::RunGl() = default;
+RunGl::~RunGl() { shaders_.reset(); }  // while the context is still there
+
+OffscreenContext& RunGl::context(const AppOptions& options) {
+  if (!context_)
+    context_ = std::make_unique<OffscreenContext>(
+        options.width, options.height,
+        options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+  else
+    context_->resize(options.width, options.height);  // the previous run may have resized it
+  return *context_;
+}
+
+std::shared_ptr<const AppShaders> RunGl::shaders(const AppOptions& options) {
+  if (!shaders_) shaders_ = loadAppShaders(options);
+  return shaders_;
+}
+
+RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, std::ostream& err) {
+  RunResult result;
+  const auto error = [&](int status, const std::string& message) {
+    out.flush();
+    err << "asst4-headless: " << message << '\n';
+    result.status = status;
+    result.problem = message;
+    return result;
+  };
+  Prepared prepared;
+  try {
+    prepared = prepare(options, out);
+  } catch (const BadInput& e) {
+    return error(kExitBadInput, e.what());
+  } catch (const std::exception& e) {
+    return error(kExitRuntimeError, e.what());
+  }
+  ReplayOutcome outcome;
+  try {
+    outcome = replayAndWrite(options, prepared, gl, err);
+  } catch (const std::exception& e) {
+    prepared.app.reset();  // its GL objects go while the context is current
+    return error(kExitRuntimeError, e.what());
+  }
+  printTally(options, outcome, err);
+  result.failures = static_cast<int>(outcome.failures.size());
+  if (!outcome.passed()) {
+    result.status = kExitExpectationFailed;
+    result.problem = outcome.failures.front();
+  }
+  return result;
+}

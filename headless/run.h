@@ -1,0 +1,63 @@
+// One run of asst4-headless from its options to its exit status: read and check the script, the
+// pose and the expected files, replay, write the final frame and state. The single-script mode
+// and each script of a batch (batch.h) go through runHeadless, so a script's outputs are the same
+// either way. Relies on a RunGl for the OSMesa context and the shader programs.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app.h"
+#include "session/options.h"
+
+class OffscreenContext;
+
+// Exit statuses of asst4-headless (docs/headless.md).
+constexpr int kExitOk = 0;
+constexpr int kExitRuntimeError = 1;       // GL, shaders, a file that cannot be written: at the first one
+constexpr int kExitBadInput = 2;           // command line, script, pose or expected file: before anything runs
+constexpr int kExitExpectationFailed = 3;  // the run went to its end, and an expectation (or --strict) failed
+
+struct RunOptions {
+  CommonOptions common;        // the app's options (size, shaders, pick, crowd), --state-out, --pose
+  std::string script;          // "" none, "-" stdin
+  std::string screenshot;      // the final frame, as PNG
+  std::string outDir;          // every file the run writes goes under it ("" = as named); made if missing
+  bool strict = false;         // --strict (replay.h)
+  int frames = 0;              // benchmark frames to draw at the end
+  std::vector<std::string> reservedNames;  // output names the run may not write under outDir (the batch's logs)
+};
+
+// The GL runs draw with, made on first use and kept for the next run: one OSMesa context and one
+// set of the app's shader programs, so that a batch pays for them, and for llvmpipe's compiling
+// of its draw code, once. Destroys the programs before the context.
+class RunGl {
+public:
+  RunGl();
+  ~RunGl();
+  RunGl(const RunGl&) = delete;
+  RunGl& operator=(const RunGl&) = delete;
+
+  // The context, current, sized options.width x options.height. Throws if OSMesa or GLEW fail.
+  OffscreenContext& context(const AppOptions& options);
+  // The programs for options' variant and folder, loaded the first time. Throws ShaderError.
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options);
+
+private:
+  std::unique_ptr<OffscreenContext> context_;
+  std::shared_ptr<const AppShaders> shaders_;
+};
+
+struct RunResult {
+  int status = kExitOk;
+  std::string problem;  // the first failure ("s.txt:4: failed: ...") or the error; "" when passed
+  int failures = 0;     // failed expectations and --strict checks
+};
+
+// Runs the script of options. What the App prints (what the window would print) goes to out; the
+// runner's notes ("wrote x.png"), failed expectations, the expectations' tally and errors (with
+// the prefix "asst4-headless: ") go to err. Nothing is replayed or written when the script, the
+// pose, an expected file or an output path is bad (status 2).
+RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, std::ostream& err);
