@@ -235,7 +235,7 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
     for (const EventForm& f : kForms)
       if (words[0] == f.name) form = &f;
     if (!form)
-      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state) or expect");
+      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, expect)");
     const int count = static_cast<int>(words.size());
     if (form->type != ScriptEventType::Expect && (count < form->minWords || count > form->maxWords))
       p.fail(std::string("'") + form->usage + "'");

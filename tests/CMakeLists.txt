@@ -33,6 +33,14 @@ target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:a
                                                  ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_dependencies(test_headless asst4-headless)
 
+# Comparing states and frames: the library, asst4-compare, expectations in scripts, --strict,
+# --out-dir and batch runs.
+asst4_test(test_compare test_compare.cpp)
+target_link_libraries(test_compare PRIVATE asst4_compare)
+target_compile_definitions(test_compare PRIVATE ASST4_COMPARE="$<TARGET_FILE:asst4-compare>"
+                                                ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>")
+add_dependencies(test_compare asst4-compare asst4-headless)
+
 # Reliability. The fuzz targets' own checks replayed without libFuzzer on their seed
 # corpus and on every input a fuzzer crashed with (tests/fuzz/regressions/TARGET).
 foreach(target fuzz_script fuzz_pose)

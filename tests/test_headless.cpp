@@ -397,8 +397,8 @@ INSTANTIATE_TEST_SUITE_P(
     Scripts, HeadlessBadScript,
     ::testing::Values(
         BadScript{"bad-unknown-event.txt",
-                  "3: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state), "
-                  "got 'jump 1 2'"},
+                  "3: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, "
+                  "expect), got 'jump 1 2'"},
         BadScript{"bad-missing-numbers.txt", "2: expected 'click BUTTON X Y', got 'click left 10'"},
         BadScript{"bad-not-a-number.txt", "4: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'"},
         BadScript{"bad-trailing-junk.txt",

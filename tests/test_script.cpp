@@ -189,7 +189,7 @@ TEST(ScriptErrors, ExtraWordsAreTrailingJunk) {
 TEST(ScriptErrors, UnknownEvent) {
   EXPECT_EQ(errorOf("key p\njump 1 2\n", "x.txt"),
             "x.txt:2: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, "
-            "state), got 'jump 1 2'");
+            "state, expect), got 'jump 1 2'");
   EXPECT_NE(errorOf("Key p").find("s.txt:1: expected an event"), std::string::npos);  // names are lower case
   EXPECT_NE(errorOf("250 300").find("s.txt:1: expected an event"), std::string::npos);
 }

@@ -1,10 +1,12 @@
 // libFuzzer target for the event-script parser (script.h): any bytes either parse or throw
-// ScriptError, and what parses keeps the parser's contract (ranges, one-word paths) and reads back
-// the same when written out again. A broken contract aborts, which the fuzzer reports as a crash.
+// ScriptError, and what parses keeps the parser's contract (ranges, one-word paths and names,
+// finite tolerances) and reads back the same when written out again. A broken contract aborts, which the fuzzer reports as a crash.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,11 +44,43 @@ std::string format(const ScriptEvent& e) {
     case ScriptEventType::Resize: return "resize" + n(e.width) + n(e.height);
     case ScriptEventType::Screenshot: return "screenshot " + e.path;
     case ScriptEventType::State: return "state " + e.path;
+    case ScriptEventType::Expect: return expectationText(e);
   }
   return "";
 }
 
 bool inRange(int v, int lo, int hi) { return v >= lo && v <= hi; }
+
+bool oneWord(const std::string& s) { return !s.empty() && s.find_first_of(" \t\r\n\f\v#") == std::string::npos; }
+
+bool finiteIn(const std::optional<double>& v, double lo, double hi) {
+  return !v || (std::isfinite(*v) && *v >= lo && *v <= hi);
+}
+
+void checkExpectContract(const ScriptEvent& e) {
+  switch (e.expect) {
+    case ExpectKind::Picked:  // "" is `none`
+      if (!e.name.empty() && (!oneWord(e.name) || e.name == "none")) broken(e, "picked name");
+      break;
+    case ExpectKind::Eye:
+      if (!oneWord(e.name)) broken(e, "eye name is not one word");
+      break;
+    case ExpectKind::Mode:
+      break;
+    case ExpectKind::State:
+      if (!oneWord(e.path)) broken(e, "expected state path is not one word");
+      if (!finiteIn(e.translationTolerance, 0, kMaxTranslationTolerance)) broken(e, "translation tolerance");
+      if (!finiteIn(e.angleTolerance, 0, kMaxAngleTolerance)) broken(e, "angle tolerance");
+      if (e.angleTolerance && !e.translationTolerance) broken(e, "an angle tolerance without a translation one");
+      if (e.maxFraction) broken(e, "a state expectation with a fraction");
+      break;
+    case ExpectKind::Image:
+      if (!oneWord(e.path)) broken(e, "expected image path is not one word");
+      if (!finiteIn(e.maxFraction, 0, 1)) broken(e, "max fraction");
+      if (e.translationTolerance || e.angleTolerance) broken(e, "an image expectation with tolerances");
+      break;
+  }
+}
 
 void checkContract(const ScriptEvent& e, int lines) {
   if (e.file != "fuzz.txt" || e.line < 1 || e.line > lines) broken(e, "file or line");
@@ -73,15 +107,20 @@ void checkContract(const ScriptEvent& e, int lines) {
       break;
     case ScriptEventType::Screenshot:
     case ScriptEventType::State:
-      if (e.path.empty() || e.path.find_first_of(" \t\r\n\f\v#") != std::string::npos)
-        broken(e, "path is not one word");
+      if (!oneWord(e.path)) broken(e, "path is not one word");
+      break;
+    case ScriptEventType::Expect:
+      checkExpectContract(e);
       break;
   }
 }
 
 bool sameEvent(const ScriptEvent& a, const ScriptEvent& b) {
   return a.type == b.type && a.key == b.key && a.button == b.button && a.x == b.x && a.y == b.y && a.x1 == b.x1 &&
-         a.y1 == b.y1 && a.steps == b.steps && a.width == b.width && a.height == b.height && a.path == b.path;
+         a.y1 == b.y1 && a.steps == b.steps && a.width == b.width && a.height == b.height && a.path == b.path &&
+         a.expect == b.expect && a.name == b.name && a.worldSky == b.worldSky &&
+         a.translationTolerance == b.translationTolerance && a.angleTolerance == b.angleTolerance &&
+         a.maxFraction == b.maxFraction;
 }
 
 }  // namespace
