@@ -98,7 +98,7 @@ std::string stateDifferences(const StateComparison& c) {
   std::vector<std::string> parts;
   if (c.nodesOff > 0) {
     std::ostringstream nodes;
-    nodes << c.nodesOff << " of " << c.nodes.size() << (c.nodesOff == 1 ? " node" : " nodes") << " off: ";
+    nodes << c.nodesOff << " of " << c.nodes.size() << " nodes off: ";
     int listed = 0;
     for (const NodeComparison& n : c.nodes) {
       if (n.within || listed == kListed) continue;

@@ -262,3 +262,89 @@ TEST(ScriptKeyName, NamesReadBack) {
   EXPECT_EQ(keyName(27), "Esc");
   EXPECT_EQ(keyName('s'), "s");
 }
+
+// ---------------------------------------------------------------- expectations
+
+TEST(ScriptExpect, PickedNameOrNone) {
+  const ScriptEvent part = only("expect picked robot1/left-elbow");
+  EXPECT_EQ(part.type, ScriptEventType::Expect);
+  EXPECT_EQ(part.expect, ExpectKind::Picked);
+  EXPECT_EQ(part.name, "robot1/left-elbow");
+  const ScriptEvent none = only("  expect picked none   # nothing");
+  EXPECT_EQ(none.expect, ExpectKind::Picked);
+  EXPECT_EQ(none.name, "");
+  EXPECT_EQ(expectationText(none), "expect picked none");
+}
+
+TEST(ScriptExpect, EyeAndMode) {
+  EXPECT_EQ(only("expect eye robot2").expect, ExpectKind::Eye);
+  EXPECT_EQ(only("expect eye robot2").name, "robot2");
+  EXPECT_EQ(only("expect mode world-sky").expect, ExpectKind::Mode);
+  EXPECT_TRUE(only("expect mode world-sky").worldSky);
+  EXPECT_FALSE(only("expect mode sky-sky").worldSky);
+}
+
+TEST(ScriptExpect, StateWithAndWithoutTolerances) {
+  const ScriptEvent plain = only("expect state ref.json");
+  EXPECT_EQ(plain.expect, ExpectKind::State);
+  EXPECT_EQ(plain.path, "ref.json");
+  EXPECT_FALSE(plain.translationTolerance);
+  EXPECT_FALSE(plain.angleTolerance);
+  const ScriptEvent one = only("expect state ref.json 0.001");
+  EXPECT_EQ(one.translationTolerance, 0.001);
+  EXPECT_FALSE(one.angleTolerance);
+  const ScriptEvent both = only("expect state out/ref.json 1e-6 2.5");
+  EXPECT_EQ(both.translationTolerance, 1e-6);
+  EXPECT_EQ(both.angleTolerance, 2.5);
+  EXPECT_EQ(expectationText(both), "expect state out/ref.json 1e-06 2.5");
+  EXPECT_EQ(only("expect state a.json 0 180").angleTolerance, 180);
+}
+
+TEST(ScriptExpect, ImageWithAndWithoutAFraction) {
+  const ScriptEvent plain = only("expect image ref.png");
+  EXPECT_EQ(plain.expect, ExpectKind::Image);
+  EXPECT_EQ(plain.path, "ref.png");
+  EXPECT_FALSE(plain.maxFraction);
+  EXPECT_EQ(only("expect image ref.png 0.25").maxFraction, 0.25);
+  EXPECT_EQ(only("expect image ref.png 1").maxFraction, 1.0);
+  EXPECT_EQ(only("expect image ref.png 0").maxFraction, 0.0);
+}
+
+TEST(ScriptExpect, LinesAreNumberedLikeEvents) {
+  const auto events = parseScript("key p\n\n# comment\nexpect eye sky\n", "e.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].where(), "e.txt:4");
+}
+
+TEST(ScriptExpectErrors, UnknownKindAndMissingWords) {
+  EXPECT_EQ(errorOf("expect color red"),
+            "s.txt:1: expected what to expect: picked, eye, mode, state or image, got 'color' in 'expect color red'");
+  EXPECT_EQ(errorOf("expect"), "s.txt:1: expected 'expect picked|eye|mode|state|image ...', got 'expect'");
+  EXPECT_EQ(errorOf("expect picked"), "s.txt:1: expected 'expect picked NAME|none', got 'expect picked'");
+  EXPECT_EQ(errorOf("expect eye sky robot1"), "s.txt:1: expected 'expect eye NAME', got 'expect eye sky robot1'");
+  EXPECT_EQ(errorOf("expect state"),
+            "s.txt:1: expected 'expect state FILE [TRANSLATION_TOL [ANGLE_TOL_DEGREES]]', got 'expect state'");
+  EXPECT_EQ(errorOf("expect state a.json 1 2 3").rfind("s.txt:1: expected 'expect state FILE", 0), 0u);
+  EXPECT_EQ(errorOf("expect image a.png 0.1 0.2"),
+            "s.txt:1: expected 'expect image FILE [MAX_FRACTION]', got 'expect image a.png 0.1 0.2'");
+  EXPECT_EQ(errorOf("Expect eye sky").rfind("s.txt:1: expected an event", 0), 0u);  // names are lower case
+}
+
+TEST(ScriptExpectErrors, Mode) {
+  EXPECT_EQ(errorOf("expect mode orbit"),
+            "s.txt:1: expected the mode to be world-sky or sky-sky, got 'orbit' in 'expect mode orbit'");
+}
+
+TEST(ScriptExpectErrors, TolerancesAreFiniteNumbersInRange) {
+  EXPECT_EQ(errorOf("expect state a.json -1"),
+            "s.txt:1: expected TRANSLATION_TOL to be a number in 0..1e+06, got '-1' in 'expect state a.json -1'");
+  EXPECT_EQ(errorOf("expect state a.json 0.1 181"),
+            "s.txt:1: expected ANGLE_TOL_DEGREES to be a number in 0..180, got '181' in 'expect state a.json 0.1 181'");
+  EXPECT_EQ(errorOf("expect image a.png 1.5"),
+            "s.txt:1: expected MAX_FRACTION to be a number in 0..1, got '1.5' in 'expect image a.png 1.5'");
+  for (const char* bad : {"nan", "inf", "+0.1", "0x1p-3", "1e-3x", "1,5", "1e999", "."}) {
+    EXPECT_EQ(errorOf(std::string("expect state a.json ") + bad).rfind("s.txt:1: expected TRANSLATION_TOL", 0), 0u)
+        << bad;
+    EXPECT_EQ(errorOf(std::string("expect image a.png ") + bad).rfind("s.txt:1: expected MAX_FRACTION", 0), 0u) << bad;
+  }
+}
