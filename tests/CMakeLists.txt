@@ -43,6 +43,9 @@ add_dependencies(test_compare asst4-compare asst4-headless)
 asst4_test(test_expect test_expect.cpp)
 target_compile_definitions(test_expect PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>")
 add_dependencies(test_expect asst4-headless)
+asst4_test(test_batch test_batch.cpp)
+target_compile_definitions(test_batch PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>")
+add_dependencies(test_batch asst4-headless)
 
 # Reliability. The fuzz targets' own checks replayed without libFuzzer on their seed
 # corpus and on every input a fuzzer crashed with (tests/fuzz/regressions/TARGET).

@@ -1,0 +1,214 @@
+// Batch runs (asst4-headless --batch), through the real program as a child process: each script's
+// outputs and logs are byte for byte those of the same script run alone, in any order; one
+// script's keys (v, m, f, a, a pick) do not reach the next; one summary line per script; the exit
+// status says whether any failed; bad batch command lines exit 2. Relies on ASST4_HEADLESS from
+// tests/CMakeLists.txt.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app.h"
+#include "session/statejson.h"
+#include "support/scene_pixels.h"
+#include "support/test_files.h"
+#include "support/test_process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kHeadless = ASST4_HEADLESS;
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+std::string at(const WindowPixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
+
+// Scripts that between them leave every kind of state behind: a pick, a drag, other eyes, the
+// sky-sky mode, the solid shader, a hidden arcball, a resized window, a failed expectation, Esc,
+// a runtime error and a malformed line.
+std::map<std::string, std::string> variedScripts() {
+  const WindowPixel elbow = partPixelOf("robot1/right-elbow"), torso = partPixelOf("robot2");
+  std::map<std::string, std::string> scripts;
+  scripts["pose"] = "key p\nclick left " + at(elbow) + "\ndrag left " + at(elbow) + " " + std::to_string(elbow.x + 30) +
+                    " " + std::to_string(elbow.y + 25) + "\nexpect picked robot1/right-elbow\nstate posed.json\n"
+                    "key f\nkey a\nkey s\nscreenshot posed.png\n";
+  scripts["eyes"] = "key m\nexpect mode sky-sky\nkey v\nkey v\nkey m\nexpect eye robot2\nkey p\nclick left " +
+                    at(torso) + "\nscreenshot eyes.png\n";
+  scripts["fresh"] = "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n";
+  scripts["resized"] = "resize 300 200\nkey h\nscreenshot small.png\nstate small.json\n";
+  scripts["failing"] = "expect eye robot1\nkey v\nexpect image ref.png\nstate after.json\n";
+  scripts["esc"] = "key v\nkey Esc\nexpect eye sky\n";
+  scripts["runtime"] = "key v\nscreenshot missing-folder/x.png\n";
+  scripts["malformed"] = "key v\nclick left 1\n";
+  return scripts;
+}
+
+// Every file under folder (relative path -> bytes); an absent folder is empty.
+std::map<std::string, std::string> filesUnder(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(folder)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    if (e.is_regular_file()) files[fs::relative(e.path(), folder).string()] = readWholeFile(e.path().string());
+  return files;
+}
+
+struct BatchSession {
+  TempDir dir;
+  std::vector<std::string> write(const std::map<std::string, std::string>& scripts) const {
+    std::vector<std::string> names;
+    for (const auto& [name, text] : scripts) {
+      writeWholeFile(dir.file(name + ".txt"), text);
+      names.push_back(name + ".txt");
+    }
+    return names;
+  }
+  ProcessResult run(const std::vector<std::string>& args) const { return runProcess(kHeadless, args, dir.path()); }
+  ProcessResult batch(const std::vector<std::string>& scripts, const std::string& outDir,
+                      const std::vector<std::string>& extra = {}) const {
+    std::vector<std::string> args{"--out-dir", outDir};
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.push_back("--batch");
+    args.insert(args.end(), scripts.begin(), scripts.end());
+    return run(args);
+  }
+};
+
+// The summary's line for a script, or "" if there is none.
+std::string summaryLine(const std::string& summary, const std::string& name) {
+  std::istringstream in(summary);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(name + "  ", 0) == 0) return line;
+  return "";
+}
+
+}  // namespace
+
+// Three folders with the same scripts and reference: a batch in order, a batch in reverse order,
+// and each script alone, all into out/NAME (the logs name the paths they wrote).
+TEST(Batch, EachScriptsOutputIsByteForByteItsOutputAlone) {
+  const auto scripts = variedScripts();
+  const std::vector<std::string> extra{"--strict", "--screenshot", "final.png", "--state-out", "final.json"};
+  BatchSession forward, backward, alone;
+  std::vector<std::string> names;
+  for (const BatchSession* s : {&forward, &backward, &alone}) {
+    ASSERT_EQ(s->run({"--screenshot", "ref.png"}).status, 0);  // "failing" expects this frame from robot1: it differs
+    names = s->write(scripts);
+  }
+  const ProcessResult inOrder = forward.batch(names, "out", extra);
+  EXPECT_EQ(inOrder.status, 2) << inOrder.out << inOrder.err;  // a malformed script is among them
+  std::reverse(names.begin(), names.end());
+  EXPECT_EQ(backward.batch(names, "out", extra).status, 2);
+
+  for (const auto& [name, text] : scripts) {
+    std::vector<std::string> args{"--script", name + ".txt", "--out-dir", "out/" + name};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult run = alone.run(args);
+    std::map<std::string, std::string> expected = filesUnder(alone.dir.file("out/" + name));
+    expected["stdout.txt"] = run.out;
+    expected["stderr.txt"] = run.err;
+    for (const BatchSession* batch : {&forward, &backward}) {
+      const char* which = batch == &forward ? "in order" : "reversed";
+      const auto seen = filesUnder(batch->dir.file("out/" + name));
+      std::set<std::string> expectedNames, seenNames;
+      for (const auto& [file, bytes] : expected) expectedNames.insert(file);
+      for (const auto& [file, bytes] : seen) seenNames.insert(file);
+      EXPECT_EQ(seenNames, expectedNames) << which << ": " << name;
+      for (const auto& [file, bytes] : expected) {
+        const auto it = seen.find(file);
+        if (it == seen.end()) continue;
+        EXPECT_TRUE(it->second == bytes) << which << ": " << name << "/" << file << " differs from the run alone:\n"
+                                         << it->second << "\nalone:\n" << bytes;
+      }
+    }
+  }
+  // The runs did what the scripts say (so "the same" is not "both empty").
+  EXPECT_TRUE(fs::exists(forward.dir.file("out/pose/screenshot-0000.png")));
+  EXPECT_TRUE(fs::exists(forward.dir.file("out/failing/expect-3-diff.png")));
+  EXPECT_TRUE(contains(readWholeFile(forward.dir.file("out/resized/stdout.txt")), "Keys:"));
+  EXPECT_TRUE(contains(readWholeFile(forward.dir.file("out/malformed/stderr.txt")), "malformed.txt:2: expected"));
+}
+
+TEST(Batch, AScriptsKeysDoNotReachTheNext) {
+  BatchSession s;
+  const WindowPixel elbow = partPixelOf("robot1/right-elbow");
+  const auto names = s.write({
+      {"1-changes", "key m\nkey v\nkey p\nclick left " + at(elbow) + "\nkey f\nkey a\nresize 200 100\n"},
+      {"2-checks", "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\n"},
+  });
+  const ProcessResult r = s.batch(names, "out");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(summaryLine(r.out, "2-checks").rfind("2-checks  passed  ", 0), 0u) << r.out;
+  std::ostringstream ignored;
+  const App fresh(AppOptions(), ignored);
+  EXPECT_EQ(readWholeFile(s.dir.file("out/2-checks/fresh.json")), stateToJson(fresh));
+}
+
+TEST(Batch, OneSummaryLinePerScriptAndTheWorstStatus) {
+  BatchSession s;
+  const auto names = s.write({
+      {"a-passes", "key v\nexpect eye robot1\n"},
+      {"b-fails", "expect eye robot1\nexpect eye robot2\n"},
+      {"c-malformed", "drag left 1 2\n"},
+      {"d-runtime", "screenshot no-folder/x.png\n"},
+      {"e-after", "expect eye sky\n"},
+  });
+  const ProcessResult r = s.batch(names, "out");
+  EXPECT_EQ(r.status, 2) << r.out;  // bad input outranks a runtime error, which outranks a failure
+  const std::regex passed(R"(a-passes  passed  [0-9]+\.[0-9] ms)");
+  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "a-passes"), passed)) << r.out;
+  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "b-fails"),
+                               std::regex(R"(b-fails  failed  [0-9.]+ ms  b-fails\.txt:1: failed: expected eye robot1, )"
+                                          R"(saw eye sky \(and 1 more\))")))
+      << r.out;
+  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "c-malformed"),
+                               std::regex(R"(c-malformed  bad-input  [0-9.]+ ms  c-malformed\.txt:1: expected 'drag .*)")))
+      << r.out;
+  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "d-runtime"),
+                               std::regex(R"(d-runtime  error  [0-9.]+ ms  d-runtime\.txt:1: cannot write .*)")))
+      << r.out;
+  EXPECT_EQ(summaryLine(r.out, "e-after").rfind("e-after  passed  ", 0), 0u) << r.out;  // the batch went on
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\nbatch: 5 scripts, 2 passed, 1 failed, 2 with errors, [0-9.]+ s\n$)")))
+      << r.out;
+
+  EXPECT_EQ(s.batch({"a-passes.txt", "e-after.txt"}, "ok").status, 0);
+  EXPECT_EQ(s.batch({"a-passes.txt", "b-fails.txt"}, "fails").status, 3);
+  EXPECT_EQ(s.batch({"b-fails.txt", "d-runtime.txt"}, "runtime").status, 1);
+}
+
+TEST(Batch, BadBatchCommandLinesExitTwoAndRunNothing) {
+  BatchSession s;
+  fs::create_directories(s.dir.file("x"));
+  writeWholeFile(s.dir.file("a.txt"), "key v\n");
+  writeWholeFile(s.dir.file("x/a.txt"), "key v\n");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--batch", "a.txt"}, "--batch needs --out-dir"},
+      {{"--out-dir", "out", "--batch", "a.txt", "x/a.txt"}, "would both write into the folder 'a'"},
+      {{"--out-dir", "out", "--batch", "-"}, "not stdin"},
+      {{"--out-dir", "out", "--script", "a.txt", "--batch", "a.txt"}, "excludes"},
+      {{"--out-dir", "out", "--frames", "3", "--batch", "a.txt"}, "excludes"},
+      {{"--out-dir", "out", "--batch"}, "--batch"},
+  };
+  for (const auto& [args, message] : cases) {
+    const ProcessResult r = s.run(args);
+    EXPECT_EQ(r.status, 2) << message;
+    EXPECT_TRUE(contains(r.err, message)) << message << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(s.dir.file("out"))) << message;
+  }
+}
+
+TEST(Batch, AScriptMayNotWriteOverItsLogs) {
+  BatchSession s;
+  writeWholeFile(s.dir.file("a.txt"), "state stdout.txt\n");
+  const ProcessResult r = s.batch({"a.txt"}, "out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(contains(summaryLine(r.out, "a"), "'stdout.txt' is where --batch keeps the script's stdout.txt")) << r.out;
+}
