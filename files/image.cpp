@@ -61,8 +61,9 @@ public:
 
   const std::string& path() const { return path_; }
 
-  // Writes everything, flushes it to the disk and closes the descriptor.
-  void writeAllAndClose(const unsigned char* data, std::size_t size, const std::string& failure) {
+  // Writes everything, flushes it to the disk (unless sync says not to wait) and closes the descriptor.
+  void writeAllAndClose(const unsigned char* data, std::size_t size, const std::string& failure,
+                        FileSync sync = FileSync::ToDisk) {
     while (size > 0) {
       const ssize_t n = ::write(fd_, data, size);
       if (n < 0) {
@@ -74,7 +75,7 @@ public:
     }
     // Without fsync a crash shortly after the rename could leave an empty file under the final
     // name on some filesystems; the point of the exercise is to avoid that.
-    if (::fsync(fd_) != 0) throw std::runtime_error(failure + ": " + osError(errno));
+    if (sync == FileSync::ToDisk && ::fsync(fd_) != 0) throw std::runtime_error(failure + ": " + osError(errno));
     const int fd = fd_;
     fd_ = -1;  // close() releases the descriptor even when it reports an error
     if (::close(fd) != 0) throw std::runtime_error(failure + ": " + osError(errno));
@@ -89,9 +90,9 @@ private:
 };
 
 void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size,
-                      const std::string& failure) {
+                      const std::string& failure, FileSync sync = FileSync::ToDisk) {
   TempFile tmp(path, failure);
-  tmp.writeAllAndClose(data, size, failure);
+  tmp.writeAllAndClose(data, size, failure, sync);
   if (std::rename(tmp.path().c_str(), path.c_str()) != 0) {
     throw std::runtime_error(failure + ": " + osError(errno));
   }
@@ -139,12 +140,16 @@ std::vector<unsigned char> encodePng(const Image& img, const std::string& failur
   png.height = static_cast<png_uint_32>(img.height);
   png.format = PNG_FORMAT_RGB;
   const png_int_32 stride = img.width * 3;
-  png_alloc_size_t size = 0;
-  if (!png_image_write_get_memory_size(png, size, 0, img.rgb.data(), stride, nullptr))
-    throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
+  // One encode, into a buffer of libpng's upper bound (the raw size plus chunk overhead):
+  // png_image_write_get_memory_size is a whole encode of its own, and doubled a screenshot's cost.
+  png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
   std::vector<unsigned char> bytes(size);
-  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), stride, nullptr))
-    throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), stride, nullptr)) {
+    if (size <= bytes.size()) throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
+    bytes.resize(size);  // the bound overflowed (32-bit sizes): libpng has said what it needs
+    if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), stride, nullptr))
+      throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
+  }
   bytes.resize(size);
   return bytes;
 }
@@ -283,9 +288,9 @@ Image readFramebuffer(int width, int height) {
   return img;
 }
 
-void writeFileAtomic(const std::string& path, const std::string& contents) {
+void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync) {
   writeBytesAtomic(path, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(),
-                   "cannot write " + quoted(path));
+                   "cannot write " + quoted(path), sync);
 }
 
 std::string readWholeFile(const std::string& path, const std::string& what) {

@@ -30,7 +30,11 @@ Image readFramebuffer(int width, int height);
 // new contents or, on failure, whatever it held before. No temporary file is left
 // behind on failure. The file gets the usual permissions (0666 minus the umask).
 // Message on failure: "cannot write 'path': <OS error>".
-void writeFileAtomic(const std::string& path, const std::string& contents);
+// With FileSync::NoWait the fsync is skipped: every reader still sees the whole file or the old
+// one, but a power cut soon after may lose it. For logs a rerun recreates (the batch's
+// stdout.txt and stderr.txt), where the fsync (~4 ms here) would cost more than the run.
+enum class FileSync { ToDisk, NoWait };
+void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync = FileSync::ToDisk);
 
 // The whole of the file at `path` ("-": standard input), as bytes. Message on failure:
 // "cannot read <what> 'path': <OS error>", or "...: it is a directory".

@@ -42,8 +42,8 @@ std::string runOne(const BatchOptions& options, const std::string& script, const
   const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
   std::error_code ignored;
   fs::create_directories(run.outDir, ignored);  // a bad script made none; writeFileAtomic names the problem
-  writeFileAtomic((fs::path(run.outDir) / kBatchStdoutName).string(), out.str());
-  writeFileAtomic((fs::path(run.outDir) / kBatchStderrName).string(), err.str());
+  writeFileAtomic((fs::path(run.outDir) / kBatchStdoutName).string(), out.str(), FileSync::NoWait);
+  writeFileAtomic((fs::path(run.outDir) / kBatchStderrName).string(), err.str(), FileSync::NoWait);
   std::string line = name + "  " + statusWord(result.status) + "  " + milliseconds(elapsed.count());
   if (!result.problem.empty()) line += "  " + result.problem;
   if (result.failures > 1) line += " (and " + std::to_string(result.failures - 1) + " more)";
