@@ -4,6 +4,7 @@
 // imagecompare.h, the same code scripts' `expect state` and `expect image` use.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -39,13 +40,12 @@ CLI::Validator finiteIn(double lo, double hi) {
       "");
 }
 
-// True if the file starts with PNG's 8-byte signature; false for anything else, including a file
-// that cannot be read (its reader then names the problem).
+// True if the file starts with PNG's 8-byte signature. Throws naming the path if it cannot be opened.
 bool looksLikePng(const std::string& path) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   unsigned char head[8] = {};
   FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
+  if (!f) throw std::runtime_error("cannot read '" + path + "': " + std::strerror(errno));
   const size_t n = std::fread(head, 1, sizeof head, f);
   std::fclose(f);
   return n == sizeof head && std::memcmp(head, kSignature, sizeof head) == 0;

@@ -139,6 +139,10 @@ std::vector<unsigned char> encodePng(const Image& img, const std::string& failur
   png.width = static_cast<png_uint_32>(img.width);
   png.height = static_cast<png_uint_32>(img.height);
   png.format = PNG_FORMAT_RGB;
+  // Speed over size: a 512x512 frame of this scene encodes in ~5 ms instead of ~19 ms and takes
+  // ~40 KB instead of ~33 KB (measured, llvmpipe frames). The encode was most of a batch run's
+  // cost per screenshot.
+  png.flags |= PNG_IMAGE_FLAG_FAST;
   const png_int_32 stride = img.width * 3;
   // One encode, into a buffer of libpng's upper bound (the raw size plus chunk overhead):
   // png_image_write_get_memory_size is a whole encode of its own, and doubled a screenshot's cost.

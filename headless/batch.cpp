@@ -45,7 +45,7 @@ std::string runOne(const BatchOptions& options, const std::string& script, const
   writeFileAtomic((fs::path(run.outDir) / kBatchStdoutName).string(), out.str(), FileSync::NoWait);
   writeFileAtomic((fs::path(run.outDir) / kBatchStderrName).string(), err.str(), FileSync::NoWait);
   std::string line = name + "  " + statusWord(result.status) + "  " + milliseconds(elapsed.count());
-  if (!result.problem.empty()) line += "  " + result.problem;
+  if (!result.problem.empty()) line += "  " + result.problem.substr(0, result.problem.find('\n'));  // one line
   if (result.failures > 1) line += " (and " + std::to_string(result.failures - 1) + " more)";
   return line;
 }

@@ -1,6 +1,7 @@
 // Scripts' expectations (see expect.h).
 #include "headless/expect.h"
 
+#include <cstdio>
 #include <ostream>
 
 #include "app.h"
