@@ -23,13 +23,13 @@ struct ReplayError : std::runtime_error {
 //  - key K: app.keyboard(K) then app.keyboardUp(K); keydown / keyup: one of the two;
 //  - click: press and release at (X, Y); drag: press at the start, `steps` motions along the
 //    straight line (rounded to whole pixels, the last one at the end), release at the end;
-//  - down / up: app.mouse; move: app.motion while a button is down (GLUT reports no motion
-//    without one, so neither do we);
+//  - down / up: app.mouse; move: app.motion while a button is down, app.passiveMotion while
+//    none is (as GLUT's motion and passive motion callbacks);
 //  - resize: context.resize(W, H) (at least 1x1) and app.reshape(W, H);
 //  - screenshot: app.saveScreenshot(FILE); state: the state JSON, written atomically;
 //  - expect: checkExpectation (expect.h), with the expected files loaded by loadExpectedFiles.
-// Frames are drawn only where a screenshot or an expect image needs one. What the App prints goes to the App's own
-// stream; the replayer's notes (files written, Esc) go to log. Esc (KeyAction::Quit) ends the
+// Frames are drawn only where a screenshot or an expect image needs one. What the App prints goes
+// to the App's own stream; the replayer's notes (files written, Esc) go to log. Esc (KeyAction::Quit) ends the
 // replay as it closes the window. Returns the number of events replayed. Throws ReplayError at
 // the first event that fails; events before it have taken effect.
 // Failed expectations are written to log as they happen (see replayScript) and not counted here.

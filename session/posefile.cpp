@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app.h"
+#include "files/image.h"
 
 namespace {
 
@@ -35,6 +36,11 @@ void applyPose(App& app, const std::string& text, const std::string& fileName) {
 }
 
 void loadPoseFile(App& app, const std::string& path) {
-  const SceneState state = readStateFile(path);
-  applyState(app, state, path);
+  std::string text;
+  try {
+    text = readWholeFile(path, "pose file");
+  } catch (const std::runtime_error& e) {
+    throw PoseError(e.what());
+  }
+  applyPose(app, text, path);
 }

@@ -1,6 +1,6 @@
 // Batch runs (asst4-headless --batch), through the real program as a child process: each script's
 // outputs and logs are byte for byte those of the same script run alone, in any order; one
-// script's keys (v, m, f, a, a pick) do not reach the next; one summary line per script; the exit
+// script's keys (v, m, f, a, c, t, a pick) do not reach the next; one summary line per script; the exit
 // status says whether any failed; bad batch command lines exit 2. Relies on ASST4_HEADLESS from
 // tests/CMakeLists.txt.
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 
 #include "app.h"
 #include "session/statejson.h"
-#include "support/scene_pixels.h"
+#include "support/window_pixel.h"
 #include "support/test_files.h"
 #include "support/test_process.h"
 
@@ -26,17 +26,28 @@ namespace {
 
 const std::string kHeadless = ASST4_HEADLESS;
 
+// The pixel of a part (the centre of the shape under joint `part`) in the default scene, from the
+// sky camera in a width x height window.
+Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
+  AppOptions options;
+  options.width = width;
+  options.height = height;
+  std::ostringstream ignored;
+  const App app(options, ignored);
+  return windowPixelOf(app, shapeCenter(app, part));
+}
+
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
 
-std::string at(const WindowPixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
+std::string at(const Pixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
 
 // Scripts that between them leave every kind of state behind: a pick, a drag, other eyes, the
-// sky-sky mode, the solid shader, a hidden arcball, a resized window, a failed expectation, Esc,
-// a runtime error and a malformed line.
+// sky-sky mode, the solid shader, a hidden arcball, the ID views and triads, a resized window, a
+// failed expectation, Esc, a runtime error and a malformed line.
 std::map<std::string, std::string> variedScripts() {
-  const WindowPixel elbow = partPixelOf("robot1/right-elbow"), torso = partPixelOf("robot2");
+  const Pixel elbow = partPixel("robot1/right-elbow"), torso = partPixel("robot2");
   std::map<std::string, std::string> scripts;
   scripts["pose"] = "key p\nclick left " + at(elbow) + "\ndrag left " + at(elbow) + " " + std::to_string(elbow.x + 30) +
                     " " + std::to_string(elbow.y + 25) + "\nexpect picked robot1/right-elbow\nstate posed.json\n"
@@ -45,6 +56,8 @@ std::map<std::string, std::string> variedScripts() {
                     at(torso) + "\nscreenshot eyes.png\n";
   scripts["fresh"] = "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n";
   scripts["resized"] = "resize 300 200\nkey h\nscreenshot small.png\nstate small.json\n";
+  scripts["views"] = "key c\nscreenshot raw-ids.png\nkey c\nmove 200 200\nscreenshot ids.png\nkey t\n"
+                     "screenshot ids-triads.png\n";
   scripts["failing"] = "expect eye robot1\nkey v\nexpect image ref.png\nstate after.json\n";
   scripts["esc"] = "key v\nkey Esc\nexpect eye sky\n";
   scripts["runtime"] = "key v\nscreenshot missing-folder/x.png\n";
@@ -139,10 +152,10 @@ TEST(Batch, EachScriptsOutputIsByteForByteItsOutputAlone) {
 
 TEST(Batch, AScriptsKeysDoNotReachTheNext) {
   BatchSession s;
-  const WindowPixel elbow = partPixelOf("robot1/right-elbow");
+  const Pixel elbow = partPixel("robot1/right-elbow");
   const auto names = s.write({
-      {"1-changes", "key m\nkey v\nkey p\nclick left " + at(elbow) + "\nkey f\nkey a\nresize 200 100\n"},
-      {"2-checks", "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\n"},
+      {"1-changes", "key m\nkey v\nkey p\nclick left " + at(elbow) + "\nkey f\nkey a\nkey c\nkey t\nresize 200 100\n"},
+      {"2-checks", "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n"},
   });
   const ProcessResult r = s.batch(names, "out");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
@@ -150,6 +163,10 @@ TEST(Batch, AScriptsKeysDoNotReachTheNext) {
   std::ostringstream ignored;
   const App fresh(AppOptions(), ignored);
   EXPECT_EQ(readWholeFile(s.dir.file("out/2-checks/fresh.json")), stateToJson(fresh));
+  // The frame too: the default scene's, drawn by a fresh run of its own.
+  writeWholeFile(s.dir.file("alone.txt"), "screenshot fresh.png\n");
+  ASSERT_EQ(s.run({"--script", "alone.txt", "--out-dir", "alone"}).status, 0);
+  EXPECT_TRUE(readWholeFile(s.dir.file("out/2-checks/fresh.png")) == readWholeFile(s.dir.file("alone/fresh.png")));
 }
 
 TEST(Batch, OneSummaryLinePerScriptAndTheWorstStatus) {

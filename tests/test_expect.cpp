@@ -2,7 +2,7 @@
 // process: every expectation kind passing and failing (the message names the line, what was
 // expected and what was seen; the run goes on; exit 3), bad expectations (exit 2, nothing runs),
 // --strict's clicks outside the window and picks of nothing, and every kind of output under
-// --out-dir. Pixels to click come from the App's own projection (support/scene_pixels.h). Relies
+// --out-dir. Pixels to click come from the App's own projection (support/window_pixel.h). Relies
 // on ASST4_HEADLESS from tests/CMakeLists.txt.
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 
 #include "app.h"
 #include "files/image.h"
-#include "support/scene_pixels.h"
+#include "support/window_pixel.h"
 #include "support/test_files.h"
 #include "support/test_process.h"
 
@@ -26,24 +26,35 @@ namespace {
 
 const std::string kHeadless = ASST4_HEADLESS;
 
+// The pixel of a part (the centre of the shape under joint `part`) in the default scene, from the
+// sky camera in a width x height window.
+Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
+  AppOptions options;
+  options.width = width;
+  options.height = height;
+  std::ostringstream ignored;
+  const App app(options, ignored);
+  return windowPixelOf(app, shapeCenter(app, part));
+}
+
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
 
-std::string at(const WindowPixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
+std::string at(const Pixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
 
 // The right lower arm's centre (the left arm is off screen).
-WindowPixel elbowPixel() { return partPixelOf("robot1/right-elbow"); }
+Pixel elbowPixel() { return partPixel("robot1/right-elbow"); }
 
 // A pixel of sky in a width x height window: one where the ray caster (the ID pass's oracle) finds
 // no part.
-WindowPixel skyPixel(int width = 512, int height = 512) {
+Pixel skyPixel(int width = 512, int height = 512) {
   AppOptions options;
   options.width = width;
   options.height = height;
   std::ostringstream ignored;
   App app(options, ignored);
-  const WindowPixel p{width / 2, 0};
+  const Pixel p{width / 2, 0};
   EXPECT_FALSE(app.pick(PickMethod::Ray, p.x, p.y)) << "(" << p.x << ", " << p.y << ") is not sky";
   return p;
 }
@@ -313,7 +324,7 @@ TEST(Strict, APickOfNothingFailsUnlessAnExpectPickedFollows) {
 // The case: at 1x1 the click lands on the sky, and the drags after it silently move the eye.
 TEST(Strict, AOnePixelWindowsMissedPickIsCaught) {
   Session s;
-  const WindowPixel only = skyPixel(1, 1);
+  const Pixel only = skyPixel(1, 1);
   ASSERT_EQ(only.x, 0);
   const std::string script = "key p\nclick left 0 0\ndrag left 0 0 0 0\n";
   EXPECT_EQ(s.run(script, {"--size", "1x1"}).status, 0);
