@@ -195,7 +195,7 @@ void App::drawArcball(const ShaderState& ss) {
 
 void App::display() {
   if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !shaders_) return;  // minimised, or no GL yet
-  if (idView_ != IdView::Off && shaders_) {
+  if (idView_ != IdView::Off) {
     drawIdView();  // the ID frame instead of the scene; the pass clears and sets the viewport itself
     return;
   }
@@ -268,7 +268,8 @@ PickResult App::pick(PickMethod method, int x, int y) {
   usePickShader();
   PickOptions options;
   options.cullToRay = true;  // same answer (tests/test_pick_cull.cpp), a fraction of the vertex work
-  return pickWithIdPass(*scene_.world, viewRbt(), *shaders_->pick, px, py, framebufferWidth_, framebufferHeight_, options);
+  return pickWithIdPass(*scene_.world, viewRbt(), *shaders_->pick, px, py, framebufferWidth_, framebufferHeight_,
+                        options);
 }
 
 void App::usePickShader() {

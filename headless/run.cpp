@@ -41,7 +41,8 @@ std::string readScript(const std::string& path) {
 void checkOutputPath(const RunOptions& options, const std::string& path, const std::string& what) {
   if (options.outDir.empty()) return;
   const fs::path p(path);
-  if (p.is_absolute()) throw BadInput(what + ": '" + path + "' is absolute, but with --out-dir outputs are written under it");
+  if (p.is_absolute())
+    throw BadInput(what + ": '" + path + "' is absolute, but with --out-dir outputs are written under it");
   for (const auto& part : p)
     if (part == "..") throw BadInput(what + ": '" + path + "' leaves --out-dir (it has '..')");
   for (const std::string& reserved : options.reservedNames)
@@ -53,7 +54,8 @@ void checkOutputPaths(const RunOptions& options, const std::vector<ScriptEvent>&
   checkOutputPath(options, options.screenshot, "--screenshot");
   checkOutputPath(options, options.common.stateOut, "--state-out");
   for (const ScriptEvent& e : events)
-    if (e.type == ScriptEventType::Screenshot || e.type == ScriptEventType::State) checkOutputPath(options, e.path, e.where());
+    if (e.type == ScriptEventType::Screenshot || e.type == ScriptEventType::State)
+      checkOutputPath(options, e.path, e.where());
 }
 
 // Draws `frames` frames and reports their mean time on err. Throws if there is nothing to draw.

@@ -59,7 +59,8 @@ void readTopLevel(const json& state, const std::string& fileName, SceneState& s)
   }
   if ((s.hasPicked = state.contains("picked"))) {
     const json& picked = state["picked"];
-    if (!picked.is_null() && !picked.is_string()) throw StateFileError(fileName + ": \"picked\" must be a name or null");
+    if (!picked.is_null() && !picked.is_string())
+      throw StateFileError(fileName + ": \"picked\" must be a name or null");
     if (picked.is_string()) s.picked = picked.get<std::string>();
   }
   if ((s.hasWindow = state.contains("window"))) {
@@ -110,6 +111,7 @@ void requireCompleteState(const SceneState& state, const std::string& fileName) 
   for (size_t i = 0; i < state.nodes.size(); ++i) {
     const NodeState& n = state.nodes[i];
     if (!n.hasRbt || !n.hasWorld)
-      throw StateFileError(fileName + ": nodes[" + std::to_string(i) + "] ('" + n.name + "'): needs an \"rbt\" and a \"world\"" + written);
+      throw StateFileError(fileName + ": nodes[" + std::to_string(i) + "] ('" + n.name +
+                           "'): needs an \"rbt\" and a \"world\"" + written);
   }
 }

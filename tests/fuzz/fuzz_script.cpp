@@ -1,6 +1,7 @@
 // libFuzzer target for the event-script parser (script.h): any bytes either parse or throw
 // ScriptError, and what parses keeps the parser's contract (ranges, one-word paths and names,
-// finite tolerances) and reads back the same when written out again. A broken contract aborts, which the fuzzer reports as a crash.
+// finite tolerances) and reads back the same when written out again. A broken contract aborts,
+// which the fuzzer reports as a crash.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
