@@ -63,11 +63,12 @@ target_compile_options(asst4_files PUBLIC ${ASST4_WARNINGS})
 target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state. No GL context.
-add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp picker.cpp scene.cpp scenegraph.cpp views.cpp)
+add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/statefile.cpp session/statejson.cpp)
+add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statefile.cpp
+  session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.

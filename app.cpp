@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <ostream>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "arcball.h"
 #include "files/image.h"
@@ -22,6 +23,19 @@ std::string screenshotPattern(const std::string& dir) {
   if (!pattern.empty() && pattern.back() != '/') pattern += '/';
   return pattern + "screenshot-%04d.png";
 }
+// Every SgRbtNode at or below root once (a shared subtree is listed once), with its RBT now.
+class RbtCollector : public SgNodeVisitor {
+public:
+  bool visit(SgTransformNode& node) override {
+    if (auto* rbtNode = dynamic_cast<SgRbtNode*>(&node); rbtNode && seen_.insert(rbtNode).second)
+      rbts.emplace_back(std::static_pointer_cast<SgRbtNode>(rbtNode->shared_from_this()), rbtNode->getRbt());
+    return true;
+  }
+  RbtAssignment rbts;
+
+private:
+  std::unordered_set<const SgRbtNode*> seen_;
+};
 }  // namespace
 
 App::App(const AppOptions& options, std::ostream& out)
@@ -38,6 +52,9 @@ App::App(const AppOptions& options, std::ostream& out)
   eyes_.push_back(scene_.sky);
   for (const auto& robot : scene_.robots) eyes_.push_back(robot);
   eyePath_ = findPath(scene_.world, eyeNode());
+  RbtCollector robots;
+  for (const auto& robot : scene_.robots) robot->accept(robots);
+  startingRobots_ = std::move(robots.rbts);
 }
 
 App::~App() = default;
@@ -131,10 +148,16 @@ std::string App::helpText() {
          "         and the part under the mouse\n"
          "  t      axis triads, x red, y green, z blue: C(l) of the part that moves (thick), its parent's C(s)\n"
          "         (thin), A = (C(l))_T (C(e))_R (long, dashed), the eye's C(e) (lower-left corner)\n"
+         "  r      reset every robot to the starting scene (undoable)\n"
+         "  Ctrl-Z undo the last change to the pose (a drag, r, Ctrl-O); Ctrl-Y redo it\n"
+         "  Ctrl-S save the pose as pose-NNNN.json (never overwrites); Ctrl-O load the last saved\n"
          "Mouse (moves the picked part, or the eye when nothing is picked):\n"
-         "  left drag                           rotate (arcball about the part's joint)\n"
+         "  left drag                           rotate (arcball about the part's joint: twice the\n"
+         "                                      angle between the two points on the ball)\n"
          "  right drag                          translate in the eye's x/y\n"
-         "  middle, left+right or space+left    translate along the eye's z\n";
+         "  middle, left+right or space+left    translate along the eye's z\n"
+         "A robot's eye looks along its -z, away from the sky camera: the first view from a robot\n"
+         "shows sky and ground only (turn it with a left drag to see the other robot).\n";
 }
 
 // The course's conventions (docs/course.md): a picked part other than the eye moves about A; with nothing picked the sky
@@ -163,6 +186,18 @@ App::ManipulationFrames App::manipulationFrames() const {
   return f;
 }
 
+bool App::translatingZ() const { return middleDown_ || (leftDown_ && rightDown_) || (leftDown_ && spaceDown_); }
+
+double App::translateScale() const {
+  const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  if (manipulationFrame() == Frame::Ego || center[2] > -kEpsilon) return kEgoTranslateScale;
+  return getScreenToEyeScale(center[2], fovY(), framebufferHeight_);
+}
+
+void App::retakeDragScale() {
+  if (dragScale_ && framebufferHeight_ > 0) dragScale_ = translateScale();
+}
+
 Cvec3 App::arcballCenterWorld() const {
   return manipulationFrame() == Frame::Object ? accumRbt(pickedPath_).getTranslation() : Cvec3();
 }
@@ -183,9 +218,12 @@ void App::drawScene(const ShaderState& ss) {
 void App::drawArcball(const ShaderState& ss) {
   const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
   if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
-  // Sized in world units so that it keeps its screen radius at the centre's depth.
+  // Sized in world units so that it keeps its screen radius at the centre's depth, except during a
+  // z translation: then it keeps the size it had at the press and moves away or nearer with what
+  // it is centred on, as the course's arcball does.
   const double screenRadius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
-  const double radius = getScreenToEyeScale(center[2], fovY(), framebufferHeight_) * screenRadius;
+  const double scale = dragScale_ && translatingZ() ? *dragScale_ : translateScale();
+  const double radius = scale * screenRadius;
   const Matrix4 mvm = Matrix4::makeTranslation(center) * Matrix4::makeScale(Cvec3(radius, radius, radius));
   sendModelViewNormalMatrix(ss, mvm, normalMatrix(mvm));
   sendColor(ss, kArcballColor);
@@ -329,6 +367,7 @@ void App::reshape(int windowWidth, int windowHeight, int framebufferWidth, int f
   framebufferWidth_ = framebufferWidth < 0 ? windowWidth_ : framebufferWidth;
   framebufferHeight_ = framebufferHeight < 0 ? windowHeight_ : framebufferHeight;
   updateUnderCursor();
+  retakeDragScale();
 }
 
 Cvec2 App::toFramebuffer(int x, int y) const {
@@ -350,20 +389,24 @@ KeyAction App::keyboard(unsigned char key) {
     case 'h':
       out_ << helpText();
       break;
-    case 's':
-      out_ << "screenshot: " << saveScreenshot() << '\n';
+    case 's': {
+      const std::string path = saveScreenshot();  // first: a failure prints no half line
+      out_ << "screenshot: " << path << '\n';
       break;
+    }
     case 'f':
       activeShader_ = 1 - activeShader_;
       out_ << "fragment shader: " << (activeShader_ == 0 ? "diffuse" : "solid") << '\n';
       break;
     case 'v':
       cycleEye();
+      retakeDragScale();
       out_ << "eye: " << eyeNode()->getName() << '\n';
       break;
     case 'm':
       if (eyeNode() == scene_.sky && manipulatedNode() == scene_.sky) {
         worldSky_ = !worldSky_;
+        retakeDragScale();
         out_ << "sky camera frame: " << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)")
              << '\n';
       } else {
@@ -389,6 +432,20 @@ KeyAction App::keyboard(unsigned char key) {
     case ' ':
       spaceDown_ = true;
       break;
+    case kKeyReset:
+      if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
+      else out_ << "reset: every robot is already as in the starting scene\n";
+      break;
+    case kKeyUndo:
+      printStep("undo", undo());
+      break;
+    case kKeyRedo:
+      printStep("redo", redo());
+      break;
+    case kKeySavePose:
+      return KeyAction::SavePose;
+    case kKeyLoadPose:
+      return KeyAction::LoadPose;
     default:
       break;
   }
@@ -417,6 +474,7 @@ void App::setEye(const std::string& name) {
     if (eyes_[i]->getName() != name) continue;
     eyeIndex_ = i;
     eyePath_ = findPath(scene_.world, eyeNode());
+    retakeDragScale();
     return;
   }
   throw std::invalid_argument("setEye: '" + name + "' is not the sky or a robot");
@@ -438,7 +496,13 @@ void App::mouse(MouseButton button, bool pressed, int x, int y) {
     case MouseButton::Middle: middleDown_ = pressed; break;
     case MouseButton::Right: rightDown_ = pressed; break;
   }
-  if (!leftDown_ && !middleDown_ && !rightDown_) dragIgnored_ = false;
+  const int down = leftDown_ + middleDown_ + rightDown_;
+  if (pressed && down == 1) dragScale_ = translateScale();  // the drag starts
+  if (down == 0) {  // the drag ends: what it moved is one step
+    dragIgnored_ = false;
+    dragScale_.reset();
+    history_.commit();
+  }
   lastMouse_ = p;
   setCursor(x, y);
   updateUnderCursor();
@@ -469,9 +533,8 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
   const RigTForm eye = eyeRbt();
   const Cvec3 center = Cvec3(inv(eye) * Cvec4(arcballCenterWorld(), 1.0));  // eye space
   const bool centerInFront = frame != Frame::Ego && center[2] < -kEpsilon;
-  // Translation follows the mouse at the depth of what moves.
-  const double scale =
-      centerInFront ? getScreenToEyeScale(center[2], fovY(), framebufferHeight_) : kEgoTranslateScale;
+  // Translation follows the mouse at the depth of what moves when the drag began.
+  const double scale = dragScale_.value_or(translateScale());
 
   RigTForm m;  // the motion, expressed in the eye's axes
   if (rotate) {
@@ -498,5 +561,48 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
   if (frame == Frame::WorldSky || (frame == Frame::Ego && rotate)) m = inv(m);
   const ManipulationFrames f = manipulationFrames();
   const auto node = manipulatedNode();
+  history_.noteBeforeChange(node);
   node->setRbt(doMtoOwrtA(m, node->getRbt(), inv(f.s) * f.a));
+}
+
+// ---------------------------------------------------------------- the pose's history
+
+void App::endDragForPoseChange() {
+  history_.commit();
+  if (leftDown_ || middleDown_ || rightDown_) dragIgnored_ = true;
+}
+
+size_t App::setRbts(const RbtAssignment& rbts) {
+  endDragForPoseChange();
+  size_t changed = 0;
+  for (const auto& [node, rbt] : rbts) {
+    if (identicalRbt(node->getRbt(), rbt)) continue;
+    history_.noteBeforeChange(node);
+    node->setRbt(rbt);
+    ++changed;
+  }
+  history_.commit();
+  if (changed > 0) updateUnderCursor();
+  return changed;
+}
+
+size_t App::resetRobots() { return setRbts(startingRobots_); }
+
+const PoseStep* App::undo() {
+  endDragForPoseChange();
+  return history_.undo();
+}
+
+const PoseStep* App::redo() {
+  endDragForPoseChange();
+  return history_.redo();
+}
+
+// "undo: robot1/left-elbow", "undo: 12 nodes", "undo: nothing to undo".
+void App::printStep(const char* what, const PoseStep* step) {
+  out_ << what << ": ";
+  if (!step) out_ << "nothing to " << what;
+  else if (step->size() == 1) out_ << step->front().node->getName();
+  else out_ << step->size() << " nodes";
+  out_ << '\n';
 }

@@ -6,10 +6,13 @@
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "glsupport.h"
+#include "history.h"
 #include "picker.h"
 #include "scene.h"
 #include "views.h"
@@ -36,8 +39,20 @@ struct AppShaders {
 // the GL info log. Needs a current context; the programs belong to it.
 std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options);
 
-// What the window should do after a key.
-enum class KeyAction { None, Quit };
+// What the window should do after a key: the App does no file I/O, so saving and loading a pose
+// file is the program's part (session/posefile.h).
+enum class KeyAction { None, Quit, SavePose, LoadPose };
+
+// Keys beyond the course's, left free by it and by its next assignment (keyframes). GLUT reports
+// Ctrl+letter as the ASCII control code: Ctrl-A = 1 ... Ctrl-Z = 26.
+constexpr unsigned char kKeyUndo = 26;      // Ctrl-Z
+constexpr unsigned char kKeyRedo = 25;      // Ctrl-Y
+constexpr unsigned char kKeySavePose = 19;  // Ctrl-S
+constexpr unsigned char kKeyLoadPose = 15;  // Ctrl-O
+constexpr unsigned char kKeyReset = 'r';
+
+// RBTs for some of the scene's nodes, as a pose file or the starting scene gives them.
+using RbtAssignment = std::vector<std::pair<std::shared_ptr<SgRbtNode>, RigTForm>>;
 
 class App {
 public:
@@ -70,6 +85,16 @@ public:
   bool canBeEye(const std::string& name) const;  // the sky or a robot
   void setEye(const std::string& name);          // precondition: canBeEye(name)
 
+  // ---- the pose's history: every drag that moves something is one step; picks, the eye (v) and
+  // the sky camera's mode (m) are not steps. A pose change during a drag ends the drag: what it
+  // moved so far is one step, and the mouse moves nothing more until every button is up.
+  size_t setRbts(const RbtAssignment& rbts);     // one undoable step (a loaded pose); returns the RBTs it changed
+  size_t resetRobots();                          // r: every robot and joint as in the starting scene
+  const PoseStep* undo();                        // Ctrl-Z: the step undone, or nullptr
+  const PoseStep* redo();                        // Ctrl-Y
+  const PoseHistory& history() const { return history_; }
+  void clearHistory() { history_.clear(); }      // e.g. after --pose: the loaded pose is the start
+
   // ---- state ----
   std::string title() const;  // with the ID view on, it names the ID and the part under the cursor
   const Scene& scene() const { return scene_; }
@@ -101,12 +126,18 @@ public:
   };
   ManipulationFrames manipulationFrames() const;
   const AppOptions& options() const { return options_; }
+  std::ostream& messages() const { return out_; }  // where the app prints; the program's keys print there too
   static std::string helpText();
 
 private:
   enum class Frame { Object, WorldSky, Ego };
   Frame manipulationFrame() const;
   bool arcballInUse() const;
+  bool translatingZ() const;       // the buttons (and space) down ask for a z translation
+  double translateScale() const;   // eye units per pixel at the depth of what moves, now
+  void retakeDragScale();          // the eye, its mode or the window changed during a drag
+  void endDragForPoseChange();
+  void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
   Cvec2 toFramebuffer(int x, int y) const;  // window (top-left origin) -> framebuffer, GL origin
   void drawScene(const ShaderState& ss);
@@ -141,6 +172,13 @@ private:
   int cursorX_ = 0, cursorY_ = 0;
   PickResult underCursor_;
   ColorBits idBits_;  // of the framebuffer underCursor_ was read from
+  // Eye units per pixel for the translations of the drag in progress, taken at the press (as the
+  // course keeps its arcball scale fixed): a gesture moves a part the same whatever the number of
+  // motion events it arrives in.
+  std::optional<double> dragScale_;
+
+  PoseHistory history_;
+  RbtAssignment startingRobots_;  // the robots' and joints' RBTs as makeScene built them
 
   std::shared_ptr<const AppShaders> shaders_;  // null until initGL
 };

@@ -12,6 +12,8 @@
 #include "app.h"
 #include "files/image.h"
 #include "session/options.h"
+#include "session/posefile.h"
+#include "session/signals.h"
 #include "session/statejson.h"
 
 namespace {
@@ -20,6 +22,8 @@ std::unique_ptr<App> g_app;  // GLUT callbacks take no user pointer: the one glo
 CommonOptions g_options;
 GLuint g_vao = 0;      // core profiles draw only with a vertex array object bound
 int g_exitStatus = 0;
+SavedPoses g_savedPoses;  // Ctrl-S, Ctrl-O
+constexpr unsigned kStopSignalPollMs = 50;
 
 // Writes --state-out and frees the app's GL objects while the window's context is still current.
 // Runs on Esc and when the window is closed: freeglut destroys the window and its context before
@@ -104,11 +108,13 @@ void passiveMotion(int x, int y) {
 void keyboard(unsigned char key, int, int) {
   if (!g_app) return;
   try {
-    if (g_app->keyboard(key) == KeyAction::Quit) {
+    const KeyAction action = g_app->keyboard(key);
+    if (action == KeyAction::Quit) {
       shutDown();
       glutLeaveMainLoop();
       return;
     }
+    g_savedPoses.run(action, *g_app, std::cout);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
   }
@@ -117,6 +123,20 @@ void keyboard(unsigned char key, int, int) {
 
 void keyboardUp(unsigned char key, int, int) {
   if (g_app) g_app->keyboardUp(key);
+}
+
+// The signal handler only records the signal (session/signals.h); this timer, in the main loop,
+// ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
+void pollStopSignal(int) {
+  const int signalNumber = stopSignal();
+  if (signalNumber == 0 || !g_app) {
+    if (g_app) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
+    return;
+  }
+  std::cerr << "asst4: stopped by " << stopSignalName(signalNumber) << '\n';
+  shutDown();
+  if (g_exitStatus == 0) g_exitStatus = 128 + signalNumber;
+  glutLeaveMainLoop();
 }
 
 // When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
@@ -182,6 +202,7 @@ void registerCallbacks() {
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
   glutCloseFunc(shutDown);
+  glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
 }
 
 }  // namespace
@@ -193,6 +214,7 @@ int main(int argc, char** argv) {
   if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
   if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
   if (!haveDisplay()) return 1;
+  catchStopSignals(/*restartCalls=*/true);
   keepFreedMemoryForMesa();
   createWindow(argv);
   if (const int status = initGl(); status != 0) return status;

@@ -207,7 +207,7 @@ struct NumberPattern {
 // Parsed by hand rather than passed to snprintf: a pattern from the command line is
 // then never a format-string hazard, and mistakes get a precise message.
 NumberPattern parsePattern(const std::string& pattern) {
-  const std::string failure = "invalid screenshot file pattern " + quoted(pattern);
+  const std::string failure = "invalid file pattern " + quoted(pattern);
   NumberPattern p;
   bool seen = false;
   std::string* out = &p.before;
@@ -297,7 +297,7 @@ void writeFileAtomic(const std::string& path, const std::string& contents, FileS
                    "cannot write " + quoted(path), sync);
 }
 
-std::string readWholeFile(const std::string& path, const std::string& what) {
+std::string readWholeFile(const std::string& path, const std::string& what, bool (*stop)()) {
   const std::string failure = "cannot read " + what + " " + quoted(path);
   const FileDescriptor fd(path == "-" ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC));
   if (fd.get() < 0) throw std::runtime_error(failure + ": " + osError(errno));
@@ -306,6 +306,7 @@ std::string readWholeFile(const std::string& path, const std::string& what) {
   std::string text;
   char buffer[65536];
   for (;;) {
+    if (stop && stop()) throw std::runtime_error(failure + ": " + osError(EINTR));
     const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
     if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
     else if (n == 0) return text;
@@ -319,15 +320,17 @@ void writePngAtomic(const std::string& path, const Image& img) {
   writeBytesAtomic(path, png.data(), png.size(), failure);
 }
 
-std::string writePngNoOverwrite(const std::string& pattern, const Image& img) {
+namespace {
+// Writes the bytes under the first free name of pattern (see writeFileNoOverwrite); `what` starts
+// the messages ("screenshot", "pose file").
+std::string writeBytesNoOverwrite(const std::string& pattern, const unsigned char* data, std::size_t size,
+                                  const std::string& what) {
   const NumberPattern p = parsePattern(pattern);
   const std::string first = p.format(0);
-  const std::vector<unsigned char> png = encodePng(img, "cannot write screenshot " + quoted(first));
-
-  // The temporary lives in the directory the pattern names; the destructor removes it
-  // whether or not a link succeeded.
-  TempFile tmp(first, "cannot write screenshot " + quoted(first));
-  tmp.writeAllAndClose(png.data(), png.size(), "cannot write screenshot " + quoted(first));
+  // The temporary lives in the directory the pattern names; the destructor removes it whether or
+  // not a link succeeded.
+  TempFile tmp(first, "cannot write " + what + " " + quoted(first));
+  tmp.writeAllAndClose(data, size, "cannot write " + what + " " + quoted(first));
   for (int n = 0; n < std::numeric_limits<int>::max(); ++n) {
     const std::string candidate = p.format(n);
     if (::link(tmp.path().c_str(), candidate.c_str()) == 0) return candidate;
@@ -335,10 +338,42 @@ std::string writePngNoOverwrite(const std::string& pattern, const Image& img) {
     const int err = errno;
     std::string hint;
     if (err == EPERM || err == EOPNOTSUPP) hint = " (this filesystem may not support hard links)";
-    throw std::runtime_error("cannot write screenshot " + quoted(candidate) + ": " + osError(err) + hint);
+    throw std::runtime_error("cannot write " + what + " " + quoted(candidate) + ": " + osError(err) + hint);
   }
-  throw std::runtime_error("cannot write screenshot: every number for pattern " + quoted(pattern) +
-                           " is taken");
+  throw std::runtime_error("cannot write " + what + ": every number for pattern " + quoted(pattern) + " is taken");
+}
+}  // namespace
+
+std::string writePngNoOverwrite(const std::string& pattern, const Image& img) {
+  const std::vector<unsigned char> png = encodePng(img, "cannot write screenshot " + quoted(parsePattern(pattern).format(0)));
+  return writeBytesNoOverwrite(pattern, png.data(), png.size(), "screenshot");
+}
+
+std::string writeFileNoOverwrite(const std::string& pattern, const std::string& contents, const std::string& what) {
+  return writeBytesNoOverwrite(pattern, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(),
+                               what);
+}
+
+bool hasPngExtension(const std::string& path) {
+  if (path.size() <= 4) return false;
+  std::string end = path.substr(path.size() - 4);
+  for (char& c : end) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return end == ".png";
+}
+
+void checkWritableDestination(const std::string& path) {
+  const std::string failure = "cannot write " + quoted(path);
+  const std::size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct stat info {};
+  if (::stat(folder.c_str(), &info) != 0) {
+    if (errno == ENOENT) throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
+    throw std::runtime_error(failure + ": " + osError(errno));
+  }
+  if (!S_ISDIR(info.st_mode)) throw std::runtime_error(failure + ": " + quoted(folder) + " is not a folder");
+  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+    throw std::runtime_error(failure + ": it is a folder");
+  TempFile probe(path, failure);  // created, then removed: the folder takes new files
 }
 
 Image readPng(const std::string& path) {

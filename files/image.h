@@ -37,8 +37,9 @@ enum class FileSync { ToDisk, NoWait };
 void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync = FileSync::ToDisk);
 
 // The whole of the file at `path` ("-": standard input), as bytes. Message on failure:
-// "cannot read <what> 'path': <OS error>", or "...: it is a directory".
-std::string readWholeFile(const std::string& path, const std::string& what = "file");
+// "cannot read <what> 'path': <OS error>", or "...: it is a directory". A read that a signal
+// interrupts is retried, unless `stop` says otherwise (then "...: Interrupted system call").
+std::string readWholeFile(const std::string& path, const std::string& what = "file", bool (*stop)() = nullptr);
 
 // Encodes `img` as an 8-bit RGB PNG and writes it to `path` like writeFileAtomic.
 // Message on failure, e.g.: "cannot write screenshot 'x/y.png': No such file or directory".
@@ -53,6 +54,19 @@ void writePngAtomic(const std::string& path, const Image& img);
 // taken, and the next number is tried); the temporary is removed in all cases.
 // Needs a filesystem with hard links (not FAT). Returns the path written.
 std::string writePngNoOverwrite(const std::string& pattern, const Image& img);
+
+// The same for any contents, e.g. "pose-%04d.json"; `what` names the kind of file in messages
+// ("cannot write pose file 'pose-0000.json': ...").
+std::string writeFileNoOverwrite(const std::string& pattern, const std::string& contents, const std::string& what);
+
+// Throws unless a file can be created at path: its folder exists, is a folder and is writable (a
+// temporary file is created there and removed), and path itself is not a folder. For checking
+// output paths before a run, so that its end is not lost. Message: "cannot write 'x/y.json': ...".
+void checkWritableDestination(const std::string& path);
+
+// Whether path ends in .png (any case): screenshots are PNG files, and a name saying otherwise
+// would mislead whoever opens them.
+bool hasPngExtension(const std::string& path);
 
 // Reads a PNG into 8-bit RGB: palette and grey images are expanded, 16-bit samples reduced to
 // 8 (as sRGB unless a gAMA chunk says otherwise), alpha is dropped (not composited). Throws

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "files/image.h"
+#include "session/signals.h"
 
 namespace fs = std::filesystem;
 
@@ -19,7 +20,7 @@ const char* statusWord(int status) {
     case kExitOk: return "passed";
     case kExitExpectationFailed: return "failed";
     case kExitBadInput: return "bad-input";
-    default: return "error";
+    default: return status > 128 ? "stopped" : "error";
   }
 }
 
@@ -112,6 +113,11 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     }
     counts.add(result.status);
     summary << line << '\n' << std::flush;
+    if (stopRequested()) {  // the script it stopped wrote its state; the others do not run
+      summary << "batch: stopped by " << stopSignalName(stopSignal()) << " after " << i + 1 << " of "
+              << options.scripts.size() << " scripts\n";
+      return 128 + stopSignal();
+    }
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   char total[32];

@@ -25,8 +25,9 @@ std::vector<std::string> batchFolderNames(const std::vector<std::string>& script
 
 // Runs every script, in order, as runHeadless(options.each with script S and outDir/NAME) would,
 // whatever earlier scripts did. Prints to summary one line per script as it finishes,
-//   NAME  passed|failed|error|bad-input  TIME ms  [the first failure or the error]
+//   NAME  passed|failed|error|bad-input|stopped  TIME ms  [the first failure or the error]
 // then "batch: N scripts, P passed, F failed, E with errors, T s". Errors of the batch itself (a
 // bad list, no --out-dir folder) go to err. Returns 0 if every script passed, else 2 if any had
-// bad input, else 1 if any had a runtime error, else 3 (expectations failed).
+// bad input, else 1 if any had a runtime error, else 3 (expectations failed). A stop signal ends
+// the script it comes in as a run alone ends (its state written) and the batch after it: 128 + N.
 int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& err);

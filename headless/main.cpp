@@ -8,6 +8,7 @@
 #include "headless/batch.h"
 #include "headless/run.h"
 #include "session/options.h"
+#include "session/signals.h"
 
 namespace {
 
@@ -18,7 +19,7 @@ struct HeadlessOptions {
 
 void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
   RunOptions& run = options.run;
-  cli.add_option("--screenshot", run.screenshot, "write the final frame as PNG")->type_name("FILE.png");
+  requirePngName(cli.add_option("--screenshot", run.screenshot, "write the final frame as PNG")->type_name("FILE.png"));
   cli.add_option("--crowd", run.common.app.robots, "N robots robot1..robotN on a grid instead of two")
       ->type_name("N")
       ->check(CLI::Range(1, 5000));
@@ -51,7 +52,8 @@ void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
 
 // Exit status (run.h): 0 done; 2 a bad command line, script, pose or expected file (then nothing
 // is replayed or written); 1 a runtime error (GL, shaders, a file that cannot be written), at the
-// first one; 3 an expectation or a --strict check failed. A batch's status: batch.h.
+// first one; 3 an expectation or a --strict check failed; 128 + N after signal N (SIGINT, SIGTERM,
+// SIGHUP), with --state-out written. A batch's status: batch.h.
 int main(int argc, char** argv) {
   HeadlessOptions options;
   CLI::App cli{"Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
@@ -59,6 +61,7 @@ int main(int argc, char** argv) {
   addCommonOptions(cli, options.run.common);
   addRunOptions(cli, options);
   if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;
+  catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
   if (!options.batch.empty() && options.run.outDir.empty()) {
     std::cerr << "asst4-headless: --batch needs --out-dir DIR: each script writes into DIR/NAME/\n\n" << cli.help();
     return kExitBadInput;

@@ -7,6 +7,7 @@
 #include "app.h"
 #include "files/image.h"
 #include "headless/offscreen.h"
+#include "session/posefile.h"
 #include "session/statejson.h"
 
 namespace {
@@ -37,7 +38,7 @@ class Replayer {
 public:
   Replayer(App& app, OffscreenContext& context, const ExpectedFiles& expected, const ReplaySettings& settings,
            std::ostream& log)
-      : app_(app), context_(context), expected_(expected), settings_(settings), log_(log) {}
+      : app_(app), context_(context), expected_(expected), settings_(settings), log_(log), poses_(settings.outDir) {}
 
   // Replays one event; false if it quits (Esc).
   bool replay(const ScriptEvent& e);
@@ -49,6 +50,7 @@ public:
 
 private:
   void fail(const ScriptEvent& e, const std::string& what, bool strict);
+  bool pressKey(unsigned char key);
   void press(const ScriptEvent& e, ScriptButton b, int x, int y);
   void release(ScriptButton b, int x, int y);
   void expect(const ScriptEvent& e);
@@ -60,6 +62,7 @@ private:
   const ReplaySettings& settings_;
   std::ostream& log_;
   ButtonState buttons_;
+  SavedPoses poses_;  // Ctrl-S, Ctrl-O: pose-NNNN.json under the output folder
   const ScriptEvent* pickedNothing_ = nullptr;  // --strict: the last pick, if it activated nothing
 };
 
@@ -68,6 +71,14 @@ void Replayer::fail(const ScriptEvent& e, const std::string& what, bool strict) 
   log_ << message << '\n';
   outcome.failures.push_back(message);
   (strict ? outcome.strictFailures : outcome.expectationFailures) += 1;
+}
+
+// A key press as the window handles it, the pose keys included; false if it quits (Esc).
+bool Replayer::pressKey(unsigned char key) {
+  const KeyAction action = app_.keyboard(key);
+  if (action == KeyAction::Quit) return false;
+  poses_.run(action, app_, app_.messages());
+  return true;
 }
 
 void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
@@ -108,14 +119,12 @@ void Replayer::expect(const ScriptEvent& e) {
 
 bool Replayer::replay(const ScriptEvent& e) {
   switch (e.type) {
-    case ScriptEventType::Key: {
-      const bool quit = app_.keyboard(e.key) == KeyAction::Quit;
-      if (quit) return false;  // the window closes before the key is released
+    case ScriptEventType::Key:
+      if (!pressKey(e.key)) return false;  // the window closes before the key is released
       app_.keyboardUp(e.key);
       return true;
-    }
     case ScriptEventType::KeyDown:
-      return app_.keyboard(e.key) != KeyAction::Quit;
+      return pressKey(e.key);
     case ScriptEventType::KeyUp:
       app_.keyboardUp(e.key);
       return true;
@@ -188,6 +197,11 @@ ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vecto
                            const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log) {
   Replayer replayer(app, context, expected, settings, log);
   for (size_t i = 0; i < events.size(); ++i) {
+    if (settings.stop && settings.stop()) {
+      replayer.outcome.replayed = i;  // a signal: the caller ends the run
+      replayer.outcome.stopped = true;
+      return replayer.outcome;
+    }
     const ScriptEvent& e = events[i];
     bool goOn = true;
     try {

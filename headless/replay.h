@@ -20,7 +20,8 @@ struct ReplayError : std::runtime_error {
 };
 
 // Replays events in order on app, whose GL state lives in context:
-//  - key K: app.keyboard(K) then app.keyboardUp(K); keydown / keyup: one of the two;
+//  - key K: app.keyboard(K) then app.keyboardUp(K); keydown / keyup: one of the two; the pose keys
+//    (Ctrl-S, Ctrl-O) save and load pose-NNNN.json, as in the window (under the output folder);
 //  - click: press and release at (X, Y); drag: press at the start, `steps` motions along the
 //    straight line (rounded to whole pixels, the last one at the end), release at the end;
 //  - down / up: app.mouse; move: app.motion while a button is down, app.passiveMotion while
@@ -42,10 +43,13 @@ struct ReplaySettings {
   // --strict: a click, drag or press that starts outside the window fails, and so does a pick that
   // activates nothing unless an `expect picked` line follows it before the next pick.
   bool strict = false;
+  // Asked before each event: true ends the replay there (a stop signal arrived, session/signals.h).
+  bool (*stop)() = nullptr;
 };
 
 struct ReplayOutcome {
   size_t replayed = 0;                // events replayed; Esc stops the replay
+  bool stopped = false;               // ReplaySettings::stop ended the replay
   int expectations = 0;               // expect lines in the script, reached or not
   int expectationFailures = 0;        // ... that failed, or were not reached because of Esc
   int strictFailures = 0;
@@ -56,7 +60,8 @@ struct ReplayOutcome {
 // Replays events like runScript and checks the script's expectations as it reaches them, with
 // `expected` from loadExpectedFiles. A failed expectation does not stop the replay: each failure
 // is written to log when found ("s.txt:4: failed: expected picked robot1, saw picked none") and
-// kept in the outcome. Expectations after an Esc fail as not reached. Throws ReplayError for a
+// kept in the outcome. Expectations after an Esc fail as not reached; settings.stop ends the replay
+// before an event, and nothing more is checked (outcome.replayed says where). Throws ReplayError for a
 // runtime error, as runScript does (failures found before it have been written to log).
 ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
                            const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log);

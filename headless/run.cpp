@@ -16,6 +16,7 @@
 #include "headless/replay.h"
 #include "headless/script.h"
 #include "session/posefile.h"
+#include "session/signals.h"
 #include "session/statejson.h"
 
 namespace fs = std::filesystem;
@@ -27,11 +28,13 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The script's text; "-" is stdin. Throws BadInput naming the path.
+// The script's text; "-" is stdin. Throws BadInput naming the path. A stop signal while it is read
+// (from stdin, say) is no error: the run then stops before its first event.
 std::string readScript(const std::string& path) {
   try {
-    return readWholeFile(path, "script");
+    return readWholeFile(path, "script", stopRequested);
   } catch (const std::runtime_error& e) {
+    if (stopRequested()) return "";
     throw BadInput(e.what());
   }
 }
@@ -58,21 +61,40 @@ void checkOutputPaths(const RunOptions& options, const std::vector<ScriptEvent>&
       checkOutputPath(options, e.path, e.where());
 }
 
-// Draws `frames` frames and reports their mean time on err. Throws if there is nothing to draw.
+// The final outputs' folders exist and take new files (files/image.h), so that the end of a run is
+// not lost. An --out-dir the run is still to make is checked when it is made.
+void checkWritableOutputs(const RunOptions& options) {
+  if (!options.outDir.empty() && !fs::is_directory(options.outDir)) return;
+  const std::pair<const std::string*, const char*> outputs[] = {{&options.screenshot, "--screenshot"},
+                                                                {&options.common.stateOut, "--state-out"}};
+  for (const auto& [path, what] : outputs) {
+    if (path->empty()) continue;
+    try {
+      checkWritableDestination(outputPath(options.outDir, *path));
+    } catch (const std::runtime_error& e) {
+      throw BadInput(std::string(what) + ": " + e.what());
+    }
+  }
+}
+
+// Draws `frames` frames, or fewer if a stop signal comes, and reports their mean time on err.
+// Throws if there is nothing to draw.
 void runFrames(App& app, const OffscreenContext& context, int frames, std::ostream& err) {
   if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
     throw std::runtime_error("--frames: the window is " + std::to_string(app.windowWidth()) + "x" +
                              std::to_string(app.windowHeight()) + " (minimised), nothing to draw");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < frames; ++i) {
+  int drawn = 0;
+  for (; drawn < frames && !stopRequested(); ++drawn) {
     app.display();
     glFinish();  // the frame is done only when the renderer is
   }
   const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
   checkGlErrors("--frames");
+  if (drawn == 0) return;
   std::ostringstream report;
-  report << "frames: " << frames << ", mean " << std::fixed << std::setprecision(3) << elapsed.count() / frames
+  report << "frames: " << drawn << ", mean " << std::fixed << std::setprecision(3) << elapsed.count() / drawn
          << " ms/frame (" << app.framebufferWidth() << "x" << app.framebufferHeight() << ", " << context.renderer()
          << ")\n";
   err << report.str();
@@ -92,10 +114,12 @@ Prepared prepare(const RunOptions& options, std::ostream& out) {
     if (!options.script.empty())
       p.events = parseScript(readScript(options.script), options.script == "-" ? "<stdin>" : options.script);
     checkOutputPaths(options, p.events);
+    checkWritableOutputs(options);
     AppOptions appOptions = options.common.app;
     appOptions.screenshotDir = options.outDir;
     p.app = std::make_unique<App>(appOptions, out);
     if (!options.common.pose.empty()) loadPoseFile(*p.app, options.common.pose);
+    p.app->clearHistory();  // the loaded pose is where undo stops
     p.expected = loadExpectedFiles(p.events, *p.app);
   } catch (const BadInput&) {
     throw;
@@ -124,7 +148,8 @@ void printTally(const RunOptions& options, const ReplayOutcome& r, std::ostream&
   err << '\n';
 }
 
-// Replays and writes the final outputs. Throws for a runtime error.
+// Replays and writes the final outputs; a stop signal ends it before them (outcome.stopped).
+// Throws for a runtime error.
 ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, std::ostream& err) {
   if (!options.outDir.empty()) {
     std::error_code error;
@@ -137,10 +162,14 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
   ReplaySettings settings;
   settings.outDir = options.outDir;
   settings.strict = options.strict;
-  const ReplayOutcome outcome = replayScript(*p.app, context, p.events, p.expected, settings, err);
+  settings.stop = stopRequested;
+  ReplayOutcome outcome = replayScript(*p.app, context, p.events, p.expected, settings, err);
+  if (outcome.stopped) return outcome;
   p.app->display();  // the frame the window would show at the end
   checkGlErrors("the final frame");
   if (options.frames > 0) runFrames(*p.app, context, options.frames, err);
+  outcome.stopped = stopRequested();
+  if (outcome.stopped) return outcome;
   if (!options.screenshot.empty()) {
     const std::string path = outputPath(options.outDir, options.screenshot);
     p.app->saveScreenshot(path);
@@ -152,6 +181,28 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
     err << "wrote " << path << '\n';
   }
   return outcome;
+}
+
+// A stop signal came (session/signals.h): --state-out is written as at the end of a run, the final
+// screenshot is not. Returns the exit status: 128 + the signal, or 1 if the state cannot be written.
+RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostream& out, std::ostream& err) {
+  RunResult result;
+  result.status = 128 + stopSignal();
+  result.problem = std::string("stopped by ") + stopSignalName(stopSignal());
+  out.flush();
+  err << "asst4-headless: " << result.problem << '\n';
+  if (options.common.stateOut.empty()) return result;
+  const std::string path = outputPath(options.outDir, options.common.stateOut);
+  try {
+    if (!options.outDir.empty()) fs::create_directories(options.outDir);
+    writeFileAtomic(path, stateToJson(app));
+  } catch (const std::exception& e) {
+    err << "asst4-headless: " << e.what() << '\n';
+    result.status = kExitRuntimeError;
+    return result;
+  }
+  err << "wrote " << path << '\n';
+  return result;
 }
 
 }  // namespace
@@ -191,6 +242,7 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
   } catch (const std::exception& e) {
     return error(kExitRuntimeError, e.what());
   }
+  if (stopRequested()) return stopAfterSignal(options, *prepared.app, out, err);
   ReplayOutcome outcome;
   try {
     outcome = replayAndWrite(options, prepared, gl, err);
@@ -198,11 +250,13 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
     prepared.app.reset();  // its GL objects go while the context is current
     return error(kExitRuntimeError, e.what());
   }
+  if (outcome.stopped) return stopAfterSignal(options, *prepared.app, out, err);
   printTally(options, outcome, err);
   result.failures = static_cast<int>(outcome.failures.size());
   if (!outcome.passed()) {
     result.status = kExitExpectationFailed;
     result.problem = outcome.failures.front();
   }
+  if (stopRequested()) result.status = 128 + stopSignal();  // during the last writes: they are whole
   return result;
 }

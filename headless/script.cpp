@@ -9,6 +9,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "files/image.h"
+
 namespace {
 
 struct KeyNameEntry {
@@ -118,7 +120,11 @@ public:
     const std::string lower = lowercase(word);
     for (const KeyNameEntry& entry : kKeyNames)
       if (lower == entry.name) return entry.key;
-    failWord(index, "K to be one printable character or a key name (Esc, space, tab, enter, backspace, delete, hash)");
+    // ctrl-a .. ctrl-z: the control codes 1..26 GLUT reports for Ctrl+letter.
+    if (lower.size() == 6 && lower.compare(0, 5, "ctrl-") == 0 && lower[5] >= 'a' && lower[5] <= 'z')
+      return static_cast<unsigned char>(lower[5] - 'a' + 1);
+    failWord(index, "K to be one printable character or a key name (Esc, space, tab, enter, backspace, delete, hash, "
+                    "ctrl-a .. ctrl-z)");
   }
 
   const std::string& word(size_t index) const { return words_[index]; }
@@ -208,6 +214,9 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
       e.height = p.integer(2, "H", 0, kMaxScriptWindowSize);
       break;
     case ScriptEventType::Screenshot:
+      if (!hasPngExtension(p.word(1))) p.failWord(1, "FILE to end in .png");
+      e.path = p.word(1);
+      break;
     case ScriptEventType::State:
       e.path = p.word(1);
       break;
@@ -222,7 +231,9 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
 
 std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName) {
   std::vector<ScriptEvent> events;
-  std::istringstream in(text);
+  // Editors on Windows may start a UTF-8 file with a byte-order mark: it is not part of line 1.
+  const std::string bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   int lineNumber = 0;
   for (std::string raw; std::getline(in, raw);) {
     ++lineNumber;
@@ -250,6 +261,8 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
 }
 
 std::string keyName(unsigned char key) {
+  if (key >= 1 && key <= 26 && key != 8 && key != '\t' && key != '\r')
+    return std::string("ctrl-") + static_cast<char>('a' + key - 1);
   switch (key) {
     case 27: return "Esc";
     case ' ': return "space";

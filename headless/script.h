@@ -14,20 +14,22 @@
 //   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
 //   down BUTTON X Y / move X Y / up BUTTON X Y   (move with no button down: a passive motion)
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
-//   screenshot FILE                    the current frame as PNG (FILE: one word, no spaces)
+//   screenshot FILE.png                the current frame as PNG (FILE: one word, no spaces)
 //   state FILE                         the scene's state as JSON
 //   expect picked NAME|none            what the last pick activated (a node's name, or nothing)
 //   expect eye NAME                    the eye (sky, robot1, ...)
 //   expect mode world-sky|sky-sky      the sky camera's frame
 //   expect state FILE [T [A]]          every node within T world units and A degrees of a state file
 //   expect image FILE [F]              at most a fraction F of the frame's pixels differ from a PNG
-// K is one printable character (p, v, m, f, a, h, s, ...) or a name: Esc (esc, escape), space,
-// tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment).
+// K is one printable character (p, v, m, f, a, h, s, r, ...) or a name: Esc (esc, escape), space,
+// tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment), or
+// ctrl-a .. ctrl-z (the codes 1..26 GLUT reports for Ctrl+letter: ctrl-z undoes, ctrl-y redoes).
 // BUTTON is left, middle or right. Numbers are decimal integers (optional '-'), nothing else;
 // coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). T, A and F are decimal
 // numbers (1e-6, 0.5, 2): T in 0..1e6, A in 0..180, F in 0..1; left out, the comparison's defaults
-// apply (compare/). '#' starts a comment; blank lines are ignored. What an expectation means, and
-// when its files are read, is headless/expect.h's; the parser only checks its form.
+// apply (compare/). '#' starts a comment; blank lines are ignored; a UTF-8 byte-order mark at the
+// start of the text is skipped. What an expectation means, and when its files are read, is
+// headless/expect.h's; the parser only checks its form.
 constexpr int kMaxScriptCoordinate = 100000;
 constexpr int kMaxScriptWindowSize = 16384;
 constexpr int kMaxDragSteps = 10000;
@@ -69,7 +71,7 @@ struct ScriptError : std::runtime_error {
 // Throws ScriptError for the first malformed line. An empty script is valid (no events).
 std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName);
 
-// The script's spelling of a key, for messages: "p", "Esc", "space", ...
+// The script's spelling of a key, for messages: "p", "Esc", "space", "ctrl-z", ...
 std::string keyName(unsigned char key);
 
 // An expectation's line as the script would write it ("expect picked none", "expect state a.json

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <fstream>
 #include <iostream>
 
+#include "files/image.h"
 #include "session/posefile.h"
 
 const char* const kVersion = "1.0.0";
@@ -41,7 +43,23 @@ std::string parseSize(const std::string& text, AppOptions& app) {
   app.height = h;
   return "";
 }
+
+// "" when path is a file that can be opened for reading, else why not.
+std::string checkReadableFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char first = 0;
+  if (!in || (!in.get(first) && !in.eof())) return "cannot read '" + path + "'";
+  return "";
+}
 }  // namespace
+
+void requirePngName(CLI::Option* option) {
+  option->check(CLI::Validator(
+      [](std::string& path) -> std::string {
+        return hasPngExtension(path) ? "" : "'" + path + "' does not end in .png: screenshots are PNG files";
+      },
+      ""));
+}
 
 void addCommonOptions(CLI::App& cli, CommonOptions& options) {
   cli.add_option_function<std::string>(
@@ -75,6 +93,7 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
       ->type_name("FILE.json");
   cli.add_option("--pose", options.pose, "start from the pose in this state file (written by --state-out)")
       ->check(CLI::Validator(CLI::ExistingFile).description(""))
+      ->check(CLI::Validator(checkReadableFile, ""))
       ->type_name("FILE.json");
   cli.set_version_flag("--version", kVersion);
 }
@@ -92,9 +111,18 @@ int parseCommandLine(CLI::App& cli, int argc, char** argv, const std::string& pr
 
 int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
               std::unique_ptr<App>& app) {
+  if (!options.stateOut.empty()) {
+    try {
+      checkWritableDestination(options.stateOut);
+    } catch (const std::runtime_error& e) {
+      std::cerr << program << ": --state-out: " << e.what() << '\n';
+      return 2;
+    }
+  }
   try {
     app = std::make_unique<App>(options.app, out);
     if (!options.pose.empty()) loadPoseFile(*app, options.pose);
+    app->clearHistory();  // the loaded pose is where undo stops
   } catch (const PoseError& e) {
     std::cerr << program << ": " << e.what() << '\n';
     return 2;

@@ -9,6 +9,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 struct CommonOptions {
@@ -17,7 +18,8 @@ struct CommonOptions {
   std::string pose;      // --pose: a state file to start from (posefile.h)
 };
 
-// Adds --size, --shaders, --shader-dir, --pick, --state-out to cli, writing into options.
+// Adds --size, --shaders, --shader-dir, --pick, --state-out, --pose to cli, writing into options.
+// --pose must be a file that can be read: a bad path is a bad command line (exit 2).
 void addCommonOptions(CLI::App& cli, CommonOptions& options);
 
 // Parses the command line into cli's options. Returns -1 to go on, or the exit status to leave with:
@@ -25,10 +27,15 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options);
 // on stderr).
 int parseCommandLine(CLI::App& cli, int argc, char** argv, const std::string& program);
 
-// Builds the app the options ask for, printing to `out`, and applies --pose: both need no GL, so a
-// program checks them before it makes a context. Returns 0, or the exit status after reporting
-// "program: error" on stderr: 2 for a bad --pose file (bad input, as for a bad option), 1 otherwise.
+// Checks that --state-out can be written (its folder exists and takes new files), builds the app
+// the options ask for, printing to `out`, and applies --pose: none needs GL, so a program does
+// this before it makes a context, and a session is never lost at its end. Returns 0, or the exit
+// status after reporting "program: error" on stderr: 2 for a --state-out that cannot be written or
+// a bad --pose file (bad input, as for a bad option), 1 otherwise. The history starts after the
+// pose: undo goes back to it, not before it.
 int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
               std::unique_ptr<App>& app);
+// Makes option's value a file name ending in .png (any case), checked at parse time.
+void requirePngName(CLI::Option* option);
 
 extern const char* const kVersion;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "files/image.h"
@@ -33,7 +34,10 @@ RigTForm rigTForm(const json& j, const std::string& where) {
   // Scaled by its largest component before normalising: |q| of a finite q can overflow (q =
   // (1e200, 0, 0, 0) is the identity, but its norm is infinite and q / |q| would be zero).
   const double largest = std::max({std::abs(q[0]), std::abs(q[1]), std::abs(q[2]), std::abs(q[3])});
-  return RigTForm(Cvec3(t[0], t[1], t[2]), normalize(rotation * (1.0 / largest)));
+  // A quaternion of unit length to rounding (every one the app writes) is kept as written, so a
+  // saved pose loads back bit for bit and an undo after a load is exact.
+  const bool unit = std::abs(dot(rotation, rotation) - 1) <= 8 * std::numeric_limits<double>::epsilon();
+  return RigTForm(Cvec3(t[0], t[1], t[2]), unit ? rotation : normalize(rotation * (1.0 / largest)));
 }
 
 NodeState node(const json& entry, const std::string& where) {

@@ -25,6 +25,7 @@ asst4_test(test_manipulation test_manipulation.cpp)
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
 asst4_test(test_pose test_pose.cpp)
+asst4_test(test_history test_history.cpp)
 
 # The headless runner: the script parser, and the real asst4-headless run as a child process.
 asst4_test(test_script test_script.cpp)
@@ -32,6 +33,9 @@ asst4_test(test_headless test_headless.cpp)
 target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                  ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_dependencies(test_headless asst4-headless)
+asst4_test(test_signals test_signals.cpp)
+target_compile_definitions(test_signals PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>")
+add_dependencies(test_signals asst4-headless)
 
 # Comparing states and frames: the library, asst4-compare, expectations in scripts, --strict,
 # --out-dir and batch runs.

@@ -207,25 +207,61 @@ TEST(BadOutputs, AScreenshotUnderAFileFailsAndEarlierFilesStayWhole) {
   EXPECT_EQ(nlohmann::json::parse(readWholeFile(dir.file("first.json")))["format"], 1);
 }
 
-TEST(BadOutputs, AStatePathThatIsAFolderFailsAndTheFolderIsUntouched) {
+TEST(BadOutputs, AStatePathThatIsAFolderIsABadOptionAndTheFolderIsUntouched) {
   TempDir dir;
   fs::create_directories(dir.file("taken/inside"));
   writeWholeFile(dir.file("taken/inside/keep.txt"), "keep me");
   writeWholeFile(dir.file("old.png"), "an older file of the user's");
-  const Outcome r = headless({"--screenshot", "old.png", "--state-out", "taken"}, dir.path());
-  EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.err, "cannot write 'taken'")) << r.err;
+  for (const std::string& program : {kHeadless, kWindow}) {
+    const std::vector<std::string> args =
+        program == kHeadless ? std::vector<std::string>{"--screenshot", "old.png", "--state-out", "taken"}
+                             : std::vector<std::string>{"--state-out", "taken"};
+    const Outcome r = runProgram(program, args, dir.path());
+    EXPECT_EQ(r.status, 2) << program;
+    EXPECT_TRUE(contains(r.err, "--state-out: cannot write 'taken': it is a folder")) << r.err;
+  }
   EXPECT_EQ(readWholeFile(dir.file("taken/inside/keep.txt")), "keep me");
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"taken", "old.png"}));
   EXPECT_EQ(entriesOf(dir.file("taken")), std::set<std::string>{"inside"});
-  EXPECT_EQ(readPng(dir.file("old.png")).width, 512);  // the screenshot before it replaced old.png whole
+  EXPECT_EQ(readWholeFile(dir.file("old.png")), "an older file of the user's");  // the run never started
+}
+
+// The window checks --state-out before it looks for a display, so a session is never lost at exit.
+TEST(BadOutputs, TheWindowRefusesAStateOutInAMissingFolderBeforeItNeedsADisplay) {
+  TempDir dir;
+  const Outcome r = runProgram(kWindow, {"--state-out", "gone/state.json"}, dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(contains(r.err, "--state-out: cannot write 'gone/state.json': the folder 'gone' does not exist")) << r.err;
+  EXPECT_FALSE(contains(r.err, "display")) << r.err;  // refused before the display was asked for
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(BadOutputs, AMissingPoseIsABadOptionOfBothPrograms) {
+  TempDir dir;
+  for (const std::string& program : {kHeadless, kWindow}) {
+    const Outcome missing = runProgram(program, {"--pose", "none.json"}, dir.path());
+    EXPECT_EQ(missing.status, 2) << program;
+    EXPECT_TRUE(contains(missing.err, "none.json")) << missing.err;
+  }
+}
+
+TEST(BadOutputs, AnUnreadablePoseIsABadOptionOfBothPrograms) {
+  if (geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
+  TempDir dir;
+  writeWholeFile(dir.file("locked.json"), "{}");
+  fs::permissions(dir.file("locked.json"), fs::perms::none);
+  for (const std::string& program : {kHeadless, kWindow}) {
+    const Outcome r = runProgram(program, {"--pose", "locked.json"}, dir.path());
+    EXPECT_EQ(r.status, 2) << program;
+    EXPECT_TRUE(contains(r.err, "--pose: cannot read 'locked.json'")) << r.err;
+  }
 }
 
 TEST(BadOutputs, AnEmptyOrDirectoryScreenshotNameIsRefused) {
   TempDir dir;
-  for (const std::string& path : std::vector<std::string>{"out/", ".", ".."}) {
+  for (const std::string& path : std::vector<std::string>{"out/", ".", "..", "x.png/"}) {
     const Outcome r = headless({"--screenshot", path}, dir.path());
-    EXPECT_EQ(r.status, 1) << path;
+    EXPECT_EQ(r.status, 2) << path;
     EXPECT_TRUE(contains(r.err, "'" + path + "'")) << r.err;
   }
   EXPECT_TRUE(dir.entries().empty());

@@ -44,6 +44,12 @@ RunResult runHeadless(const std::vector<std::string>& args, const std::string& c
   return runProcess(kHeadless, args, cwd, stdinText);
 }
 
+std::set<std::string> entriesOf(const std::string& folder) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.insert(e.path().filename().string());
+  return names;
+}
+
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
@@ -351,6 +357,85 @@ TEST(Headless, KeySSavesANumberedScreenshotInTheWorkingDirectory) {
   EXPECT_EQ(readPng(dir.file("screenshot-0001.png")).height, 48);
 }
 
+// Every line on stdout is whole: a screenshot that cannot be written prints no "screenshot: " of
+// its own, only the error on stderr. /proc takes no new files, even from root.
+TEST(Headless, AFailedScreenshotKeyLeavesNoHalfLineOnStdout) {
+  TempDir dir;
+  writeWholeFile(dir.file("k.txt"), "key v\nkey s\nkey v\n");
+  const RunResult run = runHeadless({"--script", dir.file("k.txt")}, "/proc");
+  EXPECT_EQ(run.status, 1);
+  EXPECT_EQ(run.out, "eye: robot1\n");
+  EXPECT_TRUE(contains(run.err, "k.txt:2: cannot write screenshot 'screenshot-0000.png'")) << run.err;
+}
+
+TEST(Headless, AScriptStartingWithAByteOrderMarkRuns) {
+  TempDir dir;
+  writeWholeFile(dir.file("bom.txt"), "\xEF\xBB\xBFkey v\nkey v\n");
+  const RunResult run = runHeadless({"--script", "bom.txt"}, dir.path());
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "eye: robot1\neye: robot2\n");
+}
+
+// The window's undo, redo, reset and pose keys, pressed by a script: Ctrl-Z is "key ctrl-z".
+TEST(Headless, AScriptPressesUndoRedoResetAndThePoseKeys) {
+  TempDir dir;
+  const Pixel elbow = partPixel("robot1/right-elbow");
+  const std::string pick = "key p\nclick left " + std::to_string(elbow.x) + " " + std::to_string(elbow.y) + "\n";
+  const std::string turn = "drag left " + std::to_string(elbow.x) + " " + std::to_string(elbow.y) + " " +
+                           std::to_string(elbow.x + 30) + " " + std::to_string(elbow.y + 20) + "\n";
+  writeWholeFile(dir.file("turned.txt"), pick + turn);
+  ASSERT_EQ(runHeadless({"--script", "turned.txt", "--state-out", "turned.json"}, dir.path()).status, 0);
+  ASSERT_EQ(runHeadless({"--state-out", "start.json"}, dir.path()).status, 0);
+  const json turned = json::parse(readWholeFile(dir.file("turned.json")));
+  const json start = json::parse(readWholeFile(dir.file("start.json")));
+  ASSERT_NE(turned["nodes"], start["nodes"]);
+
+  const auto runKeys = [&](const std::string& keys, const std::string& out) {
+    writeWholeFile(dir.file("keys.txt"), pick + turn + keys);
+    const RunResult run = runHeadless({"--script", "keys.txt", "--state-out", out}, dir.path());
+    EXPECT_EQ(run.status, 0) << run.err;
+    return std::make_pair(run.out, json::parse(readWholeFile(dir.file(out)))["nodes"]);
+  };
+  const auto [undoOut, undone] = runKeys("key ctrl-z\n", "undone.json");
+  EXPECT_TRUE(contains(undoOut, "undo: robot1/right-elbow\n")) << undoOut;
+  EXPECT_EQ(undone, start["nodes"]);
+  const auto [redoOut, redone] = runKeys("key ctrl-z\nkey ctrl-y\n", "redone.json");
+  EXPECT_EQ(redone, turned["nodes"]);
+  const auto [resetOut, reset] = runKeys("key r\n", "reset.json");
+  EXPECT_TRUE(contains(resetOut, "reset: every robot as in the starting scene\n")) << resetOut;
+  EXPECT_EQ(reset, start["nodes"]);
+  const auto [poseOut, loaded] = runKeys("key ctrl-s\nkey r\nkey ctrl-o\n", "loaded.json");
+  EXPECT_TRUE(contains(poseOut, "pose saved: pose-0000.json\n")) << poseOut;
+  EXPECT_TRUE(contains(poseOut, "pose loaded: pose-0000.json\n")) << poseOut;
+  EXPECT_EQ(loaded, turned["nodes"]);
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("pose-0000.json")))["nodes"], turned["nodes"]);
+}
+
+// With --out-dir, Ctrl-S saves and Ctrl-O loads under it, as `s` saves its screenshots there.
+TEST(Headless, ThePoseKeysUseTheOutputFolder) {
+  TempDir dir;
+  fs::create_directory(dir.file("out"));
+  writeWholeFile(dir.file("out/pose-0000.json"), "taken");
+  writeWholeFile(dir.file("k.txt"), "key v\nkey ctrl-s\nkey ctrl-o\n");
+  const RunResult run = runHeadless({"--script", "k.txt", "--out-dir", "out"}, dir.path());
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "eye: robot1\npose saved: out/pose-0001.json\npose loaded: out/pose-0001.json\n");
+  EXPECT_EQ(readWholeFile(dir.file("out/pose-0000.json")), "taken");
+  EXPECT_EQ(json::parse(readWholeFile(dir.file("out/pose-0001.json")))["eye"], "robot1");
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"k.txt", "out"}));
+}
+
+// Under an existing --out-dir, a final output in a folder that is not there is refused up front.
+TEST(Headless, AnOutputInAMissingFolderUnderTheOutputFolderExitsTwo) {
+  TempDir dir;
+  fs::create_directory(dir.file("out"));
+  const RunResult run = runHeadless({"--out-dir", "out", "--state-out", "sub/s.json"}, dir.path());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "--state-out: cannot write 'out/sub/s.json': the folder 'out/sub' does not exist"))
+      << run.err;
+  EXPECT_TRUE(entriesOf(dir.file("out")).empty());
+}
+
 TEST(Headless, CrowdNamesRobotsOneToN) {
   TempDir dir;
   const RunResult run = runHeadless({"--crowd", "7", "--state-out", "s.json"}, dir.path());
@@ -412,9 +497,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{"bad-button.txt", "2: expected BUTTON to be left, middle or right, got 'lft' in 'down lft 1 2'"},
         BadScript{"bad-key.txt",
                   "2: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
-                  "delete, hash), got 'ctrl' in 'key ctrl'"},
+                  "delete, hash, ctrl-a .. ctrl-z), got 'ctrl' in 'key ctrl'"},
         BadScript{"bad-steps.txt", "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
-        BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"}),
+        BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"},
+        BadScript{"bad-screenshot-not-png.txt",
+                  "2: expected FILE to end in .png, got 'frame.jpg' in 'screenshot frame.jpg'"}),
     [](const ::testing::TestParamInfo<BadScript>& param) {
       std::string name = param.param.file;
       name = name.substr(0, name.find('.'));
@@ -514,13 +601,50 @@ TEST(Headless, HelpAndVersion) {
 
 // ---------------------------------------------------------------- runtime errors: exit 1, whole files only
 
-TEST(Headless, UnwritableStateOutExitsOne) {
+// Output paths are checked with the command line: a run that could not write its end is not
+// started (exit 2, before a frame is drawn or a script line replayed).
+TEST(Headless, AStateOutInAMissingFolderExitsTwoBeforeAnythingRuns) {
   TempDir dir;
-  const RunResult run = runHeadless({"--state-out", "no-such-dir/s.json", "--screenshot", "shot.png"}, dir.path());
-  EXPECT_EQ(run.status, 1);
-  EXPECT_TRUE(contains(run.err, "asst4-headless: cannot write 'no-such-dir/s.json'")) << run.err;
-  EXPECT_EQ(dir.entries(), std::set<std::string>{"shot.png"});  // written before the state, and whole
-  EXPECT_EQ(readPng(dir.file("shot.png")).width, 512);
+  writeWholeFile(dir.file("s.txt"), "screenshot early.png\n");
+  const RunResult run =
+      runHeadless({"--script", "s.txt", "--state-out", "no-such-dir/s.json", "--screenshot", "shot.png"}, dir.path());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(contains(run.err, "--state-out: cannot write 'no-such-dir/s.json': the folder 'no-such-dir' does not "
+                                "exist"))
+      << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"s.txt"});  // neither the script's screenshot nor the final one
+}
+
+TEST(Headless, OutputsInAFolderThatTakesNoFilesExitTwoNamingThePath) {
+  TempDir dir;
+  // /proc refuses new files even to root, whom permission bits do not stop.
+  for (const auto& [option, path] : std::vector<std::pair<std::string, std::string>>{
+           {"--state-out", "/proc/asst4-state.json"}, {"--screenshot", "/proc/asst4-shot.png"}}) {
+    const RunResult run = runHeadless({option, path}, dir.path());
+    EXPECT_EQ(run.status, 2) << option;
+    EXPECT_TRUE(contains(run.err, option + ": cannot write '" + path + "'")) << run.err;
+  }
+  if (geteuid() != 0) {  // a folder without write permission
+    fs::create_directory(dir.file("locked"));
+    fs::permissions(dir.file("locked"), fs::perms::owner_read | fs::perms::owner_exec);
+    const RunResult run = runHeadless({"--state-out", "locked/s.json"}, dir.path());
+    EXPECT_EQ(run.status, 2);
+    EXPECT_TRUE(contains(run.err, "cannot write 'locked/s.json': Permission denied")) << run.err;
+    fs::permissions(dir.file("locked"), fs::perms::owner_all);
+  }
+  EXPECT_TRUE(entriesOf(dir.path()).size() <= 1);  // at most "locked", empty
+}
+
+TEST(Headless, AScreenshotNotEndingInPngIsRefused) {
+  TempDir dir;
+  for (const std::string name : {"out.jpg", "out", "out.png.bak"}) {
+    const RunResult run = runHeadless({"--screenshot", name}, dir.path());
+    EXPECT_EQ(run.status, 2) << name;
+    EXPECT_TRUE(contains(run.err, "--screenshot: '" + name + "' does not end in .png")) << run.err;
+  }
+  EXPECT_EQ(runHeadless({"--screenshot", "OUT.PNG"}, dir.path()).status, 0);
+  EXPECT_EQ(dir.entries(), std::set<std::string>{"OUT.PNG"});
 }
 
 TEST(Headless, UnwritableScreenshotInTheScriptStopsTheRun) {

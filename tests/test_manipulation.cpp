@@ -971,4 +971,152 @@ TEST(ArcballDrawing, NoBallInEgoMotionOrWhenItsCentreIsBehindTheEye) {
   expectOnlyChanged(before, snapshot(app), "");
 }
 
+
+// ---------------------------------------------------------------- the same gesture, any number of events
+
+// The frames Task 3 manipulates in, each set up in a fresh window.
+enum class Manipulating { PickedPart, WorldSky, SkySky, RobotEye };
+const char* setupName(Manipulating s) {
+  switch (s) {
+    case Manipulating::PickedPart: return "picked robot2/left-elbow";
+    case Manipulating::WorldSky: return "sky camera, world-sky";
+    case Manipulating::SkySky: return "sky camera, sky-sky";
+    case Manipulating::RobotEye: return "robot1 as the eye";
+  }
+  return "";
+}
+void prepare(App& app, Manipulating setup) {
+  if (setup == Manipulating::PickedPart) pickPart(app, "robot2/left-elbow");
+  if (setup == Manipulating::SkySky) app.keyboard('m');
+  if (setup == Manipulating::RobotEye) app.keyboard('v');
+}
+
+enum class Gesture { Right, Middle, LeftRight, SpaceLeft };
+const char* gestureName(Gesture g) {
+  switch (g) {
+    case Gesture::Right: return "right (x/y)";
+    case Gesture::Middle: return "middle (z)";
+    case Gesture::LeftRight: return "left+right (z)";
+    case Gesture::SpaceLeft: return "space+left (z)";
+  }
+  return "";
+}
+
+// Presses the gesture's buttons at `from`, moves in `steps` motion events to `to`, releases.
+void translateDrag(App& app, Gesture g, const Pixel& from, const Pixel& to, int steps) {
+  if (g == Gesture::SpaceLeft) app.keyboard(' ');
+  const MouseButton first = g == Gesture::Right ? MouseButton::Right : g == Gesture::Middle ? MouseButton::Middle
+                                                                                              : MouseButton::Left;
+  app.mouse(first, true, from.x, from.y);
+  if (g == Gesture::LeftRight) app.mouse(MouseButton::Right, true, from.x, from.y);
+  for (int i = 1; i <= steps; ++i)
+    app.motion(from.x + (to.x - from.x) * i / steps, from.y + (to.y - from.y) * i / steps);
+  if (g == Gesture::LeftRight) app.mouse(MouseButton::Right, false, to.x, to.y);
+  app.mouse(first, false, to.x, to.y);
+  if (g == Gesture::SpaceLeft) app.keyboardUp(' ');
+}
+
+// The course keeps the screen-to-eye scale it took at the press for the whole drag: a gesture moves
+// the part (or the eye) by the same amount whether it arrives as 1 or 50 motion events, i.e. on a
+// fast or a slow machine. Checked for every translation in every frame, against 1 event and, for z,
+// against the distance the scale at the press gives: dy pixels of that size along the eye's z.
+TEST(OneGesture, EveryTranslationIsTheSameForAnyNumberOfMotionEvents) {
+  const Pixel from{250, 300}, to{262, 230};  // 70 pixels up, 12 right
+  for (const Manipulating setup : {Manipulating::PickedPart, Manipulating::WorldSky, Manipulating::SkySky, Manipulating::RobotEye}) {
+    Harness h;
+    App& app = h.app;
+    prepare(app, setup);
+    const auto moved = app.manipulatedNode();
+    const RigTForm start = moved->getRbt();
+    for (const Gesture g : {Gesture::Right, Gesture::Middle, Gesture::LeftRight, Gesture::SpaceLeft}) {
+      SCOPED_TRACE(std::string(setupName(setup)) + ", " + gestureName(g));
+      RigTForm oneEvent;
+      for (const int steps : {1, 2, 3, 8, 50}) {
+        moved->setRbt(start);
+        translateDrag(app, g, from, to, steps);
+        const RigTForm end = moved->getRbt();
+        if (steps == 1) {
+          oneEvent = end;
+          EXPECT_GT(distance(end.getTranslation(), start.getTranslation()), 0.05) << "nothing moved";
+          continue;
+        }
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(end.getTranslation()[i], oneEvent.getTranslation()[i], 1e-9) << steps << " events, axis " << i;
+        EXPECT_LT(rotationDistance(end.getRotation(), oneEvent.getRotation()), 1e-12) << steps << " events";
+      }
+      if (setup == Manipulating::PickedPart && g != Gesture::Right) {
+        // In eye space the joint moved 70 pixel-sizes (at its depth when pressed) along z, nothing else.
+        moved->setRbt(start);
+        const Cvec3 before = toEye(app, originOf(app, "robot2/left-elbow"));
+        translateDrag(app, g, from, to, 8);
+        const Cvec3 after = toEye(app, originOf(app, "robot2/left-elbow"));
+        EXPECT_NEAR(after[0], before[0], 1e-9);
+        EXPECT_NEAR(after[1], before[1], 1e-9);
+        EXPECT_NEAR(after[2] - before[2], -70 * pixelSizeAt(app, before[2]), 1e-9);
+      }
+    }
+  }
+}
+
+// The issue's own example: p, a click on robot1's right upper arm, a middle drag 60 pixels up.
+TEST(OneGesture, TheShoulderMovesTheSameInOneTwoAndEightEvents) {
+  std::vector<double> z;
+  for (const int steps : {1, 2, 8}) {
+    Harness h;
+    clickToPick(h.app, {113, 94});
+    ASSERT_EQ(h.app.manipulatedNode()->getName(), "robot1/right-shoulder");
+    drag(h.app, MouseButton::Middle, {113, 94}, {113, 154}, steps);
+    z.push_back(rbtNode(h.app, "robot1/right-shoulder")->getRbt().getTranslation()[2]);
+  }
+  EXPECT_GT(std::abs(z[0]), 0.1) << "the drag did not move the shoulder along z";
+  EXPECT_NEAR(z[1], z[0], 1e-9);
+  EXPECT_NEAR(z[2], z[0], 1e-9);
+}
+
+// A new press takes the scale again at the new depth: after a z drag the next one moves by pixels
+// of the size where the part now is.
+TEST(OneGesture, TheNextPressTakesTheScaleAtTheNewDepth) {
+  Harness h;
+  App& app = h.app;
+  pickPart(app, "robot2/left-elbow");
+  translateDrag(app, Gesture::Middle, {250, 300}, {250, 200}, 4);  // away from the eye
+  const Cvec3 before = toEye(app, originOf(app, "robot2/left-elbow"));
+  translateDrag(app, Gesture::Middle, {250, 300}, {250, 260}, 4);
+  const Cvec3 after = toEye(app, originOf(app, "robot2/left-elbow"));
+  EXPECT_NEAR(after[2] - before[2], -40 * pixelSizeAt(app, before[2]), 1e-9);
+}
+
+// During a z drag the arcball keeps the world size it had at the press (the course's arcball
+// scale is not updated while translating in z), so on screen it shrinks as its centre moves away;
+// at the release it takes its screen radius again.
+TEST(ArcballDrawing, DuringAZDragTheBallKeepsItsSizeFromThePress) {
+  for (const Gesture g : {Gesture::Middle, Gesture::LeftRight, Gesture::SpaceLeft}) {
+    SCOPED_TRACE(gestureName(g));
+    Harness h;
+    App& app = h.app;
+    const double zPress = toEye(app, Cvec3())[2];
+    if (g == Gesture::SpaceLeft) app.keyboard(' ');
+    const MouseButton first = g == Gesture::Middle ? MouseButton::Middle : MouseButton::Left;
+    app.mouse(first, true, 256, 400);
+    if (g == Gesture::LeftRight) app.mouse(MouseButton::Right, true, 256, 400);
+    for (int i = 1; i <= 5; ++i) app.motion(256, 400 - 40 * i);  // 200 pixels up: the sky camera backs away
+    const double zNow = toEye(app, Cvec3())[2];
+    ASSERT_LT(zNow, zPress - 0.5) << "the world origin did not move away";
+    const double radius = 128 * zPress / zNow;  // 128 pixels at the press, seen from further away
+    const Image shown = frame(h);
+    app.keyboard('a');
+    const Image hidden = frame(h);
+    app.keyboard('a');
+    expectWireframeBall(differ(shown, hidden), toScreen(app, Cvec3()), radius, true);
+    expectInsideProjectedBall(app, differ(shown, hidden), Cvec3(), radius);
+
+    if (g == Gesture::LeftRight) app.mouse(MouseButton::Right, false, 256, 200);
+    app.mouse(first, false, 256, 200);
+    if (g == Gesture::SpaceLeft) app.keyboardUp(' ');
+    const Image released = frame(h);
+    app.keyboard('a');
+    expectWireframeBall(differ(released, frame(h)), toScreen(app, Cvec3()), 128, true);
+  }
+}
+
 }  // namespace

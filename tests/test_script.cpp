@@ -51,6 +51,28 @@ TEST(ScriptParse, KeyNames) {
   EXPECT_EQ(only("key hash").key, '#');
 }
 
+// GLUT reports Ctrl+letter as its ASCII control code: Ctrl-A = 1 ... Ctrl-Z = 26.
+TEST(ScriptParse, CtrlLettersAreTheirControlCodes) {
+  EXPECT_EQ(only("key ctrl-z").key, 26);  // undo
+  EXPECT_EQ(only("key ctrl-y").key, 25);  // redo
+  EXPECT_EQ(only("key Ctrl-S").key, 19);
+  EXPECT_EQ(only("keydown CTRL-O").key, 15);
+  EXPECT_EQ(only("key ctrl-a").key, 1);
+  for (const char* bad : {"key ctrl-", "key ctrl-1", "key ctrl-zz", "key ctrl+z", "key ^z"})
+    EXPECT_EQ(errorOf(bad).rfind("s.txt:1: expected K to be", 0), 0u) << bad;
+}
+
+TEST(ScriptParse, AUtf8ByteOrderMarkAtTheStartIsSkipped) {
+  const std::vector<ScriptEvent> events = parseScript("\xEF\xBB\xBFkey p\nclick left 1 2\n", "s.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].type, ScriptEventType::Key);
+  EXPECT_EQ(events[0].key, 'p');
+  EXPECT_EQ(events[0].line, 1);
+  EXPECT_EQ(only("\xEF\xBB\xBF# a comment first\nkey v").key, 'v');
+  // Only at the very start: anywhere else the three bytes are junk, and the message shows them.
+  EXPECT_EQ(errorOf("key p\n\xEF\xBB\xBFkey v\n").rfind("s.txt:2: expected an event", 0), 0u);
+}
+
 TEST(ScriptParse, KeyDownAndKeyUp) {
   const std::vector<ScriptEvent> events = parseScript("keydown space\nkeyup space\n", "s.txt");
   ASSERT_EQ(events.size(), 2u);
@@ -119,6 +141,14 @@ TEST(ScriptParse, ScreenshotAndStateTakeAPath) {
   EXPECT_EQ(events[0].path, "out/frame1.png");
   EXPECT_EQ(events[1].type, ScriptEventType::State);
   EXPECT_EQ(events[1].path, "out/state1.json");
+}
+
+TEST(ScriptErrors, AScreenshotNameMustEndInPng) {
+  EXPECT_EQ(only("screenshot shot.PNG").path, "shot.PNG");
+  EXPECT_EQ(errorOf("screenshot out/x.jpg"),
+            "s.txt:1: expected FILE to end in .png, got 'out/x.jpg' in 'screenshot out/x.jpg'");
+  for (const char* bad : {"screenshot png", "screenshot .png", "screenshot x.png.txt", "screenshot x"})
+    EXPECT_EQ(errorOf(bad).rfind("s.txt:1: expected FILE to end in .png", 0), 0u) << bad;
 }
 
 TEST(ScriptParse, CoordinatesMayBeNegativeOrOutsideTheWindowWithinLimits) {
@@ -243,7 +273,7 @@ TEST(ScriptErrors, BadButton) {
 TEST(ScriptErrors, BadKey) {
   EXPECT_EQ(errorOf("key ctrl"),
             "s.txt:1: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
-            "delete, hash), got 'ctrl' in 'key ctrl'");
+            "delete, hash, ctrl-a .. ctrl-z), got 'ctrl' in 'key ctrl'");
   EXPECT_EQ(errorOf("keydown pp").rfind("s.txt:1: expected K to be", 0), 0u);
   EXPECT_EQ(errorOf("keyup \x01").rfind("s.txt:1: expected K to be", 0), 0u);  // not printable
 }
@@ -259,8 +289,11 @@ TEST(ScriptKeyName, NamesReadBack) {
                             static_cast<unsigned char>('#'), static_cast<unsigned char>('p')}) {
     EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
   }
+  for (unsigned char key = 1; key <= 26; ++key) EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
   EXPECT_EQ(keyName(27), "Esc");
   EXPECT_EQ(keyName('s'), "s");
+  EXPECT_EQ(keyName(26), "ctrl-z");
+  EXPECT_EQ(keyName(8), "backspace");  // Ctrl-H is the same code: the key's own name wins
 }
 
 // ---------------------------------------------------------------- expectations

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "files/image.h"
 #include "headless/script.h"
 
 namespace {
@@ -109,6 +110,7 @@ void checkContract(const ScriptEvent& e, int lines) {
     case ScriptEventType::Screenshot:
     case ScriptEventType::State:
       if (!oneWord(e.path)) broken(e, "path is not one word");
+      if (e.type == ScriptEventType::Screenshot && !hasPngExtension(e.path)) broken(e, "screenshot not .png");
       break;
     case ScriptEventType::Expect:
       checkExpectContract(e);

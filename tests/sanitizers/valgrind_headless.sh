@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Valgrind memcheck over a headless session (tests/scripts/valgrind-session.txt: every joint of
-# both robots picked and dragged, the eyes, keys, resizes down to 0x0, screenshots): no invalid
-# reads or writes, no uninitialised values, no definite or indirect leaks (libOSMesa's own are
-# suppressed in valgrind.supp), and the session really did what it says (every part picked, the
-# files written). Usage: valgrind_headless.sh ASST4_HEADLESS SOURCE_DIR
+# both robots picked and dragged, the eyes, keys with undo and the pose keys, resizes down to 0x0,
+# screenshots): no invalid reads or writes, no uninitialised values, no definite or indirect leaks
+# (libOSMesa's own are suppressed in valgrind.supp), and the session really did what it says (every
+# part picked, the files written). Usage: valgrind_headless.sh ASST4_HEADLESS SOURCE_DIR
 set -euo pipefail
 headless=$1
 source_dir=$(cd "$2" && pwd)
@@ -29,7 +29,7 @@ grep -q "definitely lost: 0 bytes" valgrind.log || grep -q "All heap blocks were
 picked=$(grep -c "^picked: robot" out.txt || true)
 parts=$(grep "^picked: robot" out.txt | sort -u | wc -l)
 [ "$parts" -eq 20 ] || fail "expected all 20 parts picked, got $parts distinct ($picked picks): $(cat out.txt)"
-for file in posed.png one-pixel.png final.png session.json end.json screenshot-0000.png; do
+for file in posed.png one-pixel.png final.png session.json end.json screenshot-0000.png pose-0000.json; do
   [ -s "$file" ] || fail "$file was not written"
 done
 echo "valgrind: clean; $(grep -E 'total heap usage' valgrind.log | sed 's/^==[0-9]*== *//'); $parts parts picked"

@@ -1,8 +1,9 @@
-// Soak test: a long run of random events (keys, the teaching views, picks at random pixels, passive
-// mouse motion, drags with every button combination, resizes down to 1x1 and 0x0, screenshots,
-// state files) replayed through the headless runner (replay.h) on one App and one OSMesa context,
-// with the scene's invariants checked after every event: everything finite, every rotation unit,
-// every accumulated frame orthonormal, and memory flat after a warm-up. Frames are drawn every
+// Soak test: a long run of random events (keys, the teaching views, undo, redo, reset and the pose
+// keys, picks at random pixels, passive mouse motion, drags with every button combination, resizes
+// down to 1x1 and 0x0, screenshots, state files) replayed through the headless runner (replay.h)
+// on one App and one OSMesa context, with the scene's invariants checked after every event:
+// everything finite, every rotation unit, every accumulated frame orthonormal, the undo history
+// within its bound, undo then redo giving back the pose exactly, and memory flat after a warm-up. Frames are drawn every
 // --frame-every events (picks always use the real ID pass). Usage: asst4-soak [--events N]
 // [--seed S] [--frame-every N] [--home-every N] [--shaders gl2|gl3] (or ASST4_SOAK_EVENTS /
 // ASST4_SOAK_SEED), parsed with CLI11; exit 0 clean, 1 a broken invariant, 2 bad usage.
@@ -57,6 +58,7 @@ struct SoakFailure : std::runtime_error {
 struct Figures {
   long keys = 0, picks = 0, pickHits = 0, drags = 0, partDrags = 0, resizes = 0, screenshots = 0, states = 0, frames = 0;
   long minimisedScreenshots = 0;
+  long undos = 0, redos = 0, resets = 0, poseFiles = 0, roundTrips = 0;
   double worstUnit = 0, worstOrthonormal = 0;
 };
 
@@ -111,16 +113,24 @@ private:
 
   void key(std::vector<ScriptEvent>& out) {
     // The window's keys (Esc would quit, so it is not among them), space held and released,
-    // and keys the window ignores.
-    static const char kKeys[] = {'p', 'v', 'm', 'f', 'a', 'h', 's', 'c', 't', ' ', 'x', 'q', '1'};
-    const char k = kKeys[uniform(0, sizeof kKeys - 1)];
-    if (k == 's' && !chance(0.05)) return key(out);  // screenshots are slow: fewer of them
+    // and keys the window ignores. Undo and redo come twice as often as the others.
+    static const unsigned char kKeys[] = {'p', 'v', 'm', 'f', 'a', 'h', 's', 'c', 't', ' ', 'x', 'q', '1',
+                                          kKeyUndo, kKeyUndo, kKeyRedo, kKeyRedo, kKeyReset, kKeySavePose,
+                                          kKeyLoadPose};
+    const unsigned char k = kKeys[uniform(0, sizeof kKeys - 1)];
+    // Screenshots and pose files are slow and fill the folder: fewer of them.
+    if ((k == 's' || k == kKeySavePose) && !chance(0.05)) return key(out);
     if (k == ' ') {
       single(out, chance(0.5) ? ScriptEventType::KeyDown : ScriptEventType::KeyUp).key = ' ';
     } else {
-      single(out, ScriptEventType::Key).key = static_cast<unsigned char>(k);
+      single(out, ScriptEventType::Key).key = k;
     }
+    if (k == kKeyUndo && chance(0.25)) single(out, ScriptEventType::Key).key = kKeyRedo;  // a round trip
     if (k == 's') ++figures_.screenshots;
+    figures_.undos += k == kKeyUndo;
+    figures_.redos += k == kKeyRedo;
+    figures_.resets += k == kKeyReset;
+    figures_.poseFiles += k == kKeySavePose || k == kKeyLoadPose;
     ++figures_.keys;
   }
 
@@ -253,6 +263,7 @@ void checkApp(const App& app, Figures& figures) {
   require(app.pickedPath().empty() == (app.pickedNode() == nullptr), "picked path and node disagree");
   require(finite(app.manipulatedNode()->getRbt().getTranslation()), "manipulated node not finite");
   require(!app.title().empty(), "no title");
+  require(app.history().undoCount() <= PoseHistory::kMaxSteps, "the history holds more than its bound");
 }
 
 // Every number in the state JSON is finite: nlohmann writes NaN and infinity as null, so the only
@@ -317,6 +328,27 @@ struct RunResult {
 // One App and one context through settings.events random events, checking the invariants after
 // each. Throws SoakFailure (or any error of the app) at the first broken one; `result` holds how
 // far it got.
+// Replays one generated event; Ctrl-Z then Ctrl-Y (with a step to undo) must give back exactly the
+// pose before them.
+void replayChecked(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log,
+                   Figures& figures) {
+  const bool roundTrip = events.size() == 2 && events[0].key == kKeyUndo && events[1].key == kKeyRedo &&
+                         app.history().undoCount() > 0;
+  const std::string before = roundTrip ? stateToJson(app) : "";
+  replay(app, context, events, log, figures);
+  if (!roundTrip) return;
+  require(stateToJson(app) == before, "undo then redo did not give back the pose");
+  ++figures.roundTrips;
+}
+
+// The files keys write in the working folder: s's screenshot, and Ctrl-S's poses (a few are kept
+// for Ctrl-O, not thousands).
+void removeWrittenFiles() {
+  if (fs::exists("screenshot-0000.png")) fs::remove("screenshot-0000.png");
+  if (fs::exists("pose-0004.json"))
+    for (int n = 0; n <= 4; ++n) fs::remove("pose-000" + std::to_string(n) + ".json");
+}
+
 void runEvents(const Settings& settings, Figures& figures, RunResult& result) {
   AppOptions options;
   options.width = options.height = 256;
@@ -333,12 +365,12 @@ void runEvents(const Settings& settings, Figures& figures, RunResult& result) {
   for (; result.done < settings.events; ++result.done) {
     const long done = result.done;
     const std::vector<ScriptEvent> events = maker.next(app);
-    replay(app, context, events, out, figures);
+    replayChecked(app, context, events, out, figures);
     if (events.back().type == ScriptEventType::Click && out.str().find("picked: robot") != std::string::npos)
       ++figures.pickHits;
     out.str("");
     checkApp(app, figures);
-    if (fs::exists("screenshot-0000.png")) fs::remove("screenshot-0000.png");  // written by 's'
+    removeWrittenFiles();
     if (done % settings.frameEvery == 0) {
       app.display();
       glFlush();  // what the window's swap does; without it OSMesa queues the frames' commands
@@ -363,6 +395,8 @@ void printSummary(const RunResult& r, const Figures& figures, double seconds, bo
               "%ld picks (%ld hit a robot), %ld drags (%ld of a picked part), %ld resizes, %ld state files, %ld frames\n",
               r.done, seconds, figures.keys, figures.screenshots, figures.minimisedScreenshots, figures.picks,
               figures.pickHits, figures.drags, figures.partDrags, figures.resizes, figures.states, figures.frames);
+  std::printf("soak: %ld undos (%ld undo-redo round trips exact), %ld redos, %ld resets, %ld pose saves and loads\n",
+              figures.undos, figures.roundTrips, figures.redos, figures.resets, figures.poseFiles);
   std::printf("soak: worst | |q| - 1 | = %.3g, worst orthonormality error = %.3g (limit %g)\n", figures.worstUnit,
               figures.worstOrthonormal, kUnitTolerance);
   std::printf("soak: resident memory %.1f MB after warm-up, %.1f MB at the end (growth %+.2f MB, limit %.0f%s)\n",

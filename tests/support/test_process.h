@@ -2,14 +2,22 @@
 // stderr and the files it leaves: stdin from a string, DISPLAY removed (so the window program
 // never reaches a real display), extra NAME=value environment variables. posix_spawn with file
 // actions for the redirections and the working directory (addchdir_np: glibc 2.29 or later).
+// ChildProcess runs one in the background with its stdin a pipe left open, for the tests that
+// signal a running program.
 #pragma once
 
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,6 +49,7 @@ public:
   void openAs(int fd, const std::string& path, int flags) {
     check(posix_spawn_file_actions_addopen(&actions_, fd, path.c_str(), flags, 0644));
   }
+  void duplicateAs(int from, int to) { check(posix_spawn_file_actions_adddup2(&actions_, from, to)); }
   void changeDirectory(const std::string& path) {
     check(posix_spawn_file_actions_addchdir_np(&actions_, path.c_str()));
   }
@@ -84,3 +93,99 @@ inline ProcessResult runProcess(const std::string& program, const std::vector<st
   result.err = readWholeFile(errPath);
   return result;
 }
+
+// A program running in the background: stdin is a pipe the test writes to (and may leave open, so
+// that a program reading it blocks), stdout and stderr go to files. DISPLAY is removed as above.
+class ChildProcess {
+public:
+  ChildProcess(const std::string& program, const std::vector<std::string>& args, const std::string& cwd) {
+    outPath_ = io_.file("stdout");
+    errPath_ = io_.file("stderr");
+    std::vector<std::string> argStrings{program};
+    argStrings.insert(argStrings.end(), args.begin(), args.end());
+    std::vector<std::string> envStrings;
+    for (char** e = environ; *e; ++e)
+      if (std::strncmp(*e, "DISPLAY=", 8) != 0) envStrings.emplace_back(*e);
+    int pipeFds[2];
+    if (pipe2(pipeFds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+    SpawnFileActions actions;
+    actions.duplicateAs(pipeFds[0], 0);  // dup2 clears close-on-exec on the copy only
+    actions.openAs(1, outPath_, O_WRONLY | O_CREAT | O_TRUNC);
+    actions.openAs(2, errPath_, O_WRONLY | O_CREAT | O_TRUNC);
+    actions.changeDirectory(cwd);
+    const int error = posix_spawn(&pid_, program.c_str(), actions.get(), nullptr, cStrings(argStrings).data(),
+                                  cStrings(envStrings).data());
+    close(pipeFds[0]);
+    stdin_ = pipeFds[1];
+    if (error != 0) throw std::runtime_error("cannot run " + program + ": " + std::strerror(error));
+  }
+  ~ChildProcess() {
+    closeStdin();
+    if (pid_ > 0 && !reaped_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  void writeStdin(const std::string& text) {
+    if (write(stdin_, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+      throw std::runtime_error("writing the child's stdin failed");
+  }
+  void closeStdin() {
+    if (stdin_ >= 0) close(stdin_);
+    stdin_ = -1;
+  }
+  pid_t pid() const { return pid_; }
+  std::string out() const { return readWholeFile(outPath_); }
+
+  // Waits (up to timeout) until the program has a handler for `signalNumber` (the SigCgt mask of
+  // /proc/PID/status) and sleeps (state S: blocked in a read, a wait...). False on timeout.
+  bool waitUntilCatchingAndAsleep(int signalNumber, std::chrono::seconds timeout = std::chrono::seconds(20)) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
+      std::string line, state;
+      unsigned long long caught = 0;
+      while (std::getline(status, line)) {
+        if (line.rfind("State:", 0) == 0) state = line.substr(6);
+        if (line.rfind("SigCgt:", 0) == 0) caught = std::stoull(line.substr(7), nullptr, 16);
+      }
+      if ((caught >> (signalNumber - 1) & 1) && state.find("S (sleeping)") != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+  // Waits (up to timeout) until stdout holds `text`.
+  bool waitForOutput(const std::string& text, std::chrono::seconds timeout = std::chrono::seconds(30)) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      if (out().find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+
+  void signal(int signalNumber) const { kill(pid_, signalNumber); }
+
+  // Waits for the program to end; status is -1 if a signal killed it.
+  ProcessResult wait() {
+    int status = 0;
+    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    reaped_ = true;
+    ProcessResult result;
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readWholeFile(outPath_);
+    result.err = readWholeFile(errPath_);
+    return result;
+  }
+
+private:
+  TempDir io_;
+  std::string outPath_, errPath_;
+  pid_t pid_ = -1;
+  int stdin_ = -1;
+  bool reaped_ = false;
+};

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The real GLUT window under Xvfb, driven by real X events (xdotool): p + click picks a part, a
 # click on the sky picks nothing, the ID view's title follows the mouse, v switches the eye, s
-# writes a screenshot, Esc quits and --state-out is written. Usage: window_test.sh BUILD_DIR
+# writes a screenshot, Esc quits and --state-out is written; in a second session Ctrl-Z, Ctrl-Y,
+# Ctrl-S, r and Ctrl-O undo, redo, save, reset and load, and SIGTERM writes --state-out and exits
+# with 143. Usage: window_test.sh BUILD_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd)
 for tool in Xvfb xdotool; do
@@ -70,4 +72,34 @@ wait "$app_pid" || fail "asst4 exited with status $?"
 app_pid=""
 grep -q '"eye": "robot1"' "$work/state.json" || fail "state: eye is not robot1"
 [ ! -s "$work/err.txt" ] || fail "asst4 wrote errors"
-echo "window test: 1 passed, 0 failed"
+
+# A second session: undo (Ctrl-Z), redo (Ctrl-Y), save the pose (Ctrl-S), reset (r), load it back
+# (Ctrl-O), then SIGTERM: the program writes --state-out, the pose it had, and exits with 143.
+"$build/asst4" --state-out "$work/state2.json" >"$work/out.txt" 2>"$work/err.txt" &
+app_pid=$!
+window=$(timeout 10 xdotool search --sync --name "Robots and Part Picking" | head -1)
+sleep 0.5
+xdo key --window "$window" p
+xdotool mousemove --window "$window" 34 173 click 1
+expect_line "picked: robot1"
+xdotool mousemove --window "$window" 34 173 mousedown 3 mousemove --window "$window" 90 173 \
+  mousemove --window "$window" 134 173 mouseup 3
+xdo key --window "$window" ctrl+z
+expect_line "undo: robot1"
+xdo key --window "$window" ctrl+y
+expect_line "redo: robot1"
+xdo key --window "$window" ctrl+s
+expect_line "pose saved: pose-0000.json"
+xdo key --window "$window" r
+expect_line "reset: every robot as in the starting scene"
+xdo key --window "$window" ctrl+o
+expect_line "pose loaded: pose-0000.json"
+kill -TERM "$app_pid"
+status=0
+wait "$app_pid" || status=$?
+app_pid=""
+[ "$status" = 143 ] || fail "SIGTERM: exit status $status, expected 143 (128 + 15)"
+grep -qxF "asst4: stopped by SIGTERM" "$work/err.txt" || fail "SIGTERM was not reported"
+cmp -s "$work/pose-0000.json" "$work/state2.json" || fail "the state written on SIGTERM is not the loaded pose"
+grep -q '"name": "robot1"' "$work/state2.json" || fail "no state written on SIGTERM"
+echo "window test: 2 passed, 0 failed"
