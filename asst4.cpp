@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
   createWindow(argv);
   if (const int status = initGl(); status != 0) return status;
   std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
-            << "Press h for help.\n";
+            << "Press h for help." << std::endl;  // flushed: a pipe or log reader sees it now
   registerCallbacks();
   glutSetWindowTitle(g_app->title().c_str());
   glutMainLoop();

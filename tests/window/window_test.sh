@@ -32,10 +32,12 @@ sleep 0.5
 # xdotool warns on every --window key without a window manager; keep its noise out of the log.
 xdo() { xdotool "$@" 2>/dev/null; }
 fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$work/out.txt"; echo "--- stderr"; cat "$work/err.txt"; exit 1; }
-expect_line() {  # waits up to 5 s for an exact line on the app's stdout
-  for _ in $(seq 50); do grep -qxF "$1" "$work/out.txt" && return 0; sleep 0.1; done
+expect_line() {  # waits up to 10 s for an exact line on the app's stdout
+  for _ in $(seq 100); do grep -qxF "$1" "$work/out.txt" && return 0; sleep 0.1; done
   fail "expected the line '$1'"
 }
+
+expect_line "Press h for help."  # the GL set-up is done: the window takes events
 
 # The default scene, 512x512, sky camera at (0, 0.25, 4), 60 degrees: robot1's torso centre
 # (-2, 1, 0) appears at window pixel (34, 173); the sky at the top middle.
@@ -78,7 +80,7 @@ grep -q '"eye": "robot1"' "$work/state.json" || fail "state: eye is not robot1"
 "$build/asst4" --state-out "$work/state2.json" >"$work/out.txt" 2>"$work/err.txt" &
 app_pid=$!
 window=$(timeout 10 xdotool search --sync --name "Robots and Part Picking" | head -1)
-sleep 0.5
+expect_line "Press h for help."  # the GL set-up is done: the window takes events
 xdo key --window "$window" p
 xdotool mousemove --window "$window" 34 173 click 1
 expect_line "picked: robot1"
