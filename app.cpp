@@ -383,6 +383,7 @@ Cvec2 App::toFramebuffer(int x, int y) const {
 }
 
 KeyAction App::keyboard(unsigned char key) {
+  KeyAction action = KeyAction::None;
   switch (key) {
     case 27:
       return KeyAction::Quit;
@@ -432,6 +433,17 @@ KeyAction App::keyboard(unsigned char key) {
     case ' ':
       spaceDown_ = true;
       break;
+    default:
+      action = poseKey(key);
+      break;
+  }
+  updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
+  out_.flush();
+  return action;
+}
+
+KeyAction App::poseKey(unsigned char key) {
+  switch (key) {
     case kKeyReset:
       if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
       else out_ << "reset: every robot is already as in the starting scene\n";
@@ -449,8 +461,6 @@ KeyAction App::keyboard(unsigned char key) {
     default:
       break;
   }
-  updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
-  out_.flush();
   return KeyAction::None;
 }
 

@@ -136,6 +136,7 @@ private:
   bool translatingZ() const;       // the buttons (and space) down ask for a z translation
   double translateScale() const;   // eye units per pixel at the depth of what moves, now
   void retakeDragScale();          // the eye, its mode or the window changed during a drag
+  KeyAction poseKey(unsigned char key);  // r, Ctrl-Z, Ctrl-Y; Ctrl-S and Ctrl-O are the program's
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
