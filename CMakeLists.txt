@@ -118,11 +118,14 @@ if(ASST4_HEADLESS)
   install(TARGETS asst4-headless RUNTIME DESTINATION bin)
 endif()
 
-if(BUILD_TESTING)
+add_subdirectory(grading)  # asst4-grade and asst4-probe: make grade, make check (grading/README.md)
+
+# A starter tree (make starter) has no tests/ and no bench/.
+if(BUILD_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(ASST4_BENCH)
+if(ASST4_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)  # asst4-bench, run by `make bench`; not a test
 endif()
 if(ASST4_FUZZ)

@@ -178,11 +178,19 @@ App::ManipulationFrames App::manipulationFrames() const {
   ManipulationFrames f;
   f.l = accumRbt(path);
   f.s = accumRbt(path, 1);
+  // TASK 3 BEGIN: the auxiliary frame A
   switch (frame) {
     case Frame::Object: f.a = transFact(f.l) * linFact(eye); break;  // A = (C(l))_T (C(e))_R
     case Frame::WorldSky: f.a = linFact(eye); break;                // the world's origin, the eye's axes
     case Frame::Ego: f.a = eye; break;
   }
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "compute A = (C(l))_T (C(e))_R, where l is the [picked] frame and e is the eye
+//|   // frame" (here C(l) is f.l and C(e) is eye). With nothing picked, the sky camera's world-sky
+//|   // orbit is about the world origin with the eye's axes, A = (C(e))_R, and ego motion (sky-sky,
+//|   // or a robot's eye) is in the eye's own frame, A = C(e).
+//|   (void)eye;
+  // TASK 3 END
   return f;
 }
 
@@ -211,8 +219,15 @@ void App::drawScene(const ShaderState& ss) {
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
   glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
   glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  // TASK 1 BEGIN: draw the scene graph with a Drawer
   Drawer drawer(invEye, ss, &pickedPath_);
   scene_.world->accept(drawer);
+  // TASK 1 STARTER
+//|   // TODO(Task 1): "Replace the code for drawing the ground and the two cubes with
+//|   //   Drawer drawer(invEyeRbt, curSS); g_world->accept(drawer);"
+//|   // (here the eye is invEye, curSS is ss and g_world is scene_.world; pass &pickedPath_ as the
+//|   // Drawer's third argument to draw the picked part brighter).
+  // TASK 1 END
 }
 
 void App::drawArcball(const ShaderState& ss) {
@@ -469,8 +484,14 @@ void App::keyboardUp(unsigned char key) {
 }
 
 void App::cycleEye() {
+  // TASK 3 BEGIN: viewing from any node: v cycles the eye
   eyeIndex_ = (eyeIndex_ + 1) % eyes_.size();
   eyePath_ = findPath(scene_.world, eyeNode());
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "when 'v' is pressed, alternate between g_skyNode, g_robot1Node, and
+//|   // g_robot2Node as the eye frame": eyes_ holds them in that order, eyeIndex_ is the current
+//|   // one, and eyePath_ must be the path to it, findPath(scene_.world, eyeNode()).
+  // TASK 3 END
 }
 
 bool App::canBeEye(const std::string& name) const {
@@ -568,11 +589,19 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
   // L that the node stores relative to s: A_s = inv(C(s)) A, L <- A_s M inv(A_s) L. The world-sky
   // orbit is inverted so that the scene follows the mouse, an ego rotation so that dragging right
   // turns the head right.
+  // TASK 3 BEGIN: manipulating any node: A_s and doMtoOwrtA
   if (frame == Frame::WorldSky || (frame == Frame::Ego && rotate)) m = inv(m);
   const ManipulationFrames f = manipulationFrames();
   const auto node = manipulatedNode();
   history_.noteBeforeChange(node);
   node->setRbt(doMtoOwrtA(m, node->getRbt(), inv(f.s) * f.a));
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "calculate a matrix A_s from A, such that a = s A_s. Then you can call
+//|   // L = doMtoOwrtA(M, L, A_s)": the node is manipulatedNode(), whose RBT is L; manipulationFrames()
+//|   // gives C(s) (f.s) and A (f.a). The world-sky orbit applies inv(M), so that the scene follows
+//|   // the mouse, and so does an ego rotation (you turn your head).
+//|   (void)m;
+  // TASK 3 END
 }
 
 // ---------------------------------------------------------------- the pose's history

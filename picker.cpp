@@ -46,6 +46,7 @@ ColorBits queryColorBits() {
 Picker::Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits)
     : bits_(bits), drawer_(initialRbt, curSS) {}
 
+// TASK 2 BEGIN: Picker::visit and Picker::postVisit for transform nodes
 bool Picker::visit(SgTransformNode& node) {
   pathEntries_.push_back({currentEntry_, &node});
   currentEntry_ = static_cast<int>(pathEntries_.size()) - 1;
@@ -56,27 +57,60 @@ bool Picker::postVisit(SgTransformNode& node) {
   currentEntry_ = pathEntries_[static_cast<size_t>(currentEntry_)].parent;
   return drawer_.postVisit(node);
 }
+// TASK 2 STARTER
+//| // TODO(Task 2): "Picker::visit(SgTransformNode&) and postVisit should call the corresponding
+//| // Drawer's visit", and keep track of the transform node being visited: record it with
+//| // pathEntries_.push_back({currentEntry_, &node}) and make it current; postVisit makes its
+//| // parent current again. The shapes below it are mapped to it.
+//| bool Picker::visit(SgTransformNode& node) {
+//|   (void)node;
+//|   return true;
+//| }
+//|
+//| bool Picker::postVisit(SgTransformNode& node) {
+//|   (void)node;
+//|   return true;
+//| }
+// TASK 2 END
 
 bool Picker::visit(SgShapeNode& node) {
   const auto* geometryShape = dynamic_cast<const MyShapeNode*>(&node);
   const bool pickable = geometryShape == nullptr || geometryShape->isPickable();
   Cvec3 idColor;  // ID 0: drawn (it still hides what is behind it) but picks nothing
+  // TASK 2 BEGIN: Picker::visit(SgShapeNode&): a new ID, mapped to the shape's parent
   if (pickable) {
     const long id = ++idCounter_;
-    if (id > bits_.maxId())
-      throw std::runtime_error("picking: the scene has more than " + std::to_string(bits_.maxId()) +
-                               " pickable shapes, more than this framebuffer's " + std::to_string(bits_.r) + "/" +
-                               std::to_string(bits_.g) + "/" + std::to_string(bits_.b) + " colour bits can number");
+    checkIdFits(id);
     // The shape's parent is the transform node being visited: remember the path to it.
-    idToEntry_.push_back(currentEntry_);
+    addToMap(id, currentEntry_);
     idColor = idToColor(id, bits_);
   }
+  // TASK 2 STARTER
+//|   // TODO(Task 2): "Picker::visit(SgShapeNode&) should: increment idCounter_, add an entry to
+//|   // the map from idCounter_ to the parent of the shape node, compute the color for the ID and
+//|   // set the uIdColor uniform" (done below, from idColor). IDs start at 1: ID 0 is the
+//|   // background. Use checkIdFits(id), addToMap(id, currentEntry_) and idToColor(id, bits_).
+//|   (void)pickable;
+  // TASK 2 END
   if (culling_ && geometryShape && missesRay(*geometryShape))
     return true;  // numbered above like every other shape, just not drawn
   const ShaderState& ss = drawer_.getCurSS();
   glUniform3f(ss.h_uIdColor, static_cast<float>(idColor[0]), static_cast<float>(idColor[1]),
               static_cast<float>(idColor[2]));
   return drawer_.visit(node);  // draws once; postVisit below draws nothing
+}
+
+void Picker::checkIdFits(long id) const {
+  if (id > bits_.maxId())
+    throw std::runtime_error("picking: the scene has more than " + std::to_string(bits_.maxId()) +
+                             " pickable shapes, more than this framebuffer's " + std::to_string(bits_.r) + "/" +
+                             std::to_string(bits_.g) + "/" + std::to_string(bits_.b) + " colour bits can number");
+}
+
+void Picker::addToMap(long id, int parentEntry) {
+  if (id != static_cast<long>(idToEntry_.size()) + 1)
+    throw std::logic_error("Picker::addToMap: IDs must be added in order 1, 2, 3, ...; got " + std::to_string(id));
+  idToEntry_.push_back(parentEntry);
 }
 
 void Picker::setCullRay(const PixelRay& ray) {
@@ -127,7 +161,7 @@ bool Picker::missesRay(const MyShapeNode& shape) {
 
 bool Picker::postVisit(SgShapeNode& node) { return drawer_.postVisit(node); }
 
-SgPath Picker::pathOf(long id) const {
+SgPath Picker::find(long id) const {
   SgPath path;
   if (id < 1 || id > static_cast<long>(idToEntry_.size())) return path;
   for (int e = idToEntry_[static_cast<size_t>(id - 1)]; e >= 0; e = pathEntries_[static_cast<size_t>(e)].parent) {
@@ -154,6 +188,7 @@ long Picker::colorToId(const unsigned char rgb[3], ColorBits bits) {
   return channel(rgb[0], bits.r) | (channel(rgb[1], bits.g) << bits.r) | (channel(rgb[2], bits.b) << (bits.r + bits.g));
 }
 
+// TASK 2 BEGIN: Picker::getRbtNodeAtXY
 PickResult Picker::getRbtNodeAtXY(int x, int y) const {
   GLint viewport[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_VIEWPORT, viewport);
@@ -166,7 +201,7 @@ PickResult Picker::getRbtNodeAtXY(int x, int y) const {
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
   glPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
   const long id = colorToId(pixel, bits_);
-  SgPath path = pathOf(id);
+  SgPath path = find(id);
   PickResult result;
   result.id = path.empty() ? 0 : id;
   if (path.empty()) return result;
@@ -174,6 +209,16 @@ PickResult Picker::getRbtNodeAtXY(int x, int y) const {
   if (result.node) result.path = std::move(path);  // a shape under the root itself activates nothing
   return result;
 }
+// TASK 2 STARTER
+//| // TODO(Task 2): "read the pixel at (x, y) with glReadPixels", convert its colour to an ID with
+//| // colorToId, and return the node (and path) find gives for that ID; the background (ID 0) and
+//| // pixels outside the viewport activate nothing (an empty PickResult).
+//| PickResult Picker::getRbtNodeAtXY(int x, int y) const {
+//|   (void)x;
+//|   (void)y;
+//|   return {};
+//| }
+// TASK 2 END
 
 namespace {
 

@@ -68,8 +68,14 @@ public:
   // nearest of its 2^bits levels (so 5/6/5 buffers expanded to 8 bits decode exactly).
   static long colorToId(const unsigned char rgb[3], ColorBits bits);
 
+  // The course's map from IDs to nodes: addToMap(id, entry) records that ID `id` (assigned in
+  // order from 1) belongs to the transform node of path entry `entry`; find(id) is the path from
+  // the root to that node, empty if the ID was not assigned (ID 0, the background, never is).
+  void addToMap(long id, int parentEntry);
+  SgPath find(long id) const;
+
 private:
-  SgPath pathOf(long id) const;  // empty if the ID was not assigned
+  void checkIdFits(long id) const;  // throws std::runtime_error if the framebuffer cannot hold id
   bool missesRay(const MyShapeNode& shape);  // true only if no point of the shape can reach the pixel
 
   struct Sphere {

@@ -68,6 +68,7 @@ class RbtAccumVisitor : public SgNodeVisitor {
 public:
   explicit RbtAccumVisitor(const SgTransformNode& target) : target_(target) {}
 
+  // TASK 3 BEGIN: RbtAccumVisitor::visit and postVisit
   bool visit(SgTransformNode& node) override {
     rbtStack_.push_back(rbtStack_.empty() ? RigTForm() : rbtStack_.back() * node.getRbt());
     if (node == target_) {
@@ -80,11 +81,27 @@ public:
     rbtStack_.pop_back();
     return true;
   }
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "As the scene is traversed, maintain a stack of RigTForms: for joint j the
+//|   // accumulated C(j). Once the target is hit, visit should return false", and set found_.
+//|   // The traversal's start contributes the identity, not its own RBT.
+//|   bool visit(SgTransformNode& node) override {
+//|     (void)node;
+//|     return true;
+//|   }
+//|   // TODO(Task 3): undo what visit pushed.
+//|   bool postVisit(SgTransformNode&) override { return true; }
+  // TASK 3 END
 
   bool found() const { return found_; }
   // The accumulated RBT offset entries below the top of the stack (offset 0 = the target's).
   RigTForm getAccumulatedRbt(int offsetFromStackTop) const {
+    // TASK 3 BEGIN: the entry offsetFromStackTop below the top of the stack
     const int index = static_cast<int>(rbtStack_.size()) - 1 - offsetFromStackTop;
+    // TASK 3 STARTER
+//|     // TODO(Task 3): "A non zero offset value lets you get entries further down the stack."
+//|     const int index = static_cast<int>(rbtStack_.size()) - 1;
+    // TASK 3 END
     if (offsetFromStackTop < 0 || index < 0)
       throw std::invalid_argument("getPathAccumRbt: offset " + std::to_string(offsetFromStackTop) +
                                   " backs up past the source");

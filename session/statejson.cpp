@@ -57,6 +57,7 @@ std::string stateToJson(const App& app) {
   state["window"] = {{"width", app.windowWidth()}, {"height", app.windowHeight()}};
   state["eye"] = app.eyeNode()->getName();
   state["picked"] = app.pickedNode() ? json(app.pickedNode()->getName()) : json(nullptr);
+  state["mode"] = app.worldSkyMode() ? "world-sky" : "sky-sky";  // the sky camera's frame (m)
   state["projection"] = toJson(app.projection());
 
   json nodes = json::array(), shapes = json::array(), geometries = json::object();

@@ -1,0 +1,165 @@
+// Check files: header, expectations and the child's script (see checkfile.h).
+#include "checkfile.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> result;
+  for (std::string w; in >> w;) result.push_back(w);
+  return result;
+}
+
+double number(const std::string& word, const std::string& where) {
+  try {
+    size_t used = 0;
+    const double value = std::stod(word, &used);
+    if (used == word.size() && value >= 0) return value;
+  } catch (const std::exception&) {
+  }
+  throw CheckError(where + ": expected a number >= 0, got '" + word + "'");
+}
+
+bool isSafeFileName(const std::string& name) {
+  return !name.empty() && name.find('/') == std::string::npos && name[0] != '.';
+}
+
+Expectation parseExpectation(const std::vector<std::string>& w, const std::string& where) {
+  Expectation e;
+  const std::string& kind = w.size() > 1 ? w[1] : "";
+  const size_t n = w.size();
+  if (kind == "picked" && n == 3) {
+    e.kind = ExpectKind::Picked;
+    e.value = w[2];
+  } else if (kind == "eye" && n == 3) {
+    e.kind = ExpectKind::Eye;
+    e.value = w[2];
+  } else if (kind == "mode" && n == 3 && (w[2] == "world-sky" || w[2] == "sky-sky")) {
+    e.kind = ExpectKind::Mode;
+    e.value = w[2];
+  } else if (kind == "state" && n >= 3 && n <= 5 && isSafeFileName(w[2])) {
+    e.kind = ExpectKind::State;
+    e.value = w[2];
+    if (n > 3) e.tolerance = number(w[3], where);
+    if (n > 4) e.angleTolerance = number(w[4], where);
+  } else if (kind == "image" && n >= 3 && n <= 4 && isSafeFileName(w[2])) {
+    e.kind = ExpectKind::Image;
+    e.value = w[2];
+    if (n > 3) e.tolerance = number(w[3], where);
+  } else if (kind == "accum" && (n == 4 || n == 5)) {
+    e.kind = ExpectKind::Accum;
+    e.source = w[2];
+    e.destination = w[3];
+    e.offset = n == 5 ? static_cast<int>(number(w[4], where)) : 0;
+  } else {
+    throw CheckError(where + ": expected 'expect picked NAME|none', 'expect eye NAME', 'expect mode "
+                     "world-sky|sky-sky', 'expect state FILE [TT [AT]]', 'expect image FILE [F]' or 'expect "
+                     "accum SOURCE DESTINATION [OFFSET]'");
+  }
+  return e;
+}
+
+void parseHeader(Check& check, const std::string& key, const std::vector<std::string>& value,
+                 const std::string& rest, const std::string& where) {
+  if (key == "task" && value.size() == 1 && value[0].size() == 1 && value[0][0] >= '1' && value[0][0] <= '4') {
+    check.task = value[0][0] - '0';
+  } else if (key == "what") {
+    check.what = rest;
+  } else if (key == "needs") {
+    check.needs = value;
+  } else if (key == "options") {
+    check.options = value;
+  } else if (key == "probe" && value.size() == 1) {
+    check.probe = value[0];
+  } else if (key == "timeout" && value.size() == 1) {
+    check.timeoutSeconds = number(value[0], where);
+  } else {
+    throw CheckError(where + ": unknown header '" + key + ":' (task, what, needs, options, probe, timeout)");
+  }
+}
+
+}  // namespace
+
+Check parseCheck(const std::string& text, const std::string& path, bool isPublic) {
+  Check check;
+  check.path = path;
+  check.isPublic = isPublic;
+  check.name = std::filesystem::path(path).stem().string();
+  std::istringstream in(text);
+  int lineNumber = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNumber;
+    const std::string where = path + ":" + std::to_string(lineNumber);
+    const auto w = words(line);
+    std::string event = line;
+    if (w.size() >= 2 && w[0] == "#" && w[1].size() > 1 && w[1].back() == ':') {
+      const std::string key = w[1].substr(0, w[1].size() - 1);
+      const size_t restStart = line.find(w[1]) + w[1].size();
+      const size_t first = line.find_first_not_of(" \t", restStart);
+      parseHeader(check, key, std::vector<std::string>(w.begin() + 2, w.end()),
+                  first == std::string::npos ? "" : line.substr(first), where);
+      event.clear();
+    } else if (!w.empty() && w[0] == "expect") {
+      Expectation e = parseExpectation(w, where);
+      e.line = lineNumber;
+      e.text = line.substr(line.find("expect"));
+      check.expectations.push_back(e);
+      event = "\x01";  // placeholder: the expectation's output line goes here
+    }
+    check.scriptLines.push_back(event);
+  }
+  if (check.task == 0) throw CheckError(path + ": no '# task: N' header (N = 1..4)");
+  if (check.expectations.empty()) throw CheckError(path + ": expects nothing");
+  for (const auto& e : check.expectations)
+    if ((e.kind == ExpectKind::Accum) != !check.probe.empty())
+      throw CheckError(path + ":" + std::to_string(e.line) + ": 'expect accum' belongs in probe checks only");
+  return check;
+}
+
+std::string outputFile(const Check& check, size_t i) {
+  const ExpectKind kind = check.expectations[i].kind;
+  return "expect-" + std::to_string(i + 1) + (kind == ExpectKind::Image ? ".png" : ".json");
+}
+
+std::string childScript(const Check& check, bool forReference) {
+  std::string script;
+  size_t next = 0;
+  for (const std::string& line : check.scriptLines) {
+    if (line != "\x01") {
+      script += line + "\n";
+      continue;
+    }
+    const size_t i = next++;
+    const Expectation& e = check.expectations[i];
+    const bool image = e.kind == ExpectKind::Image;
+    if (forReference) {
+      if (e.kind == ExpectKind::State || image) script += std::string(image ? "screenshot " : "state ") + e.value + "\n";
+      else script += "\n";
+    } else {
+      script += std::string(image ? "screenshot " : "state ") + outputFile(check, i) + "\n";
+    }
+  }
+  if (!forReference) script += "screenshot final.png\n";
+  return script;
+}
+
+std::vector<Check> loadChecks(const std::string& folder, bool isPublic) {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.is_regular_file() && entry.path().extension() == ".check") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  std::vector<Check> checks;
+  for (const auto& path : paths) {
+    std::ifstream file(path);
+    std::stringstream text;
+    text << file.rdbuf();
+    if (!file) throw CheckError(path + ": cannot read");
+    checks.push_back(parseCheck(text.str(), path, isPublic));
+  }
+  return checks;
+}

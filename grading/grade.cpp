@@ -1,0 +1,314 @@
+// asst4-grade: runs every check of the suite against a submission's programs (asst4-headless and
+// asst4-probe built from the student's files), each in a child process of its own, judges the
+// raw outputs itself and writes report.md and report.json. Built from the harness's own files only
+// (no task file is linked in). Usage and exit status: grading/README.md.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "grading/checkfile.h"
+#include "grading/child.h"
+#include "grading/judge.h"
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+const double kTaskWeights[5] = {0, 20, 35, 35, 10};  // the assignment's weights, in percent
+
+struct Options {
+  std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
+  std::string headless, probe, reference, expected, out, work, notBuilt, only;
+  double timeout = -1;
+  bool makeExpected = false;
+};
+
+struct CheckResult {
+  const Check* check = nullptr;
+  bool passed = false;
+  std::string reason;  // why the run itself failed ("crashed: SIGSEGV"), or ""
+  std::vector<Failure> failures;
+  std::string frame;   // report-relative PNG of the failed run's last frame, or ""
+  double seconds = 0;
+};
+
+std::string readFile(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream file(path);
+  file << text;
+  if (!file) throw std::runtime_error("cannot write " + path);
+}
+
+std::string lastLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string last;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) last = line;
+  return last.size() > 300 ? last.substr(0, 300) + "..." : last;
+}
+
+// "file<TAB>first compiler error" lines, written by grade.sh for the task files that do not compile.
+std::map<std::string, std::string> readNotBuilt(const std::string& path) {
+  std::map<std::string, std::string> notBuilt;
+  if (path.empty()) return notBuilt;
+  std::istringstream in(readFile(path));
+  for (std::string line; std::getline(in, line);) {
+    const size_t tab = line.find('\t');
+    if (tab != std::string::npos) notBuilt[line.substr(0, tab)] = line.substr(tab + 1);
+  }
+  return notBuilt;
+}
+
+std::vector<std::string> headlessArgs(const Options& o, const std::string& program, const Check& check) {
+  std::vector<std::string> args{program, "--script", "run.txt"};
+  args.insert(args.end(), check.options.begin(), check.options.end());
+  (void)o;
+  return args;
+}
+
+bool needsReference(const Check& check) {
+  for (const auto& e : check.expectations)
+    if (e.kind == ExpectKind::State || e.kind == ExpectKind::Image) return true;
+  return false;
+}
+
+// Makes the reference's files for the check's state and image expectations, if any is missing.
+void ensureExpected(const Options& o, const Check& check) {
+  if (!needsReference(check)) return;
+  const fs::path folder = fs::path(o.expected) / check.name;
+  bool complete = fs::exists(folder / "run.txt") && readFile((folder / "run.txt").string()) == childScript(check, true);
+  for (const auto& e : check.expectations)
+    if ((e.kind == ExpectKind::State || e.kind == ExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
+  if (complete || o.reference.empty()) return;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  writeFile((folder / "run.txt").string(), childScript(check, true));
+  ChildLimits limits;
+  limits.wallSeconds = 60;
+  const ChildResult r = runChild(headlessArgs(o, o.reference, check), folder.string(), limits);
+  if (!r.exited || r.status != 0)
+    throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
+                             "): " + lastLine(readFile((folder / "stderr.txt").string())));
+  fs::remove(folder / "stdout.txt");
+  fs::remove(folder / "stderr.txt");
+}
+
+void runProbe(const Options& o, const Check& check, const fs::path& work, CheckResult& result, ChildLimits limits) {
+  std::string calls;
+  for (const auto& e : check.expectations)
+    calls += e.source + " " + e.destination + " " + std::to_string(e.offset) + "\n";
+  writeFile((work / "calls.txt").string(), calls);
+  const ChildResult r = runChild({o.probe, check.probe, "calls.txt"}, work.string(), limits);
+  result.seconds = r.seconds;
+  std::vector<std::string> lines;
+  std::istringstream out(readFile((work / "stdout.txt").string()));
+  for (std::string line; std::getline(out, line);) lines.push_back(line);
+  result.failures = judgeProbe(check, lines);
+  if (!r.exited || r.status != 0) result.reason = r.describe();
+}
+
+void runScript(const Options& o, const Check& check, const fs::path& work, CheckResult& result, ChildLimits limits) {
+  writeFile((work / "run.txt").string(), childScript(check, false));
+  const ChildResult r = runChild(headlessArgs(o, o.headless, check), work.string(), limits);
+  result.seconds = r.seconds;
+  if (!r.exited || r.status != 0) {
+    result.reason = r.describe();
+    const std::string err = lastLine(readFile((work / "stderr.txt").string()));
+    if (!err.empty()) result.reason += ": " + err;
+  }
+  std::string failedImage;
+  for (size_t i = 0; i < check.expectations.size(); ++i) {
+    const Expectation& e = check.expectations[i];
+    Failure f;
+    const std::string reference = (fs::path(o.expected) / check.name / e.value).string();
+    if (!judgeScriptExpectation(e, (work / outputFile(check, i)).string(), reference, f, failedImage))
+      result.failures.push_back(f);
+  }
+  if (!result.failures.empty() || !result.reason.empty()) {
+    const fs::path frame = failedImage.empty() ? work / "final.png" : fs::path(failedImage);
+    if (fs::exists(frame)) {
+      result.frame = check.name + ".png";
+      fs::copy_file(frame, fs::path(o.out) / result.frame, fs::copy_options::overwrite_existing);
+    }
+  }
+}
+
+CheckResult runCheck(const Options& o, const Check& check, const std::map<std::string, std::string>& notBuilt) {
+  CheckResult result;
+  result.check = &check;
+  for (const auto& file : check.needs) {
+    const auto found = notBuilt.find(file);
+    if (found == notBuilt.end()) continue;
+    result.reason = "not run: " + file + " does not compile: " + found->second;
+    return result;
+  }
+  const fs::path work = fs::path(o.work) / check.name;
+  fs::remove_all(work);
+  fs::create_directories(work);
+  ChildLimits limits;
+  limits.wallSeconds = o.timeout > 0 ? o.timeout : check.timeoutSeconds;
+  if (check.probe.empty()) runScript(o, check, work, result, limits);
+  else runProbe(o, check, work, result, limits);
+  result.passed = result.reason.empty() && result.failures.empty();
+  return result;
+}
+
+// Markdown-safe text: what a submission prints cannot open a table row, a link or HTML.
+std::string escapeMarkdown(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n' || c == '\r') out += ' ';
+    else if (std::string("\\`*_{}[]()<>#+-!|~").find(c) != std::string::npos) out += std::string("\\") + c;
+    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+    else out += c;
+  }
+  return out;
+}
+
+struct Summary {
+  int passed[5] = {0, 0, 0, 0, 0}, total[5] = {0, 0, 0, 0, 0};
+  double score = 0;
+};
+
+Summary summarize(const std::vector<CheckResult>& results) {
+  Summary s;
+  for (const auto& r : results) {
+    ++s.total[r.check->task];
+    if (r.passed) ++s.passed[r.check->task];
+  }
+  for (int t = 1; t <= 4; ++t)
+    if (s.total[t] > 0) s.score += kTaskWeights[t] * s.passed[t] / s.total[t];
+  return s;
+}
+
+json reportJson(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt) {
+  const Summary s = summarize(results);
+  json report{{"format", 1}, {"score", s.score}, {"tasks", json::array()}, {"compile_errors", json::array()},
+              {"checks", json::array()}};
+  for (int t = 1; t <= 4; ++t)
+    report["tasks"].push_back({{"task", t}, {"weight", kTaskWeights[t]}, {"passed", s.passed[t]},
+                               {"total", s.total[t]},
+                               {"score", s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0}});
+  for (const auto& [file, error] : notBuilt) report["compile_errors"].push_back({{"file", file}, {"error", error}});
+  for (const auto& r : results) {
+    json failures = json::array();
+    for (const auto& f : r.failures)
+      failures.push_back({{"line", f.line}, {"expectation", f.expectation}, {"expected", f.expected}, {"seen", f.seen}});
+    report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
+                                {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
+                                {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
+                                {"seconds", r.seconds}});
+  }
+  return report;
+}
+
+std::string reportMarkdown(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt) {
+  const Summary s = summarize(results);
+  std::ostringstream md;
+  md.precision(1);
+  md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
+  md << "| task | weight | passed | score |\n|---|---|---|---|\n";
+  for (int t = 1; t <= 4; ++t)
+    md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
+       << (s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0) << " |\n";
+  if (!notBuilt.empty()) {
+    md << "\n## Files that do not compile\n\n";
+    for (const auto& [file, error] : notBuilt) md << "- `" << file << "`: " << escapeMarkdown(error) << "\n";
+  }
+  for (int t = 1; t <= 4; ++t) {
+    md << "\n## Task " << t << "\n\n";
+    for (const auto& r : results) {
+      if (r.check->task != t) continue;
+      md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
+         << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
+      if (!r.reason.empty()) md << "  - " << escapeMarkdown(r.reason) << "\n";
+      for (const auto& f : r.failures)
+        md << "  - line " << f.line << ", `" << f.expectation << "`: expected " << escapeMarkdown(f.expected)
+           << "; seen " << escapeMarkdown(f.seen) << "\n";
+      if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App cli("asst4-grade: run the check suite against a submission's built programs");
+  cli.add_option("--checks", o.checkFolders, "folders of *.check files (a folder named private holds private checks)")
+      ->required();
+  cli.add_option("--headless", o.headless, "the submission's asst4-headless");
+  cli.add_option("--probe", o.probe, "the submission's asst4-probe");
+  cli.add_option("--reference", o.reference, "the reference asst4-headless, to make missing expected files");
+  cli.add_option("--expected", o.expected, "the reference's files for state and image expectations")->required();
+  cli.add_option("--out", o.out, "where report.md, report.json and failed frames go");
+  cli.add_option("--work", o.work, "scratch folder for the runs (default OUT/runs)");
+  cli.add_option("--not-built", o.notBuilt, "FILE<TAB>first error lines for task files that do not compile");
+  cli.add_option("--only", o.only, "run only checks whose name contains this");
+  cli.add_option("--timeout", o.timeout, "seconds per check, overriding the checks' own limits");
+  cli.add_flag("--make-expected", o.makeExpected, "only make the expected files with --reference");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    std::vector<Check> checks;
+    for (const auto& folder : o.checkFolders) {
+      if (!fs::is_directory(folder)) throw CheckError(folder + ": not a folder of checks");
+      const bool isPublic = fs::path(folder).filename() != "private";
+      for (auto& c : loadChecks(folder, isPublic))
+        if (o.only.empty() || c.name.find(o.only) != std::string::npos) checks.push_back(c);
+    }
+    if (o.makeExpected) {
+      if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
+      for (const auto& c : checks) ensureExpected(o, c);
+      return 0;
+    }
+    if (o.headless.empty() || o.probe.empty() || o.out.empty())
+      throw CheckError("grading needs --headless, --probe and --out");
+    if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
+    fs::create_directories(o.out);
+    o.out = fs::absolute(o.out).string();
+    o.work = fs::absolute(o.work).string();
+    o.expected = fs::absolute(o.expected).string();
+    o.headless = fs::absolute(o.headless).string();
+    o.probe = fs::absolute(o.probe).string();
+    if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
+    const auto notBuilt = readNotBuilt(o.notBuilt);
+    std::vector<CheckResult> results;
+    for (const auto& c : checks) {
+      ensureExpected(o, c);
+      results.push_back(runCheck(o, c, notBuilt));
+      const auto& r = results.back();
+      std::cout << (r.passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n" << std::flush;
+    }
+    writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt).dump(2) + "\n");
+    writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt));
+    const Summary s = summarize(results);
+    int passed = 0;
+    for (const auto& r : results) passed += r.passed ? 1 : 0;
+    std::cout << "score " << s.score << " / 100: " << passed << " of " << results.size() << " checks passed; report in "
+              << o.out << "/report.md\n";
+    return passed == static_cast<int>(results.size()) ? 0 : 1;
+  } catch (const CheckError& e) {
+    std::cerr << "asst4-grade: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "asst4-grade: " << e.what() << "\n";
+    return 2;
+  }
+}
