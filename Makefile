@@ -28,7 +28,8 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_af
 SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
-.PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean
+.PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
+  grader check starter grade
 
 deps:
 	@scripts/install-deps.sh all
@@ -132,6 +133,34 @@ soak: deps
 	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG)
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-soak
 	"$(BUILD)/tests/asst4-soak" --events $(SOAK_EVENTS) --seed $(SOAK_SEED)
+
+# ---- the assignment: checks, the starter tree and grading (grading/README.md)
+GRADE_TARGETS := asst4-headless asst4-probe asst4-grade
+REPORT ?= out/grade/$(notdir $(patsubst %/,%,$(SUBMISSION)))
+
+grader: deps-headless
+	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=ON >/dev/null
+	cmake --build "$(BUILD)" -j$(JOBS) --target $(GRADE_TARGETS)
+
+# The checks against this tree's own build: in a starter tree the public checks with the expected
+# files it ships; in the reference tree all checks, with expected files made by this build.
+check: grader
+	@if [ -d grading/checks/expected ]; then \
+	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
+	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report"; \
+	else \
+	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/checks/private \
+	    --reference "$(BUILD)/asst4-headless" --expected "$(BUILD)/grade-expected" \
+	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report"; \
+	fi
+
+starter: grader
+	@test -n "$(OUT)" || { echo "usage: make starter OUT=DIR"; exit 2; }
+	grading/make-starter.sh . "$(OUT)" "$(BUILD)"
+
+grade: grader
+	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=DIR [REPORT=DIR]"; exit 2; }
+	grading/grade.sh . "$(BUILD)" "$(SUBMISSION)" "$(REPORT)"
 
 clean:
 	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)"

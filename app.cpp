@@ -212,6 +212,15 @@ Cvec3 App::arcballCenterWorld() const {
 
 // ---------------------------------------------------------------- drawing
 
+RigTForm App::viewRbt() const {
+  // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from
+  return inv(eyeRbt());
+  // TASK 1 STARTER
+//|   // TODO(Task 1): "you still need to get invEyeRbt from the current eye": inv(C(eye)).
+//|   return RigTForm();
+  // TASK 1 END
+}
+
 void App::drawScene(const ShaderState& ss) {
   glUseProgram(ss.program);
   sendProjectionMatrix(ss, projection());

@@ -104,12 +104,7 @@ public:
   std::shared_ptr<SgRbtNode> pickedNode() const;
   std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
   RigTForm eyeRbt() const { return accumRbt(eyePath_); }  // C(eye)
-  // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from
-  RigTForm viewRbt() const { return inv(eyeRbt()); }      // inv(C(eye))
-  // TASK 1 STARTER
-//|   // TODO(Task 1): "you still need to get invEyeRbt from the current eye": inv(C(eye)).
-//|   RigTForm viewRbt() const { return RigTForm(); }
-  // TASK 1 END
+  RigTForm viewRbt() const;                               // inv(C(eye)), what the Drawer starts from
   Matrix4 projection() const;
   double fovY() const;
   int windowWidth() const { return windowWidth_; }

@@ -81,3 +81,20 @@ target_compile_definitions(test_bad_inputs PRIVATE ASST4_HEADLESS="$<TARGET_FILE
 add_dependencies(test_bad_inputs asst4-headless asst4)
 add_test(NAME window_bad_gl_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/bad_gl_version.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)
+
+# The grader (grading/): the reference passes every check, each seeded mistake fails the check it
+# names, a compile error fails only the checks that need the file; and the starter (make starter)
+# holds no reference code, builds, and fails the Task 2 and Task 3 checks. Each builds a tree of
+# its own once (kept in the build folder), so they run one at a time.
+asst4_test(test_grading test_grading.cpp)
+target_link_libraries(test_grading PRIVATE asst4_grading)
+
+if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the suite above only
+  add_test(NAME grading_reference_and_mistakes
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/grading-test)
+  add_test(NAME grading_starter
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/starter-test)
+  set_tests_properties(grading_reference_and_mistakes grading_starter PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,31 @@
+#!/bin/sh
+# Writes the starter tree: the project with every task region's reference code replaced by its
+# starter text (grading/regions.awk), without the project's own tests, benchmarks, CI and the
+# private checks, plus the public checks' expected files made by the reference program.
+# Usage: grading/make-starter.sh SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR. Relies on POSIX sh, awk, git.
+set -eu
+if [ $# -ne 3 ]; then echo "usage: $0 SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR" >&2; exit 2; fi
+src=$1 out=$2 ref=$3
+for program in "$ref/asst4-headless" "$ref/grading/asst4-grade"; do
+  [ -x "$program" ] || { echo "make-starter: $program is missing: build the reference first" >&2; exit 2; }
+done
+if [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
+  echo "make-starter: $out exists and is not empty; give a new folder" >&2; exit 2
+fi
+mkdir -p "$out"
+
+# What the starter holds: the tracked files, minus what is the instructor's alone.
+git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|grading/checks/private/|grading/mistakes/)' |
+while IFS= read -r file; do
+  mkdir -p "$out/$(dirname "$file")"
+  if grep -q '// TASK [1-4] BEGIN: ' "$src/$file"; then
+    awk -f "$src/grading/regions.awk" "$src/$file" > "$out/$file"
+  else
+    cp -p "$src/$file" "$out/$file"
+  fi
+done
+cp "$src/grading/STARTER-README.md" "$out/README.md"
+
+"$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" \
+  --reference "$ref/asst4-headless" --expected "$out/grading/checks/expected"
+echo "make-starter: wrote $out (build it with: cd $out && make check)"

@@ -1,0 +1,52 @@
+#!/bin/sh
+# The starter tree (make starter): no line of any region's reference code survives in it; it
+# configures and builds (window and headless); its public checks run, Task 2's and Task 3's fail.
+# Usage: starter_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, cmake, git.
+set -eu
+src=$1 ref=$2 work=$3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+rm -rf "$work"; mkdir -p "$work"
+out=$work/starter
+"$src/grading/make-starter.sh" "$src" "$out" "$ref" >/dev/null
+
+# ---- no reference code: every line of a region's reference part that does not also occur outside
+# the regions must be absent from the starter's file (blank lines, lone braces and comments aside).
+trim() { sed -e 's/^[ \t]*//' -e 's/[ \t]*$//'; }
+survivors=0
+for f in $(cat "$src/grading/task-files.txt"); do
+  [ -f "$out/$f" ] || fail "the starter has no $f"
+  grep -q 'TODO(Task' "$out/$f" || fail "$f in the starter has no TODO"
+  awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] STARTER/{r=0; s=1; next} /\/\/ TASK [1-4] END/{s=0; next}
+       r' "$src/$f" | trim | grep -Ev '^$|^[{}();]*$|^//|^break;$|^return true;$' | sort -u > "$work/reference-lines"
+  awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] END/{r=0; next} !r' "$src/$f" | trim | sort -u > "$work/outside-lines"
+  trim < "$out/$f" | sort -u > "$work/starter-lines"
+  comm -23 "$work/reference-lines" "$work/outside-lines" | comm -12 - "$work/starter-lines" > "$work/survived"
+  if [ -s "$work/survived" ]; then
+    echo "reference code of $f survives in the starter:" >&2; cat "$work/survived" >&2
+    survivors=1
+  fi
+done
+[ $survivors -eq 0 ] || fail "reference code in the starter"
+! grep -rq 'TASK [1-4] STARTER' "$out" || fail "a STARTER marker survives"
+[ ! -e "$out/grading/checks/private" ] || fail "the private checks are in the starter"
+[ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
+[ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
+grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
+
+# ---- it builds, window and headless, without warnings in the task files
+cmake -S "$out" -B "$out/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON >"$work/configure.log" 2>&1 ||
+  fail "the starter does not configure: $(tail -5 "$work/configure.log")"
+cmake --build "$out/build" -j2 --target asst4 asst4-headless asst4-probe asst4-grade >"$work/build.log" 2>&1 ||
+  fail "the starter does not build: $(grep -m3 error "$work/build.log")"
+! grep -q 'warning:' "$work/build.log" || fail "the starter builds with warnings: $(grep -m3 warning: "$work/build.log")"
+"$out/build/asst4-headless" --screenshot "$work/starter-frame.png" 2>/dev/null || fail "the starter's headless program does not run"
+
+# ---- its public checks (make check's command): Task 2 and Task 3 fail, every one of them
+status=0
+(cd "$out" && make -s check BUILD=build >"$work/check.log" 2>&1) || status=$?
+[ $status -eq 1 ] || fail "make check in the starter exited $status, not 1: $(tail -3 "$work/check.log")"
+grep -q '^pass task [23] ' "$work/check.log" && fail "a Task 2 or 3 check passes on the starter: $(grep '^pass task [23]' "$work/check.log")"
+grep -q '^FAIL task 2 ' "$work/check.log" || fail "no Task 2 check ran"
+grep -q '^FAIL task 3 ' "$work/check.log" || fail "no Task 3 check ran"
+echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
+grep -E '^(pass|FAIL)' "$work/check.log"
