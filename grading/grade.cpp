@@ -165,12 +165,13 @@ CheckResult runCheck(const Options& o, const Check& check, const std::map<std::s
   return result;
 }
 
-// Markdown-safe text: what a submission prints cannot open a table row, a link or HTML.
+// Markdown-safe text on one line: what a submission prints cannot open a table row, a link, code
+// or HTML ([ and | and ` and < are escaped).
 std::string escapeMarkdown(const std::string& text) {
   std::string out;
   for (const char c : text) {
     if (c == '\n' || c == '\r') out += ' ';
-    else if (std::string("\\`*_{}[]()<>#+-!|~").find(c) != std::string::npos) out += std::string("\\") + c;
+    else if (std::string("\\`*_[]<>|").find(c) != std::string::npos) out += std::string("\\") + c;
     else if (static_cast<unsigned char>(c) < 0x20) out += '?';
     else out += c;
   }

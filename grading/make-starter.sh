@@ -18,7 +18,7 @@ mkdir -p "$out"
 git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|grading/checks/private/|grading/mistakes/)' |
 while IFS= read -r file; do
   mkdir -p "$out/$(dirname "$file")"
-  if grep -q '// TASK [1-4] BEGIN: ' "$src/$file"; then
+  if grep -qx "$file" "$src/grading/task-files.txt"; then
     awk -f "$src/grading/regions.awk" "$src/$file" > "$out/$file"
   else
     cp -p "$src/$file" "$out/$file"

@@ -10,7 +10,8 @@ out=$work/starter
 "$src/grading/make-starter.sh" "$src" "$out" "$ref" >/dev/null
 
 # ---- no reference code: every line of a region's reference part that does not also occur outside
-# the regions must be absent from the starter's file (blank lines, lone braces and comments aside).
+# the regions or in a stub must be absent from the starter's file (blank lines, lone braces and
+# comments aside).
 trim() { sed -e 's/^[ \t]*//' -e 's/[ \t]*$//'; }
 survivors=0
 for f in $(cat "$src/grading/task-files.txt"); do
@@ -19,15 +20,20 @@ for f in $(cat "$src/grading/task-files.txt"); do
   awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] STARTER/{r=0; s=1; next} /\/\/ TASK [1-4] END/{s=0; next}
        r' "$src/$f" | trim | grep -Ev '^$|^[{}();]*$|^//|^break;$|^return true;$' | sort -u > "$work/reference-lines"
   awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] END/{r=0; next} !r' "$src/$f" | trim | sort -u > "$work/outside-lines"
+  # The stubs' own lines (a function's signature, "return {};") are the starter text, not a leak.
+  sed -n 's#^//| \{0,1\}##p' "$src/$f" | trim | sort -u > "$work/stub-lines"
   trim < "$out/$f" | sort -u > "$work/starter-lines"
-  comm -23 "$work/reference-lines" "$work/outside-lines" | comm -12 - "$work/starter-lines" > "$work/survived"
+  comm -23 "$work/reference-lines" "$work/outside-lines" | comm -23 - "$work/stub-lines" |
+    comm -12 - "$work/starter-lines" > "$work/survived"
   if [ -s "$work/survived" ]; then
     echo "reference code of $f survives in the starter:" >&2; cat "$work/survived" >&2
     survivors=1
   fi
 done
 [ $survivors -eq 0 ] || fail "reference code in the starter"
-! grep -rq 'TASK [1-4] STARTER' "$out" || fail "a STARTER marker survives"
+for f in $(cat "$src/grading/task-files.txt"); do
+  ! grep -q 'TASK [1-4] STARTER\|^//|' "$out/$f" || fail "a STARTER marker or line survives in $f"
+done
 [ ! -e "$out/grading/checks/private" ] || fail "the private checks are in the starter"
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
 [ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
@@ -44,7 +50,8 @@ cmake --build "$out/build" -j2 --target asst4 asst4-headless asst4-probe asst4-g
 # ---- its public checks (make check's command): Task 2 and Task 3 fail, every one of them
 status=0
 (cd "$out" && make -s check BUILD=build >"$work/check.log" 2>&1) || status=$?
-[ $status -eq 1 ] || fail "make check in the starter exited $status, not 1: $(tail -3 "$work/check.log")"
+[ $status -ne 0 ] || fail "make check passes in the starter"
+grep -q '^score 0 / 100' "$work/check.log" || fail "make check did not grade the starter: $(tail -3 "$work/check.log")"
 grep -q '^pass task [23] ' "$work/check.log" && fail "a Task 2 or 3 check passes on the starter: $(grep '^pass task [23]' "$work/check.log")"
 grep -q '^FAIL task 2 ' "$work/check.log" || fail "no Task 2 check ran"
 grep -q '^FAIL task 3 ' "$work/check.log" || fail "no Task 3 check ran"
