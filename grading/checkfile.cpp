@@ -34,25 +34,25 @@ Expectation parseExpectation(const std::vector<std::string>& w, const std::strin
   const std::string& kind = w.size() > 1 ? w[1] : "";
   const size_t n = w.size();
   if (kind == "picked" && n == 3) {
-    e.kind = ExpectKind::Picked;
+    e.kind = CheckExpectKind::Picked;
     e.value = w[2];
   } else if (kind == "eye" && n == 3) {
-    e.kind = ExpectKind::Eye;
+    e.kind = CheckExpectKind::Eye;
     e.value = w[2];
   } else if (kind == "mode" && n == 3 && (w[2] == "world-sky" || w[2] == "sky-sky")) {
-    e.kind = ExpectKind::Mode;
+    e.kind = CheckExpectKind::Mode;
     e.value = w[2];
   } else if (kind == "state" && n >= 3 && n <= 5 && isSafeFileName(w[2])) {
-    e.kind = ExpectKind::State;
+    e.kind = CheckExpectKind::State;
     e.value = w[2];
     if (n > 3) e.tolerance = number(w[3], where);
     if (n > 4) e.angleTolerance = number(w[4], where);
   } else if (kind == "image" && n >= 3 && n <= 4 && isSafeFileName(w[2])) {
-    e.kind = ExpectKind::Image;
+    e.kind = CheckExpectKind::Image;
     e.value = w[2];
     if (n > 3) e.tolerance = number(w[3], where);
   } else if (kind == "accum" && (n == 4 || n == 5)) {
-    e.kind = ExpectKind::Accum;
+    e.kind = CheckExpectKind::Accum;
     e.source = w[2];
     e.destination = w[3];
     e.offset = n == 5 ? static_cast<int>(number(w[4], where)) : 0;
@@ -116,14 +116,14 @@ Check parseCheck(const std::string& text, const std::string& path, bool isPublic
   if (check.task == 0) throw CheckError(path + ": no '# task: N' header (N = 1..4)");
   if (check.expectations.empty()) throw CheckError(path + ": expects nothing");
   for (const auto& e : check.expectations)
-    if ((e.kind == ExpectKind::Accum) != !check.probe.empty())
+    if ((e.kind == CheckExpectKind::Accum) != !check.probe.empty())
       throw CheckError(path + ":" + std::to_string(e.line) + ": 'expect accum' belongs in probe checks only");
   return check;
 }
 
 std::string outputFile(const Check& check, size_t i) {
-  const ExpectKind kind = check.expectations[i].kind;
-  return "expect-" + std::to_string(i + 1) + (kind == ExpectKind::Image ? ".png" : ".json");
+  const CheckExpectKind kind = check.expectations[i].kind;
+  return "expect-" + std::to_string(i + 1) + (kind == CheckExpectKind::Image ? ".png" : ".json");
 }
 
 std::string childScript(const Check& check, bool forReference) {
@@ -136,9 +136,9 @@ std::string childScript(const Check& check, bool forReference) {
     }
     const size_t i = next++;
     const Expectation& e = check.expectations[i];
-    const bool image = e.kind == ExpectKind::Image;
+    const bool image = e.kind == CheckExpectKind::Image;
     if (forReference) {
-      if (e.kind == ExpectKind::State || image) script += std::string(image ? "screenshot " : "state ") + e.value + "\n";
+      if (e.kind == CheckExpectKind::State || image) script += std::string(image ? "screenshot " : "state ") + e.value + "\n";
       else script += "\n";
     } else {
       script += std::string(image ? "screenshot " : "state ") + outputFile(check, i) + "\n";

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-enum class ExpectKind { Picked, Eye, Mode, State, Image, Accum };
+enum class CheckExpectKind { Picked, Eye, Mode, State, Image, Accum };
 
 struct Expectation {
-  ExpectKind kind = ExpectKind::Picked;
+  CheckExpectKind kind = CheckExpectKind::Picked;
   int line = 0;                 // in the check file, 1-based
   std::string text;             // the line as written, for the report
   std::string value;            // Picked/Eye/Mode: the name; State/Image: the reference's file name

@@ -80,7 +80,7 @@ std::vector<std::string> headlessArgs(const Options& o, const std::string& progr
 
 bool needsReference(const Check& check) {
   for (const auto& e : check.expectations)
-    if (e.kind == ExpectKind::State || e.kind == ExpectKind::Image) return true;
+    if (e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) return true;
   return false;
 }
 
@@ -90,7 +90,7 @@ void ensureExpected(const Options& o, const Check& check) {
   const fs::path folder = fs::path(o.expected) / check.name;
   bool complete = fs::exists(folder / "run.txt") && readFile((folder / "run.txt").string()) == childScript(check, true);
   for (const auto& e : check.expectations)
-    if ((e.kind == ExpectKind::State || e.kind == ExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
+    if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
   if (complete || o.reference.empty()) return;
   fs::remove_all(folder);
   fs::create_directories(folder);

@@ -181,19 +181,19 @@ bool judgeScriptExpectation(const Expectation& e, const std::string& output, con
                             Failure& f, std::string& failedImage) {
   f.line = e.line;
   f.expectation = e.text;
-  if (e.kind == ExpectKind::Image) return judgeImage(e, output, reference, f, failedImage);
+  if (e.kind == CheckExpectKind::Image) return judgeImage(e, output, reference, f, failedImage);
   json seen;
   std::string problem;
   if (!readJson(output, seen, problem)) {
-    f.expected = e.kind == ExpectKind::State ? "a state to compare" : e.value;
+    f.expected = e.kind == CheckExpectKind::State ? "a state to compare" : e.value;
     f.seen = problem;
     return false;
   }
   switch (e.kind) {
-    case ExpectKind::Picked: f.seen = nameOr(seen, "picked", "none"); break;
-    case ExpectKind::Eye: f.seen = nameOr(seen, "eye", "(none)"); break;
-    case ExpectKind::Mode: f.seen = nameOr(seen, "mode", "(none)"); break;
-    case ExpectKind::State: return judgeState(e, seen, reference, f);
+    case CheckExpectKind::Picked: f.seen = nameOr(seen, "picked", "none"); break;
+    case CheckExpectKind::Eye: f.seen = nameOr(seen, "eye", "(none)"); break;
+    case CheckExpectKind::Mode: f.seen = nameOr(seen, "mode", "(none)"); break;
+    case CheckExpectKind::State: return judgeState(e, seen, reference, f);
     default: break;
   }
   f.expected = e.value;

@@ -25,9 +25,9 @@ TEST(CheckFile, HeaderAndExpectationsAreRead) {
   EXPECT_EQ(c.needs, (std::vector<std::string>{"picker.cpp", "app.cpp"}));
   EXPECT_EQ(c.options, (std::vector<std::string>{"--size", "64x32"}));
   ASSERT_EQ(c.expectations.size(), 2u);
-  EXPECT_EQ(c.expectations[0].kind, ExpectKind::Picked);
+  EXPECT_EQ(c.expectations[0].kind, CheckExpectKind::Picked);
   EXPECT_EQ(c.expectations[0].line, 7);
-  EXPECT_EQ(c.expectations[1].kind, ExpectKind::Image);
+  EXPECT_EQ(c.expectations[1].kind, CheckExpectKind::Image);
   EXPECT_DOUBLE_EQ(c.expectations[1].tolerance, 0.01);
 }
 
@@ -118,7 +118,7 @@ TEST(Judge, ImagesDifferWhenMoreThanTheFractionOfPixelsDo) {
   a.rgb[0] = a.rgb[3] = 200;  // two pixels of 100
   writePngAtomic(dir.file("seen.png"), a);
   Expectation e;
-  e.kind = ExpectKind::Image;
+  e.kind = CheckExpectKind::Image;
   e.tolerance = 0.05;
   Failure f;
   std::string frame;
@@ -139,13 +139,13 @@ TEST(Judge, StatesDifferByNodeBeyondTheTolerance) {
   writeWholeFile(dir.file("close.json"), state(-2.0005));
   writeWholeFile(dir.file("far.json"), state(-2.1));
   Expectation e;
-  e.kind = ExpectKind::State;
+  e.kind = CheckExpectKind::State;
   Failure f;
   std::string frame;
   EXPECT_TRUE(judgeScriptExpectation(e, dir.file("close.json"), dir.file("want.json"), f, frame));
   EXPECT_FALSE(judgeScriptExpectation(e, dir.file("far.json"), dir.file("want.json"), f, frame));
   EXPECT_NE(f.seen.find("robot1"), std::string::npos) << f.seen;
-  e.kind = ExpectKind::Picked;
+  e.kind = CheckExpectKind::Picked;
   e.value = "none";
   EXPECT_TRUE(judgeScriptExpectation(e, dir.file("far.json"), "", f, frame));
 }
