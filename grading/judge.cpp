@@ -94,19 +94,24 @@ bool judgeState(const Expectation& e, const json& seen, const std::string& refer
   const double tt = e.tolerance >= 0 ? e.tolerance : kDefaultTranslationTolerance;
   const double at = e.angleTolerance >= 0 ? e.angleTolerance : kDefaultAngleTolerance;
   const auto want = nodePoses(expected), got = nodePoses(seen);
+  // Nodes the submission lacks are the complete robot's business (Task 4's checks): a state check
+  // judges the nodes both have, so that one missing part does not fail every other task's checks.
   std::string differences;
-  int count = 0;
+  int count = 0, common = 0;
   for (const auto& [name, pose] : want) {
     const auto found = got.find(name);
-    std::string what;
-    if (found == got.end()) {
-      what = name + ": missing";
-    } else {
-      const double distance = norm(found->second.t - pose.t), angle = angleDegrees(found->second.q, pose.q);
-      if (distance <= tt && angle <= at) continue;
-      what = name + ": off by " + fixed(distance, 4) + " and " + fixed(angle, 2) + " deg";
-    }
-    if (++count <= 4) differences += (differences.empty() ? "" : "; ") + what;
+    if (found == got.end()) continue;
+    ++common;
+    const double distance = norm(found->second.t - pose.t), angle = angleDegrees(found->second.q, pose.q);
+    if (distance <= tt && angle <= at) continue;
+    if (++count <= 4)
+      differences += (differences.empty() ? "" : "; ") + name + ": off by " + fixed(distance, 4) + " and " +
+                     fixed(angle, 2) + " deg";
+  }
+  if (common == 0) {
+    f.expected = "the reference's nodes";
+    f.seen = "none of them";
+    return false;
   }
   if (count == 0) return true;
   f.expected = "every node's RBT as the reference's (within " + fixed(tt, 4) + " and " + fixed(at, 2) + " deg)";

@@ -1,5 +1,6 @@
 #!/bin/sh
-# make grade grades: the reference's task files pass every check; each seeded mistake
+# make grade grades: the reference's task files pass every check, the starter's fail every Task 2
+# and Task 3 check; each seeded mistake
 # (grading/mistakes/*.patch, a small patch to one region) fails the check its header names; a task
 # file that does not compile fails only the checks that need it; a folder that is not a submission
 # exits 2. All grades share one built harness (WORK_DIR/cache), so each rebuilds one file.
@@ -29,6 +30,15 @@ grade "$work/reference" "$work/reference-report"
 [ $status -eq 0 ] || fail "the reference does not pass every check (exit $status): $(grep FAIL "$work/reference-report.log")"
 checks=$(grep -c '^pass ' "$work/reference-report.log")
 echo "reference: all $checks checks pass"
+
+# ---- the starter's task files fail every Task 2 and Task 3 check, public and private
+sub=$work/starter
+rm -rf "$sub"; mkdir -p "$sub"
+for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$sub/$f"; done
+grade "$sub" "$sub-report"
+[ $status -eq 1 ] || fail "the starter's files: exit $status, not 1"
+! grep -q '^pass task [23] ' "$sub-report.log" || fail "the starter passes $(grep '^pass task [23] ' "$sub-report.log")"
+echo "starter: every Task 2 and 3 check fails ($(grep -c '^FAIL task [23] ' "$sub-report.log") checks)"
 
 # ---- each seeded mistake fails the check named in its header
 mistakes=0
