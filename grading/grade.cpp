@@ -1,7 +1,6 @@
-// asst4-grade: runs every check of the suite against a submission's programs (asst4-headless and
-// asst4-probe built from the student's files), each in a child process of its own, judges the
-// raw outputs itself and writes report.md and report.json. Built from the harness's own files only
-// (no task file is linked in). Usage and exit status: grading/README.md.
+// asst4-grade: runs each check against a submission's asst4-headless and asst4-probe in a child
+// process of its own, judges the raw outputs itself, writes report.md and report.json. Links no
+// task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
@@ -274,6 +273,9 @@ int main(int argc, char** argv) {
       for (auto& c : loadChecks(folder, isPublic))
         if (o.only.empty() || c.name.find(o.only) != std::string::npos) checks.push_back(c);
     }
+    // The children run in folders of their own: every path they are given is absolute.
+    o.expected = fs::absolute(o.expected).string();
+    if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
     if (o.makeExpected) {
       if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
       for (const auto& c : checks) ensureExpected(o, c);
@@ -285,10 +287,8 @@ int main(int argc, char** argv) {
     fs::create_directories(o.out);
     o.out = fs::absolute(o.out).string();
     o.work = fs::absolute(o.work).string();
-    o.expected = fs::absolute(o.expected).string();
     o.headless = fs::absolute(o.headless).string();
     o.probe = fs::absolute(o.probe).string();
-    if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
     const auto notBuilt = readNotBuilt(o.notBuilt);
     std::vector<CheckResult> results;
     for (const auto& c : checks) {

@@ -1,7 +1,6 @@
-// asst4-probe: the API-level checks' program, built from the submission's files. It builds the
-// graph of probe_graph.h with the submission's scene graph and prints what its functions return;
-// asst4-grade judges the output. Usage: asst4-probe path-accum CALLS (lines "SOURCE DEST OFFSET").
-// Prints one line per call: "ok tx ty tz qw qx qy qz" or "error MESSAGE". Exit 0, or 2 for bad usage.
+// asst4-probe: the API checks' program, built from the submission's files: builds probe_graph.h's
+// graph with its scene graph, and for each line "SOURCE DEST OFFSET" of CALLS prints what
+// getPathAccumRbt returns ("ok tx ty tz qw qx qy qz" or "error MESSAGE"); asst4-grade judges it.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
