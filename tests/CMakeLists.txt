@@ -97,4 +97,9 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/starter-test)
   set_tests_properties(grading_reference_and_mistakes grading_starter PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+  # The check files are the runner's own scripts: its expect lines pass on the reference too.
+  add_test(NAME grading_checks_pass_the_runners_expectations
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/runner_agrees_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/runner-agrees-test)
+  set_tests_properties(grading_checks_pass_the_runners_expectations PROPERTIES TIMEOUT 300)
 endif()
