@@ -70,10 +70,9 @@ std::map<std::string, std::string> readNotBuilt(const std::string& path) {
   return notBuilt;
 }
 
-std::vector<std::string> headlessArgs(const Options& o, const std::string& program, const Check& check) {
+std::vector<std::string> headlessArgs(const std::string& program, const Check& check) {
   std::vector<std::string> args{program, "--script", "run.txt"};
   args.insert(args.end(), check.options.begin(), check.options.end());
-  (void)o;
   return args;
 }
 
@@ -96,7 +95,7 @@ void ensureExpected(const Options& o, const Check& check) {
   writeFile((folder / "run.txt").string(), childScript(check, true));
   ChildLimits limits;
   limits.wallSeconds = 60;
-  const ChildResult r = runChild(headlessArgs(o, o.reference, check), folder.string(), limits);
+  const ChildResult r = runChild(headlessArgs(o.reference, check), folder.string(), limits);
   if (!r.exited || r.status != 0)
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
                              "): " + lastLine(readFile((folder / "stderr.txt").string())));
@@ -120,7 +119,7 @@ void runProbe(const Options& o, const Check& check, const fs::path& work, CheckR
 
 void runScript(const Options& o, const Check& check, const fs::path& work, CheckResult& result, ChildLimits limits) {
   writeFile((work / "run.txt").string(), childScript(check, false));
-  const ChildResult r = runChild(headlessArgs(o, o.headless, check), work.string(), limits);
+  const ChildResult r = runChild(headlessArgs(o.headless, check), work.string(), limits);
   result.seconds = r.seconds;
   if (!r.exited || r.status != 0) {
     result.reason = r.describe();
@@ -245,6 +244,48 @@ std::string reportMarkdown(const std::vector<CheckResult>& results, const std::m
 
 }  // namespace
 
+namespace {
+
+std::vector<Check> loadAllChecks(const Options& o) {
+  std::vector<Check> checks;
+  for (const auto& folder : o.checkFolders) {
+    if (!fs::is_directory(folder)) throw CheckError(folder + ": not a folder of checks");
+    const bool isPublic = fs::path(folder).filename() != "private";
+    for (auto& c : loadChecks(folder, isPublic))
+      if (o.only.empty() || c.name.find(o.only) != std::string::npos) checks.push_back(c);
+  }
+  return checks;
+}
+
+// Runs every check, writes the reports; 0 if all passed, else 1.
+int gradeAll(Options& o, const std::vector<Check>& checks) {
+  if (o.headless.empty() || o.probe.empty() || o.out.empty())
+    throw CheckError("grading needs --headless, --probe and --out");
+  if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
+  fs::create_directories(o.out);
+  o.out = fs::absolute(o.out).string();
+  o.work = fs::absolute(o.work).string();
+  o.headless = fs::absolute(o.headless).string();
+  o.probe = fs::absolute(o.probe).string();
+  const auto notBuilt = readNotBuilt(o.notBuilt);
+  std::vector<CheckResult> results;
+  int passed = 0;
+  for (const auto& c : checks) {
+    ensureExpected(o, c);
+    results.push_back(runCheck(o, c, notBuilt));
+    passed += results.back().passed ? 1 : 0;
+    std::cout << (results.back().passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n"
+              << std::flush;
+  }
+  writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt).dump(2) + "\n");
+  writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt));
+  std::cout << "score " << summarize(results).score << " / 100: " << passed << " of " << results.size()
+            << " checks passed; report in " << o.out << "/report.md\n";
+  return passed == static_cast<int>(results.size()) ? 0 : 1;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   Options o;
   CLI::App cli("asst4-grade: run the check suite against a submission's built programs");
@@ -266,48 +307,14 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   try {
-    std::vector<Check> checks;
-    for (const auto& folder : o.checkFolders) {
-      if (!fs::is_directory(folder)) throw CheckError(folder + ": not a folder of checks");
-      const bool isPublic = fs::path(folder).filename() != "private";
-      for (auto& c : loadChecks(folder, isPublic))
-        if (o.only.empty() || c.name.find(o.only) != std::string::npos) checks.push_back(c);
-    }
+    const std::vector<Check> checks = loadAllChecks(o);
     // The children run in folders of their own: every path they are given is absolute.
     o.expected = fs::absolute(o.expected).string();
     if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
-    if (o.makeExpected) {
-      if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
-      for (const auto& c : checks) ensureExpected(o, c);
-      return 0;
-    }
-    if (o.headless.empty() || o.probe.empty() || o.out.empty())
-      throw CheckError("grading needs --headless, --probe and --out");
-    if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
-    fs::create_directories(o.out);
-    o.out = fs::absolute(o.out).string();
-    o.work = fs::absolute(o.work).string();
-    o.headless = fs::absolute(o.headless).string();
-    o.probe = fs::absolute(o.probe).string();
-    const auto notBuilt = readNotBuilt(o.notBuilt);
-    std::vector<CheckResult> results;
-    for (const auto& c : checks) {
-      ensureExpected(o, c);
-      results.push_back(runCheck(o, c, notBuilt));
-      const auto& r = results.back();
-      std::cout << (r.passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n" << std::flush;
-    }
-    writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt).dump(2) + "\n");
-    writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt));
-    const Summary s = summarize(results);
-    int passed = 0;
-    for (const auto& r : results) passed += r.passed ? 1 : 0;
-    std::cout << "score " << s.score << " / 100: " << passed << " of " << results.size() << " checks passed; report in "
-              << o.out << "/report.md\n";
-    return passed == static_cast<int>(results.size()) ? 0 : 1;
-  } catch (const CheckError& e) {
-    std::cerr << "asst4-grade: " << e.what() << "\n";
-    return 2;
+    if (!o.makeExpected) return gradeAll(o, checks);
+    if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
+    for (const auto& c : checks) ensureExpected(o, c);
+    return 0;
   } catch (const std::exception& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";
     return 2;

@@ -29,7 +29,9 @@ done
 harness_files() {  # what the harness is built from: not the tests, checks, mistakes or documents
   git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
 }
-stamp=$(cd "$src" && harness_files | tr '\n' '\0' | xargs -0 cksum | cksum | cut -d" " -f1)
+# The stamp leaves out the grader's own sources: the harness builds only the programs under test.
+stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child)\.|\.sh$' | tr '\n' '\0' |
+  xargs -0 cksum | cksum | cut -d" " -f1)
 if [ ! -f "$cache/pristine/stamp" ] || [ "$(cat "$cache/pristine/stamp")" != "$stamp" ]; then
   echo "grade: building the harness once in $cache (later grades rebuild only the task files)"
   rm -rf "$cache/work" "$cache/pristine"
