@@ -608,7 +608,8 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
 //|   // TODO(Task 3): "calculate a matrix A_s from A, such that a = s A_s. Then you can call
 //|   // L = doMtoOwrtA(M, L, A_s)": the node is manipulatedNode(), whose RBT is L; manipulationFrames()
 //|   // gives C(s) (f.s) and A (f.a). The world-sky orbit applies inv(M), so that the scene follows
-//|   // the mouse, and so does an ego rotation (you turn your head).
+//|   // the mouse, and so does an ego rotation (you turn your head). Call
+//|   // history_.noteBeforeChange(node) before setting the RBT, so that Ctrl-Z can undo it.
 //|   (void)m;
   // TASK 3 END
 }

@@ -34,7 +34,7 @@ stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|c
   xargs -0 cksum | cksum | cut -d" " -f1)
 if [ ! -f "$cache/pristine/stamp" ] || [ "$(cat "$cache/pristine/stamp")" != "$stamp" ]; then
   echo "grade: building the harness once in $cache (later grades rebuild only the task files)"
-  rm -rf "$cache/work" "$cache/pristine"
+  rm -rf "$cache/work" "$cache/pristine" "$cache/expected"  # a changed reference makes new expected files
   mkdir -p "$cache/work/src"
   (cd "$src" && harness_files | tar -cf - -T -) | (cd "$cache/work/src" && tar -xf -)
   cmake -S "$cache/work/src" -B "$cache/work/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON \
