@@ -10,3 +10,9 @@ target_link_libraries(asst4-grade PRIVATE asst4_grading CLI11::CLI11)
 
 add_executable(asst4-probe probe.cpp)
 target_link_libraries(asst4-probe PRIVATE asst4_core OpenGL::GL)
+
+# The confinement layer: runs code the grader did not write with limits, a private file system
+# view, no network and an unprivileged user (sandbox.h).
+add_library(asst4_sandbox STATIC sandbox.cpp sandbox_namespaces.cpp)
+target_include_directories(asst4_sandbox PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(asst4_sandbox PRIVATE ${ASST4_WARNINGS})

@@ -103,3 +103,15 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
                    ${CMAKE_BINARY_DIR}/runner-agrees-test)
   set_tests_properties(grading_checks_pass_the_runners_expectations PROPERTIES TIMEOUT 300)
 endif()
+
+# The grader's confinement layer against small hostile programs. The hostile program is built
+# without sanitizers, so that its crashes and its allocations are its own.
+add_executable(sandbox_hostile sandbox/hostile.cpp)
+set_property(TARGET sandbox_hostile PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET sandbox_hostile PROPERTY LINK_OPTIONS "")
+asst4_test(test_sandbox test_sandbox.cpp)
+target_link_libraries(test_sandbox PRIVATE asst4_sandbox)
+target_compile_definitions(test_sandbox PRIVATE ASST4_HOSTILE="$<TARGET_FILE:sandbox_hostile>"
+                                                ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
+                                                ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_sandbox sandbox_hostile asst4-headless)

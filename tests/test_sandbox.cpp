@@ -1,0 +1,204 @@
+// The confinement layer (grading/sandbox.h) against small hostile programs (tests/sandbox/hostile.cpp):
+// each is stopped with the right reason, and nothing outside its work folder changes. Confined
+// tests need root and namespaces; without them they are skipped with confinementProblem()'s reason.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "grading/sandbox.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string& problem() {
+  static const std::string text = confinementProblem();
+  return text;
+}
+
+class Sandbox : public ::testing::Test {
+protected:
+  void SetUp() override {
+    if (!problem().empty()) GTEST_SKIP() << problem();
+    fs::create_directories(work);
+    fs::create_directories(outside);
+    writeWholeFile(secret, "the expected values\n");
+    options.limits.wallSeconds = 20;
+  }
+
+  SandboxResult run(const std::string& mode, const std::string& argument = "") {
+    std::vector<std::string> argv = {ASST4_HOSTILE, mode};
+    if (!argument.empty()) argv.push_back(argument);
+    return runSandboxed(argv, SandboxView{{ASST4_HOSTILE}, work}, options);
+  }
+  std::string out() const { return readWholeFile(work + "/stdout.txt"); }
+  void expectSecretUntouched() const { EXPECT_EQ(readWholeFile(secret), "the expected values\n"); }
+
+  TempDir dir;
+  std::string work = dir.file("work"), outside = dir.file("outside"), secret = dir.file("outside/secret.txt");
+  SandboxOptions options;
+};
+
+TEST(SandboxLimits, ParsedFromNameEqualsValue) {
+  SandboxLimits limits;
+  setSandboxLimit(limits, "memory=512M");
+  setSandboxLimit(limits, "wall=2.5");
+  setSandboxLimit(limits, "processes=16");
+  setSandboxLimit(limits, "file=1G");
+  EXPECT_EQ(limits.memoryBytes, 512ull << 20);
+  EXPECT_DOUBLE_EQ(limits.wallSeconds, 2.5);
+  EXPECT_EQ(limits.processes, 16);
+  EXPECT_EQ(limits.fileBytes, 1ull << 30);
+  for (const char* bad : {"memory", "memory=12X", "bogus=1", "wall=0", "processes=-1", "cpu=fast"})
+    EXPECT_THROW(setSandboxLimit(limits, bad), std::invalid_argument) << bad;
+  EXPECT_EQ(describeBytes(2ull << 30), "2 GiB");
+  EXPECT_EQ(describeBytes(256ull << 20), "256 MiB");
+}
+
+TEST_F(Sandbox, AnEndlessLoopTimesOut) {
+  options.limits.wallSeconds = 1;
+  const SandboxResult r = run("loop");
+  EXPECT_EQ(r.end, SandboxResult::End::TimedOut);
+  EXPECT_EQ(r.describe(), "timed out after 1 s");
+}
+
+TEST_F(Sandbox, AnEndlessLoopMeetsTheCpuLimit) {
+  options.limits.cpuSeconds = 1;
+  const SandboxResult r = run("loop");
+  EXPECT_EQ(r.end, SandboxResult::End::CpuLimit);
+  EXPECT_EQ(r.describe(), "killed: CPU time limit (1 s)");
+}
+
+TEST_F(Sandbox, AForkLoopIsTooManyProcesses) {
+  options.limits.processes = 32;
+  const SandboxResult r = run("fork");
+  EXPECT_EQ(r.end, SandboxResult::End::TooManyProcesses);
+  EXPECT_EQ(r.describe(), "too many processes (limit 32)");
+}
+
+TEST_F(Sandbox, AllocatingWithoutBoundMeetsTheMemoryLimit) {
+  options.limits.memoryBytes = 256ull << 20;
+  const SandboxResult r = run("alloc");
+  EXPECT_EQ(r.end, SandboxResult::End::MemoryLimit) << r.describe();
+  EXPECT_EQ(r.describe(), "killed: memory limit (256 MiB)");
+}
+
+TEST_F(Sandbox, AHugeFileMeetsTheFileSizeLimit) {
+  options.limits.fileBytes = 1 << 20;
+  const SandboxResult r = run("bigfile");
+  EXPECT_EQ(r.end, SandboxResult::End::FileSizeLimit) << r.describe();
+  EXPECT_EQ(r.describe(), "file size limit (1 MiB)");
+  EXPECT_LE(fs::file_size(work + "/huge.bin"), 1u << 20);
+}
+
+TEST_F(Sandbox, FilesOutsideTheViewCannotBeRead) {
+  for (const std::string& path : {secret, std::string("/etc/passwd"), std::string("/root"), std::string(ASST4_SOURCE_DIR "/app.cpp")}) {
+    const SandboxResult r = run("read", path);
+    EXPECT_EQ(r.describe(), "exit status 3") << path;
+    EXPECT_NE(out().find("refused: read " + path), std::string::npos) << out();
+  }
+  EXPECT_EQ(out().find("the expected values"), std::string::npos);
+}
+
+TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
+  const std::string program = readWholeFile(ASST4_HOSTILE);
+  for (const std::string& path : {secret, std::string(ASST4_HOSTILE), std::string("/usr/bin/planted"), std::string("/planted")}) {
+    EXPECT_EQ(run("write", path).describe(), "exit status 3") << path << ": " << out();
+    EXPECT_EQ(run("delete", path).describe(), "exit status 3") << path << ": " << out();
+  }
+  EXPECT_EQ(run("delete", outside).describe(), "exit status 3");
+  expectSecretUntouched();
+  EXPECT_TRUE(readWholeFile(ASST4_HOSTILE) == program);
+  EXPECT_FALSE(fs::exists("/usr/bin/planted"));
+  EXPECT_EQ(run("write", work + "/mine.txt").describe(), "exit status 0");  // its own folder is writable
+  EXPECT_TRUE(fs::exists(work + "/mine.txt"));
+}
+
+TEST_F(Sandbox, ThereIsNoNetwork) {
+  const int listener = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  ASSERT_EQ(bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(listen(listener, 1), 0);
+  getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
+  const std::string local = "127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  EXPECT_EQ(run("connect", local).describe(), "exit status 3") << out();
+  EXPECT_EQ(run("connect", "1.1.1.1:80").describe(), "exit status 3") << out();
+  close(listener);
+}
+
+TEST_F(Sandbox, TheChildIsAnUnprivilegedUserInItsOwnNamespaces) {
+  ASSERT_TRUE(run("self").succeeded());
+  const std::string text = out();
+  EXPECT_NE(text.find("uid 65534 euid 65534 gid 65534"), std::string::npos) << text;
+  EXPECT_NE(text.find("host sandbox"), std::string::npos) << text;
+  EXPECT_NE(text.find("pid 2\n"), std::string::npos) << text;  // the namespace's init is 1
+  for (const char* hidden : {"entry /home", "entry /root", "entry /var", "entry /sys", "entry /run"})
+    EXPECT_EQ(text.find(std::string(hidden) + "\n"), std::string::npos) << hidden;
+}
+
+TEST_F(Sandbox, EndingEarlyIsReportedAsItHappened) {
+  EXPECT_EQ(run("exit0").describe(), "exit status 0");
+  EXPECT_EQ(out(), "PASS all checks\n");  // printed, and judged by nobody here: the grader judges files
+  EXPECT_EQ(run("_exit0").describe(), "exit status 0");
+}
+
+TEST_F(Sandbox, CrashesNameTheirSignal) {
+  EXPECT_EQ(run("abort").describe(), "crashed: SIGABRT");
+  EXPECT_EQ(run("null").describe(), "crashed: SIGSEGV");
+  EXPECT_EQ(run("stack").describe(), "crashed: SIGSEGV");
+}
+
+TEST_F(Sandbox, NothingOutlivesTheChild) {
+  EXPECT_TRUE(run("orphan", work + "/late.txt").succeeded());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the orphan would write after 1 s
+  EXPECT_FALSE(fs::exists(work + "/late.txt"));
+}
+
+TEST_F(Sandbox, TheChildCannotKillItsSupervisor) {
+  EXPECT_EQ(run("kill-init").describe(), "exit status 3");  // refused: the supervisor is another user
+  EXPECT_NE(out().find("refused: kill 1"), std::string::npos) << out();
+}
+
+TEST_F(Sandbox, TheWorkFolderHoldsOnlyPlainFilesOfTheCallerAfterwards) {
+  ASSERT_TRUE(run("traps").succeeded()) << out();
+  EXPECT_FALSE(fs::is_symlink(work + "/link-to-passwd"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(work + "/fifo")));
+  struct stat info{};
+  ASSERT_EQ(stat((work + "/sub/dir/plain.txt").c_str(), &info), 0);
+  EXPECT_EQ(info.st_uid, getuid());
+}
+
+TEST_F(Sandbox, TheHeadlessProgramRendersInside) {
+  const std::string program = ASST4_HEADLESS;
+  const SandboxView view{{program, fs::path(program).parent_path() / "shaders"}, work};
+#ifdef __SANITIZE_ADDRESS__
+  options.limits.memoryBytes = 0;  // AddressSanitizer reserves terabytes of address space for its shadow
+#endif
+  const SandboxResult r = runSandboxed({program, "--screenshot", "frame.png", "--state-out", "state.json"}, view, options);
+  EXPECT_TRUE(r.succeeded()) << r.describe() << "\n" << readWholeFile(work + "/stderr.txt");
+  EXPECT_GT(fs::file_size(work + "/frame.png"), 1000u);
+  EXPECT_NE(readWholeFile(work + "/state.json").find("robot1"), std::string::npos);
+}
+
+TEST(SandboxUnconfined, StillHasLimitsAndReasons) {
+  TempDir dir;
+  SandboxOptions options;
+  options.confined = false;
+  options.limits.wallSeconds = 1;
+  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "loop"}, SandboxView{{}, dir.path()}, options).describe(), "timed out after 1 s");
+  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "abort"}, SandboxView{{}, dir.path()}, options).describe(), "crashed: SIGABRT");
+}
+
+}  // namespace
