@@ -143,15 +143,16 @@ grader: deps-headless
 	cmake --build "$(BUILD)" -j$(JOBS) --target $(GRADE_TARGETS)
 
 # The checks against this tree's own build: in a starter tree the public checks with the expected
-# files it ships; in the reference tree all checks, with expected files made by this build.
+# files it ships; in the reference tree all checks, with expected files made by this build. It is
+# the code of whoever runs it, so it runs with limits only (--unconfined), as that user.
 check: grader
 	@if [ -d grading/checks/expected ]; then \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
-	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report"; \
+	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/checks/private \
 	    --reference "$(BUILD)/asst4-headless" --expected "$(BUILD)/grade-expected" \
-	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report"; \
+	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	fi
 
 starter: grader

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+
+#include "grading/sandbox.h"
 
 namespace {
 
@@ -78,8 +81,18 @@ void parseHeader(Check& check, const std::string& key, const std::vector<std::st
     check.probe = value[0];
   } else if (key == "timeout" && value.size() == 1) {
     check.timeoutSeconds = number(value[0], where);
+  } else if (key == "limits") {
+    SandboxLimits limits;
+    for (const std::string& assignment : value) {
+      try {
+        setSandboxLimit(limits, assignment);
+      } catch (const std::invalid_argument& e) {
+        throw CheckError(where + ": " + e.what());
+      }
+    }
+    check.limits = value;
   } else {
-    throw CheckError(where + ": unknown header '" + key + ":' (task, what, needs, options, probe, timeout)");
+    throw CheckError(where + ": unknown header '" + key + ":' (task, what, needs, options, probe, timeout, limits)");
   }
 }
 

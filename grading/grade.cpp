@@ -1,6 +1,6 @@
-// asst4-grade: runs each check against a submission's asst4-headless and asst4-probe in a child
-// process of its own, judges the raw outputs itself, writes report.md and report.json. Links no
-// task file. Usage and exit status: grading/README.md.
+// asst4-grade: runs each check against a submission's asst4-headless and asst4-probe in a confined
+// child of its own (grading/sandbox.h), judges the raw outputs itself, writes report.md and
+// report.json. Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "grading/checkfile.h"
-#include "grading/child.h"
+#include "grading/sandbox.h"
 #include "grading/judge.h"
 
 namespace fs = std::filesystem;
@@ -25,7 +25,11 @@ struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
   double timeout = -1;
+  std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   bool makeExpected = false;
+  bool unconfined = false;
+  uid_t uid = 65534;
+  gid_t gid = 65534;
 };
 
 struct CheckResult {
@@ -70,10 +74,48 @@ std::map<std::string, std::string> readNotBuilt(const std::string& path) {
   return notBuilt;
 }
 
-std::vector<std::string> headlessArgs(const std::string& program, const Check& check) {
-  std::vector<std::string> args{program, "--script", "run.txt"};
+std::vector<std::string> headlessArgs(const Options& o, const std::string& program, const Check& check,
+                                      const std::string& script) {
+  std::vector<std::string> args{program, "--script", script};
   args.insert(args.end(), check.options.begin(), check.options.end());
   return args;
+}
+
+// Where one check runs: `input` (the script, read-only to the child) and `run` (the child's
+// working folder, the only place it can write; its raw outputs are judged from there).
+struct RunFolders {
+  fs::path input, run;
+};
+
+// The limits: the sandbox's defaults, then the check's own (timeout, limits), then the command line.
+SandboxOptions sandboxFor(const Options& o, const Check& check) {
+  SandboxOptions options;
+  options.confined = !o.unconfined;
+  options.uid = o.uid;
+  options.gid = o.gid;
+  options.limits.wallSeconds = check.timeoutSeconds;
+  for (const auto& limit : check.limits) setSandboxLimit(options.limits, limit);
+  if (o.timeout > 0) options.limits.wallSeconds = o.timeout;
+  for (const auto& limit : o.limits) setSandboxLimit(options.limits, limit);
+  return options;
+}
+
+// Runs the submission's `program` for a check: it sees itself, the shaders beside it and the input
+// folder, read-only, and writes only into the run folder.
+SandboxResult runSubmission(const Options& o, const Check& check, const std::vector<std::string>& argv,
+                            const RunFolders& folders) {
+  SandboxView view{{argv[0], folders.input.string()}, folders.run.string()};
+  const fs::path shaders = fs::path(argv[0]).parent_path() / "shaders";
+  if (fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
+  return runSandboxed(argv, view, sandboxFor(o, check));
+}
+
+// The run's reason for failing, if it did not exit with status 0: the sandbox's reason and the
+// last line the program printed on stderr.
+std::string runFailure(const SandboxResult& r, const RunFolders& folders) {
+  if (r.succeeded()) return "";
+  const std::string err = lastLine(readFile((folders.run / "stderr.txt").string()));
+  return err.empty() ? r.describe() : r.describe() + ": " + err;
 }
 
 bool needsReference(const Check& check) {
@@ -93,39 +135,40 @@ void ensureExpected(const Options& o, const Check& check) {
   fs::remove_all(folder);
   fs::create_directories(folder);
   writeFile((folder / "run.txt").string(), childScript(check, true));
-  ChildLimits limits;
-  limits.wallSeconds = 60;
-  const ChildResult r = runChild(headlessArgs(o.reference, check), folder.string(), limits);
-  if (!r.exited || r.status != 0)
+  SandboxOptions reference;  // the instructor's own program: limits only
+  reference.confined = false;
+  reference.limits.wallSeconds = 60;
+  const SandboxResult r = runSandboxed(headlessArgs(o, o.reference, check, "run.txt"),
+                                       SandboxView{{}, folder.string()}, reference);
+  if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
                              "): " + lastLine(readFile((folder / "stderr.txt").string())));
   fs::remove(folder / "stdout.txt");
   fs::remove(folder / "stderr.txt");
 }
 
-void runProbe(const Options& o, const Check& check, const fs::path& work, CheckResult& result, ChildLimits limits) {
+void runProbe(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
   std::string calls;
   for (const auto& e : check.expectations)
     calls += e.source + " " + e.destination + " " + std::to_string(e.offset) + "\n";
-  writeFile((work / "calls.txt").string(), calls);
-  const ChildResult r = runChild({o.probe, check.probe, "calls.txt"}, work.string(), limits);
+  const fs::path input = folders.input / "calls.txt";
+  writeFile(input.string(), calls);
+  const SandboxResult r = runSubmission(o, check, {o.probe, check.probe, input.string()}, folders);
   result.seconds = r.seconds;
   std::vector<std::string> lines;
-  std::istringstream out(readFile((work / "stdout.txt").string()));
+  std::istringstream out(readFile((folders.run / "stdout.txt").string()));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
   result.failures = judgeProbe(check, lines);
-  if (!r.exited || r.status != 0) result.reason = r.describe();
+  result.reason = runFailure(r, folders);
 }
 
-void runScript(const Options& o, const Check& check, const fs::path& work, CheckResult& result, ChildLimits limits) {
-  writeFile((work / "run.txt").string(), childScript(check, false));
-  const ChildResult r = runChild(headlessArgs(o.headless, check), work.string(), limits);
+void runScript(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
+  const fs::path script = folders.input / "run.txt";
+  writeFile(script.string(), childScript(check, false));
+  const SandboxResult r = runSubmission(o, check, headlessArgs(o, o.headless, check, script.string()), folders);
   result.seconds = r.seconds;
-  if (!r.exited || r.status != 0) {
-    result.reason = r.describe();
-    const std::string err = lastLine(readFile((work / "stderr.txt").string()));
-    if (!err.empty()) result.reason += ": " + err;
-  }
+  result.reason = runFailure(r, folders);
+  const fs::path& work = folders.run;
   std::string failedImage;
   for (size_t i = 0; i < check.expectations.size(); ++i) {
     const Expectation& e = check.expectations[i];
@@ -154,11 +197,11 @@ CheckResult runCheck(const Options& o, const Check& check, const std::map<std::s
   }
   const fs::path work = fs::path(o.work) / check.name;
   fs::remove_all(work);
-  fs::create_directories(work);
-  ChildLimits limits;
-  limits.wallSeconds = o.timeout > 0 ? o.timeout : check.timeoutSeconds;
-  if (check.probe.empty()) runScript(o, check, work, result, limits);
-  else runProbe(o, check, work, result, limits);
+  const RunFolders folders{work / "input", work / "run"};
+  fs::create_directories(folders.input);
+  fs::create_directories(folders.run);
+  if (check.probe.empty()) runScript(o, check, folders, result);
+  else runProbe(o, check, folders, result);
   result.passed = result.reason.empty() && result.failures.empty();
   return result;
 }
@@ -192,9 +235,10 @@ Summary summarize(const std::vector<CheckResult>& results) {
   return s;
 }
 
-json reportJson(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt) {
+json reportJson(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
+                bool confined) {
   const Summary s = summarize(results);
-  json report{{"format", 1}, {"score", s.score}, {"tasks", json::array()}, {"compile_errors", json::array()},
+  json report{{"format", 1}, {"score", s.score}, {"confined", confined}, {"tasks", json::array()}, {"compile_errors", json::array()},
               {"checks", json::array()}};
   for (int t = 1; t <= 4; ++t)
     report["tasks"].push_back({{"task", t}, {"weight", kTaskWeights[t]}, {"passed", s.passed[t]},
@@ -213,11 +257,15 @@ json reportJson(const std::vector<CheckResult>& results, const std::map<std::str
   return report;
 }
 
-std::string reportMarkdown(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt) {
+std::string reportMarkdown(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
+                           bool confined) {
   const Summary s = summarize(results);
   std::ostringstream md;
   md.precision(1);
   md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
+  md << (confined ? "The programs under test ran confined: limits, a private file system view, no network, "
+                    "an unprivileged user.\n\n"
+                  : "The programs under test ran **unconfined** (limits only).\n\n");
   md << "| task | weight | passed | score |\n|---|---|---|---|\n";
   for (int t = 1; t <= 4; ++t)
     md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
@@ -242,6 +290,45 @@ std::string reportMarkdown(const std::vector<CheckResult>& results, const std::m
   return md.str();
 }
 
+// Whether a check is chosen by --only: every check when it is empty, else those whose name contains
+// one of its comma-separated parts.
+bool selected(const std::string& only, const std::string& name) {
+  if (only.empty()) return true;
+  std::istringstream parts(only);
+  for (std::string part; std::getline(parts, part, ',');)
+    if (!part.empty() && name.find(part) != std::string::npos) return true;
+  return false;
+}
+
+void parseUser(const std::string& text, Options& o) {
+  if (text.empty()) return;
+  const size_t colon = text.find(':');
+  try {
+    size_t used = 0;
+    o.uid = static_cast<uid_t>(std::stoul(text.substr(0, colon), &used));
+    if (used != colon && colon != std::string::npos) throw std::invalid_argument("");
+    o.gid = colon == std::string::npos ? o.uid : static_cast<gid_t>(std::stoul(text.substr(colon + 1)));
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument("--sandbox-user " + text + ": expected UID:GID (numbers)");
+  }
+  if (o.uid == 0 || o.gid == 0) throw std::invalid_argument("--sandbox-user: the programs under test must not run as root");
+}
+
+// Says how the programs under test will run; false (grading refused) when they cannot be confined
+// and --unconfined was not given.
+bool announceConfinement(const Options& o) {
+  if (o.unconfined) {
+    std::cerr << "asst4-grade: --unconfined: the programs under test run with limits only, as this user, and can "
+                 "read and write whatever this user can\n";
+    return true;
+  }
+  const std::string problem = confinementProblem();
+  if (problem.empty()) return true;
+  std::cerr << "asst4-grade: cannot confine the programs under test: " << problem
+            << ".\nGrade as root on Linux, or pass --unconfined to run them with limits only (only for code you trust).\n";
+  return false;
+}
+
 }  // namespace
 
 namespace {
@@ -252,7 +339,7 @@ std::vector<Check> loadAllChecks(const Options& o) {
     if (!fs::is_directory(folder)) throw CheckError(folder + ": not a folder of checks");
     const bool isPublic = fs::path(folder).filename() != "private";
     for (auto& c : loadChecks(folder, isPublic))
-      if (o.only.empty() || c.name.find(o.only) != std::string::npos) checks.push_back(c);
+      if (selected(o.only, c.name)) checks.push_back(c);
   }
   return checks;
 }
@@ -261,6 +348,7 @@ std::vector<Check> loadAllChecks(const Options& o) {
 int gradeAll(Options& o, const std::vector<Check>& checks) {
   if (o.headless.empty() || o.probe.empty() || o.out.empty())
     throw CheckError("grading needs --headless, --probe and --out");
+  if (!announceConfinement(o)) return 2;
   if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
   fs::create_directories(o.out);
   o.out = fs::absolute(o.out).string();
@@ -277,8 +365,8 @@ int gradeAll(Options& o, const std::vector<Check>& checks) {
     std::cout << (results.back().passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n"
               << std::flush;
   }
-  writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt).dump(2) + "\n");
-  writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt));
+  writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt, !o.unconfined).dump(2) + "\n");
+  writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt, !o.unconfined));
   std::cout << "score " << summarize(results).score << " / 100: " << passed << " of " << results.size()
             << " checks passed; report in " << o.out << "/report.md\n";
   return passed == static_cast<int>(results.size()) ? 0 : 1;
@@ -298,13 +386,29 @@ int main(int argc, char** argv) {
   cli.add_option("--out", o.out, "where report.md, report.json and failed frames go");
   cli.add_option("--work", o.work, "scratch folder for the runs (default OUT/runs)");
   cli.add_option("--not-built", o.notBuilt, "FILE<TAB>first error lines for task files that do not compile");
-  cli.add_option("--only", o.only, "run only checks whose name contains this");
+  cli.add_option("--only", o.only, "run only checks whose name contains this (or one of several, comma-separated)");
   cli.add_option("--timeout", o.timeout, "seconds per check, overriding the checks' own limits");
   cli.add_flag("--make-expected", o.makeExpected, "only make the expected files with --reference");
+  cli.add_option("--limit", o.limits,
+                 "NAME=VALUE over every check's limits: wall, cpu (seconds), memory, file (bytes, K/M/G), "
+                 "processes, files (open files); repeatable");
+  cli.add_flag("--unconfined", o.unconfined,
+               "run the programs under test with limits only: no private file system view, no network namespace, "
+               "not as another user. For your own code, or where confinement is not available");
+  std::string user;
+  cli.add_option("--sandbox-user", user, "UID:GID the programs under test run as when the grader is root (default 65534:65534)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    parseUser(user, o);
+    SandboxLimits ignored;
+    for (const auto& limit : o.limits) setSandboxLimit(ignored, limit);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "asst4-grade: " << e.what() << "\n";
+    return 2;
   }
   try {
     const std::vector<Check> checks = loadAllChecks(o);

@@ -4,6 +4,7 @@
 # runs asst4-grade over the public and private checks. A task file that does not compile is
 # replaced by its starter version, and the checks that need it fail with the compiler's first error.
 # Usage: grading/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
+# GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade.
 # Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build).
 set -eu
 if [ $# -lt 4 ] || [ $# -gt 5 ]; then
@@ -85,5 +86,5 @@ status=0
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private \
   --headless "$cache/work/build/asst4-headless" --probe "$cache/work/build/grading/asst4-probe" \
   --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$cache/runs" \
-  --not-built "$not_built" ${GRADE_ONLY:+--only "$GRADE_ONLY"} || status=$?
+  --not-built "$not_built" ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} || status=$?
 exit $status

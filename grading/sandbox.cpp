@@ -303,7 +303,7 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxVi
   const bool timedOut = waitWithDeadline(pid, pipeFds[0], options.limits.wallSeconds, report, status, result.seconds);
   close(pipeFds[0]);
   storage.removeRoot();
-  if (dropUser || options.confined) reclaimWorkFolder(work);
+  reclaimWorkFolder(work);
   if (timedOut) result.end = SandboxResult::End::TimedOut;
   else if (!report.complete) {  // the supervisor itself died: report what ended it
     result.end = SandboxResult::End::SetupFailed;

@@ -7,7 +7,6 @@
 
 #include "files/image.h"
 #include "grading/checkfile.h"
-#include "grading/child.h"
 #include "grading/judge.h"
 #include "grading/probe_graph.h"
 #include "support/test_files.h"
@@ -52,32 +51,6 @@ TEST(CheckFile, BadChecksAreErrorsNamingTheLine) {
   } catch (const CheckError& e) {
     EXPECT_NE(std::string(e.what()).find("x.check:3"), std::string::npos) << e.what();
   }
-}
-
-TEST(Child, AnEndlessLoopIsKilledAtTheLimit) {
-  TempDir dir;
-  ChildLimits limits;
-  limits.wallSeconds = 0.5;
-  const ChildResult r = runChild({"/bin/sh", "-c", "while :; do :; done"}, dir.path(), limits);
-  EXPECT_TRUE(r.timedOut);
-  EXPECT_LT(r.seconds, 5.0);
-  EXPECT_EQ(r.describe().rfind("timed out after", 0), 0u) << r.describe();
-}
-
-TEST(Child, ACrashIsNamedByItsSignal) {
-  TempDir dir;
-  const ChildResult r = runChild({"/bin/sh", "-c", "kill -SEGV $$"}, dir.path(), ChildLimits());
-  EXPECT_EQ(r.signal, SIGSEGV);
-  EXPECT_EQ(r.describe(), "crashed: SIGSEGV");
-}
-
-TEST(Child, OutputGoesToFilesInTheWorkingFolder) {
-  TempDir dir;
-  const ChildResult r = runChild({"/bin/sh", "-c", "echo hello; echo oops >&2; exit 3"}, dir.path(), ChildLimits());
-  EXPECT_TRUE(r.exited);
-  EXPECT_EQ(r.status, 3);
-  EXPECT_EQ(readWholeFile(dir.file("stdout.txt")), "hello\n");
-  EXPECT_EQ(readWholeFile(dir.file("stderr.txt")), "oops\n");
 }
 
 std::string okLine(const RigTForm& r) {

@@ -10,6 +10,8 @@ src=$1 ref=$2 work=$3
 cache=$work/cache
 fail() { echo "FAIL: $*" >&2; exit 1; }
 task_files=$(cat "$src/grading/task-files.txt")
+# Confinement needs root; elsewhere these grades run with limits only (the hostile test needs it).
+[ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 mkdir -p "$work"
 
 reference_submission() {  # reference_submission DIR: the reference's task files
