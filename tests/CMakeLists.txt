@@ -115,3 +115,12 @@ target_compile_definitions(test_sandbox PRIVATE ASST4_HOSTILE="$<TARGET_FILE:san
                                                 ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                 ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_sandbox sandbox_hostile asst4-headless)
+
+# Hostile submissions against make grade (needs root, else skipped); shares the grader test's
+# harness cache, so it rebuilds only picker.cpp.
+if(NOT ASST4_SANITIZE)
+  add_test(NAME grading_hostile_submissions
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()
