@@ -74,8 +74,7 @@ std::map<std::string, std::string> readNotBuilt(const std::string& path) {
   return notBuilt;
 }
 
-std::vector<std::string> headlessArgs(const Options& o, const std::string& program, const Check& check,
-                                      const std::string& script) {
+std::vector<std::string> headlessArgs(const std::string& program, const Check& check, const std::string& script) {
   std::vector<std::string> args{program, "--script", script};
   args.insert(args.end(), check.options.begin(), check.options.end());
   return args;
@@ -138,7 +137,7 @@ void ensureExpected(const Options& o, const Check& check) {
   SandboxOptions reference;  // the instructor's own program: limits only
   reference.confined = false;
   reference.limits.wallSeconds = 60;
-  const SandboxResult r = runSandboxed(headlessArgs(o, o.reference, check, "run.txt"),
+  const SandboxResult r = runSandboxed(headlessArgs(o.reference, check, "run.txt"),
                                        SandboxView{{}, folder.string()}, reference);
   if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
@@ -165,7 +164,7 @@ void runProbe(const Options& o, const Check& check, const RunFolders& folders, C
 void runScript(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
   const fs::path script = folders.input / "run.txt";
   writeFile(script.string(), childScript(check, false));
-  const SandboxResult r = runSubmission(o, check, headlessArgs(o, o.headless, check, script.string()), folders);
+  const SandboxResult r = runSubmission(o, check, headlessArgs(o.headless, check, script.string()), folders);
   result.seconds = r.seconds;
   result.reason = runFailure(r, folders);
   const fs::path& work = folders.run;
