@@ -72,8 +72,11 @@ add_library(asst4_session STATIC session/options.cpp session/posefile.cpp sessio
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
-add_library(asst4_compare STATIC compare/imagecompare.cpp compare/statecompare.cpp)
-target_link_libraries(asst4_compare PUBLIC asst4_session)
+# The image part needs files/ only, so that the grader can use it without any task file.
+add_library(asst4_imagecompare STATIC compare/imagecompare.cpp)
+target_link_libraries(asst4_imagecompare PUBLIC asst4_files)
+add_library(asst4_compare STATIC compare/statecompare.cpp)
+target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_session)
 add_executable(asst4-compare compare/main.cpp)
 # OpenGL::GL only resolves files/image.cpp's framebuffer readback, which asst4-compare never calls:
 # it makes no context and needs no display.

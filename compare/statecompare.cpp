@@ -8,7 +8,6 @@
 
 namespace {
 
-const double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 std::string number(double v) {
   char text[32];
@@ -39,18 +38,6 @@ void checkSameScene(const SceneState& a, const SceneState& b, const std::string&
 }
 
 }  // namespace
-
-RbtDifference rbtDifference(const RigTForm& a, const RigTForm& b) {
-  RbtDifference d;
-  d.distance = norm(a.getTranslation() - b.getTranslation());
-  // The rotation r = inv(r_a) r_b is (cos(angle/2), sin(angle/2) axis). atan2 of its vector and
-  // scalar parts keeps full precision for tiny angles, where acos(w) would lose half the digits;
-  // |w| picks the shorter way round, since q and -q are one rotation.
-  const Quat r = inv(a.getRotation()) * b.getRotation();
-  const double vector = std::sqrt(r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-  d.angleDegrees = 2 * std::atan2(vector, std::abs(r[0])) * kDegreesPerRadian;
-  return d;
-}
 
 StateComparison compareStates(const SceneState& expected, const SceneState& seen, const StateTolerance& tolerance,
                               const std::string& expectedName, const std::string& seenName) {

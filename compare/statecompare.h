@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/rbtdifference.h"
 #include "session/statefile.h"
 
 // Defaults that ignore floating-point rounding (a 1-step and a 100-step drag differ by ~1e-15) and
@@ -21,13 +22,6 @@ struct StateTolerance {
   double angleDegrees = kDefaultAngleToleranceDegrees;
 };
 
-// How far apart two rigid body transforms are: |t_a - t_b|, and the angle of the rotation that
-// takes r_a to r_b (q and -q are the same rotation, 0..180 degrees).
-struct RbtDifference {
-  double distance = 0;
-  double angleDegrees = 0;
-};
-RbtDifference rbtDifference(const RigTForm& a, const RigTForm& b);
 
 struct NodeComparison {
   std::string name;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "compare/imagecompare.h"
+#include "compare/rbtdifference.h"
 #include "files/image.h"
 #include "grading/probe_graph.h"
 
@@ -49,6 +51,7 @@ struct Pose {
   Quat q;
 };
 
+// Reads {"t": [x, y, z], "q": [w, x, y, z]}; false for anything else, a zero quaternion included.
 bool readRbt(const json& rbt, Pose& pose) {
   if (!rbt.is_object() || !rbt.contains("t") || !rbt.contains("q")) return false;
   const json &t = rbt["t"], &q = rbt["q"];
@@ -61,15 +64,12 @@ bool readRbt(const json& rbt, Pose& pose) {
     if (!q[i].is_number()) return false;
     pose.q[i] = q[i].get<double>();
   }
+  if (!(dot(pose.q, pose.q) > 0)) return false;
+  pose.q = normalize(pose.q);
   return true;
 }
 
-double angleDegrees(const Quat& a, const Quat& b) {
-  const double na = std::sqrt(dot(a, a)), nb = std::sqrt(dot(b, b));
-  if (na == 0 || nb == 0) return 180;
-  const double c = std::min(1.0, std::fabs(dot(a, b)) / (na * nb));
-  return 2 * std::acos(c) * 180 / M_PI;
-}
+RbtDifference difference(const Pose& a, const Pose& b) { return rbtDifference(RigTForm(a.t, a.q), RigTForm(b.t, b.q)); }
 
 std::map<std::string, Pose> nodePoses(const json& state) {
   std::map<std::string, Pose> poses;
@@ -91,8 +91,8 @@ bool judgeState(const Expectation& e, const json& seen, const std::string& refer
     f.seen = "the reference state is missing: the grader's expected files are incomplete";
     return false;
   }
-  const double tt = e.tolerance >= 0 ? e.tolerance : kDefaultTranslationTolerance;
-  const double at = e.angleTolerance >= 0 ? e.angleTolerance : kDefaultAngleTolerance;
+  const double tt = e.tolerance >= 0 ? e.tolerance : kGradingTranslationTolerance;
+  const double at = e.angleTolerance >= 0 ? e.angleTolerance : kGradingAngleTolerance;
   const auto want = nodePoses(expected), got = nodePoses(seen);
   // Nodes the submission lacks are the complete robot's business (Task 4's checks): a state check
   // judges the nodes both have, so that one missing part does not fail every other task's checks.
@@ -102,11 +102,11 @@ bool judgeState(const Expectation& e, const json& seen, const std::string& refer
     const auto found = got.find(name);
     if (found == got.end()) continue;
     ++common;
-    const double distance = norm(found->second.t - pose.t), angle = angleDegrees(found->second.q, pose.q);
-    if (distance <= tt && angle <= at) continue;
+    const RbtDifference d = difference(pose, found->second);
+    if (d.distance <= tt && d.angleDegrees <= at) continue;
     if (++count <= 4)
-      differences += (differences.empty() ? "" : "; ") + name + ": off by " + fixed(distance, 4) + " and " +
-                     fixed(angle, 2) + " deg";
+      differences += (differences.empty() ? "" : "; ") + name + ": off by " + fixed(d.distance, 4) + " and " +
+                     fixed(d.angleDegrees, 2) + " deg";
   }
   if (common == 0) {
     f.expected = "the reference's nodes";
@@ -121,7 +121,7 @@ bool judgeState(const Expectation& e, const json& seen, const std::string& refer
 
 bool judgeImage(const Expectation& e, const std::string& output, const std::string& reference, Failure& f,
                 std::string& failedImage) {
-  const double allowed = e.tolerance >= 0 ? e.tolerance : kDefaultImageFraction;
+  const double allowed = e.tolerance >= 0 ? e.tolerance : kGradingImageFraction;
   f.expected = "the frame as the reference's, at most " + fixed(100 * allowed, 2) + "% of the pixels different";
   Image seen, want;
   try {
@@ -142,17 +142,9 @@ bool judgeImage(const Expectation& e, const std::string& output, const std::stri
              std::to_string(want.width) + "x" + std::to_string(want.height);
     return false;
   }
-  long differing = 0;
-  const size_t pixels = static_cast<size_t>(want.width) * static_cast<size_t>(want.height);
-  for (size_t p = 0; p < pixels; ++p)
-    for (size_t c = 0; c < 3; ++c)
-      if (std::abs(seen.rgb[3 * p + c] - want.rgb[3 * p + c]) > kImageChannelThreshold) {
-        ++differing;
-        break;
-      }
-  const double fraction = static_cast<double>(differing) / static_cast<double>(pixels);
-  if (fraction <= allowed) return true;
-  f.seen = fixed(100 * fraction, 2) + "% of the pixels differ (" + std::to_string(differing) + ")";
+  const ImageComparison c = compareImages(want, seen, ImageTolerance{kGradingChannelThreshold, allowed});
+  if (c.same()) return true;
+  f.seen = fixed(100 * c.fraction, 2) + "% of the pixels differ (" + std::to_string(c.differing) + ")";
   return false;
 }
 
@@ -223,9 +215,10 @@ std::vector<Failure> judgeProbe(const Check& check, const std::vector<std::strin
       for (int k = 0; k < 3; ++k) in >> got.t[k];
       for (int k = 0; k < 4; ++k) in >> got.q[k];
       f.seen = in ? describeRbt(got.t, got.q) : "unreadable output";
-      if (in && defined && norm(got.t - want.getTranslation()) <= 1e-9 &&
-          angleDegrees(got.q, want.getRotation()) <= 1e-6)
-        continue;
+      if (in && defined && dot(got.q, got.q) > 0) {
+        const RbtDifference d = rbtDifference(want, RigTForm(got.t, normalize(got.q)));
+        if (d.distance <= 1e-9 && d.angleDegrees <= 1e-6) continue;
+      }
     } else if (status == "error") {
       std::string message;
       std::getline(in, message);

@@ -7,10 +7,12 @@
 
 #include "grading/checkfile.h"
 
-constexpr double kDefaultTranslationTolerance = 1e-3;  // world units
-constexpr double kDefaultAngleTolerance = 0.05;        // degrees
-constexpr double kDefaultImageFraction = 0.002;        // of the frame's pixels
-constexpr int kImageChannelThreshold = 24;             // of 255: smaller differences are rounding
+// A student's solution may compute the same frames in another order than the reference: the
+// grader's tolerances are looser than asst4-compare's defaults (compare/), which it uses.
+constexpr double kGradingTranslationTolerance = 1e-3;  // world units
+constexpr double kGradingAngleTolerance = 0.05;        // degrees
+constexpr double kGradingImageFraction = 0.002;        // of the frame's pixels
+constexpr int kGradingChannelThreshold = 24;           // of 255: smaller differences are rounding
 
 struct Failure {
   int line = 0;
