@@ -38,8 +38,6 @@ std::set<std::string> entriesOf(const std::string& folder) {
   return names;
 }
 
-bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
-
 using Outcome = ProcessResult;
 
 Outcome runProgram(const std::string& program, const std::vector<std::string>& args, const std::string& cwd,

@@ -25,10 +25,6 @@ namespace {
 const std::string kCompare = ASST4_COMPARE;
 const std::string kHeadless = ASST4_HEADLESS;
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
 // A fresh default scene; `pose` changes it before its state is taken.
 struct PosedApp {
   std::ostringstream out;

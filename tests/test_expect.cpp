@@ -26,23 +26,6 @@ namespace {
 
 const std::string kHeadless = ASST4_HEADLESS;
 
-// The pixel of a part (the centre of the shape under joint `part`) in the default scene, from the
-// sky camera in a width x height window.
-Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
-  AppOptions options;
-  options.width = width;
-  options.height = height;
-  std::ostringstream ignored;
-  const App app(options, ignored);
-  return windowPixelOf(app, shapeCenter(app, part));
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-std::string at(const Pixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
-
 // The right lower arm's centre (the left arm is off screen).
 Pixel elbowPixel() { return partPixel("robot1/right-elbow"); }
 

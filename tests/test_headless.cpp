@@ -50,20 +50,7 @@ std::set<std::string> entriesOf(const std::string& folder) {
   return names;
 }
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
 // ---- where things are on screen, from the App's own scene, eye and projection
-
-Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
-  AppOptions options;
-  options.width = width;
-  options.height = height;
-  std::ostringstream ignored;
-  const App app(options, ignored);
-  return windowPixelOf(app, shapeCenter(app, part));
-}
 
 const unsigned char* pixelAt(const Image& img, Pixel p) {
   return &img.rgb[(static_cast<size_t>(p.y) * static_cast<size_t>(img.width) + static_cast<size_t>(p.x)) * 3];

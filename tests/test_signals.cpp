@@ -24,8 +24,6 @@ namespace {
 
 const std::string kHeadless = ASST4_HEADLESS;
 
-bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
-
 const json* findNode(const json& state, const std::string& name) {
   for (const json& node : state["nodes"])
     if (node["name"] == name) return &node;

@@ -42,3 +42,7 @@ inline void writeWholeFile(const std::string& path, const std::string& contents)
   std::ofstream out(path, std::ios::binary);
   out << contents;
 }
+
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -56,3 +57,17 @@ inline Cvec3 shapeCenter(const App& app, const std::string& parentName) {
       return Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1));
   throw std::runtime_error("no shape under " + parentName);
 }
+
+// The window pixel of a part (the centre of the shape under joint `part`) in the default scene,
+// seen from the sky camera in a width x height window.
+inline Pixel partPixel(const std::string& part, int width = 512, int height = 512) {
+  AppOptions options;
+  options.width = width;
+  options.height = height;
+  std::ostringstream ignored;
+  const App app(options, ignored);
+  return windowPixelOf(app, shapeCenter(app, part));
+}
+
+// "x y", as an event script writes a pixel.
+inline std::string at(const Pixel& p) { return std::to_string(p.x) + " " + std::to_string(p.y); }
