@@ -185,6 +185,9 @@ TEST_F(Sandbox, TheHeadlessProgramRendersInside) {
   const SandboxView view{{program, fs::path(program).parent_path() / "shaders"}, work};
 #ifdef __SANITIZE_ADDRESS__
   options.limits.memoryBytes = 0;  // AddressSanitizer reserves terabytes of address space for its shadow
+  // LeakSanitizer stops the world with ptrace, which a child running as another user with
+  // no_new_privs may not do: its leak check cannot run inside the sandbox.
+  options.environment.push_back("ASAN_OPTIONS=detect_leaks=0");
 #endif
   const SandboxResult r = runSandboxed({program, "--screenshot", "frame.png", "--state-out", "state.json"}, view, options);
   EXPECT_TRUE(r.succeeded()) << r.describe() << "\n" << readWholeFile(work + "/stderr.txt");
