@@ -19,26 +19,11 @@
 #include "session/statejson.h"
 #include "support/memory_probe.h"
 #include "support/test_files.h"
+#include "support/scene_rbts.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// Every transform node's RBT, in the scene's depth-first order.
-std::vector<RigTForm> pose(const App& app) {
-  std::vector<RigTForm> rbts;
-  for (const auto& visit : listPaths(app.scene().world))
-    if (!visit.shape) rbts.push_back(visit.path.back()->getRbt());
-  return rbts;
-}
-
-// The same numbers exactly: undo is not "close", it is the pose as it was.
-bool identical(const std::vector<RigTForm>& a, const std::vector<RigTForm>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!(a[i].getTranslation() == b[i].getTranslation()) || !(a[i].getRotation() == b[i].getRotation())) return false;
-  return true;
-}
 
 std::shared_ptr<SgRbtNode> rbtNode(const App& app, const std::string& name) {
   return std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(app.scene().world, name));
@@ -107,49 +92,49 @@ private:
 TEST(Undo, ADragIsOneStepAndUndoAndRedoPutTheRbtsBackExactly) {
   Session s;
   App& app = s.app;
-  const auto p0 = pose(app);
+  const auto p0 = allRbts(app);
   pick(app, "robot1/right-elbow");
   drag(app, MouseButton::Left, {120, 200}, {160, 230}, 8);  // the arcball turns the elbow
-  const auto p1 = pose(app);
+  const auto p1 = allRbts(app);
   drag(app, MouseButton::Right, {300, 300}, {280, 260});
-  const auto p2 = pose(app);
-  ASSERT_FALSE(identical(p0, p1));
-  ASSERT_FALSE(identical(p1, p2));
+  const auto p2 = allRbts(app);
+  ASSERT_FALSE(identicalRbts(p0, p1));
+  ASSERT_FALSE(identicalRbts(p1, p2));
   EXPECT_EQ(app.history().undoCount(), 2u);
 
   app.keyboard(kKeyUndo);
   EXPECT_EQ(s.lastLine(), "undo: robot1/right-elbow");
-  EXPECT_TRUE(identical(pose(app), p1));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p1));
   app.keyboard(kKeyUndo);
-  EXPECT_TRUE(identical(pose(app), p0));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p0));
   app.keyboard(kKeyUndo);
   EXPECT_EQ(s.lastLine(), "undo: nothing to undo");
-  EXPECT_TRUE(identical(pose(app), p0));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p0));
 
   app.keyboard(kKeyRedo);
   EXPECT_EQ(s.lastLine(), "redo: robot1/right-elbow");
-  EXPECT_TRUE(identical(pose(app), p1));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p1));
   app.keyboard(kKeyRedo);
-  EXPECT_TRUE(identical(pose(app), p2));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p2));
   app.keyboard(kKeyRedo);
   EXPECT_EQ(s.lastLine(), "redo: nothing to redo");
-  EXPECT_TRUE(identical(pose(app), p2));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p2));
   EXPECT_EQ(app.pickedNode()->getName(), "robot1/right-elbow") << "undo changes the pose, not the pick";
 }
 
 TEST(Undo, EveryKindOfDragOfThePartOrTheEyeIsOneStep) {
   Session s;
   App& app = s.app;
-  std::vector<std::vector<RigTForm>> poses{pose(app)};
+  std::vector<std::vector<RigTForm>> poses{allRbts(app)};
   drag(app, MouseButton::Left, {250, 250}, {290, 230});  // world-sky orbit of the sky camera
-  poses.push_back(pose(app));
+  poses.push_back(allRbts(app));
   drag(app, MouseButton::Middle, {250, 250}, {250, 200});  // the sky camera along its z
-  poses.push_back(pose(app));
+  poses.push_back(allRbts(app));
   pick(app, "robot2");
   app.keyboard(' ');
   drag(app, MouseButton::Left, {250, 250}, {250, 230});  // space+left: z
   app.keyboardUp(' ');
-  poses.push_back(pose(app));
+  poses.push_back(allRbts(app));
   app.mouse(MouseButton::Left, true, 250, 250);  // left+right: z
   app.mouse(MouseButton::Right, true, 250, 250);
   app.motion(250, 240);
@@ -157,20 +142,20 @@ TEST(Undo, EveryKindOfDragOfThePartOrTheEyeIsOneStep) {
   app.mouse(MouseButton::Left, false, 250, 220);
   app.motion(260, 220);  // right alone: x/y, still the same drag
   app.mouse(MouseButton::Right, false, 260, 220);
-  poses.push_back(pose(app));
+  poses.push_back(allRbts(app));
   app.keyboard('v');  // robot1 is the eye; nothing picked after a click on the sky: ego motion
   app.keyboard('p');
   app.mouse(MouseButton::Left, true, 256, 5);
   app.mouse(MouseButton::Left, false, 256, 5);
   ASSERT_EQ(app.manipulatedNode()->getName(), "robot1");
   drag(app, MouseButton::Left, {250, 250}, {270, 250});
-  poses.push_back(pose(app));
+  poses.push_back(allRbts(app));
 
   EXPECT_EQ(app.history().undoCount(), poses.size() - 1);
   for (size_t i = poses.size() - 1; i > 0; --i) {
-    ASSERT_FALSE(identical(poses[i], poses[i - 1])) << "drag " << i << " moved nothing";
+    ASSERT_FALSE(identicalRbts(poses[i], poses[i - 1])) << "drag " << i << " moved nothing";
     ASSERT_TRUE(app.undo());
-    EXPECT_TRUE(identical(pose(app), poses[i - 1])) << "undo of drag " << i;
+    EXPECT_TRUE(identicalRbts(allRbts(app), poses[i - 1])) << "undo of drag " << i;
   }
   EXPECT_FALSE(app.undo());
 }
@@ -204,12 +189,12 @@ TEST(Undo, ANewStepAfterAnUndoDropsWhatCouldBeRedone) {
   drag(app, MouseButton::Left, {250, 250}, {210, 230});
   app.undo();
   EXPECT_EQ(app.history().redoCount(), 1u);
-  const auto p = pose(app);
+  const auto p = allRbts(app);
   drag(app, MouseButton::Right, {250, 250}, {270, 240});
   EXPECT_EQ(app.history().redoCount(), 0u);
   EXPECT_FALSE(app.redo());
   app.undo();
-  EXPECT_TRUE(identical(pose(app), p));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p));
 }
 
 // An undo while a button is down ends that drag: what it moved is a step (and is what is undone
@@ -217,20 +202,20 @@ TEST(Undo, ANewStepAfterAnUndoDropsWhatCouldBeRedone) {
 TEST(Undo, AnUndoDuringADragEndsTheDrag) {
   Session s;
   App& app = s.app;
-  const auto p0 = pose(app);
+  const auto p0 = allRbts(app);
   app.mouse(MouseButton::Left, true, 250, 250);
   app.motion(270, 250);
   app.motion(290, 240);
-  const auto partial = pose(app);
-  ASSERT_FALSE(identical(p0, partial));
+  const auto partial = allRbts(app);
+  ASSERT_FALSE(identicalRbts(p0, partial));
   app.keyboard(kKeyUndo);
-  EXPECT_TRUE(identical(pose(app), p0));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p0));
   app.motion(320, 200);
   app.mouse(MouseButton::Left, false, 320, 200);
-  EXPECT_TRUE(identical(pose(app), p0)) << "the drag went on after the undo";
+  EXPECT_TRUE(identicalRbts(allRbts(app), p0)) << "the drag went on after the undo";
   EXPECT_EQ(app.history().undoCount(), 0u);
   app.keyboard(kKeyRedo);
-  EXPECT_TRUE(identical(pose(app), partial));
+  EXPECT_TRUE(identicalRbts(allRbts(app), partial));
   drag(app, MouseButton::Left, {250, 250}, {260, 260});  // the next drag works again
   EXPECT_EQ(app.history().undoCount(), 2u);
 }
@@ -240,18 +225,18 @@ TEST(Undo, AnUndoDuringADragEndsTheDrag) {
 TEST(Undo, TheHistoryKeepsTheLastThousandSteps) {
   Session s;
   App& app = s.app;
-  std::vector<std::vector<RigTForm>> poses{pose(app)};
+  std::vector<std::vector<RigTForm>> poses{allRbts(app)};
   for (int i = 0; i < 1500; ++i) {
     drag(app, MouseButton::Left, {250, 250}, {250 + (i % 7) - 3, 240 + (i % 5)}, 2);
-    poses.push_back(pose(app));
+    poses.push_back(allRbts(app));
   }
   EXPECT_EQ(app.history().undoCount(), 1000u);
   EXPECT_EQ(app.history().changeCount(), 1000u) << "each orbit changes one RBT, the sky camera's";
   for (int i = 0; i < 1000; ++i) ASSERT_TRUE(app.undo()) << i;
-  EXPECT_TRUE(identical(pose(app), poses[500]));
+  EXPECT_TRUE(identicalRbts(allRbts(app), poses[500]));
   EXPECT_FALSE(app.undo());
   for (int i = 0; i < 1000; ++i) ASSERT_TRUE(app.redo()) << i;
-  EXPECT_TRUE(identical(pose(app), poses[1500]));
+  EXPECT_TRUE(identicalRbts(allRbts(app), poses[1500]));
 }
 
 TEST(Undo, TheOldestStepsGoFirstWhenTheChangesHeldReachTheirBound) {
@@ -313,7 +298,7 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
   app.mouse(MouseButton::Left, true, 256, 5);  // the sky
   app.mouse(MouseButton::Left, false, 256, 5);
   drag(app, MouseButton::Left, {250, 250}, {300, 240});  // the sky camera orbits
-  const auto moved = pose(app);
+  const auto moved = allRbts(app);
   const RigTForm sky = app.scene().sky->getRbt();
   const size_t steps = app.history().undoCount();
 
@@ -334,7 +319,7 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
   EXPECT_EQ(app.history().undoCount(), steps + 1);
   app.keyboard(kKeyUndo);
   EXPECT_EQ(s.lastLine(), "undo: 2 nodes");  // robot1 and robot2/left-elbow
-  EXPECT_TRUE(identical(pose(app), moved));
+  EXPECT_TRUE(identicalRbts(allRbts(app), moved));
 }
 
 // ---------------------------------------------------------------- keys
@@ -348,13 +333,13 @@ TEST(Keys, TheNewKeysLeaveTheCoursesAndTheNextAssignmentsKeysFree) {
   Session s;
   App& app = s.app;
   drag(app, MouseButton::Left, {250, 250}, {290, 230});
-  const auto p = pose(app);
+  const auto p = allRbts(app);
   for (const char key : std::string("undiwy+-><")) {
     EXPECT_EQ(app.keyboard(static_cast<unsigned char>(key)), KeyAction::None) << key;
     app.keyboardUp(static_cast<unsigned char>(key));
   }
   EXPECT_EQ(s.out.str(), "");
-  EXPECT_TRUE(identical(pose(app), p));
+  EXPECT_TRUE(identicalRbts(allRbts(app), p));
   EXPECT_EQ(app.history().undoCount(), 1u);
   EXPECT_EQ(app.keyboard(kKeySavePose), KeyAction::SavePose);
   EXPECT_EQ(app.keyboard(kKeyLoadPose), KeyAction::LoadPose);
@@ -396,19 +381,19 @@ TEST_F(InTempFolder, CtrlOLoadsTheLastSavedPoseAsOneUndoableStep) {
   EXPECT_EQ(s.lastLine(), "pose: no pose-NNNN.json to load here (Ctrl-S saves one)");
   pick(app, "robot1/right-elbow");
   drag(app, MouseButton::Left, {120, 200}, {160, 230});
-  const auto saved = pose(app);
+  const auto saved = allRbts(app);
   poses.run(KeyAction::SavePose, app, s.out);
   app.keyboard(kKeyReset);
   drag(app, MouseButton::Left, {250, 250}, {200, 250});
-  const auto before = pose(app);
+  const auto before = allRbts(app);
   const size_t steps = app.history().undoCount();
 
   poses.run(app.keyboard(kKeyLoadPose), app, s.out);
   EXPECT_EQ(s.lastLine(), "pose loaded: pose-0000.json");
-  EXPECT_TRUE(identical(pose(app), saved));
+  EXPECT_TRUE(identicalRbts(allRbts(app), saved));
   EXPECT_EQ(app.history().undoCount(), steps + 1);
   app.undo();
-  EXPECT_TRUE(identical(pose(app), before));
+  EXPECT_TRUE(identicalRbts(allRbts(app), before));
 
   // Another session (the program started again) loads the newest file of the folder.
   poses.run(KeyAction::SavePose, app, s.out);  // pose-0001.json: the current pose
@@ -416,15 +401,15 @@ TEST_F(InTempFolder, CtrlOLoadsTheLastSavedPoseAsOneUndoableStep) {
   SavedPoses fresh;
   fresh.run(KeyAction::LoadPose, next.app, next.out);
   EXPECT_EQ(next.lastLine(), "pose loaded: pose-0001.json");
-  EXPECT_TRUE(identical(pose(next.app), before));
+  EXPECT_TRUE(identicalRbts(allRbts(next.app), before));
 }
 
 TEST_F(InTempFolder, ABrokenSavedPoseIsAnErrorThatChangesNothing) {
   Session s;
   writeWholeFile("pose-0007.json", "{\"format\": 1, \"nodes\": [{\"name\": \"robot9\"}]}");
-  const auto p = pose(s.app);
+  const auto p = allRbts(s.app);
   SavedPoses poses;
   EXPECT_THROW(poses.run(KeyAction::LoadPose, s.app, s.out), PoseError);
-  EXPECT_TRUE(identical(pose(s.app), p));
+  EXPECT_TRUE(identicalRbts(allRbts(s.app), p));
   EXPECT_EQ(s.app.history().undoCount(), 0u);
 }

@@ -7,15 +7,9 @@
 #include "app.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
+#include "support/scene_rbts.h"
 
 namespace {
-
-std::vector<RigTForm> allRbts(const App& app) {
-  std::vector<RigTForm> rbts;
-  for (const auto& visit : listPaths(app.scene().world))
-    if (!visit.shape) rbts.push_back(visit.path.back()->getRbt());
-  return rbts;
-}
 
 void expectSamePose(const std::vector<RigTForm>& a, const std::vector<RigTForm>& b) {
   ASSERT_EQ(a.size(), b.size());

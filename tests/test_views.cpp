@@ -20,6 +20,7 @@
 #include "scene.h"
 #include "support/test_support.h"
 #include "support/window_pixel.h"
+#include "support/scene_rbts.h"
 
 namespace {
 
@@ -37,20 +38,6 @@ bool samePick(const PickResult& a, const PickResult& b) { return a.node == b.nod
 
 std::string describe(const PickResult& r) {
   return (r ? r.node->getName() : "none") + " (ID " + std::to_string(r.id) + ")";
-}
-
-std::vector<RigTForm> allRbts(const App& app) {
-  std::vector<RigTForm> rbts;
-  for (const auto& visit : listPaths(app.scene().world))
-    if (!visit.shape) rbts.push_back(visit.path.back()->getRbt());
-  return rbts;
-}
-
-bool sameRbts(const std::vector<RigTForm>& a, const std::vector<RigTForm>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!(a[i].getTranslation() == b[i].getTranslation()) || !(a[i].getRotation() == b[i].getRotation())) return false;
-  return true;
 }
 
 using ViewParam = std::tuple<ShaderVariant, ColorFormat>;
@@ -164,7 +151,7 @@ TEST(IdView, DoesNotChangeWhatPickingReturnsOrWhatADragDoes) {
     for (int k = 1; k <= 8; ++k) t.app->motion(elbow.x + 5 * k, elbow.y - 4 * k);
     t.app->mouse(MouseButton::Left, false, elbow.x + 40, elbow.y - 32);
     if (view == IdView::Off) posedWithout = allRbts(*t.app);
-    else EXPECT_TRUE(sameRbts(allRbts(*t.app), posedWithout));
+    else EXPECT_TRUE(identicalRbts(allRbts(*t.app), posedWithout));
   }
 }
 
@@ -195,7 +182,7 @@ TEST(IdView, TheTitleNamesTheIdAndThePartUnderTheCursor) {
   EXPECT_NE(t.app->title().find("ID view: ID 0: nothing"), std::string::npos);
   t.app->passiveMotion(-3, 40);
   EXPECT_NE(t.app->title().find("ID view: the mouse is outside the window"), std::string::npos);
-  EXPECT_TRUE(sameRbts(allRbts(*t.app), pose));  // hovering moves nothing
+  EXPECT_TRUE(identicalRbts(allRbts(*t.app), pose));  // hovering moves nothing
   EXPECT_EQ(t.app->pickedNode(), nullptr);
   t.app->keyboard('c');
   t.app->keyboard('c');
@@ -223,10 +210,10 @@ TEST(IdView, AScriptMoveWithNoButtonDownIsAPassiveMotion) {
   std::ostringstream log;
   runScript(*t.app, *t.context, parseScript("key c\nmove " + at + "\n", "hover.txt"), log);
   EXPECT_NE(t.app->title().find("-> robot1/right-elbow"), std::string::npos) << t.app->title();
-  EXPECT_TRUE(sameRbts(allRbts(*t.app), pose));
+  EXPECT_TRUE(identicalRbts(allRbts(*t.app), pose));
   // With a button down, the same event is still a drag's motion: the sky camera orbits.
   runScript(*t.app, *t.context, parseScript("down left " + at + "\nmove 300 200\nup left 300 200\n", "drag.txt"), log);
-  EXPECT_FALSE(sameRbts(allRbts(*t.app), pose));
+  EXPECT_FALSE(identicalRbts(allRbts(*t.app), pose));
 }
 
 TEST(IdView, TheDocumentedDemoShowsTheTitleItPromises) {
