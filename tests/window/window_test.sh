@@ -45,16 +45,17 @@ xdo key --window "$window" p
 expect_line "picking: left-click a part"
 xdotool mousemove --window "$window" 34 173 click 1
 expect_line "picked: robot1"
-timeout 5 xdotool search --name "manipulating: robot1" >/dev/null || fail "title does not show the picked node"
+timeout 5 xdotool search --sync --name "manipulating: robot1" >/dev/null || fail "title does not show the picked node"
 # A right drag moves the picked robot; the state file at exit shows where it went.
 xdotool mousemove --window "$window" 34 173 mousedown 3 mousemove --window "$window" 90 173 \
   mousemove --window "$window" 134 173 mouseup 3
 # The ID view (c): with no button down, the title follows the mouse and names the ID and the part
-# under it. robot2's torso centre (2, 1, 0) is at (477, 173).
+# under it. robot2's torso centre (2, 1, 0) is at (477, 173). The title changes only once the
+# motion event is handled, so the search waits for it (--sync).
 xdo key --window "$window" c
 expect_line "ID view: raw, the colours the picker reads (small IDs are dark reds, nearly black); c again brightens them"
 xdotool mousemove --window "$window" 477 173
-timeout 5 xdotool search --name "ID view: ID [0-9]+ = RGB \([0-9]+, 0, 0\)/255 -> robot2$" >/dev/null ||
+timeout 5 xdotool search --sync --name "ID view: ID [0-9]+ = RGB \([0-9]+, 0, 0\)/255 -> robot2$" >/dev/null ||
   fail "the ID view's title does not name robot2 under the mouse: $(xdotool getwindowname "$window")"
 xdo key --window "$window" c
 xdo key --window "$window" c
