@@ -173,22 +173,26 @@ bool App::arcballInUse() const { return manipulationFrame() != Frame::Ego; }
 
 App::ManipulationFrames App::manipulationFrames() const {
   const Frame frame = manipulationFrame();
-  const SgPath& path = frame == Frame::Object ? pickedPath_ : eyePath_;
+  const SgPath& path = frame == Frame::Object ? pickedPath_ : eyePath_;  // world .. l
   const RigTForm eye = eyeRbt();
   ManipulationFrames f;
-  f.l = accumRbt(path);
-  f.s = accumRbt(path, 1);
-  // TASK 3 BEGIN: the auxiliary frame A
+  // TASK 3 BEGIN: C(l), C(s) and the auxiliary frame A
+  f.l = getPathAccumRbt(path);     // getPathAccumRbt(world, l), along the path that was picked
+  f.s = getPathAccumRbt(path, 1);  // getPathAccumRbt(world, l, 1)
   switch (frame) {
     case Frame::Object: f.a = transFact(f.l) * linFact(eye); break;  // A = (C(l))_T (C(e))_R
     case Frame::WorldSky: f.a = linFact(eye); break;                // the world's origin, the eye's axes
     case Frame::Ego: f.a = eye; break;
   }
   // TASK 3 STARTER
-//|   // TODO(Task 3): "compute A = (C(l))_T (C(e))_R, where l is the [picked] frame and e is the eye
-//|   // frame" (here C(l) is f.l and C(e) is eye). With nothing picked, the sky camera's world-sky
-//|   // orbit is about the world origin with the eye's axes, A = (C(e))_R, and ego motion (sky-sky,
-//|   // or a robot's eye) is in the eye's own frame, A = C(e).
+//|   // TODO(Task 3): "you can get C(s) by calling getPathAccumRbt(g_world, l, 1)", and C(l) with
+//|   // getPathAccumRbt(g_world, l). Here `path` runs from the world to l (a pick keeps its path), so
+//|   // write f.l = getPathAccumRbt(path) and f.s = getPathAccumRbt(path, 1): the same accumulator,
+//|   // along the path that was clicked (scenegraph.h). Then "compute A = (C(l))_T (C(e))_R, where l
+//|   // is the [picked] frame and e is the eye frame" (C(e) is eye). With nothing picked, the sky
+//|   // camera's world-sky orbit is about the world origin with the eye's axes, A = (C(e))_R, and ego
+//|   // motion (sky-sky, or a robot's eye) is in the eye's own frame, A = C(e).
+//|   (void)path;
 //|   (void)eye;
   // TASK 3 END
   return f;
@@ -207,10 +211,23 @@ void App::retakeDragScale() {
 }
 
 Cvec3 App::arcballCenterWorld() const {
-  return manipulationFrame() == Frame::Object ? accumRbt(pickedPath_).getTranslation() : Cvec3();
+  return manipulationFrame() == Frame::Object ? manipulationFrames().l.getTranslation() : Cvec3();  // C(l)'s origin
 }
 
 // ---------------------------------------------------------------- drawing
+
+RigTForm App::eyeRbt() const {
+  // TASK 3 BEGIN: viewing from any node: C(eye) from the accumulator
+  return getPathAccumRbt(eyePath_);  // getPathAccumRbt(world, eye): eyePath_ is findPath's path to it
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "RigTForm eyeRbt = getPathAccumRbt(g_world, g_skyNode) ... you can use the
+//|   // frame associated with any transform node as the eye frame". eyePath_ is the path from the
+//|   // world to the eye (cycleEye keeps it), so write getPathAccumRbt(eyePath_), the same accumulator
+//|   // along that path (scenegraph.h). Until then the eye's own RBT stands in (right for an eye
+//|   // whose parent is the world).
+//|   return eyeNode()->getRbt();
+  // TASK 3 END
+}
 
 RigTForm App::viewRbt() const {
   // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from

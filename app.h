@@ -103,7 +103,7 @@ public:
   const SgPath& pickedPath() const { return pickedPath_; }  // empty: nothing picked
   std::shared_ptr<SgRbtNode> pickedNode() const;
   std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
-  RigTForm eyeRbt() const { return accumRbt(eyePath_); }  // C(eye)
+  RigTForm eyeRbt() const;                                // C(eye) = getPathAccumRbt(world, eye), along eyePath()
   RigTForm viewRbt() const;                               // inv(C(eye)), what the Drawer starts from
   Matrix4 projection() const;
   double fovY() const;

@@ -5,10 +5,13 @@
 #include <stdexcept>
 
 bool SgTransformNode::accept(SgNodeVisitor& v) {
+  v.path_.push_back(std::static_pointer_cast<SgTransformNode>(shared_from_this()));
   if (!v.visit(*this)) return false;
   for (const auto& child : children_)
     if (!child->accept(v)) return false;  // a false anywhere below ends everything, postVisits too
-  return v.postVisit(*this);
+  if (!v.postVisit(*this)) return false;
+  v.path_.pop_back();
+  return true;
 }
 
 void SgTransformNode::addChild(std::shared_ptr<SgNode> child) {
@@ -37,33 +40,28 @@ RigTForm accumRbt(const SgPath& path, int offsetFromEnd) {
 
 namespace {
 
-// Keeps the stack of transform nodes from the traversal's start to the current node, and stops
-// (visit returns false) when the target is reached, so the stack is then the path to it.
+// Stops (visit returns false) when the target is reached, so the base's path is then the path to it.
 class PathFinder : public SgNodeVisitor {
 public:
   explicit PathFinder(const SgTransformNode& target) : target_(target) {}
   bool visit(SgTransformNode& node) override {
-    stack_.push_back(std::static_pointer_cast<SgTransformNode>(node.shared_from_this()));
     if (node == target_) {
       found_ = true;
       return false;
     }
     return true;
   }
-  bool postVisit(SgTransformNode&) override {
-    stack_.pop_back();
-    return true;
-  }
-  SgPath path() const { return found_ ? stack_ : SgPath(); }
+  SgPath foundPath() const { return found_ ? path() : SgPath(); }
 
 private:
   const SgTransformNode& target_;
-  SgPath stack_;
   bool found_ = false;
 };
 
 // The assignment's RbtAccumVisitor: an accumulated RBT stack whose top is C(node) relative to the
-// traversal's start (whose own RBT is excluded). It ends the traversal at the target.
+// traversal's start (whose own RBT is excluded). It ends the traversal at the target. It keeps its
+// own stack beside the base's node path because that stack is what the handout asks the student
+// to write (Task 3, "RBT Accumulator").
 class RbtAccumVisitor : public SgNodeVisitor {
 public:
   explicit RbtAccumVisitor(const SgTransformNode& target) : target_(target) {}
@@ -116,23 +114,44 @@ private:
 
 class PathLister : public SgNodeVisitor {
 public:
-  bool visit(SgTransformNode& node) override {
-    stack_.push_back(std::static_pointer_cast<SgTransformNode>(node.shared_from_this()));
-    visits_.push_back({stack_, nullptr});
-    return true;
-  }
-  bool postVisit(SgTransformNode&) override {
-    stack_.pop_back();
+  bool visit(SgTransformNode&) override {
+    visits_.push_back({path(), nullptr});
     return true;
   }
   bool visit(SgShapeNode& node) override {
-    visits_.push_back({stack_, std::static_pointer_cast<SgShapeNode>(node.shared_from_this())});
+    visits_.push_back({path(), std::static_pointer_cast<SgShapeNode>(node.shared_from_this())});
     return true;
   }
   std::vector<SgPathVisit> visits_;
+};
+
+// Passes the traversal on to an accumulator unchanged, except that the subtrees rooted at the
+// accumulator's target on paths other than `along` are hidden from it (they exist only where the
+// target is shared, in a DAG): the accumulator then meets its target only at the end of `along`.
+class AlongPath : public SgNodeVisitor {
+public:
+  AlongPath(SgNodeVisitor& accumulator, const SgPath& along) : accumulator_(accumulator), along_(along) {}
+  bool visit(SgTransformNode& node) override {
+    if (hidden_ > 0 || (node == *along_.back() && path() != along_)) {
+      ++hidden_;
+      return true;
+    }
+    return accumulator_.visit(node);
+  }
+  bool postVisit(SgTransformNode& node) override {
+    if (hidden_ > 0) {
+      --hidden_;
+      return true;
+    }
+    return accumulator_.postVisit(node);
+  }
+  bool visit(SgShapeNode& node) override { return hidden_ > 0 || accumulator_.visit(node); }
+  bool postVisit(SgShapeNode& node) override { return hidden_ > 0 || accumulator_.postVisit(node); }
 
 private:
-  SgPath stack_;
+  SgNodeVisitor& accumulator_;
+  const SgPath& along_;
+  int hidden_ = 0;  // depth inside a hidden subtree
 };
 
 }  // namespace
@@ -148,11 +167,21 @@ RigTForm getPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
   return accum.getAccumulatedRbt(offsetFromDestination);
 }
 
+RigTForm getPathAccumRbt(const SgPath& path, int offsetFromDestination) {
+  if (path.empty() || !path.front() || !path.back()) throw std::invalid_argument("getPathAccumRbt: empty path");
+  RbtAccumVisitor accum(*path.back());
+  AlongPath along(accum, path);
+  path.front()->accept(along);
+  if (!accum.found())
+    throw std::invalid_argument("getPathAccumRbt: the path to '" + path.back()->getName() + "' is not in the graph");
+  return accum.getAccumulatedRbt(offsetFromDestination);
+}
+
 SgPath findPath(const std::shared_ptr<SgTransformNode>& source, const std::shared_ptr<SgTransformNode>& destination) {
   if (!source || !destination) return {};
   PathFinder finder(*destination);
   source->accept(finder);
-  return finder.path();
+  return finder.foundPath();
 }
 
 std::shared_ptr<SgTransformNode> findNodeByName(const std::shared_ptr<SgTransformNode>& root, const std::string& name) {

@@ -17,6 +17,14 @@
 class SgTransformNode;
 class SgShapeNode;
 
+// A path of transform nodes from a root down to a node (front = root). In a DAG a node may be
+// reached by several paths; a path names one of them, so its accumulated frame is unambiguous.
+using SgPath = std::vector<std::shared_ptr<SgTransformNode>>;
+
+// The base keeps the node path, as OpenSceneGraph's NodeVisitor does: SgTransformNode::accept
+// pushes the node before visit and pops it after postVisit, so in visit(SgTransformNode&) and
+// postVisit the path ends at that node, and in visit(SgShapeNode&) at the shape's parent. When a
+// visit returns false the path stays as it was where the traversal stopped.
 class SgNodeVisitor {
 public:
   virtual ~SgNodeVisitor() = default;
@@ -25,6 +33,12 @@ public:
   virtual bool visit(SgShapeNode&) { return true; }
   virtual bool postVisit(SgTransformNode&) { return true; }
   virtual bool postVisit(SgShapeNode&) { return true; }
+
+  const SgPath& path() const { return path_; }  // from the node the traversal started at
+
+private:
+  friend class SgTransformNode;  // its accept keeps the path
+  SgPath path_;
 };
 
 class SgNode : public std::enable_shared_from_this<SgNode> {
@@ -105,12 +119,10 @@ private:
   bool pickable_;
 };
 
-// A path of transform nodes from a root down to a node (front = root). In a DAG a node may be
-// reached by several paths; a path names one of them, so its accumulated frame is unambiguous.
-using SgPath = std::vector<std::shared_ptr<SgTransformNode>>;
-
 // Product of the RBTs along path[1..size-1-offset] (the root's own RBT is excluded): for the path
-// (w, o, s, l), accumRbt(path) = O·S·L = C(l) and accumRbt(path, 1) = O·S = C(s).
+// (w, o, s, l), accumRbt(path) = O·S·L = C(l) and accumRbt(path, 1) = O·S = C(s). A plain loop,
+// not the student's accumulator: the state dump and the ray-cast oracle use it, so that they stay
+// right whatever Task 3 does. The app's view, manipulation and arcball use getPathAccumRbt.
 RigTForm accumRbt(const SgPath& path, int offsetFromEnd = 0);
 
 // The assignment's getPathAccumRbt: the product of the RBTs on the path from source to destination,
@@ -120,6 +132,13 @@ RigTForm accumRbt(const SgPath& path, int offsetFromEnd = 0);
 // longer than the path.
 RigTForm getPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
                          const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination = 0);
+
+// The same accumulator (RbtAccumVisitor, the same traversal from path.front()) to path.back() along
+// the given path: the destination's occurrences on other paths (only in a DAG, where it is shared)
+// are hidden from the accumulator, so the path decides which of its frames is meant. For the path
+// findPath gives (in a tree, the only one) it is getPathAccumRbt(path.front(), path.back(),
+// offsetFromDestination) exactly: what the app uses for a picked path (app.cpp, Task 3).
+RigTForm getPathAccumRbt(const SgPath& path, int offsetFromDestination = 0);
 
 // The first path (depth-first) from source down to destination; empty if there is none.
 SgPath findPath(const std::shared_ptr<SgTransformNode>& source, const std::shared_ptr<SgTransformNode>& destination);

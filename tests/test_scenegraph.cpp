@@ -179,6 +179,33 @@ TEST(AccumRbt, FollowsTheGivenPathInADag) {
   EXPECT_TRUE(near(accumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));  // the first path found
 }
 
+TEST(GetPathAccumRbt, AlongAPathInADagIsThatPathsProduct) {
+  Chain c;
+  auto other = std::make_shared<SgRbtNode>("other", RigTForm(Cvec3(-5, 0, 0), Quat::makeYRotation(40)));
+  c.w->addChild(other);
+  other->addChild(c.s);  // s (and l below it) is now reachable through o and through other
+  const SgPath viaOther{c.w, other, c.s, c.l};
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther), other->getRbt() * c.S * c.L));
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 1), other->getRbt() * c.S));
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 2), other->getRbt()));
+  // The (source, destination) form follows the first path depth-first, through o.
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l), c.O * c.S * c.L));
+  EXPECT_TRUE(near(getPathAccumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));
+  EXPECT_THROW(getPathAccumRbt(SgPath{c.w, c.s, c.l}), std::invalid_argument);  // no such path
+  EXPECT_THROW(getPathAccumRbt(viaOther, 4), std::invalid_argument);
+}
+
+TEST(GetPathAccumRbt, AlongThePathInATreeIsTheSourceDestinationForm) {
+  const Scene scene = makeScene();
+  for (const auto& visit : listPaths(scene.world)) {
+    if (visit.shape) continue;
+    const auto& node = visit.path.back();
+    for (int offset = 0; offset < static_cast<int>(visit.path.size()); ++offset)
+      EXPECT_TRUE(near(getPathAccumRbt(visit.path, offset), getPathAccumRbt(scene.world, node, offset), 0))
+          << node->getName() << " offset " << offset;
+  }
+}
+
 TEST(DefaultScene, HasTheNamedNodesAndTwoCompleteRobots) {
   const Scene scene = makeScene();
   for (const char* name : {"world", "sky", "ground", "robot1", "robot2"})
