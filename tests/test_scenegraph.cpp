@@ -16,23 +16,45 @@ public:
   explicit Recorder(std::string stopAt = "") : stopAt_(std::move(stopAt)) {}
   bool visit(SgTransformNode& node) override {
     log.push_back("visit " + node.getName());
-    parents_.push_back(node.getName());
     return node.getName() != stopAt_;
   }
   bool postVisit(SgTransformNode& node) override {
     log.push_back("post " + node.getName());
-    parents_.pop_back();
     return true;
   }
   bool visit(SgShapeNode&) override {
-    log.push_back("shape@" + parents_.back());
+    log.push_back("shape@" + path().back()->getName());  // the base's path ends at the shape's parent
     return true;
   }
   std::vector<std::string> log;
 
 private:
   std::string stopAt_;
-  std::vector<std::string> parents_;
+};
+
+// Records the names on the base's path at every visit and postVisit.
+class PathRecorder : public SgNodeVisitor {
+public:
+  bool visit(SgTransformNode& node) override { return record("visit", node); }
+  bool postVisit(SgTransformNode& node) override { return record("post", node); }
+  bool visit(SgShapeNode&) override {
+    log.push_back("shape " + names());
+    return true;
+  }
+  std::vector<std::string> log;
+  bool endsAtNode = true;
+
+private:
+  bool record(const char* what, SgTransformNode& node) {
+    endsAtNode = endsAtNode && !path().empty() && *path().back() == node;
+    log.push_back(std::string(what) + " " + names());
+    return true;
+  }
+  std::string names() const {
+    std::string s;
+    for (const auto& n : path()) s += (s.empty() ? "" : "/") + n->getName();
+    return s;
+  }
 };
 
 class NullShape : public SgShapeNode {
@@ -135,6 +157,35 @@ TEST(SgTransformNode, AddRemoveAndGetChildren) {
   EXPECT_EQ(root->getChild(0), b);
   EXPECT_THROW(root->addChild(nullptr), std::invalid_argument);
   EXPECT_THROW(root->getChild(5), std::out_of_range);
+}
+
+TEST(Visitor, TheBaseKeepsThePathFromTheTraversalsStart) {
+  auto root = std::make_shared<SgRootNode>("w");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  a->addChild(std::make_shared<NullShape>());
+  root->addChild(b);
+  PathRecorder recorder;
+  ASSERT_TRUE(root->accept(recorder));
+  const std::vector<std::string> expected{"visit w", "visit w/a", "shape w/a", "post w/a", "visit w/b", "post w/b",
+                                          "post w"};
+  EXPECT_EQ(recorder.log, expected);
+  EXPECT_TRUE(recorder.endsAtNode);
+  EXPECT_TRUE(recorder.path().empty());  // a traversal that ran to the end leaves no path
+  PathRecorder fromA;
+  a->accept(fromA);
+  EXPECT_EQ(fromA.log.front(), "visit a");  // the path starts where the traversal does
+}
+
+TEST(Visitor, AfterAnEarlyStopThePathEndsWhereItStopped) {
+  auto root = std::make_shared<SgRootNode>("w");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  a->addChild(b);
+  Recorder recorder("b");
+  EXPECT_FALSE(root->accept(recorder));
+  const SgPath expected{root, a, b};
+  EXPECT_EQ(recorder.path(), expected);
 }
 
 TEST(GetPathAccumRbt, WorldToElbowIsOSL) {
