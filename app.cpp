@@ -9,6 +9,7 @@
 
 #include "arcball.h"
 #include "files/image.h"
+#include "raypick.h"
 
 namespace {
 const double kNear = -0.1, kFar = -50.0;  // eye looks down -z

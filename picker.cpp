@@ -1,12 +1,14 @@
-// The ID-pass picker and the ray-cast picker (see picker.h).
+// The ID-pass picker (assignment Task 2; see picker.h).
 #include "picker.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "pickcull.h"
 
 namespace {
 int levels(int bits) { return (1 << bits) - 1; }  // largest value of a channel with that many bits
@@ -92,7 +94,7 @@ bool Picker::visit(SgShapeNode& node) {
 //|   // background. Use checkIdFits(id), addToMap(id, currentEntry_) and idToColor(id, bits_).
 //|   (void)pickable;
   // TASK 2 END
-  if (culling_ && geometryShape && missesRay(*geometryShape))
+  if (culler_ && geometryShape && culler_->missesRay(*geometryShape, drawer_.getAccumRbt()))
     return true;  // numbered above like every other shape, just not drawn
   const ShaderState& ss = drawer_.getCurSS();
   glUniform3f(ss.h_uIdColor, static_cast<float>(idColor[0]), static_cast<float>(idColor[1]),
@@ -113,51 +115,7 @@ void Picker::addToMap(long id, int parentEntry) {
   idToEntry_.push_back(parentEntry);
 }
 
-void Picker::setCullRay(const PixelRay& ray) {
-  culling_ = true;
-  ray_ = ray;
-}
-
-// A point p of the shape drawn at the pixel has depth s in the sphere's depth range [d - r, d + r]
-// and lies within footprint(s) of the centre ray, so the sphere's centre is within r +
-// footprint(|d| + r) of the ray's line. Farther than that (with a factor 2 of slack for the
-// rasteriser's float and sub-pixel snapping), the shape cannot reach the pixel.
-bool Picker::missesRay(const MyShapeNode& shape) {
-  const Geometry* geometry = shape.getGeometry().get();
-  if (geometry->mesh().vertices.empty()) return true;  // nothing to draw
-  auto found = meshBounds_.find(geometry);
-  if (found == meshBounds_.end()) {
-    // Object-space sphere: centred on the vertices' bounding box, through the farthest vertex.
-    const auto& vertices = geometry->mesh().vertices;
-    Cvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (const auto& v : vertices)
-      for (int i = 0; i < 3; ++i) {
-        lo[i] = std::min(lo[i], static_cast<double>(v.p[i]));
-        hi[i] = std::max(hi[i], static_cast<double>(v.p[i]));
-      }
-    Sphere sphere;
-    sphere.center = (lo + hi) * 0.5;
-    for (const auto& v : vertices)
-      sphere.radius = std::max(sphere.radius, norm(Cvec3(v.p[0], v.p[1], v.p[2]) - sphere.center));
-    found = meshBounds_.emplace(geometry, sphere).first;
-  }
-  const Sphere& objectSphere = found->second;
-  // To eye space: the affine matrix A may scale, the accumulated RBT does not. |A v| <= |A|_F |v|
-  // (Frobenius norm of A's linear part) bounds how far A stretches any radius.
-  const Matrix4 affine = shape.getAffineMatrix();
-  double frobenius2 = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) frobenius2 += affine(i, j) * affine(i, j);
-  const double radius = objectSphere.radius * std::sqrt(frobenius2);
-  const Cvec3 center = Cvec3(drawer_.getAccumRbt() * (affine * Cvec4(objectSphere.center, 1.0)));
-
-  const Cvec3 w = center - ray_.origin;
-  const double along = dot(w, ray_.direction) / norm2(ray_.direction);
-  const double distance = norm(w - ray_.direction * along);
-  const double depth = std::fabs(center[2]) + radius;  // |s| <= |d| + r for every point of the sphere
-  const double footprint = ray_.footprintAtEye + depth * ray_.footprintPerDepth;
-  return distance > radius + 2.0 * footprint;
-}
+void Picker::setCuller(PickCuller* culler) { culler_ = culler; }
 
 bool Picker::postVisit(SgShapeNode& node) { return drawer_.postVisit(node); }
 
@@ -264,39 +222,6 @@ private:
   GLboolean depthMask_ = GL_TRUE;
 };
 
-// The eye-space point that framebuffer position (px, py) and NDC depth ndcZ unproject to.
-Cvec3 unproject(const Matrix4& invProjection, const GLint viewport[4], double px, double py, double ndcZ) {
-  const Cvec4 ndc(2.0 * (px - viewport[0]) / viewport[2] - 1.0, 2.0 * (py - viewport[1]) / viewport[3] - 1.0, ndcZ,
-                  1.0);
-  const Cvec4 eye = invProjection * ndc;
-  return Cvec3(eye) / eye[3];
-}
-
-// The rays through pixel (x, y)'s centre and corners, written as origin (z = 0) + depth * direction.
-PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
-  GLfloat m[16];
-  glGetUniformfv(pickSS.program, pickSS.h_uProjMatrix, m);  // exactly what the pass projects with
-  const Matrix4 invProjection = inv(Matrix4().readFromColumnMajorMatrix(m));
-  GLint viewport[4] = {0, 0, 1, 1};
-  glGetIntegerv(GL_VIEWPORT, viewport);
-  auto rayThrough = [&](double px, double py) {
-    const Cvec3 a = unproject(invProjection, viewport, px, py, -1.0);
-    const Cvec3 b = unproject(invProjection, viewport, px, py, 1.0);
-    PixelRay ray;
-    ray.direction = (b - a) / (a[2] - b[2]);  // z component -1: one unit of depth per unit of s
-    ray.origin = a + ray.direction * a[2];    // back (or forward) along the ray to z = 0
-    return ray;
-  };
-  PixelRay ray = rayThrough(x + 0.5, y + 0.5);
-  // A pixel's rays at one depth form a parallelogram; its farthest points from the centre are corners,
-  // and opposite corners are equally far, so two corners suffice.
-  for (const PixelRay& corner : {rayThrough(x, y), rayThrough(x + 1.0, y)}) {
-    ray.footprintAtEye = std::max(ray.footprintAtEye, norm(corner.origin - ray.origin));
-    ray.footprintPerDepth = std::max(ray.footprintPerDepth, norm(corner.direction - ray.direction));
-  }
-  return ray;
-}
-
 // The ID pass shared by picking and the ID view. pixel: the one framebuffer pixel the pass is for
 // (origin bottom-left), or null for the whole viewport (then options are ignored).
 void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, const int* pixel,
@@ -313,7 +238,11 @@ void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderSta
   glClearColor(0, 0, 0, 0);  // ID 0: nothing
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   Picker picker(invEyeRbt, pickSS, bits);
-  if (pixel && options.cullToRay && pickSS.h_uProjMatrix >= 0) picker.setCullRay(pixelRay(pickSS, pixel[0], pixel[1]));
+  std::optional<PickCuller> culler;
+  if (pixel && options.cullToRay && pickSS.h_uProjMatrix >= 0) {
+    culler.emplace(pixelRay(pickSS, pixel[0], pixel[1]));
+    picker.setCuller(&*culler);
+  }
   root.accept(picker);
   glFlush();  // no swap: the ID image is never shown by the pass itself
   readBack(picker);
@@ -334,77 +263,4 @@ PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, cons
 void drawIdFrame(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS,
                  const std::function<void(const Picker&)>& readBack) {
   runIdPass(root, invEyeRbt, pickSS, nullptr, PickOptions(), readBack);
-}
-
-namespace {
-
-struct Ray {
-  Cvec3 origin, direction;
-};
-
-// Möller–Trumbore; returns the distance along the ray, or a negative number for a miss or a
-// back-facing triangle (GL culls those, so they cannot be clicked).
-double intersectFrontFace(const Ray& ray, const Cvec3& a, const Cvec3& b, const Cvec3& c) {
-  const Cvec3 e1 = b - a, e2 = c - a;
-  if (dot(cross(e1, e2), ray.direction) >= 0) return -1;  // back-facing or edge-on
-  const Cvec3 p = cross(ray.direction, e2);
-  const double det = dot(e1, p);
-  const Cvec3 s = ray.origin - a;
-  const double u = dot(s, p) / det;
-  if (u < 0 || u > 1) return -1;
-  const Cvec3 q = cross(s, e1);
-  const double v = dot(ray.direction, q) / det;
-  if (v < 0 || u + v > 1) return -1;
-  return dot(e2, q) / det;
-}
-
-}  // namespace
-
-PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
-                       const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight) {
-  if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
-  // Eye space: the ray starts at the eye and passes through the pixel's centre on the near plane.
-  const Cvec4 ndc(2.0 * (x + 0.5) / framebufferWidth - 1.0, 2.0 * (y + 0.5) / framebufferHeight - 1.0, -1.0, 1.0);
-  // (Which of NDC z = -1 / +1 is the near plane depends on the projection; only the depth range matters.)
-  const Cvec4 nearPoint = inv(projection) * ndc;
-  const Cvec3 throughNear = Cvec3(nearPoint) / nearPoint[3];
-  const Ray ray{Cvec3(), throughNear / -throughNear[2]};  // direction scaled so that t = -z (depth)
-  // What the projection keeps: depths between the near and far planes.
-  const Cvec4 farPoint = inv(projection) * Cvec4(ndc[0], ndc[1], 1.0, 1.0);
-  const double depthA = -throughNear[2], depthB = -farPoint[2] / farPoint[3];
-  const double nearDepth = std::min(depthA, depthB), farDepth = std::max(depthA, depthB);
-
-  const RigTForm invEye = inv(eyeRbt);
-  double best = std::numeric_limits<double>::infinity();
-  const SgPath* bestPath = nullptr;
-  bool bestPickable = false;
-  long id = 0, bestId = 0;  // numbered as the Picker numbers them: pickable shapes in traversal order
-  const auto visits = listPaths(root);
-  for (const auto& visit : visits) {
-    if (!visit.shape) continue;
-    const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
-    if (!shape || shape->isPickable()) ++id;
-    if (!shape) continue;
-    const Matrix4 toEye = rigTFormToMatrix(invEye * accumRbt(visit.path)) * shape->getAffineMatrix();
-    const Mesh& mesh = shape->getGeometry()->mesh();
-    std::vector<Cvec3> eyePositions;
-    eyePositions.reserve(mesh.vertices.size());
-    for (const auto& v : mesh.vertices) eyePositions.push_back(Cvec3(toEye * Cvec4(v.p[0], v.p[1], v.p[2], 1.0)));
-    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-      const double t = intersectFrontFace(ray, eyePositions[mesh.indices[i]], eyePositions[mesh.indices[i + 1]],
-                                          eyePositions[mesh.indices[i + 2]]);
-      if (t >= nearDepth && t <= farDepth && t < best) {
-        best = t;
-        bestPath = &visit.path;
-        bestPickable = shape->isPickable();
-        bestId = bestPickable ? id : 0;
-      }
-    }
-  }
-  if (!bestPath || !bestPickable) return {};
-  PickResult result;
-  result.id = bestId;
-  result.node = std::dynamic_pointer_cast<SgRbtNode>(bestPath->back());
-  if (result.node) result.path = *bestPath;
-  return result;
 }

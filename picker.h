@@ -1,20 +1,16 @@
 // Part picking (assignment Task 2). Picker is the ID-pass visitor: it draws every pickable shape
 // through a Drawer with a unique ID colour, remembering for each ID the path to the shape's parent
 // transform node; getRbtNodeAtXY reads one pixel back and maps it to that node. pickWithIdPass
-// wraps the pass in the GL state it needs; pickWithRay is an independent CPU ray-cast picker with
-// the same answer (the tests' oracle, and `--pick ray` for users without pixel read-back).
+// wraps the pass in the GL state it needs. (The ray-cast picker is raypick.h, the culling pickcull.h.)
 #pragma once
 
 #include <functional>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "drawer.h"
 #include "geometry.h"
 #include "scenegraph.h"
-
-using MyShapeNode = SgGeometryShapeNode<Geometry>;
 
 // What a click hit: the activated node (the shape's parent transform node) and the path to it.
 // Empty (node == null) for the background, the ground, or a click outside the window.
@@ -32,14 +28,7 @@ struct ColorBits {
 };
 ColorBits queryColorBits();  // of the current draw framebuffer; needs a GL context
 
-// The pixel being picked, as a bundle of eye-space rays (PickOptions::cullToRay). The point at
-// depth s (= -z) on the ray through the pixel's centre is origin + s * direction; every point
-// that the pixel's rays reach at depth s lies within footprint(s) = footprintAtEye + s *
-// footprintPerDepth of it (its distance to the pixel's corners; footprintAtEye is 0 in perspective).
-struct PixelRay {
-  Cvec3 origin, direction;  // origin.z = 0, direction.z = -1
-  double footprintAtEye = 0, footprintPerDepth = 0;
-};
+class PickCuller;  // pickcull.h
 
 class Picker : public SgNodeVisitor {
 public:
@@ -56,10 +45,9 @@ public:
 
   ColorBits colorBits() const { return bits_; }  // how IDs are written as colours
 
-  // From now on, shapes whose bounding sphere stays farther than the footprint from the ray are
-  // not drawn: they cannot reach the pixel. They still get their IDs, so the numbering (and so the
-  // pick) is the same as without culling.
-  void setCullRay(const PixelRay& ray);
+  // From now on, shapes the culler finds cannot reach the pixel are not drawn. They still get their
+  // IDs, so the numbering (and so the pick) is the same as without culling. Null: draw them all.
+  void setCuller(PickCuller* culler);
 
   // ID <-> colour: the ID's bits are split into the low r bits (red), next g (green), next b (blue);
   // each channel value k is written as k / (2^bits - 1), which the framebuffer stores exactly.
@@ -76,16 +64,13 @@ public:
 
 private:
   void checkIdFits(long id) const;  // throws std::runtime_error if the framebuffer cannot hold id
-  bool missesRay(const MyShapeNode& shape);  // true only if no point of the shape can reach the pixel
-
-  struct Sphere {
-    Cvec3 center;
-    double radius = 0;
-  };
 
   // Every transform node visit, with the index of its parent's entry (-1 for the root's): the path
   // to a shape's parent is rebuilt from its entry only for the ID that was clicked, so the pass
   // copies no paths and no shared_ptrs. The graph must not change before getRbtNodeAtXY.
+  // These entries, not the base's path(), because keeping track of the node being visited is the
+  // student's Task 2 work (the handout's Picker::visit / postVisit), and the base's path is gone
+  // once the traversal ends.
   struct PathEntry {
     int parent;
     SgTransformNode* node;
@@ -96,9 +81,7 @@ private:
   int idCounter_ = 0;
   ColorBits bits_;
   Drawer drawer_;
-  bool culling_ = false;
-  PixelRay ray_;
-  std::unordered_map<const Geometry*, Sphere> meshBounds_;  // object space, one per geometry
+  PickCuller* culler_ = nullptr;
 };
 
 struct PickOptions {
@@ -121,9 +104,3 @@ PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, cons
 // restored. With pickSS in use and its projection sent; never swaps buffers.
 void drawIdFrame(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS,
                  const std::function<void(const Picker&)>& readBack);
-
-// The ray from the eye through the centre of framebuffer pixel (x, y), intersected with every
-// shape's front-facing triangles in world space; the nearest hit wins. Same answer type; the ID is
-// counted as the Picker numbers shapes (pickable shapes in traversal order, from 1).
-PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
-                       const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight);

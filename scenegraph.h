@@ -16,6 +16,7 @@
 
 class SgTransformNode;
 class SgShapeNode;
+class Geometry;  // geometry.h
 
 // A path of transform nodes from a root down to a node (front = root). In a DAG a node may be
 // reached by several paths; a path names one of them, so its accumulated frame is unambiguous.
@@ -118,6 +119,9 @@ private:
   Matrix4 affine_;
   bool pickable_;
 };
+
+// The app's shapes: a course Geometry (geometry.h: a mesh in a VBO/IBO) with a colour.
+using MyShapeNode = SgGeometryShapeNode<Geometry>;
 
 // Product of the RBTs along path[1..size-1-offset] (the root's own RBT is excluded): for the path
 // (w, o, s, l), accumRbt(path) = O·S·L = C(l) and accumRbt(path, 1) = O·S = C(s). A plain loop,

@@ -5,9 +5,9 @@
 
 #include <vector>
 
+#include "geometry.h"
 #include "glsupport.h"
-#include "picker.h"  // MyShapeNode
-#include "scenegraph.h"
+#include "scenegraph.h"  // MyShapeNode
 
 class FlatScene {
 public:

@@ -8,6 +8,7 @@
 
 #include "glsupport.h"
 #include "picker.h"
+#include "raypick.h"
 #include "scene.h"
 #include "support/test_support.h"
 
