@@ -6,7 +6,8 @@
 namespace {
 
 // Records the transforms in visiting order with the index of their parent, and each shape with the
-// index of the transform it hangs from.
+// index of the transform it hangs from. It keeps a stack of those indices beside the base's node
+// path: in a DAG one node has one index per visit, which the node path cannot tell apart.
 class Flattener : public SgNodeVisitor {
 public:
   struct Transform {
