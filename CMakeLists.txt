@@ -63,8 +63,8 @@ target_compile_options(asst4_files PUBLIC ${ASST4_WARNINGS})
 target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state. No GL context.
-add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp pickcull.cpp picker.cpp raypick.cpp scene.cpp
-            scenegraph.cpp views.cpp)
+add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp keys.cpp pickcull.cpp picker.cpp raypick.cpp
+            scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # What a session reads and writes: the command line, the state file and pose files.

@@ -9,6 +9,7 @@
 
 #include "arcball.h"
 #include "files/image.h"
+#include "keys.h"
 #include "raypick.h"
 
 namespace {
@@ -135,31 +136,7 @@ std::string App::underCursorText() const {
          (underCursor_.node ? underCursor_.node->getName() : std::string("no node"));
 }
 
-std::string App::helpText() {
-  return "Keys:\n"
-         "  Esc    quit\n"
-         "  h      this help\n"
-         "  s      screenshot of the current frame (screenshot-NNNN.png, never overwrites)\n"
-         "  f      toggle the fragment shader: diffuse-lit / solid colour\n"
-         "  v      cycle the eye: sky camera -> robot1 -> robot2 -> sky camera\n"
-         "  m      with the sky camera as eye and nothing picked: world-sky (orbit) / sky-sky (ego)\n"
-         "  p      picking: the next left click picks a part (background or ground: the eye)\n"
-         "  a      show / hide the arcball\n"
-         "  c      ID view: the picker's ID frame (raw, then brightened, then off); the title names the ID\n"
-         "         and the part under the mouse\n"
-         "  t      axis triads, x red, y green, z blue: C(l) of the part that moves (thick), its parent's C(s)\n"
-         "         (thin), A = (C(l))_T (C(e))_R (long, dashed), the eye's C(e) (lower-left corner)\n"
-         "  r      reset every robot to the starting scene (undoable)\n"
-         "  Ctrl-Z undo the last change to the pose (a drag, r, Ctrl-O); Ctrl-Y redo it\n"
-         "  Ctrl-S save the pose as pose-NNNN.json (never overwrites); Ctrl-O load the last saved\n"
-         "Mouse (moves the picked part, or the eye when nothing is picked):\n"
-         "  left drag                           rotate (arcball about the part's joint: twice the\n"
-         "                                      angle between the two points on the ball)\n"
-         "  right drag                          translate in the eye's x/y\n"
-         "  middle, left+right or space+left    translate along the eye's z\n"
-         "A robot's eye looks along its -z, away from the sky camera: the first view from a robot\n"
-         "shows sky and ground only (turn it with a left drag to see the other robot).\n";
-}
+std::string App::helpText() { return bindingsHelpText(); }
 
 // The course's conventions (docs/course.md): a picked part other than the eye moves about A; with nothing picked the sky
 // camera orbits the world origin in world-sky mode; everything else (a robot eye with nothing

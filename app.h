@@ -13,6 +13,7 @@
 
 #include "glsupport.h"
 #include "history.h"
+#include "keys.h"
 #include "picker.h"
 #include "scene.h"
 #include "views.h"
@@ -42,14 +43,6 @@ std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options);
 // What the window should do after a key: the App does no file I/O, so saving and loading a pose
 // file is the program's part (session/posefile.h).
 enum class KeyAction { None, Quit, SavePose, LoadPose };
-
-// Keys beyond the course's, left free by it and by its next assignment (keyframes). GLUT reports
-// Ctrl+letter as the ASCII control code: Ctrl-A = 1 ... Ctrl-Z = 26.
-constexpr unsigned char kKeyUndo = 26;      // Ctrl-Z
-constexpr unsigned char kKeyRedo = 25;      // Ctrl-Y
-constexpr unsigned char kKeySavePose = 19;  // Ctrl-S
-constexpr unsigned char kKeyLoadPose = 15;  // Ctrl-O
-constexpr unsigned char kKeyReset = 'r';
 
 // RBTs for some of the scene's nodes, as a pose file or the starting scene gives them.
 using RbtAssignment = std::vector<std::pair<std::shared_ptr<SgRbtNode>, RigTForm>>;

@@ -20,6 +20,8 @@ asst4_test(test_pick_cull test_pick_cull.cpp)
 asst4_test(test_views test_views.cpp)  # the teaching views: the ID view and the triads
 target_compile_definitions(test_views PRIVATE ASST4_DOCS="${PROJECT_SOURCE_DIR}/docs")
 asst4_test(test_manipulation test_manipulation.cpp)
+asst4_test(test_keys test_keys.cpp)  # the key table: the help, the keys App answers, README.md and docs/course.md
+target_compile_definitions(test_keys PRIVATE ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})

@@ -409,8 +409,9 @@ INSTANTIATE_TEST_SUITE_P(Shaders, ViewsOffTest, ::testing::Values(ShaderVariant:
 
 TEST(Views, HelpListsTheKeysAndNamesEveryTriad) {
   const std::string help = App::helpText();
-  EXPECT_NE(help.find("\n  c      ID view"), std::string::npos) << help;
-  EXPECT_NE(help.find("\n  t      axis triads, x red, y green, z blue"), std::string::npos) << help;
+  EXPECT_NE(help.find("\n  c "), std::string::npos) << help;
+  EXPECT_NE(help.find(" ID view: the picker's ID frame"), std::string::npos) << help;
+  EXPECT_NE(help.find(" axis triads, x red, y green, z blue"), std::string::npos) << help;
   for (const char* frame : {"C(l)", "C(s)", "A = (C(l))_T (C(e))_R", "C(e)"})
     EXPECT_NE(help.find(frame), std::string::npos) << frame;
 }
