@@ -71,6 +71,7 @@ target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statefile.cpp
   session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSION}")  # kVersion, for --version
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
 # The image part needs files/ only, so that the grader can use it without any task file.

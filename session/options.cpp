@@ -12,7 +12,7 @@
 #include "files/image.h"
 #include "session/posefile.h"
 
-const char* const kVersion = "1.0.0";
+const char* const kVersion = ASST4_VERSION;  // CMakeLists.txt's project(... VERSION)
 
 namespace {
 // A whole decimal integer, optionally negative (so "-5" is out of range rather than malformed); no

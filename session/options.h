@@ -38,4 +38,4 @@ int createApp(const CommonOptions& options, std::ostream& out, const std::string
 // Makes option's value a file name ending in .png (any case), checked at parse time.
 void requirePngName(CLI::Option* option);
 
-extern const char* const kVersion;
+extern const char* const kVersion;  // the project's version, as CMakeLists.txt sets it

@@ -33,6 +33,7 @@ asst4_test(test_history test_history.cpp)
 asst4_test(test_script test_script.cpp)
 asst4_test(test_headless test_headless.cpp)
 target_compile_definitions(test_headless PRIVATE ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
+                                                 ASST4_PROJECT_VERSION="${PROJECT_VERSION}"
                                                  ASST4_TEST_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 add_dependencies(test_headless asst4-headless)
 asst4_test(test_signals test_signals.cpp)

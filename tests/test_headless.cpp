@@ -583,7 +583,7 @@ TEST(Headless, HelpAndVersion) {
     EXPECT_TRUE(contains(help.out, option)) << option;
   const RunResult version = runHeadless({"--version"}, dir.path());
   EXPECT_EQ(version.status, 0);
-  EXPECT_EQ(version.out, "1.0.0\n");
+  EXPECT_EQ(version.out, std::string(ASST4_PROJECT_VERSION) + "\n") << "the version CMakeLists.txt's project() gives";
 }
 
 // ---------------------------------------------------------------- runtime errors: exit 1, whole files only
