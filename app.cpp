@@ -49,8 +49,7 @@ App::App(const AppOptions& options, std::ostream& out)
       framebufferWidth_(options.width),
       framebufferHeight_(options.height) {
   if (options.width < 1 || options.height < 1)
-    throw std::invalid_argument("window size must be at least 1x1, got " + std::to_string(options.width) + "x" +
-                                std::to_string(options.height));
+    throw std::invalid_argument("window size must be at least 1x1, got " + sizeText(options.width, options.height));
   eyes_.push_back(scene_.sky);
   for (const auto& robot : scene_.robots) eyes_.push_back(robot);
   eyePath_ = findPath(scene_.world, eyeNode());
@@ -305,8 +304,7 @@ void App::drawTriads() {
 std::string App::saveScreenshot(const std::string& path) {
   if (!shaders_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
   if (framebufferWidth_ < 1 || framebufferHeight_ < 1)
-    throw std::runtime_error("screenshot: the window is " + std::to_string(windowWidth_) + "x" +
-                             std::to_string(windowHeight_) + ", nothing to save");
+    throw std::runtime_error("screenshot: the window is " + sizeText(windowWidth_, windowHeight_) + ", nothing to save");
   display();
   const Image image = readFramebuffer(framebufferWidth_, framebufferHeight_);
   if (path.empty()) return writePngNoOverwrite(screenshotPattern(options_.screenshotDir), image);

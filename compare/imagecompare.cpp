@@ -8,8 +8,6 @@
 
 namespace {
 
-std::string sizeText(const Image& img) { return std::to_string(img.width) + "x" + std::to_string(img.height); }
-
 std::string percent(double fraction) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g%%", fraction * 100);
@@ -27,7 +25,8 @@ int channelDifference(const Image& a, const Image& b, size_t i) {
 
 ImageComparison compareImages(const Image& expected, const Image& seen, const ImageTolerance& tolerance) {
   if (expected.width != seen.width || expected.height != seen.height)
-    throw ImagesNotComparable("different sizes: expected " + sizeText(expected) + ", seen " + sizeText(seen));
+    throw ImagesNotComparable("different sizes: expected " + sizeText(expected.width, expected.height) + ", seen " +
+                              sizeText(seen.width, seen.height));
   ImageComparison c;
   c.tolerance = tolerance;
   c.width = expected.width;

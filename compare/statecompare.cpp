@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "files/image.h"
+
 namespace {
 
 
@@ -15,7 +17,7 @@ std::string number(double v) {
   return text;
 }
 
-std::string windowText(const StateHeader& h) { return std::to_string(h.width) + "x" + std::to_string(h.height); }
+std::string windowText(const StateHeader& h) { return sizeText(h.width, h.height); }
 std::string pickedText(const StateHeader& h) { return h.picked.empty() ? "none" : h.picked; }
 
 StateHeader headerOf(const SceneState& s) { return {s.width, s.height, s.eye, s.picked}; }

@@ -119,13 +119,12 @@ private:
 
 void checkImage(const Image& img, const std::string& failure) {
   if (img.width < 1 || img.height < 1) {
-    throw std::runtime_error(failure + ": the image is empty (" + std::to_string(img.width) + "x" +
-                             std::to_string(img.height) + ")");
+    throw std::runtime_error(failure + ": the image is empty (" + sizeText(img.width, img.height) + ")");
   }
   const std::size_t expected = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3;
   if (img.rgb.size() != expected) {
     throw std::runtime_error(failure + ": the image holds " + std::to_string(img.rgb.size()) + " bytes but " +
-                             std::to_string(img.width) + "x" + std::to_string(img.height) + " RGB needs " +
+                             sizeText(img.width, img.height) + " RGB needs " +
                              std::to_string(expected));
   }
   if (img.width > std::numeric_limits<png_int_32>::max() / 3) throw std::runtime_error(failure + ": the image is too wide");
@@ -170,8 +169,7 @@ Image decodePng(const std::string& bytes, const std::string& failure) {
   if (png.width > static_cast<png_uint_32>(std::numeric_limits<png_int_32>::max() / 4) ||
       png.height > static_cast<png_uint_32>(std::numeric_limits<int>::max())) {
     png_image_free(&png);
-    throw std::runtime_error(failure + ": image too large (" + std::to_string(png.width) + "x" +
-                             std::to_string(png.height) + ")");
+    throw std::runtime_error(failure + ": image too large (" + sizeText(png.width, png.height) + ")");
   }
   std::vector<unsigned char> rgba(PNG_IMAGE_SIZE(png));
   if (!png_image_finish_read(&png, nullptr, rgba.data(), 0, nullptr))
@@ -291,6 +289,8 @@ Image readFramebuffer(int width, int height) {
   }
   return img;
 }
+
+std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync) {
   writeBytesAtomic(path, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(),

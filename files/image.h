@@ -13,6 +13,9 @@ struct Image {
   std::vector<unsigned char> rgb;
 };
 
+// "WxH": how --size takes a window size and how every message writes a window's or an image's size.
+std::string sizeText(int width, int height);
+
 // All functions below report failure by throwing std::runtime_error whose message
 // names the file (or GL call) and the reason.
 

@@ -7,6 +7,7 @@
 #include "app.h"
 #include "compare/imagecompare.h"
 #include "compare/statecompare.h"
+#include "files/image.h"
 #include "session/statejson.h"
 
 namespace {
@@ -16,8 +17,6 @@ std::string number(double v) {
   std::snprintf(text, sizeof text, "%.3g", v);
   return text;
 }
-
-std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 StateTolerance stateTolerance(const ScriptEvent& e) {
   StateTolerance t;

@@ -3,6 +3,7 @@
 // (e.g. -Wl,--no-as-needed -lOSMesa -lGLEW -lGL) so GL calls reach OSMesa.
 #include "headless/offscreen.h"
 
+#include "files/image.h"
 #include "glsupport.h"
 
 #include <GL/glew.h>
@@ -233,7 +234,7 @@ void OffscreenContext::resize(int width, int height) {
 void OffscreenContext::bind(int width, int height, const char* step) {
   const std::size_t bytesPerPixel = format_ == ColorFormat::RGB565 ? 2 : 4;
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  const std::string size = sizeText(width, height);
   if (pixels > std::numeric_limits<std::size_t>::max() / bytesPerPixel) {
     throw std::runtime_error(prefix(profile_, format_) + step + ": a " + size +
                              " buffer is too large.");

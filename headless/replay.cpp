@@ -86,7 +86,7 @@ void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
     const char* what = e.type == ScriptEventType::Click ? "click" : e.type == ScriptEventType::Drag ? "drag" : "press";
     fail(e,
          std::string(what) + " at (" + std::to_string(x) + ", " + std::to_string(y) + ") starts outside the " +
-             std::to_string(app_.windowWidth()) + "x" + std::to_string(app_.windowHeight()) + " window",
+             sizeText(app_.windowWidth(), app_.windowHeight()) + " window",
          true);
   }
   const bool picking = b == ScriptButton::Left && app_.pickingMode();

@@ -81,8 +81,7 @@ void checkWritableOutputs(const RunOptions& options) {
 // Throws if there is nothing to draw.
 void runFrames(App& app, const OffscreenContext& context, int frames, std::ostream& err) {
   if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
-    throw std::runtime_error("--frames: the window is " + std::to_string(app.windowWidth()) + "x" +
-                             std::to_string(app.windowHeight()) + " (minimised), nothing to draw");
+    throw std::runtime_error("--frames: the window is " + sizeText(app.windowWidth(), app.windowHeight()) + " (minimised), nothing to draw");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   int drawn = 0;
@@ -95,7 +94,7 @@ void runFrames(App& app, const OffscreenContext& context, int frames, std::ostre
   if (drawn == 0) return;
   std::ostringstream report;
   report << "frames: " << drawn << ", mean " << std::fixed << std::setprecision(3) << elapsed.count() / drawn
-         << " ms/frame (" << app.framebufferWidth() << "x" << app.framebufferHeight() << ", " << context.renderer()
+         << " ms/frame (" << sizeText(app.framebufferWidth(), app.framebufferHeight()) << ", " << context.renderer()
          << ")\n";
   err << report.str();
 }
