@@ -363,7 +363,7 @@ TEST(CompareProgram, ImagesOfDifferentSizesAreBadInput) {
   EXPECT_TRUE(contains(r.err, "different sizes: expected 8x8, seen 8x9")) << r.err;
 }
 
-// The grader case: one drag in 1 step and in 100 gives the same frame, states that differ in
+// A grader's case: one drag in 1 step and in 100 gives the same frame, states that differ in
 // their last bits, and compare calls them the same.
 TEST(CompareProgram, ADragInOneStepOrAHundredIsTheSame) {
   CompareFiles f;

@@ -304,7 +304,7 @@ TEST(Strict, APickOfNothingFailsUnlessAnExpectPickedFollows) {
   EXPECT_EQ(failures(named.err), (std::vector<std::string>{"s.txt:3: failed: expected picked robot1, saw picked none"}));
 }
 
-// The case: at 1x1 the click lands on the sky, and the drags after it silently move the eye.
+// At 1x1 the click lands on the sky, and the drags after it silently move the eye.
 TEST(Strict, AOnePixelWindowsMissedPickIsCaught) {
   Session s;
   const Pixel only = skyPixel(1, 1);

@@ -1058,7 +1058,7 @@ TEST(OneGesture, EveryTranslationIsTheSameForAnyNumberOfMotionEvents) {
   }
 }
 
-// The issue's own example: p, a click on robot1's right upper arm, a middle drag 60 pixels up.
+// A z translation as a user makes it: p, a click on robot1's right upper arm, a middle drag 60 pixels up.
 TEST(OneGesture, TheShoulderMovesTheSameInOneTwoAndEightEvents) {
   std::vector<double> z;
   for (const int steps : {1, 2, 8}) {
