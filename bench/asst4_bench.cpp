@@ -1,19 +1,19 @@
 // asst4-bench: what a traversal, a frame and a pick cost on OSMesa (llvmpipe), and how they grow
 // with the crowd and the window; Google Benchmark times them, then the summary tables of
-// bench/README.md are printed. Options: --crowd=2,10,100,1000 (2 = the default scene),
+// bench/README.md are printed. Options (CLI11): --crowd=2,10,100,1000 (2 = the default scene),
 // --sizes=256,512,1024 (window sizes for the pick sweep, on the largest crowd), plus Google
-// Benchmark's own (--benchmark_filter, --benchmark_min_time, ...).
+// Benchmark's own (--benchmark_filter, --benchmark_min_time, ...), passed on to it.
 #include <benchmark/benchmark.h>
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,17 +21,10 @@
 #include "bench_fixture.h"
 #include "files/image.h"
 #include "memory.h"
+#include "session/options.h"
 #include "summary.h"
 
 namespace {
-
-std::vector<int> parseList(const char* text) {
-  std::vector<int> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) values.push_back(std::stoi(item));
-  return values;
-}
 
 std::string cpuModel() {
   std::ifstream in("/proc/cpuinfo");
@@ -169,47 +162,42 @@ void registerFramesAndPicks(BenchWorld& world, int robots) {
 
 struct BenchArguments {
   std::vector<int> crowds{2, 10, 100, 1000}, sizes{256, 512, 1024};
-  std::vector<char*> benchmarkArgs;  // argv[0] and Google Benchmark's flags
+  std::vector<std::string> benchmarkFlags;  // Google Benchmark's, passed on to it
 };
 
-// Takes our --crowd= and --sizes= out of the command line and adds defaults for the Google
-// Benchmark flags it does not set. Returns 0, or 2 after saying what is wrong.
+// Our --crowd and --sizes through CLI11; every other argument (Google Benchmark's --benchmark_*
+// flags) is passed on, with defaults added for the flags it does not set. Returns -1 to go on, or
+// the exit status: 0 after --help, 2 after saying what is wrong.
 int parseArguments(int argc, char** argv, BenchArguments& a) {
-  a.benchmarkArgs = {argv[0]};
-  // Defaults that keep `make bench` short (about a minute) and steady on a shared machine; the
-  // same flags on the command line take precedence.
-  static char minTime[] = "--benchmark_min_time=0.1", repetitions[] = "--benchmark_repetitions=3",
-              aggregatesOnly[] = "--benchmark_display_aggregates_only=true",
-              interleave[] = "--benchmark_enable_random_interleaving=true";  // spreads load drift over all
-  bool hasMinTime = false, hasRepetitions = false, hasAggregates = false, hasInterleave = false;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      if (std::strncmp(argv[i], "--crowd=", 8) == 0) a.crowds = parseList(argv[i] + 8);
-      else if (std::strncmp(argv[i], "--sizes=", 8) == 0) a.sizes = parseList(argv[i] + 8);
-      else a.benchmarkArgs.push_back(argv[i]);
-      hasMinTime = hasMinTime || std::strncmp(argv[i], "--benchmark_min_time", 20) == 0;
-      hasRepetitions = hasRepetitions || std::strncmp(argv[i], "--benchmark_repetitions", 23) == 0;
-      hasAggregates = hasAggregates || std::strstr(argv[i], "aggregates_only") != nullptr;
-      hasInterleave = hasInterleave || std::strstr(argv[i], "random_interleaving") != nullptr;
-    }
-  } catch (const std::exception&) {
-    std::cerr << "asst4-bench: --crowd and --sizes take comma-separated numbers, e.g. --crowd=2,10,100\n";
-    return 2;
-  }
-  for (int r : a.crowds)
-    if (r < 1) return std::cerr << "asst4-bench: crowd sizes must be >= 1\n", 2;
-  for (int s : a.sizes)
-    if (s < 1) return std::cerr << "asst4-bench: window sizes must be >= 1\n", 2;
-  if (a.crowds.empty() || a.sizes.empty()) return std::cerr << "asst4-bench: --crowd or --sizes is empty\n", 2;
+  CLI::App cli{"asst4-bench: what a traversal, a frame and a pick cost on OSMesa, and how they grow (bench/README.md). "
+               "Any Google Benchmark flag (--benchmark_filter=..., --benchmark_min_time=...) is passed on."};
+  cli.allow_extras();
+  cli.add_option("--crowd", a.crowds, "robot counts, comma-separated (2 = the default scene)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 5000))  // as asst4-headless --crowd
+      ->capture_default_str();
+  cli.add_option("--sizes", a.sizes, "window sizes of the pick sweep, on the largest crowd")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 16384))  // as --size
+      ->capture_default_str();
+  if (const int status = parseCommandLine(cli, argc, argv, "asst4-bench"); status >= 0) return status;
   for (auto* list : {&a.crowds, &a.sizes}) {
     std::sort(list->begin(), list->end());
     list->erase(std::unique(list->begin(), list->end()), list->end());
   }
-  if (!hasMinTime) a.benchmarkArgs.push_back(minTime);
-  if (!hasRepetitions) a.benchmarkArgs.push_back(repetitions);
-  if (!hasAggregates) a.benchmarkArgs.push_back(aggregatesOnly);
-  if (!hasInterleave) a.benchmarkArgs.push_back(interleave);
-  return 0;
+  a.benchmarkFlags = cli.remaining();
+  // Defaults that keep `make bench` short (about a minute) and steady on a shared machine; the
+  // same flags on the command line take precedence.
+  const auto given = [&a](const char* flag) {
+    return std::any_of(a.benchmarkFlags.begin(), a.benchmarkFlags.end(),
+                       [flag](const std::string& arg) { return arg.find(flag) != std::string::npos; });
+  };
+  if (!given("--benchmark_min_time")) a.benchmarkFlags.push_back("--benchmark_min_time=0.1");
+  if (!given("--benchmark_repetitions")) a.benchmarkFlags.push_back("--benchmark_repetitions=3");
+  if (!given("aggregates_only")) a.benchmarkFlags.push_back("--benchmark_display_aggregates_only=true");
+  if (!given("random_interleaving"))  // spreads load drift over all
+    a.benchmarkFlags.push_back("--benchmark_enable_random_interleaving=true");
+  return -1;
 }
 
 // Memory first, before GL exists, so that the RSS deltas are the scene graph's alone; then the
@@ -258,10 +246,12 @@ int runAll(std::vector<int> crowds, std::vector<int> sizes) {
 
 int main(int argc, char** argv) {
   BenchArguments arguments;
-  if (const int status = parseArguments(argc, argv, arguments); status != 0) return status;
-  int benchArgc = static_cast<int>(arguments.benchmarkArgs.size());
-  benchmark::Initialize(&benchArgc, arguments.benchmarkArgs.data());
-  if (benchmark::ReportUnrecognizedArguments(benchArgc, arguments.benchmarkArgs.data())) return 2;
+  if (const int status = parseArguments(argc, argv, arguments); status >= 0) return status;
+  std::vector<char*> benchmarkArgs{argv[0]};  // argv[0] and Google Benchmark's flags
+  for (std::string& flag : arguments.benchmarkFlags) benchmarkArgs.push_back(flag.data());
+  int benchArgc = static_cast<int>(benchmarkArgs.size());
+  benchmark::Initialize(&benchArgc, benchmarkArgs.data());
+  if (benchmark::ReportUnrecognizedArguments(benchArgc, benchmarkArgs.data())) return 2;
   int status = 0;
   try {
     status = runAll(arguments.crowds, arguments.sizes);
