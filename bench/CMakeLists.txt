@@ -9,3 +9,4 @@ target_link_libraries(asst4-bench PRIVATE benchmark::benchmark)
 # asst4-startup: a headless run's start-up cost by phase (process, context, shaders, first frame).
 add_executable(asst4-startup startup.cpp)
 asst4_link_headless(asst4-startup)
+target_include_directories(asst4-startup PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/test_process.h

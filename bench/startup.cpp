@@ -3,9 +3,6 @@
 // timed in a fresh child process (this program re-run with --once), since a second context or
 // compile in one process is cheaper than a cold one. Prints one table row per phase (medians).
 #include <GL/glew.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,8 +19,7 @@
 #include "app.h"
 #include "files/image.h"
 #include "headless/offscreen.h"
-
-extern char** environ;
+#include "support/test_process.h"  // spawnProcess, shared with the tests
 
 namespace {
 
@@ -73,24 +69,21 @@ Phases measureOnce() {
   return p;
 }
 
-// Runs argv as a child and waits; returns its wall time in ms, or -1 if it failed.
-double timeChild(std::vector<std::string> args, const std::string& stdoutPath = "/dev/null") {
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+// Runs args (args[0] the program) as a child and waits; returns its wall time in ms, or -1 if it
+// failed. stdout goes to stdoutPath, stderr nowhere.
+double timeChild(const std::vector<std::string>& args, const std::string& stdoutPath = "/dev/null") {
+  SpawnOptions options;
+  options.stdoutPath = stdoutPath;
+  options.stderrPath = "/dev/null";
+  options.withoutDisplay = false;  // the environment as it is
   const auto start = Clock::now();
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) return -1;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const double ms = msSince(start);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
+  try {
+    const int status = waitForExit(spawnProcess(args[0], {args.begin() + 1, args.end()}, options));
+    const double ms = msSince(start);
+    return status == 0 ? ms : -1;
+  } catch (const std::runtime_error&) {
+    return -1;
+  }
 }
 
 double median(std::vector<double> v) {

@@ -1,9 +1,11 @@
-// Runs one of the programs as a child process for the tests that check exit codes, stdout,
-// stderr and the files it leaves: stdin from a string, DISPLAY removed (so the window program
-// never reaches a real display), extra NAME=value environment variables. posix_spawn with file
-// actions for the redirections and the working directory (addchdir_np: glibc 2.29 or later).
-// ChildProcess runs one in the background with its stdin a pipe left open, for the tests that
-// signal a running program.
+// The one way the tests and the benchmarks start a child process: spawnProcess (posix_spawn with
+// file actions for the redirections and the working directory; addchdir_np: glibc 2.29 or later).
+// runProcess runs a program for the tests that check exit codes, stdout, stderr and the files it
+// leaves: stdin from a string, DISPLAY removed (so the window program never reaches a real
+// display), extra NAME=value environment variables. ChildProcess runs one in the background with
+// its stdin a pipe left open, for the tests that signal a running program. bench/startup.cpp
+// times children with spawnProcess too. (The grader's sandbox starts its children itself: it
+// needs clone(2) with new namespaces, which posix_spawn cannot give.)
 #pragma once
 
 #include <fcntl.h>
@@ -62,35 +64,63 @@ private:
   posix_spawn_file_actions_t actions_;
 };
 
-inline ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
-                                const std::string& cwd, const std::string& stdinText = "",
-                                const std::vector<std::string>& extraEnv = {}) {
-  TempDir io;
-  const std::string inPath = io.file("stdin"), outPath = io.file("stdout"), errPath = io.file("stderr");
-  writeWholeFile(inPath, stdinText);
+// Where a child's standard streams go and what it inherits.
+struct SpawnOptions {
+  std::string cwd;                                // "" = this process's
+  std::string stdinPath, stdoutPath, stderrPath;  // "" = inherited (stdoutPath and stderrPath are truncated)
+  int stdinFd = -1;                               // instead of stdinPath: this descriptor becomes stdin
+  bool withoutDisplay = true;                     // DISPLAY removed from the environment
+  std::vector<std::string> extraEnv;              // NAME=value added to the environment
+};
+
+// Starts program (argv[0] = program, then args) and returns its pid; throws if it cannot start.
+inline pid_t spawnProcess(const std::string& program, const std::vector<std::string>& args,
+                          const SpawnOptions& options) {
   std::vector<std::string> argStrings{program};
   argStrings.insert(argStrings.end(), args.begin(), args.end());
   std::vector<std::string> envStrings;
   for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "DISPLAY=", 8) != 0) envStrings.emplace_back(*e);
-  envStrings.insert(envStrings.end(), extraEnv.begin(), extraEnv.end());
+    if (!options.withoutDisplay || std::strncmp(*e, "DISPLAY=", 8) != 0) envStrings.emplace_back(*e);
+  envStrings.insert(envStrings.end(), options.extraEnv.begin(), options.extraEnv.end());
 
-  SpawnFileActions actions;  // the paths are absolute, so their order against chdir does not matter
-  actions.openAs(0, inPath, O_RDONLY);
-  actions.openAs(1, outPath, O_WRONLY | O_CREAT | O_TRUNC);
-  actions.openAs(2, errPath, O_WRONLY | O_CREAT | O_TRUNC);
-  actions.changeDirectory(cwd);
+  SpawnFileActions actions;  // relative paths are opened after the chdir, in the child's folder
+  if (!options.cwd.empty()) actions.changeDirectory(options.cwd);
+  if (options.stdinFd >= 0) actions.duplicateAs(options.stdinFd, 0);  // dup2 clears close-on-exec on the copy only
+  else if (!options.stdinPath.empty()) actions.openAs(0, options.stdinPath, O_RDONLY);
+  if (!options.stdoutPath.empty()) actions.openAs(1, options.stdoutPath, O_WRONLY | O_CREAT | O_TRUNC);
+  if (!options.stderrPath.empty()) actions.openAs(2, options.stderrPath, O_WRONLY | O_CREAT | O_TRUNC);
   pid_t pid = 0;
   const int error = posix_spawn(&pid, program.c_str(), actions.get(), nullptr, cStrings(argStrings).data(),
                                 cStrings(envStrings).data());
-  if (error != 0) throw std::runtime_error("cannot run " + program + " in " + cwd + ": " + std::strerror(error));
+  if (error != 0)
+    throw std::runtime_error("cannot run " + program + (options.cwd.empty() ? "" : " in " + options.cwd) + ": " +
+                             std::strerror(error));
+  return pid;
+}
+
+// Waits for the child to end; its exit status, or -1 if a signal ended it.
+inline int waitForExit(pid_t pid) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
+                                const std::string& cwd, const std::string& stdinText = "",
+                                const std::vector<std::string>& extraEnv = {}) {
+  TempDir io;
+  SpawnOptions options;
+  options.cwd = cwd;
+  options.stdinPath = io.file("stdin");  // absolute paths, so the chdir does not move them
+  options.stdoutPath = io.file("stdout");
+  options.stderrPath = io.file("stderr");
+  options.extraEnv = extraEnv;
+  writeWholeFile(options.stdinPath, stdinText);
   ProcessResult result;
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readWholeFile(outPath);
-  result.err = readWholeFile(errPath);
+  result.status = waitForExit(spawnProcess(program, args, options));
+  result.out = readWholeFile(options.stdoutPath);
+  result.err = readWholeFile(options.stderrPath);
   return result;
 }
 
@@ -101,23 +131,22 @@ public:
   ChildProcess(const std::string& program, const std::vector<std::string>& args, const std::string& cwd) {
     outPath_ = io_.file("stdout");
     errPath_ = io_.file("stderr");
-    std::vector<std::string> argStrings{program};
-    argStrings.insert(argStrings.end(), args.begin(), args.end());
-    std::vector<std::string> envStrings;
-    for (char** e = environ; *e; ++e)
-      if (std::strncmp(*e, "DISPLAY=", 8) != 0) envStrings.emplace_back(*e);
     int pipeFds[2];
     if (pipe2(pipeFds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
-    SpawnFileActions actions;
-    actions.duplicateAs(pipeFds[0], 0);  // dup2 clears close-on-exec on the copy only
-    actions.openAs(1, outPath_, O_WRONLY | O_CREAT | O_TRUNC);
-    actions.openAs(2, errPath_, O_WRONLY | O_CREAT | O_TRUNC);
-    actions.changeDirectory(cwd);
-    const int error = posix_spawn(&pid_, program.c_str(), actions.get(), nullptr, cStrings(argStrings).data(),
-                                  cStrings(envStrings).data());
-    close(pipeFds[0]);
     stdin_ = pipeFds[1];
-    if (error != 0) throw std::runtime_error("cannot run " + program + ": " + std::strerror(error));
+    SpawnOptions options;
+    options.cwd = cwd;
+    options.stdinFd = pipeFds[0];
+    options.stdoutPath = outPath_;
+    options.stderrPath = errPath_;
+    try {
+      pid_ = spawnProcess(program, args, options);
+    } catch (...) {
+      close(pipeFds[0]);
+      closeStdin();
+      throw;
+    }
+    close(pipeFds[0]);
   }
   ~ChildProcess() {
     closeStdin();
@@ -171,12 +200,9 @@ public:
 
   // Waits for the program to end; status is -1 if a signal killed it.
   ProcessResult wait() {
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    reaped_ = true;
     ProcessResult result;
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.status = waitForExit(pid_);
+    reaped_ = true;
     result.out = readWholeFile(outPath_);
     result.err = readWholeFile(errPath_);
     return result;
