@@ -56,18 +56,28 @@ if(ASST4_FUZZ)  # everything instrumented for libFuzzer; tests/fuzz/CMakeLists.t
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Files on disk: PNG images, whole-file reads, atomic replacement. Used by the app (screenshots).
-add_library(asst4_files STATIC files/image.cpp)
-target_include_directories(asst4_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(asst4_files PUBLIC ${ASST4_WARNINGS})
-target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
+# What differs between POSIX and Windows (files, the executable's path, stop signals): one header,
+# one implementation per system.
+if(WIN32)
+  add_library(asst4_platform STATIC platform/windows.cpp)
+else()
+  add_library(asst4_platform STATIC platform/posix.cpp)
+endif()
+target_include_directories(asst4_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(asst4_platform PUBLIC ${ASST4_WARNINGS})
 
-# The course's code: scene graph, drawing, picking, manipulation, the app's state. No GL context.
+# Files on disk: PNG images, whole-file reads, atomic replacement. No OpenGL. Used by the app
+# (screenshots), asst4-compare and the grader.
+add_library(asst4_files STATIC files/image.cpp)
+target_link_libraries(asst4_files PUBLIC asst4_platform PNG::PNG)
+
+# The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
+# (glsupport: shaders, frame read-back). Makes no GL context.
 add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statefile.cpp
+add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp session/statefile.cpp
   session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
 
@@ -78,9 +88,7 @@ target_link_libraries(asst4_imagecompare PUBLIC asst4_files)
 add_library(asst4_compare STATIC compare/statecompare.cpp)
 target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_session)
 add_executable(asst4-compare compare/main.cpp)
-# OpenGL::GL only resolves files/image.cpp's framebuffer readback, which asst4-compare never calls:
-# it makes no context and needs no display.
-target_link_libraries(asst4-compare PRIVATE asst4_compare OpenGL::GL)
+target_link_libraries(asst4-compare PRIVATE asst4_compare)
 install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
 # The shaders are found next to the executables (build/shaders).

@@ -13,7 +13,7 @@
 #include "files/image.h"
 #include "session/options.h"
 #include "session/posefile.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 #include "session/statejson.h"
 
 namespace {
@@ -125,15 +125,15 @@ void keyboardUp(unsigned char key, int, int) {
   if (g_app) g_app->keyboardUp(key);
 }
 
-// The signal handler only records the signal (session/signals.h); this timer, in the main loop,
+// The signal handler only records the signal (platform/platform.h); this timer, in the main loop,
 // ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
 void pollStopSignal(int) {
-  const int signalNumber = stopSignal();
+  const int signalNumber = platform::stopSignal();
   if (signalNumber == 0 || !g_app) {
     if (g_app) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
     return;
   }
-  std::cerr << "asst4: stopped by " << stopSignalName(signalNumber) << '\n';
+  std::cerr << "asst4: stopped by " << platform::stopSignalName(signalNumber) << '\n';
   shutDown();
   if (g_exitStatus == 0) g_exitStatus = 128 + signalNumber;
   glutLeaveMainLoop();
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
   if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
   if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
   if (!haveDisplay()) return 1;
-  catchStopSignals(/*restartCalls=*/true);
+  platform::catchStopSignals(/*restartCalls=*/true);
   keepFreedMemoryForMesa();
   createWindow(argv);
   if (const int status = initGl(); status != 0) return status;

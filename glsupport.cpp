@@ -1,14 +1,13 @@
 // Shader loading and uniform helpers (see glsupport.h).
 #include "glsupport.h"
 
-#include "files/image.h"
-
-#include <malloc.h>
-#include <unistd.h>
-
 #include <cstdio>
-#include <sys/stat.h>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <vector>
+
+#include "platform/platform.h"
 
 const char* shaderSuffix(ShaderVariant v) { return v == ShaderVariant::Gl2 ? "gl2" : "gl3"; }
 
@@ -47,11 +46,6 @@ GLuint compileShader(GLenum type, const std::string& path) {
     throw ShaderError("shader '" + path + "' failed to compile:\n" + log);
   }
   return shader;
-}
-
-bool isDirectory(const std::string& path) {
-  struct stat st {};
-  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 }  // namespace
@@ -95,13 +89,13 @@ ShaderState::~ShaderState() {
 }
 
 std::string defaultShaderDir() {
-  std::vector<char> buffer(4096);
-  const ssize_t n = readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
-  if (n > 0) {
-    std::string exe(buffer.data(), static_cast<size_t>(n));
-    const std::string dir = exe.substr(0, exe.find_last_of('/'));
-    for (const std::string& candidate : {dir + "/shaders", dir + "/../shaders", dir + "/../share/asst4/shaders"})
-      if (isDirectory(candidate)) return candidate;
+  const std::string exe = platform::executablePath();
+  if (!exe.empty()) {
+    const std::string dir = exe.substr(0, exe.find_last_of(platform::kPathSeparators));
+    for (const std::string& candidate : {dir + "/shaders", dir + "/../shaders", dir + "/../share/asst4/shaders"}) {
+      std::error_code ignored;
+      if (std::filesystem::is_directory(std::filesystem::u8path(candidate), ignored)) return candidate;
+    }
   }
   return "shaders";
 }
@@ -175,7 +169,43 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
   return vao;
 }
 
-void keepFreedMemoryForMesa() { mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024); }
+void keepFreedMemoryForMesa() { platform::keepFreedMemory(64 * 1024 * 1024); }
+
+Image readFramebuffer(int width, int height) {
+  if (width < 1 || height < 1) {
+    throw std::runtime_error("readFramebuffer: cannot read a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " area; width and height must be >= 1");
+  }
+  Image img;
+  img.width = width;
+  img.height = height;
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  std::vector<unsigned char> bottomUp(stride * static_cast<std::size_t>(height));
+
+  GLint savedAlignment = 4;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &savedAlignment);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3*width bytes, no padding
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottomUp.data());
+  const GLenum error = glGetError();
+  glPixelStorei(GL_PACK_ALIGNMENT, savedAlignment);
+  if (error != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));
+    throw std::runtime_error(std::string("readFramebuffer: glReadPixels of ") +
+                             std::to_string(width) + "x" + std::to_string(height) +
+                             " failed with GL error " + code +
+                             " (or an earlier GL call left it pending); is a GL context current "
+                             "and the area inside the framebuffer?");
+  }
+
+  // GL returns the bottom row first; Image wants the top row first.
+  img.rgb.resize(bottomUp.size());
+  for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
+    const std::size_t src = (static_cast<std::size_t>(height) - 1 - y) * stride;
+    std::memcpy(img.rgb.data() + y * stride, bottomUp.data() + src, stride);
+  }
+  return img;
+}
 
 void checkGlErrors(const char* where) {
   const GLenum error = glGetError();

@@ -1,6 +1,7 @@
 // OpenGL support shared by the window and the headless programs: the shader programs the course
 // uses (ShaderState: a program and its uniform handles), loading them from files with errors that
-// name the file and show the GL info log. Needs a current GL context with GLEW initialised.
+// name the file and show the GL info log, and reading the frame back. Needs a current GL context
+// with GLEW initialised.
 #pragma once
 
 #include <GL/glew.h>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "cvec.h"
+#include "files/image.h"
 #include "matrix4.h"
 
 // The two shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
@@ -66,8 +68,20 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant);
 // Mesa's llvmpipe allocates and frees blocks of ~64 KB on every draw. With glibc's default trim
 // threshold, a free at the top of the heap hands the memory back to the kernel and the next draw
 // faults it in again, which makes the frames of a large crowd several times slower (see
-// docs/platform.md). Raises the threshold to 64 MB; call once at start-up, before GL exists.
+// docs/platform.md). Raises the threshold to 64 MB (platform::keepFreedMemory); call once at
+// start-up, before GL exists.
 void keepFreedMemoryForMesa();
+
+// The frame drawn so far, as an Image (files/image.h).
+// Reads width x height pixels from the lower-left corner of the current read buffer
+// (GL_RGB, GL_UNSIGNED_BYTE) and flips them so the top row comes first.
+// GL_PACK_ALIGNMENT is set to 1 for the read and restored afterwards. Expects no
+// pixel-pack buffer bound and default pack row length/skips. In a double-buffered
+// window, call it before swapping buffers (the read buffer is GL_BACK).
+// Throws if width or height is < 1, or if GL reports an error after the read
+// (which may also be an error an earlier GL call left pending).
+Image readFramebuffer(int width, int height);
+
 
 // Throws std::runtime_error("<where>: GL error 0x...") if GL has recorded an error.
 void checkGlErrors(const char* where);

@@ -1,23 +1,21 @@
-// Framebuffer readback, PNG encode/decode and atomic file writes (see image.h).
-// Relies on libpng 1.6's simplified API (png_image), POSIX file calls
-// (open/read/mkostemp/write/fsync/rename/link/unlink) and GL 1.1 (glReadPixels) through GLEW's header.
+// PNG encode/decode and atomic file writes (see image.h). Relies on libpng 1.6's simplified API
+// (png_image), the platform layer's file calls (platform/platform.h: descriptors, a unique
+// temporary, fsync, an atomic rename, hard links) and std::filesystem.
 #include "files/image.h"
 
-#include <GL/glew.h>
 #include <png.h>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <limits>
+#include <system_error>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "platform/platform.h"
 
 namespace {
 
@@ -33,28 +31,24 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 // release() was called, so every early exit (exception) cleans up.
 class TempFile {
 public:
-  // Creates "<dir>/.<base>.tmp-XXXXXX" with mkostemp. `failure` starts the error message
-  // ("cannot write screenshot 'x/y.png'"), so errors name the final path.
+  // Creates "<dir>/.<base>.tmp-XXXXXX" (platform::createUniqueFile). `failure` starts the error
+  // message ("cannot write screenshot 'x/y.png'"), so errors name the final path.
   TempFile(const std::string& finalPath, const std::string& failure) {
-    const std::size_t slash = finalPath.rfind('/');
+    const std::size_t slash = finalPath.find_last_of(platform::kPathSeparators);
     const std::string dirPrefix = slash == std::string::npos ? "" : finalPath.substr(0, slash + 1);
     const std::string base = slash == std::string::npos ? finalPath : finalPath.substr(slash + 1);
     if (base.empty() || base == "." || base == "..") {
       throw std::runtime_error(failure + ": the path names a directory, not a file");
     }
     std::string name = dirPrefix + "." + base + ".tmp-XXXXXX";
-    fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+    fd_ = platform::createUniqueFile(name);
     if (fd_ < 0) throw std::runtime_error(failure + ": " + osError(errno));
     path_ = name;
-    // mkstemp makes the file 0600; give it the permissions of any new file (0666 minus the umask).
-    // umask can only be read by setting it: these programs create no files on other threads.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    if (::fchmod(fd_, 0666 & ~mask) != 0) throw std::runtime_error(failure + ": " + osError(errno));
   }
   ~TempFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!path_.empty()) ::unlink(path_.c_str());
+    if (fd_ >= 0) platform::closeFile(fd_);
+    std::error_code ignored;
+    if (!path_.empty()) std::filesystem::remove(std::filesystem::u8path(path_), ignored);
   }
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;
@@ -65,7 +59,7 @@ public:
   void writeAllAndClose(const unsigned char* data, std::size_t size, const std::string& failure,
                         FileSync sync = FileSync::ToDisk) {
     while (size > 0) {
-      const ssize_t n = ::write(fd_, data, size);
+      const long long n = platform::writeSome(fd_, data, size);
       if (n < 0) {
         if (errno == EINTR) continue;
         throw std::runtime_error(failure + ": " + osError(errno));
@@ -75,10 +69,10 @@ public:
     }
     // Without fsync a crash shortly after the rename could leave an empty file under the final
     // name on some filesystems; the point of the exercise is to avoid that.
-    if (sync == FileSync::ToDisk && ::fsync(fd_) != 0) throw std::runtime_error(failure + ": " + osError(errno));
+    if (sync == FileSync::ToDisk && platform::syncToDisk(fd_) != 0) throw std::runtime_error(failure + ": " + osError(errno));
     const int fd = fd_;
     fd_ = -1;  // close() releases the descriptor even when it reports an error
-    if (::close(fd) != 0) throw std::runtime_error(failure + ": " + osError(errno));
+    if (platform::closeFile(fd) != 0) throw std::runtime_error(failure + ": " + osError(errno));
   }
 
   // The file now lives under another name: do not remove it.
@@ -93,7 +87,7 @@ void writeBytesAtomic(const std::string& path, const unsigned char* data, std::s
                       const std::string& failure, FileSync sync = FileSync::ToDisk) {
   TempFile tmp(path, failure);
   tmp.writeAllAndClose(data, size, failure, sync);
-  if (std::rename(tmp.path().c_str(), path.c_str()) != 0) {
+  if (platform::replaceFile(tmp.path(), path) != 0) {
     throw std::runtime_error(failure + ": " + osError(errno));
   }
   tmp.release();
@@ -103,7 +97,7 @@ class FileDescriptor {
 public:
   explicit FileDescriptor(int fd) : fd_(fd) {}
   ~FileDescriptor() {
-    if (fd_ > 2) ::close(fd_);  // not standard input
+    if (fd_ > 2) platform::closeFile(fd_);  // not standard input
   }
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;
@@ -214,7 +208,7 @@ NumberPattern parsePattern(const std::string& pattern) {
   for (std::size_t i = 0; i < pattern.size(); ++i) {
     const char c = pattern[i];
     if (c != '%') {
-      if (c == '/' && seen) {
+      if (std::strchr(platform::kPathSeparators, c) && seen) {
         throw std::runtime_error(failure + ": the number must be in the file name, not in a directory");
       }
       out->push_back(c);
@@ -256,42 +250,6 @@ NumberPattern parsePattern(const std::string& pattern) {
 // Public API
 // ---------------------------------------------------------------------------
 
-Image readFramebuffer(int width, int height) {
-  if (width < 1 || height < 1) {
-    throw std::runtime_error("readFramebuffer: cannot read a " + std::to_string(width) + "x" +
-                             std::to_string(height) + " area; width and height must be >= 1");
-  }
-  Image img;
-  img.width = width;
-  img.height = height;
-  const std::size_t stride = static_cast<std::size_t>(width) * 3;
-  std::vector<unsigned char> bottomUp(stride * static_cast<std::size_t>(height));
-
-  GLint savedAlignment = 4;
-  glGetIntegerv(GL_PACK_ALIGNMENT, &savedAlignment);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3*width bytes, no padding
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottomUp.data());
-  const GLenum error = glGetError();
-  glPixelStorei(GL_PACK_ALIGNMENT, savedAlignment);
-  if (error != GL_NO_ERROR) {
-    char code[16];
-    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));
-    throw std::runtime_error(std::string("readFramebuffer: glReadPixels of ") +
-                             std::to_string(width) + "x" + std::to_string(height) +
-                             " failed with GL error " + code +
-                             " (or an earlier GL call left it pending); is a GL context current "
-                             "and the area inside the framebuffer?");
-  }
-
-  // GL returns the bottom row first; Image wants the top row first.
-  img.rgb.resize(bottomUp.size());
-  for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
-    const std::size_t src = (static_cast<std::size_t>(height) - 1 - y) * stride;
-    std::memcpy(img.rgb.data() + y * stride, bottomUp.data() + src, stride);
-  }
-  return img;
-}
-
 void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync) {
   writeBytesAtomic(path, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(),
                    "cannot write " + quoted(path), sync);
@@ -299,15 +257,16 @@ void writeFileAtomic(const std::string& path, const std::string& contents, FileS
 
 std::string readWholeFile(const std::string& path, const std::string& what, bool (*stop)()) {
   const std::string failure = "cannot read " + what + " " + quoted(path);
-  const FileDescriptor fd(path == "-" ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (fd.get() < 0) throw std::runtime_error(failure + ": " + osError(errno));
-  struct stat st {};
-  if (::fstat(fd.get(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(failure + ": it is a directory");
+  const FileDescriptor fd(path == "-" ? platform::standardInput() : platform::openForReading(path));
+  if (fd.get() < 0) {
+    if (errno == EISDIR) throw std::runtime_error(failure + ": it is a directory");
+    throw std::runtime_error(failure + ": " + osError(errno));
+  }
   std::string text;
   char buffer[65536];
   for (;;) {
     if (stop && stop()) throw std::runtime_error(failure + ": " + osError(EINTR));
-    const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
+    const long long n = platform::readSome(fd.get(), buffer, sizeof buffer);
     if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
     else if (n == 0) return text;
     else if (errno != EINTR) throw std::runtime_error(failure + ": " + osError(errno));
@@ -333,7 +292,7 @@ std::string writeBytesNoOverwrite(const std::string& pattern, const unsigned cha
   tmp.writeAllAndClose(data, size, "cannot write " + what + " " + quoted(first));
   for (int n = 0; n < std::numeric_limits<int>::max(); ++n) {
     const std::string candidate = p.format(n);
-    if (::link(tmp.path().c_str(), candidate.c_str()) == 0) return candidate;
+    if (platform::linkFile(tmp.path(), candidate) == 0) return candidate;
     if (errno == EEXIST) continue;  // taken: never overwrite, try the next number
     const int err = errno;
     std::string hint;
@@ -363,16 +322,16 @@ bool hasPngExtension(const std::string& path) {
 
 void checkWritableDestination(const std::string& path) {
   const std::string failure = "cannot write " + quoted(path);
-  const std::size_t slash = path.rfind('/');
+  const std::size_t slash = path.find_last_of(platform::kPathSeparators);
   const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  struct stat info {};
-  if (::stat(folder.c_str(), &info) != 0) {
-    if (errno == ENOENT) throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
-    throw std::runtime_error(failure + ": " + osError(errno));
-  }
-  if (!S_ISDIR(info.st_mode)) throw std::runtime_error(failure + ": " + quoted(folder) + " is not a folder");
-  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
-    throw std::runtime_error(failure + ": it is a folder");
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status folderStatus = fs::status(fs::u8path(folder), error);
+  if (folderStatus.type() == fs::file_type::not_found)
+    throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
+  if (error) throw std::runtime_error(failure + ": " + error.message());
+  if (!fs::is_directory(folderStatus)) throw std::runtime_error(failure + ": " + quoted(folder) + " is not a folder");
+  if (fs::is_directory(fs::u8path(path), error)) throw std::runtime_error(failure + ": it is a folder");
   TempFile probe(path, failure);  // created, then removed: the folder takes new files
 }
 

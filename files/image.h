@@ -1,6 +1,6 @@
-// Screenshots and files on disk: framebuffer readback, PNG read/write (libpng), whole-file
-// reads and atomic file replacement (POSIX rename/link). Relies on a current GL context only
-// for readFramebuffer; usable from both the window and the headless programs.
+// Screenshots and files on disk: PNG read/write (libpng), whole-file reads and atomic file
+// replacement (through platform/platform.h). No OpenGL: the read-back of a frame is glsupport.h's
+// readFramebuffer. Used by the window and headless programs, asst4-compare and the grader.
 #pragma once
 
 #include <string>
@@ -14,19 +14,10 @@ struct Image {
 };
 
 // All functions below report failure by throwing std::runtime_error whose message
-// names the file (or GL call) and the reason.
-
-// Reads width x height pixels from the lower-left corner of the current read buffer
-// (GL_RGB, GL_UNSIGNED_BYTE) and flips them so the top row comes first.
-// GL_PACK_ALIGNMENT is set to 1 for the read and restored afterwards. Expects no
-// pixel-pack buffer bound and default pack row length/skips. In a double-buffered
-// window, call it before swapping buffers (the read buffer is GL_BACK).
-// Throws if width or height is < 1, or if GL reports an error after the read
-// (which may also be an error an earlier GL call left pending).
-Image readFramebuffer(int width, int height);
+// names the file and the reason.
 
 // Writes `contents` to a new temporary file in the same directory as `path`, flushes
-// it to disk and rename(2)s it over `path`: afterwards `path` holds either the whole
+// it to disk and renames it over `path` (rename(2); MoveFileExW on Windows): afterwards `path` holds either the whole
 // new contents or, on failure, whatever it held before. No temporary file is left
 // behind on failure. The file gets the usual permissions (0666 minus the umask).
 // Message on failure: "cannot write 'path': <OS error>".
@@ -50,7 +41,7 @@ void writePngAtomic(const std::string& path, const Image& img);
 // e.g. "shots/screenshot-%04d.png"; "%%" is a literal '%') in its file-name part.
 // Numbers are tried from 0 upwards. An existing file is never overwritten, even if
 // another process creates the same name concurrently: the PNG is written to a
-// temporary file, then link(2)ed to the candidate name (which fails if the name is
+// temporary file, then hard-linked (link(2), CreateHardLinkW) to the candidate name (which fails if the name is
 // taken, and the next number is tried); the temporary is removed in all cases.
 // Needs a filesystem with hard links (not FAT). Returns the path written.
 std::string writePngNoOverwrite(const std::string& pattern, const Image& img);

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "files/image.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 
 namespace fs = std::filesystem;
 
@@ -113,10 +113,10 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     }
     counts.add(result.status);
     summary << line << '\n' << std::flush;
-    if (stopRequested()) {  // the script it stopped wrote its state; the others do not run
-      summary << "batch: stopped by " << stopSignalName(stopSignal()) << " after " << i + 1 << " of "
+    if (platform::stopRequested()) {  // the script it stopped wrote its state; the others do not run
+      summary << "batch: stopped by " << platform::stopSignalName(platform::stopSignal()) << " after " << i + 1 << " of "
               << options.scripts.size() << " scripts\n";
-      return 128 + stopSignal();
+      return 128 + platform::stopSignal();
     }
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;

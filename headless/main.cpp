@@ -8,7 +8,7 @@
 #include "headless/batch.h"
 #include "headless/run.h"
 #include "session/options.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 
 namespace {
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   addCommonOptions(cli, options.run.common);
   addRunOptions(cli, options);
   if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;
-  catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
+  platform::catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
   if (!options.batch.empty() && options.run.outDir.empty()) {
     std::cerr << "asst4-headless: --batch needs --out-dir DIR: each script writes into DIR/NAME/\n\n" << cli.help();
     return kExitBadInput;

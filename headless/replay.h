@@ -43,7 +43,7 @@ struct ReplaySettings {
   // --strict: a click, drag or press that starts outside the window fails, and so does a pick that
   // activates nothing unless an `expect picked` line follows it before the next pick.
   bool strict = false;
-  // Asked before each event: true ends the replay there (a stop signal arrived, session/signals.h).
+  // Asked before each event: true ends the replay there (a stop signal arrived, platform/platform.h).
   bool (*stop)() = nullptr;
 };
 

@@ -16,7 +16,7 @@
 #include "headless/replay.h"
 #include "headless/script.h"
 #include "session/posefile.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 #include "session/statejson.h"
 
 namespace fs = std::filesystem;
@@ -32,9 +32,9 @@ struct BadInput : std::runtime_error {
 // (from stdin, say) is no error: the run then stops before its first event.
 std::string readScript(const std::string& path) {
   try {
-    return readWholeFile(path, "script", stopRequested);
+    return readWholeFile(path, "script", platform::stopRequested);
   } catch (const std::runtime_error& e) {
-    if (stopRequested()) return "";
+    if (platform::stopRequested()) return "";
     throw BadInput(e.what());
   }
 }
@@ -86,7 +86,7 @@ void runFrames(App& app, const OffscreenContext& context, int frames, std::ostre
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   int drawn = 0;
-  for (; drawn < frames && !stopRequested(); ++drawn) {
+  for (; drawn < frames && !platform::stopRequested(); ++drawn) {
     app.display();
     glFinish();  // the frame is done only when the renderer is
   }
@@ -162,13 +162,13 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
   ReplaySettings settings;
   settings.outDir = options.outDir;
   settings.strict = options.strict;
-  settings.stop = stopRequested;
+  settings.stop = platform::stopRequested;
   ReplayOutcome outcome = replayScript(*p.app, context, p.events, p.expected, settings, err);
   if (outcome.stopped) return outcome;
   p.app->display();  // the frame the window would show at the end
   checkGlErrors("the final frame");
   if (options.frames > 0) runFrames(*p.app, context, options.frames, err);
-  outcome.stopped = stopRequested();
+  outcome.stopped = platform::stopRequested();
   if (outcome.stopped) return outcome;
   if (!options.screenshot.empty()) {
     const std::string path = outputPath(options.outDir, options.screenshot);
@@ -183,12 +183,12 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
   return outcome;
 }
 
-// A stop signal came (session/signals.h): --state-out is written as at the end of a run, the final
+// A stop signal came (platform/platform.h): --state-out is written as at the end of a run, the final
 // screenshot is not. Returns the exit status: 128 + the signal, or 1 if the state cannot be written.
 RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostream& out, std::ostream& err) {
   RunResult result;
-  result.status = 128 + stopSignal();
-  result.problem = std::string("stopped by ") + stopSignalName(stopSignal());
+  result.status = 128 + platform::stopSignal();
+  result.problem = std::string("stopped by ") + platform::stopSignalName(platform::stopSignal());
   out.flush();
   err << "asst4-headless: " << result.problem << '\n';
   if (options.common.stateOut.empty()) return result;
@@ -242,7 +242,7 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
   } catch (const std::exception& e) {
     return error(kExitRuntimeError, e.what());
   }
-  if (stopRequested()) return stopAfterSignal(options, *prepared.app, out, err);
+  if (platform::stopRequested()) return stopAfterSignal(options, *prepared.app, out, err);
   ReplayOutcome outcome;
   try {
     outcome = replayAndWrite(options, prepared, gl, err);
@@ -257,6 +257,6 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
     result.status = kExitExpectationFailed;
     result.problem = outcome.failures.front();
   }
-  if (stopRequested()) result.status = 128 + stopSignal();  // during the last writes: they are whole
+  if (platform::stopRequested()) result.status = 128 + platform::stopSignal();  // during the last writes: they are whole
   return result;
 }

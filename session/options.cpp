@@ -10,7 +10,6 @@
 #include <iostream>
 
 #include "files/image.h"
-#include "session/posefile.h"
 
 const char* const kVersion = "1.0.0";
 
@@ -107,28 +106,4 @@ int parseCommandLine(CLI::App& cli, int argc, char** argv, const std::string& pr
     return 2;
   }
   return -1;
-}
-
-int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
-              std::unique_ptr<App>& app) {
-  if (!options.stateOut.empty()) {
-    try {
-      checkWritableDestination(options.stateOut);
-    } catch (const std::runtime_error& e) {
-      std::cerr << program << ": --state-out: " << e.what() << '\n';
-      return 2;
-    }
-  }
-  try {
-    app = std::make_unique<App>(options.app, out);
-    if (!options.pose.empty()) loadPoseFile(*app, options.pose);
-    app->clearHistory();  // the loaded pose is where undo stops
-  } catch (const PoseError& e) {
-    std::cerr << program << ": " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << program << ": " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
 }
