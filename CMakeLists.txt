@@ -43,7 +43,11 @@ if(ASST4_HEADLESS AND NOT OSMESA_FOUND)
   message(FATAL_ERROR "ASST4_HEADLESS needs OSMesa through pkg-config (Debian: libosmesa6-dev pkg-config).")
 endif()
 
-set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(MSVC)  # the C runtime's "use _s functions" warnings are about calls the standard offers
+  set(ASST4_WARNINGS /W3 /permissive- /utf-8 /D_CRT_SECURE_NO_WARNINGS)
+else()
+  set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endif()
 if(ASST4_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -1,7 +1,13 @@
 // The window program: GLUT glue only. Each callback translates a GLUT event into a call on App
 // (app.h), which holds all the state and is what the headless runner and the tests drive too.
+// freeglut on Linux and Windows; macOS's own GLUT (the classic API) there, see docs/building.md.
 #include <GL/glew.h>
+#if defined(__APPLE__)
+#define GL_SILENCE_DEPRECATION  // macOS marks OpenGL and GLUT deprecated; they are what it offers
+#include <GLUT/glut.h>
+#else
 #include <GL/freeglut.h>
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -42,6 +48,31 @@ void shutDown() {
   if (g_vao) glDeleteVertexArrays(1, &g_vao);
   g_vao = 0;
 }
+
+// Ends glutMainLoop after shutDown. freeglut returns from the loop; macOS's GLUT never does, so
+// the program exits here with the status it would have returned.
+void leaveMainLoop() {
+#if defined(__APPLE__)
+  std::exit(g_exitStatus);
+#else
+  glutLeaveMainLoop();
+#endif
+}
+
+#if defined(__APPLE__)
+// macOS's GLUT has no close callback: closing the window exit()s from inside glutMainLoop. The
+// state is written on the way out; the app is let go rather than destroyed, as no GL context may
+// be current by then.
+void writeStateAtExit() {
+  if (!g_app || g_options.stateOut.empty()) return;
+  try {
+    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+  } catch (const std::exception& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+  }
+  static_cast<void>(g_app.release());
+}
+#endif
 
 void reportErrors(void (*action)()) {
   try {
@@ -111,7 +142,7 @@ void keyboard(unsigned char key, int, int) {
     const KeyAction action = g_app->keyboard(key);
     if (action == KeyAction::Quit) {
       shutDown();
-      glutLeaveMainLoop();
+      leaveMainLoop();
       return;
     }
     g_savedPoses.run(action, *g_app, std::cout);
@@ -136,7 +167,7 @@ void pollStopSignal(int) {
   std::cerr << "asst4: stopped by " << platform::stopSignalName(signalNumber) << '\n';
   shutDown();
   if (g_exitStatus == 0) g_exitStatus = 128 + signalNumber;
-  glutLeaveMainLoop();
+  leaveMainLoop();
 }
 
 // When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
@@ -152,24 +183,36 @@ void explainFailedWindow() {
             << ".\n";
 }
 
+// On X11 (Linux), a display must be named; Windows and macOS always have their desktop.
 bool haveDisplay() {
+#if defined(_WIN32) || defined(__APPLE__)
+  return true;
+#else
   const char* xDisplay = std::getenv("DISPLAY");
   if (xDisplay && *xDisplay) return true;
   std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
                "build/asst4-headless to render offscreen.\n";
   return false;
+#endif
 }
 
 // Opens the window with the context the shaders need (a 3.2 core profile for gl3) and makes it current.
 void createWindow(char** argv) {
   int glutArgc = 1;
   glutInit(&glutArgc, argv);
+#if defined(__APPLE__)
+  // macOS gives a 3.2 core profile when asked in the display mode, and 2.1 otherwise.
+  const unsigned coreProfile = g_options.app.shaders == ShaderVariant::Gl3 ? GLUT_3_2_CORE_PROFILE : 0;
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | coreProfile);
+  std::atexit(writeStateAtExit);
+#else
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
   if (g_options.app.shaders == ShaderVariant::Gl3) {
     glutInitContextVersion(3, 2);
     glutInitContextProfile(GLUT_CORE_PROFILE);
   }
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+#endif
   glutInitWindowSize(g_options.app.width, g_options.app.height);
   std::atexit(explainFailedWindow);
   glutCreateWindow("Robots and Part Picking");
@@ -201,7 +244,9 @@ void registerCallbacks() {
   glutPassiveMotionFunc(passiveMotion);
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
-  glutCloseFunc(shutDown);
+#if !defined(__APPLE__)
+  glutCloseFunc(shutDown);  // macOS: writeStateAtExit
+#endif
   glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
 }
 

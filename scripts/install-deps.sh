@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|all]  (default: all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|cross|all]  (default: all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -11,13 +11,16 @@ WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-d
 HEADLESS="$WINDOW pkg-config libosmesa6-dev"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).
-ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
+CROSS="g++-mingw-w64-x86-64-posix"
+ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
 
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
+  cross) PACKAGES=$CROSS ;;
   all) PACKAGES=$ALL ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless or all" >&2; exit 2 ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, cross or all" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then

@@ -124,3 +124,18 @@ if(NOT ASST4_SANITIZE)
                    ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
+
+# Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
+# and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.
+set(window_sources)
+foreach(target asst4 asst4_session asst4_core asst4_files)
+  get_target_property(sources ${target} SOURCES)
+  list(APPEND window_sources ${sources})
+endforeach()
+add_test(NAME cross_windows_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh windows ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} platform/windows.cpp grading/probe.cpp)
+add_test(NAME cross_macos_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh macos ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} platform/posix.cpp grading/probe.cpp)
+set_tests_properties(cross_windows_compile cross_macos_compile PROPERTIES SKIP_RETURN_CODE 77 LABELS cross)

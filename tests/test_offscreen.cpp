@@ -2,6 +2,7 @@
 // framebuffer readback, and the PNG / atomic-file helpers. Relies on GoogleTest,
 // offscreen.cpp and image.cpp; needs no display.
 #include "files/image.h"
+#include "glsupport.h"
 #include "headless/offscreen.h"
 #include "support/test_files.h"
 
