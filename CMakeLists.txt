@@ -108,20 +108,24 @@ foreach(shader ${ASST4_SHADERS})
 endforeach()
 add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
+# Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
+# headless runner and the window program's --script.
+add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp headless/script.cpp)
+target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare)
+
 # The window program.
 add_executable(asst4 asst4.cpp)
-target_link_libraries(asst4 PRIVATE asst4_session GLUT::GLUT OpenGL::GL)
+target_link_libraries(asst4 PRIVATE asst4_replay GLUT::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
 install(TARGETS asst4 RUNTIME DESTINATION bin)
 install(DIRECTORY shaders/ DESTINATION share/asst4/shaders)
 
 if(ASST4_HEADLESS)
-  # The headless runner's parts: the OSMesa context, the event-script parser and the replayer.
-  # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
-  # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
-  add_library(asst4_headless STATIC headless/batch.cpp headless/expect.cpp headless/offscreen.cpp headless/replay.cpp
-              headless/run.cpp headless/script.cpp)
-  target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare PkgConfig::OSMESA)
+  # The headless runner's own parts: the OSMesa context and the batch. libOSMesa must be the first
+  # GL library on every executable's link line, ahead of the libGL that GLEW pulls in
+  # (docs/platform.md); asst4_link_headless(target) does that.
+  add_library(asst4_headless STATIC headless/batch.cpp headless/offscreen.cpp)
+  target_link_libraries(asst4_headless PUBLIC asst4_replay PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
                                             asst4_headless)

@@ -135,24 +135,37 @@ soak: deps
 	"$(BUILD)/tests/asst4-soak" --events $(SOAK_EVENTS) --seed $(SOAK_SEED)
 
 # ---- the assignment: checks, the starter tree and grading (grading/README.md)
-GRADE_TARGETS := asst4-headless asst4-probe asst4-grade
 REPORT ?= out/grade/$(notdir $(patsubst %/,%,$(SUBMISSION)))
 
+# The checks' runner: asst4-headless where OSMesa is installed (CHECK_HEADLESS=auto), else the
+# window program replaying each check in a window on DISPLAY (asst4 --script). CHECK_HEADLESS=OFF
+# picks the window where OSMesa is there too.
+CHECK_HEADLESS ?= auto
 grader: deps-headless
-	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=ON >/dev/null
-	cmake --build "$(BUILD)" -j$(JOBS) --target $(GRADE_TARGETS)
+	@set -e; headless=$(CHECK_HEADLESS); \
+	if [ "$$headless" = auto ]; then \
+	  if pkg-config --exists osmesa 2>/dev/null; then headless=ON; else headless=OFF; fi; \
+	fi; \
+	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=$$headless >/dev/null; \
+	if [ $$headless = ON ]; then runner=asst4-headless; else runner=asst4; fi; \
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-probe asst4-grade $$runner
 
 # The checks against this tree's own build: in a starter tree the public checks with the expected
 # files it ships; in the reference tree all checks, with expected files made by this build. It is
 # the code of whoever runs it, so it runs with limits only (--unconfined), as that user.
 check: grader
-	@if [ -d grading/checks/expected ]; then \
+	@runner="--headless $(BUILD)/asst4-headless"; \
+	if ! grep -q '^ASST4_HEADLESS:BOOL=ON' "$(BUILD)/CMakeCache.txt"; then \
+	  echo "check: no OSMesa, so the checks replay in the window (asst4 --script) on DISPLAY=$$DISPLAY"; \
+	  runner="--headless $(BUILD)/asst4 --display"; \
+	fi; \
+	if [ -d grading/checks/expected ]; then \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
-	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
+	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/checks/private \
 	    --reference "$(BUILD)/asst4-headless" --expected "$(BUILD)/grade-expected" \
-	    --headless "$(BUILD)/asst4-headless" --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
+	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	fi
 
 starter: grader

@@ -17,6 +17,8 @@
 
 #include "app.h"
 #include "files/image.h"
+#include "headless/run.h"
+#include "headless/surface.h"
 #include "session/options.h"
 #include "session/posefile.h"
 #include "platform/platform.h"
@@ -73,6 +75,48 @@ void writeStateAtExit() {
   static_cast<void>(g_app.release());
 }
 #endif
+
+// --script: the window replays the script as asst4-headless does (run.h: the same replayer, the
+// same outputs and exit status), on its own framebuffer, then closes.
+RunOptions g_run;
+
+class WindowRunGl final : public RunGl, public ReplaySurface {
+public:
+  ReplaySurface& surface(const AppOptions& options) override {
+    resize(options.width, options.height);
+    return *this;
+  }
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
+    if (!shaders_) shaders_ = loadAppShaders(options);
+    return shaders_;
+  }
+  // The window keeps the size GLUT gave it: a script replays at that size only.
+  void resize(int width, int height) override {
+    const int windowWidth = glutGet(GLUT_WINDOW_WIDTH), windowHeight = glutGet(GLUT_WINDOW_HEIGHT);
+    if (width == windowWidth && height == windowHeight) return;
+    throw std::runtime_error("cannot make the window " + std::to_string(width) + "x" + std::to_string(height) +
+                             " (it is " + std::to_string(windowWidth) + "x" + std::to_string(windowHeight) +
+                             "): the window replays a script at its own size; use asst4-headless for 'resize' lines");
+  }
+  std::string renderer() const override { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
+  void release() { shaders_.reset(); }  // while the context is current
+
+private:
+  std::shared_ptr<const AppShaders> shaders_;
+};
+WindowRunGl g_windowGl;
+
+// The display callback of --script: the first frame the window is asked for replays everything.
+void replayInWindow() {
+  static bool replayed = false;
+  if (replayed) return;
+  replayed = true;
+  g_exitStatus = runHeadless(g_run, g_windowGl, std::cout, std::cerr).status;
+  g_windowGl.release();
+  if (g_vao) glDeleteVertexArrays(1, &g_vao);
+  g_vao = 0;
+  leaveMainLoop();
+}
 
 void reportErrors(void (*action)()) {
   try {
@@ -250,13 +294,40 @@ void registerCallbacks() {
   glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
 }
 
+// asst4 --script: a window of the asked size, GLEW and the VAO, and the replay in its first frame.
+int replayScriptInWindow(char** argv) {
+  g_run.common = g_options;
+  g_run.program = "asst4";
+  if (!haveDisplay()) return 1;
+  platform::catchStopSignals(/*restartCalls=*/true);
+  keepFreedMemoryForMesa();
+  createWindow(argv);
+  try {
+    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
+  } catch (const GlSetupError& e) {
+    std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
+    return 1;
+  }
+  glutDisplayFunc(replayInWindow);
+  glutMainLoop();
+  return g_exitStatus;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // Our options and the app first, so that --help, bad options and a bad --pose need no display.
   CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
   addCommonOptions(cli, g_options);
+  cli.add_option("--script", g_run.script,
+                 "replay this event script (as asst4-headless does) in the window, write --screenshot and "
+                 "--state-out, and close; exit status as asst4-headless's")
+      ->type_name("FILE");
+  requirePngName(cli.add_option("--screenshot", g_run.screenshot, "with --script: write the final frame as PNG")
+                     ->type_name("FILE.png"));
+  cli.add_flag("--strict", g_run.strict, "with --script: as asst4-headless --strict");
   if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
+  if (!g_run.script.empty()) return replayScriptInWindow(argv);
   if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
   if (!haveDisplay()) return 1;
   platform::catchStopSignals(/*restartCalls=*/true);

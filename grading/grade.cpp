@@ -2,6 +2,7 @@
 // child of its own (grading/sandbox.h), judges the raw outputs itself, writes report.md and
 // report.json. Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -28,6 +29,7 @@ struct Options {
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   bool makeExpected = false;
   bool unconfined = false;
+  bool display = false;  // the runner is the window program (asst4 --script): it gets DISPLAY
   uid_t uid = 65534;
   gid_t gid = 65534;
 };
@@ -95,6 +97,8 @@ SandboxOptions sandboxFor(const Options& o, const Check& check) {
   options.limits.wallSeconds = check.timeoutSeconds;
   for (const auto& limit : check.limits) setSandboxLimit(options.limits, limit);
   if (o.timeout > 0) options.limits.wallSeconds = o.timeout;
+  for (const char* name : {"DISPLAY", "XAUTHORITY"})
+    if (const char* value = o.display ? std::getenv(name) : nullptr) options.environment.push_back(std::string(name) + "=" + value);
   for (const auto& limit : o.limits) setSandboxLimit(options.limits, limit);
   return options;
 }
@@ -378,7 +382,10 @@ int main(int argc, char** argv) {
   CLI::App cli("asst4-grade: run the check suite against a submission's built programs");
   cli.add_option("--checks", o.checkFolders, "folders of *.check files (a folder named private holds private checks)")
       ->required();
-  cli.add_option("--headless", o.headless, "the submission's asst4-headless");
+  cli.add_option("--headless", o.headless, "the submission's asst4-headless (or asst4 with --display)");
+  cli.add_flag("--display", o.display,
+               "--headless is the window program, asst4, which replays each check in a window on DISPLAY "
+               "(needs --unconfined: a confined run sees no X server)");
   cli.add_option("--probe", o.probe, "the submission's asst4-probe");
   cli.add_option("--reference", o.reference, "the reference asst4-headless, to make missing expected files");
   cli.add_option("--expected", o.expected, "the reference's files for state and image expectations")->required();
@@ -403,6 +410,7 @@ int main(int argc, char** argv) {
   }
   try {
     parseUser(user, o);
+    if (o.display && !o.unconfined) throw std::invalid_argument("--display needs --unconfined");
     SandboxLimits ignored;
     for (const auto& limit : o.limits) setSandboxLimit(ignored, limit);
   } catch (const std::invalid_argument& e) {

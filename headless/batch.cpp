@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "files/image.h"
+#include "headless/offscreen_run.h"
 #include "platform/platform.h"
 
 namespace fs = std::filesystem;
@@ -99,7 +100,7 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     err << "asst4-headless: cannot make --out-dir '" << options.outDir << "': " << error.message() << '\n';
     return kExitRuntimeError;
   }
-  RunGl gl;
+  OffscreenRunGl gl;
   StatusCounts counts;
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < options.scripts.size(); ++i) {

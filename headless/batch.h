@@ -1,5 +1,5 @@
 // Batch runs: many scripts in one asst4-headless process, each with a fresh App on one shared GL
-// context (run.h's RunGl), each into a folder of its own, with one summary line per script.
+// context (offscreen_run.h's OffscreenRunGl), each into a folder of its own, with one summary line per script.
 #pragma once
 
 #include <iosfwd>

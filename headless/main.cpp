@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "headless/batch.h"
+#include "headless/offscreen_run.h"
 #include "headless/run.h"
 #include "session/options.h"
 #include "platform/platform.h"
@@ -74,6 +75,6 @@ int main(int argc, char** argv) {
     batch.outDir = options.run.outDir;
     return runBatch(batch, std::cout, std::cerr);
   }
-  RunGl gl;
+  OffscreenRunGl gl;
   return runHeadless(options.run, gl, std::cout, std::cerr).status;
 }

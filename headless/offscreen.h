@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "headless/surface.h"
+
 // Which kind of context to ask for.
 //   Compatibility: legacy + modern GL (2.1 or later), runs the GLSL 1.20 shaders.
 //   Core: a 3.2+ core profile context, runs GLSL 1.50 shaders.
@@ -28,7 +30,7 @@ enum class ColorFormat { RGBA8, RGB565 };
 //  - Intended use is one context at a time per process: GLEW's function pointers are
 //    process-wide. The destructor makes this context current (if it is not) to delete
 //    its GL objects, and leaves no context current afterwards.
-class OffscreenContext {
+class OffscreenContext final : public ReplaySurface {
 public:
   OffscreenContext(int width, int height, GlProfile profile,
                    ColorFormat format = ColorFormat::RGBA8);
@@ -46,7 +48,7 @@ public:
   // readFramebuffer work (y is up). Reason: Mesa 22's OSMesa keeps the colour and depth
   // textures of every buffer size it was bound at until the context is destroyed, so
   // binding a new buffer on every resize would grow memory without bound.
-  void resize(int width, int height);
+  void resize(int width, int height) override;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -56,7 +58,7 @@ public:
   // GL_VERSION and GL_RENDERER strings, queried from the current context (this one,
   // under the one-context-at-a-time contract above).
   std::string glVersion() const;
-  std::string renderer() const;
+  std::string renderer() const override;
 
 private:
   // Allocates a width x height buffer and makes the context current on it; on success

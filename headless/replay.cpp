@@ -6,7 +6,6 @@
 
 #include "app.h"
 #include "files/image.h"
-#include "headless/offscreen.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
 
@@ -36,7 +35,7 @@ private:
 // an `expect picked` for.
 class Replayer {
 public:
-  Replayer(App& app, OffscreenContext& context, const ExpectedFiles& expected, const ReplaySettings& settings,
+  Replayer(App& app, ReplaySurface& context, const ExpectedFiles& expected, const ReplaySettings& settings,
            std::ostream& log)
       : app_(app), context_(context), expected_(expected), settings_(settings), log_(log), poses_(settings.outDir) {}
 
@@ -57,7 +56,7 @@ private:
   void resolvePendingPick();
 
   App& app_;
-  OffscreenContext& context_;
+  ReplaySurface& context_;
   const ExpectedFiles& expected_;
   const ReplaySettings& settings_;
   std::ostream& log_;
@@ -193,7 +192,7 @@ std::string outputPath(const std::string& outDir, const std::string& path) {
   return outDir.back() == '/' ? outDir + path : outDir + "/" + path;
 }
 
-ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
+ReplayOutcome replayScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events,
                            const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log) {
   Replayer replayer(app, context, expected, settings, log);
   for (size_t i = 0; i < events.size(); ++i) {
@@ -222,7 +221,7 @@ ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vecto
   return replayer.outcome;
 }
 
-size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log) {
+size_t runScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events, std::ostream& log) {
   const ExpectedFiles expected = loadExpectedFiles(events, app);
   return replayScript(app, context, events, expected, ReplaySettings(), log).replayed;
 }

@@ -1,5 +1,6 @@
 // Replays a parsed event script (script.h) on the App, as the GLUT window would deliver the same
-// events, on the headless runner's OSMesa context. Used by asst4-headless and the tests.
+// events, on a ReplaySurface (surface.h): the headless runner's OSMesa buffer or the window itself.
+// Needs no OSMesa. Used by asst4-headless, the window program's --script and the tests.
 #pragma once
 
 #include <cstddef>
@@ -10,9 +11,9 @@
 
 #include "headless/expect.h"
 #include "headless/script.h"
+#include "headless/surface.h"
 
 class App;
-class OffscreenContext;
 
 // A failure while replaying (an unwritable file, a GL error...): "FILE:LINE: what went wrong".
 struct ReplayError : std::runtime_error {
@@ -34,7 +35,7 @@ struct ReplayError : std::runtime_error {
 // replay as it closes the window. Returns the number of events replayed. Throws ReplayError at
 // the first event that fails; events before it have taken effect.
 // Failed expectations are written to log as they happen (see replayScript) and not counted here.
-size_t runScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log);
+size_t runScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events, std::ostream& log);
 
 struct ReplaySettings {
   // Every file the script writes (screenshot, state, an expect image's diff) goes under this
@@ -63,7 +64,7 @@ struct ReplayOutcome {
 // kept in the outcome. Expectations after an Esc fail as not reached; settings.stop ends the replay
 // before an event, and nothing more is checked (outcome.replayed says where). Throws ReplayError for a
 // runtime error, as runScript does (failures found before it have been written to log).
-ReplayOutcome replayScript(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events,
+ReplayOutcome replayScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events,
                            const ExpectedFiles& expected, const ReplaySettings& settings, std::ostream& log);
 
 // Where a file the script names lands: path itself without an output folder, else outDir/path.

@@ -1,4 +1,4 @@
-// One run of asst4-headless (see run.h).
+// One run of a script with its outputs, for asst4-headless and asst4 --script (see run.h).
 #include "headless/run.h"
 
 #include <GL/glew.h>
@@ -12,7 +12,6 @@
 
 #include "files/image.h"
 #include "headless/expect.h"
-#include "headless/offscreen.h"
 #include "headless/replay.h"
 #include "headless/script.h"
 #include "session/posefile.h"
@@ -79,7 +78,7 @@ void checkWritableOutputs(const RunOptions& options) {
 
 // Draws `frames` frames, or fewer if a stop signal comes, and reports their mean time on err.
 // Throws if there is nothing to draw.
-void runFrames(App& app, const OffscreenContext& context, int frames, std::ostream& err) {
+void runFrames(App& app, const ReplaySurface& context, int frames, std::ostream& err) {
   if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
     throw std::runtime_error("--frames: the window is " + std::to_string(app.windowWidth()) + "x" +
                              std::to_string(app.windowHeight()) + " (minimised), nothing to draw");
@@ -157,7 +156,7 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
     if (error) throw std::runtime_error("cannot make --out-dir '" + options.outDir + "': " + error.message());
   }
   const AppOptions& appOptions = options.common.app;
-  OffscreenContext& context = gl.context(appOptions);
+  ReplaySurface& context = gl.surface(appOptions);
   p.app->initGL(gl.shaders(appOptions));
   ReplaySettings settings;
   settings.outDir = options.outDir;
@@ -190,14 +189,14 @@ RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostrea
   result.status = 128 + platform::stopSignal();
   result.problem = std::string("stopped by ") + platform::stopSignalName(platform::stopSignal());
   out.flush();
-  err << "asst4-headless: " << result.problem << '\n';
+  err << options.program << ": " << result.problem << '\n';
   if (options.common.stateOut.empty()) return result;
   const std::string path = outputPath(options.outDir, options.common.stateOut);
   try {
     if (!options.outDir.empty()) fs::create_directories(options.outDir);
     writeFileAtomic(path, stateToJson(app));
   } catch (const std::exception& e) {
-    err << "asst4-headless: " << e.what() << '\n';
+    err << options.program << ": " << e.what() << '\n';
     result.status = kExitRuntimeError;
     return result;
   }
@@ -207,29 +206,11 @@ RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostrea
 
 }  // namespace
 
-RunGl::RunGl() = default;
-RunGl::~RunGl() { shaders_.reset(); }  // while the context is still there
-
-OffscreenContext& RunGl::context(const AppOptions& options) {
-  if (!context_)
-    context_ = std::make_unique<OffscreenContext>(
-        options.width, options.height,
-        options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
-  else
-    context_->resize(options.width, options.height);  // the previous run may have resized it
-  return *context_;
-}
-
-std::shared_ptr<const AppShaders> RunGl::shaders(const AppOptions& options) {
-  if (!shaders_) shaders_ = loadAppShaders(options);
-  return shaders_;
-}
-
 RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, std::ostream& err) {
   RunResult result;
   const auto error = [&](int status, const std::string& message) {
     out.flush();
-    err << "asst4-headless: " << message << '\n';
+    err << options.program << ": " << message << '\n';
     result.status = status;
     result.problem = message;
     return result;

@@ -1,7 +1,8 @@
 // One run of asst4-headless from its options to its exit status: read and check the script, the
 // pose and the expected files, replay, write the final frame and state. The single-script mode
 // and each script of a batch (batch.h) go through runHeadless, so a script's outputs are the same
-// either way. Relies on a RunGl for the OSMesa context and the shader programs.
+// either way. Relies on a RunGl for the surface and the shader programs: OSMesa's in asst4-headless
+// (offscreen_run.h), the window's in asst4 --script; this file needs no OSMesa.
 #pragma once
 
 #include <iosfwd>
@@ -12,7 +13,7 @@
 #include "app.h"
 #include "session/options.h"
 
-class OffscreenContext;
+class ReplaySurface;
 
 // Exit statuses of asst4-headless (docs/headless.md).
 constexpr int kExitOk = 0;
@@ -28,26 +29,19 @@ struct RunOptions {
   bool strict = false;         // --strict (replay.h)
   int frames = 0;              // benchmark frames to draw at the end
   std::vector<std::string> reservedNames;  // output names the run may not write under outDir (the batch's logs)
+  std::string program = "asst4-headless";  // the prefix of error messages
 };
 
-// The GL runs draw with, made on first use and kept for the next run: one OSMesa context and one
-// set of the app's shader programs, so that a batch pays for them, and for llvmpipe's compiling
-// of its draw code, once. Destroys the programs before the context.
+// The GL a run draws with: the surface, current and sized options.width x options.height (throws
+// if it cannot be made), and the app's shader programs for options' variant and folder (throws
+// ShaderError). Implementations may keep both for the next run, as a batch does.
 class RunGl {
 public:
-  RunGl();
-  ~RunGl();
-  RunGl(const RunGl&) = delete;
-  RunGl& operator=(const RunGl&) = delete;
+  virtual ReplaySurface& surface(const AppOptions& options) = 0;
+  virtual std::shared_ptr<const AppShaders> shaders(const AppOptions& options) = 0;
 
-  // The context, current, sized options.width x options.height. Throws if OSMesa or GLEW fail.
-  OffscreenContext& context(const AppOptions& options);
-  // The programs for options' variant and folder, loaded the first time. Throws ShaderError.
-  std::shared_ptr<const AppShaders> shaders(const AppOptions& options);
-
-private:
-  std::unique_ptr<OffscreenContext> context_;
-  std::shared_ptr<const AppShaders> shaders_;
+protected:
+  ~RunGl() = default;
 };
 
 struct RunResult {

@@ -24,6 +24,11 @@ asst4_test(test_manipulation test_manipulation.cpp)
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
+# Every public check replayed by the window program (asst4 --script, on Xvfb) and by asst4-headless,
+# through the grader: the same verdicts, states and frames within the compare tolerances.
+add_test(NAME window_replays_like_headless
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/replay_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(window_replays_like_headless PROPERTIES TIMEOUT 300)
 asst4_test(test_pose test_pose.cpp)
 asst4_test(test_history test_history.cpp)
 
@@ -128,7 +133,7 @@ endif()
 # Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
 # and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.
 set(window_sources)
-foreach(target asst4 asst4_session asst4_core asst4_files)
+foreach(target asst4 asst4_replay asst4_session asst4_core asst4_files)
   get_target_property(sources ${target} SOURCES)
   list(APPEND window_sources ${sources})
 endforeach()

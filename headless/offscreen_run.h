@@ -1,0 +1,37 @@
+// asst4-headless's RunGl (run.h): one OSMesa context and one set of the app's shader programs,
+// made on first use and kept for the next run, so that a batch pays for them, and for llvmpipe's
+// compiling of its draw code, once.
+#pragma once
+
+#include <memory>
+
+#include "headless/offscreen.h"
+#include "headless/run.h"
+
+class OffscreenRunGl final : public RunGl {
+public:
+  OffscreenRunGl() = default;
+  ~OffscreenRunGl() { shaders_.reset(); }  // while the context is still there
+  OffscreenRunGl(const OffscreenRunGl&) = delete;
+  OffscreenRunGl& operator=(const OffscreenRunGl&) = delete;
+
+  // Throws if OSMesa or GLEW fail.
+  ReplaySurface& surface(const AppOptions& options) override {
+    if (!context_)
+      context_ = std::make_unique<OffscreenContext>(
+          options.width, options.height,
+          options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+    else
+      context_->resize(options.width, options.height);  // the previous run may have resized it
+    return *context_;
+  }
+
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
+    if (!shaders_) shaders_ = loadAppShaders(options);
+    return shaders_;
+  }
+
+private:
+  std::unique_ptr<OffscreenContext> context_;
+  std::shared_ptr<const AppShaders> shaders_;
+};
