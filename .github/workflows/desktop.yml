@@ -1,6 +1,6 @@
 # The window program and the starter on macOS and Windows, as students build them: build asst4
 # (macOS's own GLUT; freeglut from vcpkg on Windows), then replay in the window (asst4 --script)
-# the public checks that a script checks by itself (tests/window/replay_checks.sh), and one script
+# the public checks that a script checks by itself (scripts/replay-checks.sh), and one script
 # that writes its state and final frame. Written for GitHub-hosted runners; it has not run on this
 # project's own machine (docs/building.md).
 name: desktop
@@ -19,7 +19,7 @@ jobs:
           cmake --build build --target asst4 asst4-compare -j3
       - name: Replay the checks in the window
         run: |
-          tests/window/replay_checks.sh build/asst4 grading/checks/public
+          scripts/replay-checks.sh build/asst4 grading/checks/public
           printf 'key p\nclick left 512 5\nstate after.json\n' >s.txt
           build/asst4 --size 1024x512 --script s.txt --state-out final.json --screenshot final.png
           test -s final.json && test -s final.png && test -s after.json
@@ -41,7 +41,7 @@ jobs:
           curl -sSL -o mesa.7z https://github.com/pal1000/mesa-dist-win/releases/download/23.1.9/mesa3d-23.1.9-release-msvc.7z
           7z x -omesa mesa.7z >/dev/null
           cp mesa/x64/opengl32.dll mesa/x64/libgallium_wgl.dll build/Release/ 2>/dev/null || cp mesa/x64/*.dll build/Release/
-          tests/window/replay_checks.sh build/Release/asst4.exe grading/checks/public
+          scripts/replay-checks.sh build/Release/asst4.exe grading/checks/public
           printf 'key p\nclick left 512 5\nstate after.json\n' >s.txt
           build/Release/asst4.exe --size 1024x512 --script s.txt --state-out final.json --screenshot final.png
           test -s final.json && test -s final.png && test -s after.json

@@ -3,7 +3,7 @@
 # probe, no expected files) in the window program, with the check's options; every one must pass
 # (exit 0). For systems where the grader itself is not built (macOS, Windows: its sandbox is
 # Linux's), so the desktop workflow checks the window's replay there.
-# Usage: replay_checks.sh PROGRAM CHECKS_FOLDER
+# Usage: replay-checks.sh PROGRAM CHECKS_FOLDER
 set -euo pipefail
 program=$1 checks=$2
 ran=0
@@ -14,5 +14,5 @@ for check in "$checks"/*.check; do
   "$program" ${options[@]+"${options[@]}"} --script "$check"
   ran=$((ran + 1))
 done
-[ "$ran" -gt 0 ] || { echo "replay_checks: no check to replay in $checks"; exit 1; }
-echo "replay_checks: $ran checks passed in the window"
+[ "$ran" -gt 0 ] || { echo "replay-checks: no check to replay in $checks"; exit 1; }
+echo "replay-checks: $ran checks passed in the window"
