@@ -154,17 +154,17 @@ grader: deps-headless
 # files it ships; in the reference tree all checks, with expected files made by this build. It is
 # the code of whoever runs it, so it runs with limits only (--unconfined), as that user.
 check: grader
-	@runner="--headless $(BUILD)/asst4-headless"; \
+	@program="$(BUILD)/asst4-headless"; runner="--headless $$program"; \
 	if ! grep -q '^ASST4_HEADLESS:BOOL=ON' "$(BUILD)/CMakeCache.txt"; then \
 	  echo "check: no OSMesa, so the checks replay in the window (asst4 --script) on DISPLAY=$$DISPLAY"; \
-	  runner="--headless $(BUILD)/asst4 --display"; \
+	  program="$(BUILD)/asst4"; runner="--headless $$program --display"; \
 	fi; \
 	if [ -d grading/checks/expected ]; then \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/checks/private \
-	    --reference "$(BUILD)/asst4-headless" --expected "$(BUILD)/grade-expected" \
+	    --reference "$$program" --expected "$(BUILD)/grade-expected" \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	fi
 

@@ -88,6 +88,12 @@ struct RunFolders {
   fs::path input, run;
 };
 
+// With --display, the runner is a window program: it gets the grader's DISPLAY and XAUTHORITY.
+void passDisplay(const Options& o, SandboxOptions& options) {
+  for (const char* name : {"DISPLAY", "XAUTHORITY"})
+    if (const char* value = o.display ? std::getenv(name) : nullptr) options.environment.push_back(std::string(name) + "=" + value);
+}
+
 // The limits: the sandbox's defaults, then the check's own (timeout, limits), then the command line.
 SandboxOptions sandboxFor(const Options& o, const Check& check) {
   SandboxOptions options;
@@ -97,8 +103,7 @@ SandboxOptions sandboxFor(const Options& o, const Check& check) {
   options.limits.wallSeconds = check.timeoutSeconds;
   for (const auto& limit : check.limits) setSandboxLimit(options.limits, limit);
   if (o.timeout > 0) options.limits.wallSeconds = o.timeout;
-  for (const char* name : {"DISPLAY", "XAUTHORITY"})
-    if (const char* value = o.display ? std::getenv(name) : nullptr) options.environment.push_back(std::string(name) + "=" + value);
+  passDisplay(o, options);
   for (const auto& limit : o.limits) setSandboxLimit(options.limits, limit);
   return options;
 }
@@ -141,6 +146,7 @@ void ensureExpected(const Options& o, const Check& check) {
   SandboxOptions reference;  // the instructor's own program: limits only
   reference.confined = false;
   reference.limits.wallSeconds = 60;
+  passDisplay(o, reference);  // it may be the window program too
   const SandboxResult r = runSandboxed(headlessArgs(o.reference, check, "run.txt"),
                                        SandboxView{{}, folder.string()}, reference);
   if (!r.succeeded())
