@@ -146,7 +146,8 @@ grader: deps-headless
 	if [ "$$headless" = auto ]; then \
 	  if pkg-config --exists osmesa 2>/dev/null; then headless=ON; else headless=OFF; fi; \
 	fi; \
-	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=$$headless >/dev/null; \
+	if [ $$headless = ON ]; then nopkg=OFF; else nopkg=ON; fi; \
+	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=$$headless -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=$$nopkg >/dev/null; \
 	if [ $$headless = ON ]; then runner=asst4-headless; else runner=asst4; fi; \
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-probe asst4-grade $$runner
 

@@ -1,6 +1,7 @@
 #!/bin/sh
 # The starter tree (make starter): no line of any region's reference code survives in it; it
 # configures and builds (window and headless); its public checks run, Task 2's and Task 3's fail.
+# Without OSMesa, make check runs them in the window program on Xvfb with the same verdicts.
 # Usage: starter_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, cmake, git.
 set -eu
 src=$1 ref=$2 work=$3
@@ -57,3 +58,21 @@ grep -q '^FAIL task 2 ' "$work/check.log" || fail "no Task 2 check ran"
 grep -q '^FAIL task 3 ' "$work/check.log" || fail "no Task 3 check ran"
 echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
 grep -E '^(pass|FAIL)' "$work/check.log"
+
+# ---- without OSMesa (configured as where it is not installed): make check replays the checks in
+# the window (asst4 --script) on Xvfb, with the same verdicts as through asst4-headless.
+xvfb_pid=""
+trap '[ -z "$xvfb_pid" ] || kill "$xvfb_pid" 2>/dev/null || true' EXIT
+. "$src/tests/window/xvfb.sh"
+start_xvfb 191 240 1600x1200x24 "$work/xvfb.log"
+status=0
+(cd "$out" && make -s check BUILD=build CHECK_HEADLESS=OFF >"$work/check-window.log" 2>&1) || status=$?
+[ $status -ne 0 ] || fail "make check without OSMesa passes in the starter"
+grep -q 'no OSMesa, so the checks replay in the window' "$work/check-window.log" ||
+  fail "make check without OSMesa did not use the window: $(tail -3 "$work/check-window.log")"
+! grep -q '^ASST4_HEADLESS:BOOL=ON' "$out/build/CMakeCache.txt" || fail "the starter was configured with OSMesa"
+grep -E '^(pass|FAIL)' "$work/check.log" >"$work/verdicts-headless"
+grep -E '^(pass|FAIL)' "$work/check-window.log" >"$work/verdicts-window"
+cmp -s "$work/verdicts-headless" "$work/verdicts-window" ||
+  fail "the window's verdicts differ from the headless runner's: $(diff "$work/verdicts-headless" "$work/verdicts-window")"
+echo "starter without OSMesa: make check replays in the window, the same verdicts"
