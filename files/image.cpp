@@ -69,7 +69,8 @@ public:
     }
     // Without fsync a crash shortly after the rename could leave an empty file under the final
     // name on some filesystems; the point of the exercise is to avoid that.
-    if (sync == FileSync::ToDisk && platform::syncToDisk(fd_) != 0) throw std::runtime_error(failure + ": " + osError(errno));
+    if (sync == FileSync::ToDisk && platform::syncToDisk(fd_) != 0)
+      throw std::runtime_error(failure + ": " + osError(errno));
     const int fd = fd_;
     fd_ = -1;  // close() releases the descriptor even when it reports an error
     if (platform::closeFile(fd) != 0) throw std::runtime_error(failure + ": " + osError(errno));
@@ -327,7 +328,9 @@ void checkWritableDestination(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::file_status folderStatus = fs::status(fs::u8path(folder), error);
-  if (folderStatus.type() == fs::file_type::not_found)
+  const bool missing =
+      error ? error == std::errc::no_such_file_or_directory : folderStatus.type() == fs::file_type::not_found;
+  if (missing)
     throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
   if (error) throw std::runtime_error(failure + ": " + error.message());
   if (!fs::is_directory(folderStatus)) throw std::runtime_error(failure + ": " + quoted(folder) + " is not a folder");

@@ -90,8 +90,10 @@ struct RunFolders {
 
 // With --display, the runner is a window program: it gets the grader's DISPLAY and XAUTHORITY.
 void passDisplay(const Options& o, SandboxOptions& options) {
-  for (const char* name : {"DISPLAY", "XAUTHORITY"})
-    if (const char* value = o.display ? std::getenv(name) : nullptr) options.environment.push_back(std::string(name) + "=" + value);
+  for (const char* name : {"DISPLAY", "XAUTHORITY"}) {
+    const char* value = o.display ? std::getenv(name) : nullptr;
+    if (value) options.environment.push_back(std::string(name) + "=" + value);
+  }
 }
 
 // The limits: the sandbox's defaults, then the check's own (timeout, limits), then the command line.

@@ -115,8 +115,8 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     counts.add(result.status);
     summary << line << '\n' << std::flush;
     if (platform::stopRequested()) {  // the script it stopped wrote its state; the others do not run
-      summary << "batch: stopped by " << platform::stopSignalName(platform::stopSignal()) << " after " << i + 1 << " of "
-              << options.scripts.size() << " scripts\n";
+      summary << "batch: stopped by " << platform::stopSignalName(platform::stopSignal()) << " after " << i + 1
+              << " of " << options.scripts.size() << " scripts\n";
       return 128 + platform::stopSignal();
     }
   }

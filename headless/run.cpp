@@ -238,6 +238,7 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
     result.status = kExitExpectationFailed;
     result.problem = outcome.failures.front();
   }
-  if (platform::stopRequested()) result.status = 128 + platform::stopSignal();  // during the last writes: they are whole
+  // A signal during the last writes: they are whole.
+  if (platform::stopRequested()) result.status = 128 + platform::stopSignal();
   return result;
 }

@@ -103,7 +103,8 @@ int createUniqueFile(std::string& pathTemplate) {
   std::mt19937 random(seed());
   std::uniform_int_distribution<std::size_t> letter(0, sizeof kLetters - 2);
   for (int attempt = 0; attempt < 100; ++attempt) {
-    for (std::size_t i = pathTemplate.size() - 6; i < pathTemplate.size(); ++i) pathTemplate[i] = kLetters[letter(random)];
+    for (std::size_t i = pathTemplate.size() - 6; i < pathTemplate.size(); ++i)
+      pathTemplate[i] = kLetters[letter(random)];
     const std::wstring wide = widePath(pathTemplate);
     if (wide.empty()) {
       errno = EINVAL;
