@@ -96,7 +96,8 @@ public:
     if (width == windowWidth && height == windowHeight) return;
     throw std::runtime_error("cannot make the window " + std::to_string(width) + "x" + std::to_string(height) +
                              " (it is " + std::to_string(windowWidth) + "x" + std::to_string(windowHeight) +
-                             "): the window replays a script at its own size; use asst4-headless for 'resize' lines");
+                             "): the window replays a script at its own size; use asst4-headless for 'resize' "
+                             "lines");
   }
   std::string renderer() const override { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
   void release() { shaders_.reset(); }  // while the context is current
