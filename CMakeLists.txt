@@ -43,7 +43,11 @@ if(ASST4_HEADLESS AND NOT OSMESA_FOUND)
   message(FATAL_ERROR "ASST4_HEADLESS needs OSMesa through pkg-config (Debian: libosmesa6-dev pkg-config).")
 endif()
 
-set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(MSVC)  # the C runtime's "use _s functions" warnings are about calls the standard offers
+  set(ASST4_WARNINGS /W3 /permissive- /utf-8 /D_CRT_SECURE_NO_WARNINGS)
+else()
+  set(ASST4_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endif()
 if(ASST4_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -56,19 +60,29 @@ if(ASST4_FUZZ)  # everything instrumented for libFuzzer; tests/fuzz/CMakeLists.t
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Files on disk: PNG images, whole-file reads, atomic replacement. Used by the app (screenshots).
-add_library(asst4_files STATIC files/image.cpp)
-target_include_directories(asst4_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(asst4_files PUBLIC ${ASST4_WARNINGS})
-target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
+# What differs between POSIX and Windows (files, the executable's path, stop signals): one header,
+# one implementation per system.
+if(WIN32)
+  add_library(asst4_platform STATIC platform/windows.cpp)
+else()
+  add_library(asst4_platform STATIC platform/posix.cpp)
+endif()
+target_include_directories(asst4_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(asst4_platform PUBLIC ${ASST4_WARNINGS})
 
-# The course's code: scene graph, drawing, picking, manipulation, the app's state. No GL context.
+# Files on disk: PNG images, whole-file reads, atomic replacement. No OpenGL. Used by the app
+# (screenshots), asst4-compare and the grader.
+add_library(asst4_files STATIC files/image.cpp)
+target_link_libraries(asst4_files PUBLIC asst4_platform PNG::PNG)
+
+# The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
+# (glsupport: shaders, frame read-back). Makes no GL context.
 add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp keys.cpp pickcull.cpp picker.cpp raypick.cpp
             scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statefile.cpp
+add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp session/statefile.cpp
   session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSION}")  # kVersion, for --version
@@ -80,9 +94,7 @@ target_link_libraries(asst4_imagecompare PUBLIC asst4_files)
 add_library(asst4_compare STATIC compare/statecompare.cpp)
 target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_session)
 add_executable(asst4-compare compare/main.cpp)
-# OpenGL::GL only resolves files/image.cpp's framebuffer readback, which asst4-compare never calls:
-# it makes no context and needs no display.
-target_link_libraries(asst4-compare PRIVATE asst4_compare OpenGL::GL)
+target_link_libraries(asst4-compare PRIVATE asst4_compare)
 install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
 # The shaders are found next to the executables (build/shaders).
@@ -98,20 +110,24 @@ foreach(shader ${ASST4_SHADERS})
 endforeach()
 add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
+# Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
+# headless runner and the window program's --script.
+add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp headless/script.cpp)
+target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare)
+
 # The window program.
 add_executable(asst4 asst4.cpp)
-target_link_libraries(asst4 PRIVATE asst4_session GLUT::GLUT OpenGL::GL)
+target_link_libraries(asst4 PRIVATE asst4_replay GLUT::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
 install(TARGETS asst4 RUNTIME DESTINATION bin)
 install(DIRECTORY shaders/ DESTINATION share/asst4/shaders)
 
 if(ASST4_HEADLESS)
-  # The headless runner's parts: the OSMesa context, the event-script parser and the replayer.
-  # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
-  # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
-  add_library(asst4_headless STATIC headless/batch.cpp headless/expect.cpp headless/offscreen.cpp headless/replay.cpp
-              headless/run.cpp headless/script.cpp)
-  target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare PkgConfig::OSMESA)
+  # The headless runner's own parts: the OSMesa context and the batch. libOSMesa must be the first
+  # GL library on every executable's link line, ahead of the libGL that GLEW pulls in
+  # (docs/platform.md); asst4_link_headless(target) does that.
+  add_library(asst4_headless STATIC headless/batch.cpp headless/offscreen.cpp)
+  target_link_libraries(asst4_headless PUBLIC asst4_replay PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
                                             asst4_headless)

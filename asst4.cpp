@@ -1,7 +1,13 @@
 // The window program: GLUT glue only. Each callback translates a GLUT event into a call on App
 // (app.h), which holds all the state and is what the headless runner and the tests drive too.
+// freeglut on Linux and Windows; macOS's own GLUT (the classic API) there, see docs/building.md.
 #include <GL/glew.h>
+#if defined(__APPLE__)
+#define GL_SILENCE_DEPRECATION  // macOS marks OpenGL and GLUT deprecated; they are what it offers
+#include <GLUT/glut.h>
+#else
 #include <GL/freeglut.h>
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -11,9 +17,11 @@
 
 #include "app.h"
 #include "files/image.h"
+#include "headless/run.h"
+#include "headless/surface.h"
 #include "session/options.h"
 #include "session/posefile.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 #include "session/statejson.h"
 
 namespace {
@@ -41,6 +49,74 @@ void shutDown() {
   g_app.reset();
   if (g_vao) glDeleteVertexArrays(1, &g_vao);
   g_vao = 0;
+}
+
+// Ends glutMainLoop after shutDown. freeglut returns from the loop; macOS's GLUT never does, so
+// the program exits here with the status it would have returned.
+void leaveMainLoop() {
+#if defined(__APPLE__)
+  std::exit(g_exitStatus);
+#else
+  glutLeaveMainLoop();
+#endif
+}
+
+#if defined(__APPLE__)
+// macOS's GLUT has no close callback: closing the window exit()s from inside glutMainLoop. The
+// state is written on the way out; the app is let go rather than destroyed, as no GL context may
+// be current by then.
+void writeStateAtExit() {
+  if (!g_app || g_options.stateOut.empty()) return;
+  try {
+    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+  } catch (const std::exception& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+  }
+  static_cast<void>(g_app.release());
+}
+#endif
+
+// --script: the window replays the script as asst4-headless does (run.h: the same replayer, the
+// same outputs and exit status), on its own framebuffer, then closes.
+RunOptions g_run;
+
+class WindowRunGl final : public RunGl, public ReplaySurface {
+public:
+  ReplaySurface& surface(const AppOptions& options) override {
+    resize(options.width, options.height);
+    return *this;
+  }
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
+    if (!shaders_) shaders_ = loadAppShaders(options);
+    return shaders_;
+  }
+  // The window keeps the size GLUT gave it: a script replays at that size only.
+  void resize(int width, int height) override {
+    const int windowWidth = glutGet(GLUT_WINDOW_WIDTH), windowHeight = glutGet(GLUT_WINDOW_HEIGHT);
+    if (width == windowWidth && height == windowHeight) return;
+    throw std::runtime_error("cannot make the window " + std::to_string(width) + "x" + std::to_string(height) +
+                             " (it is " + std::to_string(windowWidth) + "x" + std::to_string(windowHeight) +
+                             "): the window replays a script at its own size; use asst4-headless for 'resize' "
+                             "lines");
+  }
+  std::string renderer() const override { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
+  void release() { shaders_.reset(); }  // while the context is current
+
+private:
+  std::shared_ptr<const AppShaders> shaders_;
+};
+WindowRunGl g_windowGl;
+
+// The display callback of --script: the first frame the window is asked for replays everything.
+void replayInWindow() {
+  static bool replayed = false;
+  if (replayed) return;
+  replayed = true;
+  g_exitStatus = runHeadless(g_run, g_windowGl, std::cout, std::cerr).status;
+  g_windowGl.release();
+  if (g_vao) glDeleteVertexArrays(1, &g_vao);
+  g_vao = 0;
+  leaveMainLoop();
 }
 
 void reportErrors(void (*action)()) {
@@ -111,7 +187,7 @@ void keyboard(unsigned char key, int, int) {
     const KeyAction action = g_app->keyboard(key);
     if (action == KeyAction::Quit) {
       shutDown();
-      glutLeaveMainLoop();
+      leaveMainLoop();
       return;
     }
     g_savedPoses.run(action, *g_app, std::cout);
@@ -125,18 +201,18 @@ void keyboardUp(unsigned char key, int, int) {
   if (g_app) g_app->keyboardUp(key);
 }
 
-// The signal handler only records the signal (session/signals.h); this timer, in the main loop,
+// The signal handler only records the signal (platform/platform.h); this timer, in the main loop,
 // ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
 void pollStopSignal(int) {
-  const int signalNumber = stopSignal();
+  const int signalNumber = platform::stopSignal();
   if (signalNumber == 0 || !g_app) {
     if (g_app) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
     return;
   }
-  std::cerr << "asst4: stopped by " << stopSignalName(signalNumber) << '\n';
+  std::cerr << "asst4: stopped by " << platform::stopSignalName(signalNumber) << '\n';
   shutDown();
   if (g_exitStatus == 0) g_exitStatus = 128 + signalNumber;
-  glutLeaveMainLoop();
+  leaveMainLoop();
 }
 
 // When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
@@ -152,24 +228,36 @@ void explainFailedWindow() {
             << ".\n";
 }
 
+// On X11 (Linux), a display must be named; Windows and macOS always have their desktop.
 bool haveDisplay() {
+#if defined(_WIN32) || defined(__APPLE__)
+  return true;
+#else
   const char* xDisplay = std::getenv("DISPLAY");
   if (xDisplay && *xDisplay) return true;
   std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
                "build/asst4-headless to render offscreen.\n";
   return false;
+#endif
 }
 
 // Opens the window with the context the shaders need (a 3.2 core profile for gl3) and makes it current.
 void createWindow(char** argv) {
   int glutArgc = 1;
   glutInit(&glutArgc, argv);
+#if defined(__APPLE__)
+  // macOS gives a 3.2 core profile when asked in the display mode, and 2.1 otherwise.
+  const unsigned coreProfile = g_options.app.shaders == ShaderVariant::Gl3 ? GLUT_3_2_CORE_PROFILE : 0;
+  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | coreProfile);
+  std::atexit(writeStateAtExit);
+#else
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
   if (g_options.app.shaders == ShaderVariant::Gl3) {
     glutInitContextVersion(3, 2);
     glutInitContextProfile(GLUT_CORE_PROFILE);
   }
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+#endif
   glutInitWindowSize(g_options.app.width, g_options.app.height);
   std::atexit(explainFailedWindow);
   glutCreateWindow("Robots and Part Picking");
@@ -201,8 +289,29 @@ void registerCallbacks() {
   glutPassiveMotionFunc(passiveMotion);
   glutKeyboardFunc(keyboard);
   glutKeyboardUpFunc(keyboardUp);
-  glutCloseFunc(shutDown);
+#if !defined(__APPLE__)
+  glutCloseFunc(shutDown);  // macOS: writeStateAtExit
+#endif
   glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
+}
+
+// asst4 --script: a window of the asked size, GLEW and the VAO, and the replay in its first frame.
+int replayScriptInWindow(char** argv) {
+  g_run.common = g_options;
+  g_run.program = "asst4";
+  if (!haveDisplay()) return 1;
+  platform::catchStopSignals(/*restartCalls=*/true);
+  keepFreedMemoryForMesa();
+  createWindow(argv);
+  try {
+    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
+  } catch (const GlSetupError& e) {
+    std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
+    return 1;
+  }
+  glutDisplayFunc(replayInWindow);
+  glutMainLoop();
+  return g_exitStatus;
 }
 
 }  // namespace
@@ -211,10 +320,18 @@ int main(int argc, char** argv) {
   // Our options and the app first, so that --help, bad options and a bad --pose need no display.
   CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
   addCommonOptions(cli, g_options);
+  cli.add_option("--script", g_run.script,
+                 "replay this event script (as asst4-headless does) in the window, write --screenshot and "
+                 "--state-out, and close; exit status as asst4-headless's")
+      ->type_name("FILE");
+  requirePngName(cli.add_option("--screenshot", g_run.screenshot, "with --script: write the final frame as PNG")
+                     ->type_name("FILE.png"));
+  cli.add_flag("--strict", g_run.strict, "with --script: as asst4-headless --strict");
   if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
+  if (!g_run.script.empty()) return replayScriptInWindow(argv);
   if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
   if (!haveDisplay()) return 1;
-  catchStopSignals(/*restartCalls=*/true);
+  platform::catchStopSignals(/*restartCalls=*/true);
   keepFreedMemoryForMesa();
   createWindow(argv);
   if (const int status = initGl(); status != 0) return status;

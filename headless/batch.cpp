@@ -9,7 +9,8 @@
 #include <sstream>
 
 #include "files/image.h"
-#include "session/signals.h"
+#include "headless/offscreen_run.h"
+#include "platform/platform.h"
 
 namespace fs = std::filesystem;
 
@@ -99,7 +100,7 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     err << "asst4-headless: cannot make --out-dir '" << options.outDir << "': " << error.message() << '\n';
     return kExitRuntimeError;
   }
-  RunGl gl;
+  OffscreenRunGl gl;
   StatusCounts counts;
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < options.scripts.size(); ++i) {
@@ -113,10 +114,10 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     }
     counts.add(result.status);
     summary << line << '\n' << std::flush;
-    if (stopRequested()) {  // the script it stopped wrote its state; the others do not run
-      summary << "batch: stopped by " << stopSignalName(stopSignal()) << " after " << i + 1 << " of "
-              << options.scripts.size() << " scripts\n";
-      return 128 + stopSignal();
+    if (platform::stopRequested()) {  // the script it stopped wrote its state; the others do not run
+      summary << "batch: stopped by " << platform::stopSignalName(platform::stopSignal()) << " after " << i + 1
+              << " of " << options.scripts.size() << " scripts\n";
+      return 128 + platform::stopSignal();
     }
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;

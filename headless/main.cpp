@@ -6,9 +6,10 @@
 #include <iostream>
 
 #include "headless/batch.h"
+#include "headless/offscreen_run.h"
 #include "headless/run.h"
 #include "session/options.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 
 namespace {
 
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   addCommonOptions(cli, options.run.common);
   addRunOptions(cli, options);
   if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;
-  catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
+  platform::catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
   if (!options.batch.empty() && options.run.outDir.empty()) {
     std::cerr << "asst4-headless: --batch needs --out-dir DIR: each script writes into DIR/NAME/\n\n" << cli.help();
     return kExitBadInput;
@@ -74,6 +75,6 @@ int main(int argc, char** argv) {
     batch.outDir = options.run.outDir;
     return runBatch(batch, std::cout, std::cerr);
   }
-  RunGl gl;
+  OffscreenRunGl gl;
   return runHeadless(options.run, gl, std::cout, std::cerr).status;
 }

@@ -1,4 +1,4 @@
-// One run of asst4-headless (see run.h).
+// One run of a script with its outputs, for asst4-headless and asst4 --script (see run.h).
 #include "headless/run.h"
 
 #include <GL/glew.h>
@@ -12,11 +12,10 @@
 
 #include "files/image.h"
 #include "headless/expect.h"
-#include "headless/offscreen.h"
 #include "headless/replay.h"
 #include "headless/script.h"
 #include "session/posefile.h"
-#include "session/signals.h"
+#include "platform/platform.h"
 #include "session/statejson.h"
 
 namespace fs = std::filesystem;
@@ -32,9 +31,9 @@ struct BadInput : std::runtime_error {
 // (from stdin, say) is no error: the run then stops before its first event.
 std::string readScript(const std::string& path) {
   try {
-    return readWholeFile(path, "script", stopRequested);
+    return readWholeFile(path, "script", platform::stopRequested);
   } catch (const std::runtime_error& e) {
-    if (stopRequested()) return "";
+    if (platform::stopRequested()) return "";
     throw BadInput(e.what());
   }
 }
@@ -79,13 +78,13 @@ void checkWritableOutputs(const RunOptions& options) {
 
 // Draws `frames` frames, or fewer if a stop signal comes, and reports their mean time on err.
 // Throws if there is nothing to draw.
-void runFrames(App& app, const OffscreenContext& context, int frames, std::ostream& err) {
+void runFrames(App& app, const ReplaySurface& context, int frames, std::ostream& err) {
   if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
     throw std::runtime_error("--frames: the window is " + sizeText(app.windowWidth(), app.windowHeight()) + " (minimised), nothing to draw");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   int drawn = 0;
-  for (; drawn < frames && !stopRequested(); ++drawn) {
+  for (; drawn < frames && !platform::stopRequested(); ++drawn) {
     app.display();
     glFinish();  // the frame is done only when the renderer is
   }
@@ -156,18 +155,18 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
     if (error) throw std::runtime_error("cannot make --out-dir '" + options.outDir + "': " + error.message());
   }
   const AppOptions& appOptions = options.common.app;
-  OffscreenContext& context = gl.context(appOptions);
+  ReplaySurface& context = gl.surface(appOptions);
   p.app->initGL(gl.shaders(appOptions));
   ReplaySettings settings;
   settings.outDir = options.outDir;
   settings.strict = options.strict;
-  settings.stop = stopRequested;
+  settings.stop = platform::stopRequested;
   ReplayOutcome outcome = replayScript(*p.app, context, p.events, p.expected, settings, err);
   if (outcome.stopped) return outcome;
   p.app->display();  // the frame the window would show at the end
   checkGlErrors("the final frame");
   if (options.frames > 0) runFrames(*p.app, context, options.frames, err);
-  outcome.stopped = stopRequested();
+  outcome.stopped = platform::stopRequested();
   if (outcome.stopped) return outcome;
   if (!options.screenshot.empty()) {
     const std::string path = outputPath(options.outDir, options.screenshot);
@@ -182,21 +181,21 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
   return outcome;
 }
 
-// A stop signal came (session/signals.h): --state-out is written as at the end of a run, the final
+// A stop signal came (platform/platform.h): --state-out is written as at the end of a run, the final
 // screenshot is not. Returns the exit status: 128 + the signal, or 1 if the state cannot be written.
 RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostream& out, std::ostream& err) {
   RunResult result;
-  result.status = 128 + stopSignal();
-  result.problem = std::string("stopped by ") + stopSignalName(stopSignal());
+  result.status = 128 + platform::stopSignal();
+  result.problem = std::string("stopped by ") + platform::stopSignalName(platform::stopSignal());
   out.flush();
-  err << "asst4-headless: " << result.problem << '\n';
+  err << options.program << ": " << result.problem << '\n';
   if (options.common.stateOut.empty()) return result;
   const std::string path = outputPath(options.outDir, options.common.stateOut);
   try {
     if (!options.outDir.empty()) fs::create_directories(options.outDir);
     writeFileAtomic(path, stateToJson(app));
   } catch (const std::exception& e) {
-    err << "asst4-headless: " << e.what() << '\n';
+    err << options.program << ": " << e.what() << '\n';
     result.status = kExitRuntimeError;
     return result;
   }
@@ -206,29 +205,11 @@ RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostrea
 
 }  // namespace
 
-RunGl::RunGl() = default;
-RunGl::~RunGl() { shaders_.reset(); }  // while the context is still there
-
-OffscreenContext& RunGl::context(const AppOptions& options) {
-  if (!context_)
-    context_ = std::make_unique<OffscreenContext>(
-        options.width, options.height,
-        options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
-  else
-    context_->resize(options.width, options.height);  // the previous run may have resized it
-  return *context_;
-}
-
-std::shared_ptr<const AppShaders> RunGl::shaders(const AppOptions& options) {
-  if (!shaders_) shaders_ = loadAppShaders(options);
-  return shaders_;
-}
-
 RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, std::ostream& err) {
   RunResult result;
   const auto error = [&](int status, const std::string& message) {
     out.flush();
-    err << "asst4-headless: " << message << '\n';
+    err << options.program << ": " << message << '\n';
     result.status = status;
     result.problem = message;
     return result;
@@ -241,7 +222,7 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
   } catch (const std::exception& e) {
     return error(kExitRuntimeError, e.what());
   }
-  if (stopRequested()) return stopAfterSignal(options, *prepared.app, out, err);
+  if (platform::stopRequested()) return stopAfterSignal(options, *prepared.app, out, err);
   ReplayOutcome outcome;
   try {
     outcome = replayAndWrite(options, prepared, gl, err);
@@ -256,6 +237,7 @@ RunResult runHeadless(const RunOptions& options, RunGl& gl, std::ostream& out, s
     result.status = kExitExpectationFailed;
     result.problem = outcome.failures.front();
   }
-  if (stopRequested()) result.status = 128 + stopSignal();  // during the last writes: they are whole
+  // A signal during the last writes: they are whole.
+  if (platform::stopRequested()) result.status = 128 + platform::stopSignal();
   return result;
 }

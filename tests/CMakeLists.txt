@@ -26,6 +26,11 @@ target_compile_definitions(test_keys PRIVATE ASST4_SOURCE_DIR="${PROJECT_SOURCE_
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
+# Every public check replayed by the window program (asst4 --script, on Xvfb) and by asst4-headless,
+# through the grader: the same verdicts, states and frames within the compare tolerances.
+add_test(NAME window_replays_like_headless
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/replay_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(window_replays_like_headless PROPERTIES TIMEOUT 300)
 asst4_test(test_pose test_pose.cpp)
 asst4_test(test_history test_history.cpp)
 
@@ -127,3 +132,18 @@ if(NOT ASST4_SANITIZE)
                    ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
+
+# Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
+# and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.
+set(window_sources)
+foreach(target asst4 asst4_replay asst4_session asst4_core asst4_files)
+  get_target_property(sources ${target} SOURCES)
+  list(APPEND window_sources ${sources})
+endforeach()
+add_test(NAME cross_windows_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh windows ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} platform/windows.cpp grading/probe.cpp)
+add_test(NAME cross_macos_compile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh macos ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} platform/posix.cpp grading/probe.cpp)
+set_tests_properties(cross_windows_compile cross_macos_compile PROPERTIES SKIP_RETURN_CODE 77 LABELS cross)
