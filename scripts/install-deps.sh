@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|all]  (default: all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|all|windows]  (default: all; windows is what
+# `make windows-check` needs, and is not part of all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -12,12 +13,18 @@ HEADLESS="$WINDOW pkg-config libosmesa6-dev"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).
 ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# make windows-check: the MinGW-w64 cross compilers (posix threads, for std::thread), MinGW zlib,
+# what unpacks Debian source packages (dpkg-source), Wine (64-bit) and the X server it draws on,
+# and CMake plus the header-only libraries, whose headers the cross-build reuses.
+WINDOWS="cmake make dpkg-dev xz-utils gcc-mingw-w64-x86-64-posix g++-mingw-w64-x86-64-posix libz-mingw-w64-dev
+  wine wine64 xvfb xauth xdotool nlohmann-json3-dev libcli11-dev libgl1-mesa-dri"
 
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
   all) PACKAGES=$ALL ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless or all" >&2; exit 2 ;;
+  windows) PACKAGES=$WINDOWS ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, all or windows" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
