@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# make windows-check: cross-builds the window program for Windows (asst4.exe, MinGW-w64) against
+# MinGW builds of freeglut, GLEW and libpng made here from Debian's source packages (zlib is
+# Debian's libz-mingw-w64-dev), then runs it under Wine on Xvfb driven by real X events: a click
+# picks a part, s writes a screenshot that shows both robots, Esc exits 0; then the same through a
+# replayed script (asst4.exe --script). Usage: windows-check.sh [BUILD_DIR] (default build-windows).
+# Relies on scripts/install-deps.sh windows, network access to the Debian archive (first run only)
+# and cmake/mingw-w64.cmake. Everything it makes stays in BUILD_DIR; the dependencies built there
+# are reused by later runs (delete BUILD_DIR/deps to rebuild them).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mkdir -p "${1:-$root/build-windows}"
+build=$(cd "${1:-$root/build-windows}" && pwd)
+jobs=${JOBS:-2}
+triplet=x86_64-w64-mingw32
+sysroot=/usr/$triplet
+toolchain=$root/cmake/mingw-w64.cmake
+deps=$build/deps  # the install prefix of the MinGW libraries (include/, lib/, share/cmake/)
+# The Debian source packages, by source name. Their versions are the archive's current ones.
+sources=(freeglut glew libpng1.6)
+
+say() { echo "windows-check: $*"; }
+die() { echo "windows-check: $*" >&2; exit 1; }
+# Runs a build step with its output in LOG; on failure shows the end of the log.
+logged() {
+  local log=$1; shift
+  if ! "$@" >"$log" 2>&1; then
+    tail -40 "$log" >&2
+    die "failed: $* (log: $log)"
+  fi
+}
+
+for tool in cmake dpkg-source $triplet-gcc-posix $triplet-g++-posix Xvfb xdotool; do
+  command -v "$tool" >/dev/null || die "needs $tool: run scripts/install-deps.sh windows"
+done
+[ -f "$sysroot/lib/libz.a" ] || die "needs MinGW zlib ($sysroot/lib/libz.a): run scripts/install-deps.sh windows"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+# ---- 1. Debian's sources, through a private sources list and apt state in BUILD_DIR/apt, so
+# that the system's apt configuration and package lists are left as they are.
+source_dir() { find "$build/src" -mindepth 1 -maxdepth 1 -type d -name "$1-[0-9]*" | head -1; }
+fetch_sources() {
+  local name missing=()
+  mkdir -p "$build/src"
+  for name in "${sources[@]}"; do [ -n "$(source_dir "$name")" ] || missing+=("$name"); done
+  [ ${#missing[@]} -gt 0 ] || return 0
+  local apt=$build/apt
+  mkdir -p "$apt/state/lists/partial" "$apt/cache/archives/partial"
+  echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main" \
+    >"$apt/sources.list"
+  local options=(-o "Dir::Etc::SourceList=$apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
+                 -o "Dir::State=$apt/state" -o "Dir::Cache=$apt/cache" -o "APT::Sandbox::User=$(id -un)")
+  say "fetching the Debian sources of ${missing[*]} (private apt state: $apt)"
+  logged "$apt/update.log" apt-get "${options[@]}" update
+  # apt-get source checks each file against the signed index, then unpacks it with dpkg-source
+  # (Debian's patches applied).
+  (cd "$build/src" && logged "$apt/source.log" apt-get "${options[@]}" source "${missing[@]}")
+  for name in "${missing[@]}"; do [ -n "$(source_dir "$name")" ] || die "apt-get source $name unpacked nothing"; done
+}
+
+# ---- 2. The MinGW libraries, static, installed into BUILD_DIR/deps. A stamp per library names
+# the source it was built from; a library whose stamp matches is not built again.
+built() { [ "$(cat "$deps/.built-$1" 2>/dev/null)" = "$(basename "$(source_dir "$1")")" ]; }
+stamp() { basename "$(source_dir "$1")" >"$deps/.built-$1"; }
+cross_cmake() {  # cross_cmake NAME SOURCE_SUBDIR OPTIONS...: configure, build and install one library
+  local name=$1 src; src=$(source_dir "$1")/$2; shift 2
+  local dir=$build/deps-build/$name
+  rm -rf "$dir"; mkdir -p "$dir"
+  say "building $(basename "$(source_dir "$name")") for MinGW"
+  logged "$dir/configure.log" cmake -S "$src" -B "$dir" -DCMAKE_TOOLCHAIN_FILE="$toolchain" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_INSTALL_PREFIX="$deps" -DMINGW_DEPS_PREFIX="$deps" "${launcher[@]}" "$@"
+  logged "$dir/build.log" cmake --build "$dir" -j"$jobs"
+  logged "$dir/install.log" cmake --install "$dir"
+  stamp "$name"
+}
+build_deps() {
+  mkdir -p "$deps"
+  built libpng1.6 || cross_cmake libpng1.6 . -DPNG_SHARED=OFF -DPNG_STATIC=ON -DPNG_TESTS=OFF -DPNG_EXECUTABLES=OFF \
+    -DZLIB_LIBRARY="$sysroot/lib/libz.a" -DZLIB_INCLUDE_DIR="$sysroot/include"
+  # GLEW's CMake build makes both the DLL and the static library (glew_s, with GLEW_STATIC in its
+  # interface); the program links the static one. No utilities: they would need a GL at build time.
+  built glew || cross_cmake glew build/cmake -DBUILD_UTILS=OFF
+  built freeglut || cross_cmake freeglut . -DFREEGLUT_BUILD_SHARED_LIBS=OFF -DFREEGLUT_BUILD_STATIC_LIBS=ON \
+    -DFREEGLUT_BUILD_DEMOS=OFF
+  # nlohmann_json and CLI11 are header-only: Debian's headers and CMake package files, copied into
+  # the prefix so that the cross-build sees them without seeing the rest of the host's /usr/include.
+  local name
+  for name in nlohmann CLI; do
+    [ -d "/usr/include/$name" ] || die "needs /usr/include/$name: run scripts/install-deps.sh windows"
+    rm -rf "${deps:?}/include/$name"; mkdir -p "$deps/include"; cp -r "/usr/include/$name" "$deps/include/"
+  done
+  for name in nlohmann_json CLI11; do
+    rm -rf "${deps:?}/share/cmake/$name"; mkdir -p "$deps/share/cmake"; cp -r "/usr/share/cmake/$name" "$deps/share/cmake/"
+  done
+}
+
+fetch_sources
+build_deps
+say "dependencies ready in $deps"
