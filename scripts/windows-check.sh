@@ -98,3 +98,27 @@ build_deps() {
 fetch_sources
 build_deps
 say "dependencies ready in $deps"
+
+# ---- 3. asst4.exe: the project cross-built with the toolchain file, against the static libraries
+# above (FREEGLUT_STATIC: freeglut's headers otherwise declare DLL imports; freeglut needs winmm and
+# gdi32). -static links the MinGW runtime (libstdc++, libgcc, winpthread) into the executable, so it
+# needs no DLL beside it; the shaders are copied next to it, where it looks for them.
+exe_dir=$build/asst4
+build_asst4() {
+  say "cross-building asst4.exe in $exe_dir"
+  mkdir -p "$exe_dir"
+  logged "$exe_dir/configure.log" cmake -S "$root" -B "$exe_dir" -DCMAKE_TOOLCHAIN_FILE="$toolchain" \
+    -DCMAKE_BUILD_TYPE=Release -DMINGW_DEPS_PREFIX="$deps" "${launcher[@]}" \
+    -DBUILD_TESTING=OFF -DASST4_BENCH=OFF -DASST4_HEADLESS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
+    -DGLEW_USE_STATIC_LIBS=ON -DGLUT_glut_LIBRARY_RELEASE="$deps/lib/libfreeglut_static.a" \
+    -DZLIB_LIBRARY="$sysroot/lib/libz.a" -DZLIB_INCLUDE_DIR="$sysroot/include" \
+    -DCMAKE_CXX_FLAGS="-DFREEGLUT_STATIC" -DCMAKE_EXE_LINKER_FLAGS="-static" \
+    -DCMAKE_CXX_STANDARD_LIBRARIES="-lwinmm -lgdi32 -luser32 -lkernel32"
+  logged "$exe_dir/build.log" cmake --build "$exe_dir" -j"$jobs" --target asst4
+  [ -f "$exe_dir/asst4.exe" ] || die "no $exe_dir/asst4.exe after the build"
+  # The build log must show no compiler warning (the project builds warning-free).
+  if grep -n "warning:" "$exe_dir/build.log" >&2; then die "the MinGW build has warnings (log: $exe_dir/build.log)"; fi
+}
+
+build_asst4
+say "built $exe_dir/asst4.exe"
