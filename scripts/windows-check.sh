@@ -110,7 +110,7 @@ build_asst4() {
   logged "$exe_dir/configure.log" cmake -S "$root" -B "$exe_dir" -DCMAKE_TOOLCHAIN_FILE="$toolchain" \
     -DCMAKE_BUILD_TYPE=Release -DMINGW_DEPS_PREFIX="$deps" "${launcher[@]}" \
     -DBUILD_TESTING=OFF -DASST4_BENCH=OFF -DASST4_HEADLESS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
-    -DGLEW_USE_STATIC_LIBS=ON -DGLUT_glut_LIBRARY_RELEASE="$deps/lib/libfreeglut_static.a" \
+    -DGLEW_USE_STATIC_LIBS=ON -DGLUT_INCLUDE_DIR="$deps/include" -DGLUT_glut_LIBRARY_RELEASE="$deps/lib/libfreeglut_static.a" \
     -DZLIB_LIBRARY="$sysroot/lib/libz.a" -DZLIB_INCLUDE_DIR="$sysroot/include" \
     -DCMAKE_CXX_FLAGS="-DFREEGLUT_STATIC" -DCMAKE_EXE_LINKER_FLAGS="-static" \
     -DCMAKE_CXX_STANDARD_LIBRARIES="-lwinmm -lgdi32 -luser32 -lkernel32"
