@@ -120,5 +120,102 @@ build_asst4() {
   if grep -n "warning:" "$exe_dir/build.log" >&2; then die "the MinGW build has warnings (log: $exe_dir/build.log)"; fi
 }
 
+# The screenshot checker (tests/windows/robot_colours.cpp), built the same way, against the
+# project's own PNG reader.
+build_checker() {
+  logged "$exe_dir/robot_colours.log" $triplet-g++-posix -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wconversion \
+    -Wno-sign-conversion -Werror -I"$root" -I"$deps/include" "$root/tests/windows/robot_colours.cpp" \
+    "$exe_dir/libasst4_files.a" "$exe_dir/libasst4_platform.a" "$deps/lib/libpng16.a" "$sysroot/lib/libz.a" -static \
+    -o "$exe_dir/robot_colours.exe"
+}
+
+# ---- 4. Wine on Xvfb. A private Wine prefix (BUILD_DIR/wine, made once by wineboot), 64-bit
+# only; no Mono or Gecko (their install prompts would wait for a click). Wine's opengl32 draws
+# through the X server's GLX: llvmpipe on Xvfb.
+export WINEPREFIX=$build/wine WINEARCH=win64 WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
+wine=/usr/lib/wine/wine64  # the 64-bit loader itself: /usr/bin/wine warns that wine32 is missing
+wineserver=/usr/lib/wine/wineserver
+[ -x "$wine" ] && [ -x "$wineserver" ] || die "needs wine64 ($wine): run scripts/install-deps.sh windows"
+work=$build/check  # the runs' working folder: outputs, logs
+xvfb_pid=""
+app_pid=""
+cleanup() {
+  [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
+  [ -d "$WINEPREFIX" ] && "$wineserver" -k 2>/dev/null || true  # this prefix's Wine processes only
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+}
+start_wine() {
+  rm -rf "$work"; mkdir -p "$work"
+  trap cleanup EXIT
+  # shellcheck source=../tests/window/xvfb.sh
+  source "$root/tests/window/xvfb.sh"
+  start_xvfb 191 240 1024x768x24 "$work/xvfb.log"
+  if [ ! -f "$WINEPREFIX/.wineboot-done" ]; then
+    say "making the Wine prefix $WINEPREFIX (once)"
+    rm -rf "$WINEPREFIX"
+    # wineboot reports that there is no 32-bit rundll32 (no wine32): harmless here.
+    logged "$build/wineboot.log" "$wine" wineboot -i
+    "$wineserver" -w
+    touch "$WINEPREFIX/.wineboot-done"
+  fi
+}
+
+# On Windows, freeglut takes DISPLAY (which Wine passes on from Linux) for a Windows display name
+# and warns that it cannot open it; nothing else may be on stderr.
+stderr_clean() {
+  grep -v -e "fgPlatformInitialize: CreateDC failed" -e "caused by a bad '-display' parameter" "$1" >"$1.rest" || true
+  [ ! -s "$1.rest" ]
+}
+fail() {
+  echo "windows-check: FAIL: $*" >&2
+  for f in "$work"/out*.txt "$work"/err*.txt; do [ -f "$f" ] && { echo "--- $f"; cat "$f"; }; done >&2
+  exit 1
+}
+expect_line() {  # expect_line FILE LINE: waits up to 30 s for an exact line in the program's stdout
+  # (a text-mode stream on Windows: lines end in CR LF)
+  for _ in $(seq 300); do tr -d '\r' <"$1" | grep -qxF "$2" && return 0; sleep 0.1; done
+  fail "expected the line '$2' in $1"
+}
+wait_exit() {  # wait_exit WHAT: waits up to 30 s for asst4.exe to end; it must exit 0
+  for _ in $(seq 300); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$app_pid" 2>/dev/null && fail "$1: asst4.exe did not exit"
+  local status=0
+  wait "$app_pid" || status=$?
+  app_pid=""
+  [ "$status" = 0 ] || fail "$1: asst4.exe exited with status $status"
+}
+check_robots() {  # check_robots PNG: the screenshot shows both robots
+  [ -s "$1" ] || fail "no screenshot $1"
+  "$wine" "$exe_dir/robot_colours.exe" "$1" >"$1.colours.txt" 2>&1 || { cat "$1.colours.txt"; fail "$1 does not show both robots"; }
+  say "$(tr -d '\r' <"$1.colours.txt")"
+}
+
+# The window driven by real X events (xdotool), as tests/window/window_test.sh drives the Linux
+# build. The default scene, 512x512: robot1's torso centre is drawn at window pixel (34, 173).
+interactive_run() {
+  say "interactive run: p, a click on robot1, s, Esc"
+  cd "$work"
+  "$wine" "$exe_dir/asst4.exe" --state-out "$work/state.json" >"$work/out.txt" 2>"$work/err.txt" &
+  app_pid=$!
+  local window
+  window=$(timeout 60 xdotool search --sync --name "Robots and Part Picking" | head -1) || fail "no window appeared"
+  expect_line "$work/out.txt" "Press h for help."  # the GL set-up is done: the window takes events
+  xdotool key --window "$window" p 2>/dev/null
+  expect_line "$work/out.txt" "picking: left-click a part"
+  xdotool mousemove --window "$window" 34 173 click 1
+  expect_line "$work/out.txt" "picked: robot1"
+  xdotool key --window "$window" s 2>/dev/null
+  expect_line "$work/out.txt" "screenshot: screenshot-0000.png"
+  xdotool key --window "$window" Escape 2>/dev/null || true  # the window may be gone before the release
+  wait_exit "Esc"
+  grep -q '"picked": "robot1"' "$work/state.json" || fail "the state written at exit has not picked robot1"
+  stderr_clean "$work/err.txt" || fail "asst4.exe wrote errors"
+  check_robots "$work/screenshot-0000.png"
+  say "interactive run: passed (picked robot1, screenshot, Esc exit status 0)"
+}
+
 build_asst4
+build_checker
 say "built $exe_dir/asst4.exe"
+start_wine
+interactive_run
