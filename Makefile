@@ -10,6 +10,7 @@ HEADLESS_SHOT := out/default-scene.png
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 WINDOW_ONLY_BUILD ?= build-window-only
+WINDOWS_BUILD ?= build-windows
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_script fuzz_pose
 SOAK_EVENTS ?= 1000000
@@ -29,7 +30,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade
+  grader check starter grade windows-check
 
 deps:
 	@scripts/install-deps.sh all
@@ -98,6 +99,13 @@ window-only: deps-window
 	cmake --build "$(WINDOW_ONLY_BUILD)" -j$(JOBS)
 	@test -x "$(WINDOW_ONLY_BUILD)/asst4" && echo "window-only: $(WINDOW_ONLY_BUILD)/asst4 built without GoogleTest, Google Benchmark or OSMesa"
 
+# The window program cross-built for Windows (MinGW-w64) and run under Wine on Xvfb: a click picks,
+# s writes a screenshot with both robots, Esc exits 0, and a replayed script does the same
+# (scripts/windows-check.sh). The MinGW libraries it builds stay in $(WINDOWS_BUILD) for the next run.
+windows-check:
+	@scripts/install-deps.sh windows
+	JOBS=$(JOBS) scripts/windows-check.sh "$(WINDOWS_BUILD)"
+
 bench: deps
 	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release -DASST4_BENCH=ON -DASST4_HEADLESS=ON
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-bench
@@ -164,4 +172,4 @@ grade: grader
 	grading/grade.sh . "$(BUILD)" "$(SUBMISSION)" "$(REPORT)"
 
 clean:
-	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)"
+	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)"
