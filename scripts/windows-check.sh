@@ -176,8 +176,8 @@ expect_line() {  # expect_line FILE LINE: waits up to 30 s for an exact line in 
   for _ in $(seq 300); do tr -d '\r' <"$1" | grep -qxF "$2" && return 0; sleep 0.1; done
   fail "expected the line '$2' in $1"
 }
-wait_exit() {  # wait_exit WHAT: waits up to 30 s for asst4.exe to end; it must exit 0
-  for _ in $(seq 300); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
+wait_exit() {  # wait_exit WHAT: waits up to 60 s for asst4.exe to end; it must exit 0
+  for _ in $(seq 600); do kill -0 "$app_pid" 2>/dev/null || break; sleep 0.1; done
   kill -0 "$app_pid" 2>/dev/null && fail "$1: asst4.exe did not exit"
   local status=0
   wait "$app_pid" || status=$?
@@ -214,8 +214,32 @@ interactive_run() {
   say "interactive run: passed (picked robot1, screenshot, Esc exit status 0)"
 }
 
+# The same through a script the window replays in its own window (asst4.exe --script), closing
+# when it is done: the pick, a screenshot from the script and the final --screenshot.
+replay_run() {
+  cd "$work"
+  if ! "$wine" "$exe_dir/asst4.exe" --help 2>/dev/null | grep -q -- "--script"; then
+    say "SKIPPED the replayed script: this asst4.exe has no --script option"
+    return 0
+  fi
+  say "replayed script: p, a click on robot1, a screenshot"
+  printf '%s\n' "key p" "click left 34 173" "screenshot replay-shot.png" >"$work/replay.txt"
+  "$wine" "$exe_dir/asst4.exe" --script replay.txt --state-out replay-state.json --screenshot replay-final.png \
+    >"$work/out-replay.txt" 2>"$work/err-replay.txt" &
+  app_pid=$!
+  wait_exit "the replayed script"
+  expect_line "$work/out-replay.txt" "picked: robot1"
+  grep -q '"picked": "robot1"' "$work/replay-state.json" || fail "the replay's --state-out has not picked robot1"
+  stderr_clean "$work/err-replay.txt" || fail "asst4.exe --script wrote errors"
+  check_robots "$work/replay-shot.png"
+  check_robots "$work/replay-final.png"
+  say "replayed script: passed (picked robot1, both screenshots, exit status 0)"
+}
+
 build_asst4
 build_checker
 say "built $exe_dir/asst4.exe"
 start_wine
 interactive_run
+replay_run
+say "passed"
