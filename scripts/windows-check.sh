@@ -150,11 +150,13 @@ start_wine() {
   # shellcheck source=../tests/window/xvfb.sh
   source "$root/tests/window/xvfb.sh"
   start_xvfb 191 240 1024x768x24 "$work/xvfb.log"
+  # A Wine server left from a run that was killed would keep that run's display: end it.
+  [ -d "$WINEPREFIX" ] && "$wineserver" -k 2>/dev/null || true
   if [ ! -f "$WINEPREFIX/.wineboot-done" ]; then
     say "making the Wine prefix $WINEPREFIX (once)"
     rm -rf "$WINEPREFIX"
     # wineboot reports that there is no 32-bit rundll32 (no wine32): harmless here.
-    logged "$build/wineboot.log" "$wine" wineboot -i
+    logged "$build/wineboot.log" "$wine" wineboot -i </dev/null
     "$wineserver" -w
     touch "$WINEPREFIX/.wineboot-done"
   fi
@@ -186,7 +188,7 @@ wait_exit() {  # wait_exit WHAT: waits up to 60 s for asst4.exe to end; it must 
 }
 check_robots() {  # check_robots PNG: the screenshot shows both robots
   [ -s "$1" ] || fail "no screenshot $1"
-  "$wine" "$exe_dir/robot_colours.exe" "$1" >"$1.colours.txt" 2>&1 || { cat "$1.colours.txt"; fail "$1 does not show both robots"; }
+  "$wine" "$exe_dir/robot_colours.exe" "$1" </dev/null >"$1.colours.txt" 2>&1 || { cat "$1.colours.txt"; fail "$1 does not show both robots"; }
   say "$(tr -d '\r' <"$1.colours.txt")"
 }
 
@@ -195,7 +197,7 @@ check_robots() {  # check_robots PNG: the screenshot shows both robots
 interactive_run() {
   say "interactive run: p, a click on robot1, s, Esc"
   cd "$work"
-  "$wine" "$exe_dir/asst4.exe" --state-out "$work/state.json" >"$work/out.txt" 2>"$work/err.txt" &
+  "$wine" "$exe_dir/asst4.exe" --state-out "$work/state.json" </dev/null >"$work/out.txt" 2>"$work/err.txt" &
   app_pid=$!
   local window
   window=$(timeout 60 xdotool search --sync --name "Robots and Part Picking" | head -1) || fail "no window appeared"
@@ -218,14 +220,14 @@ interactive_run() {
 # when it is done: the pick, a screenshot from the script and the final --screenshot.
 replay_run() {
   cd "$work"
-  if ! "$wine" "$exe_dir/asst4.exe" --help 2>/dev/null | grep -q -- "--script"; then
+  if ! "$wine" "$exe_dir/asst4.exe" --help </dev/null 2>/dev/null | grep -q -- "--script"; then
     say "SKIPPED the replayed script: this asst4.exe has no --script option"
     return 0
   fi
   say "replayed script: p, a click on robot1, a screenshot"
   printf '%s\n' "key p" "click left 34 173" "screenshot replay-shot.png" >"$work/replay.txt"
   "$wine" "$exe_dir/asst4.exe" --script replay.txt --state-out replay-state.json --screenshot replay-final.png \
-    >"$work/out-replay.txt" 2>"$work/err-replay.txt" &
+    </dev/null >"$work/out-replay.txt" 2>"$work/err-replay.txt" &
   app_pid=$!
   wait_exit "the replayed script"
   expect_line "$work/out-replay.txt" "picked: robot1"
