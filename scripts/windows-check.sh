@@ -135,7 +135,7 @@ build_checker() {
 export WINEPREFIX=$build/wine WINEARCH=win64 WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
 wine=/usr/lib/wine/wine64  # the 64-bit loader itself: /usr/bin/wine warns that wine32 is missing
 wineserver=/usr/lib/wine/wineserver
-[ -x "$wine" ] && [ -x "$wineserver" ] || die "needs wine64 ($wine): run scripts/install-deps.sh windows"
+if [ ! -x "$wine" ] || [ ! -x "$wineserver" ]; then die "needs wine64 ($wine): run scripts/install-deps.sh windows"; fi
 work=$build/check  # the runs' working folder: outputs, logs
 xvfb_pid=""
 app_pid=""
