@@ -232,7 +232,10 @@ replay_run() {
   wait_exit "the replayed script"
   expect_line "$work/out-replay.txt" "picked: robot1"
   grep -q '"picked": "robot1"' "$work/replay-state.json" || fail "the replay's --state-out has not picked robot1"
-  stderr_clean "$work/err-replay.txt" || fail "asst4.exe --script wrote errors"
+  # Like asst4-headless, it names each file it wrote on stderr; there must be nothing else.
+  stderr_clean "$work/err-replay.txt" ||
+    [ "$(tr -d '\r' <"$work/err-replay.txt.rest" | sort)" = "$(printf '%s\n' "wrote replay-final.png" \
+      "wrote replay-shot.png" "wrote replay-state.json")" ] || fail "asst4.exe --script wrote errors"
   check_robots "$work/replay-shot.png"
   check_robots "$work/replay-final.png"
   say "replayed script: passed (picked robot1, both screenshots, exit status 0)"
