@@ -102,7 +102,8 @@ say "dependencies ready in $deps"
 # ---- 3. asst4.exe: the project cross-built with the toolchain file, against the static libraries
 # above (FREEGLUT_STATIC: freeglut's headers otherwise declare DLL imports; freeglut needs winmm and
 # gdi32). -static links the MinGW runtime (libstdc++, libgcc, winpthread) into the executable, so it
-# needs no DLL beside it; the shaders are copied next to it, where it looks for them.
+# needs no DLL beside it; the shaders are copied next to it, where it looks for them. asst4-compare.exe
+# is built too: it compares the two runs' frames and states.
 exe_dir=$build/asst4
 build_asst4() {
   say "cross-building asst4.exe in $exe_dir"
@@ -114,8 +115,8 @@ build_asst4() {
     -DZLIB_LIBRARY="$sysroot/lib/libz.a" -DZLIB_INCLUDE_DIR="$sysroot/include" \
     -DCMAKE_CXX_FLAGS="-DFREEGLUT_STATIC" -DCMAKE_EXE_LINKER_FLAGS="-static" \
     -DCMAKE_CXX_STANDARD_LIBRARIES="-lwinmm -lgdi32 -luser32 -lkernel32"
-  logged "$exe_dir/build.log" cmake --build "$exe_dir" -j"$jobs" --target asst4
-  [ -f "$exe_dir/asst4.exe" ] || die "no $exe_dir/asst4.exe after the build"
+  logged "$exe_dir/build.log" cmake --build "$exe_dir" -j"$jobs" --target asst4 asst4-compare
+  [ -f "$exe_dir/asst4.exe" ] && [ -f "$exe_dir/asst4-compare.exe" ] || die "no $exe_dir/asst4.exe after the build"
   # The build log must show no compiler warning (the project builds warning-free).
   if grep -n "warning:" "$exe_dir/build.log" >&2; then die "the MinGW build has warnings (log: $exe_dir/build.log)"; fi
 }
@@ -238,7 +239,13 @@ replay_run() {
       "wrote replay-shot.png" "wrote replay-state.json")" ] || fail "asst4.exe --script wrote errors"
   check_robots "$work/replay-shot.png"
   check_robots "$work/replay-final.png"
-  say "replayed script: passed (picked robot1, both screenshots, exit status 0)"
+  # The frame after the same pick, from the window driven by X events and from the replay, and the
+  # states at their ends: the same within asst4-compare's default tolerances (asst4-compare.exe).
+  "$wine" "$exe_dir/asst4-compare.exe" screenshot-0000.png replay-shot.png </dev/null >"$work/compare.txt" 2>&1 ||
+    { cat "$work/compare.txt"; fail "the replayed frame differs from the interactive one"; }
+  "$wine" "$exe_dir/asst4-compare.exe" state.json replay-state.json </dev/null >>"$work/compare.txt" 2>&1 ||
+    { cat "$work/compare.txt"; fail "the replayed state differs from the interactive one"; }
+  say "replayed script: passed (picked robot1, both screenshots, exit status 0; the same frame and state as the interactive run)"
 }
 
 build_asst4
