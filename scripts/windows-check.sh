@@ -85,7 +85,10 @@ build_deps() {
     -DFREEGLUT_BUILD_DEMOS=OFF
   # nlohmann_json and CLI11 are header-only: Debian's headers and CMake package files, copied into
   # the prefix so that the cross-build sees them without seeing the rest of the host's /usr/include.
-  local name
+  # Copied again only when the Debian packages change (new copies would rebuild what includes them).
+  local name versions
+  versions=$(dpkg-query -W -f='${Package} ${Version}\n' nlohmann-json3-dev libcli11-dev 2>/dev/null || true)
+  [ "$(cat "$deps/.built-headers" 2>/dev/null)" != "$versions" ] || return 0
   for name in nlohmann CLI; do
     [ -d "/usr/include/$name" ] || die "needs /usr/include/$name: run scripts/install-deps.sh windows"
     rm -rf "${deps:?}/include/$name"; mkdir -p "$deps/include"; cp -r "/usr/include/$name" "$deps/include/"
@@ -93,6 +96,7 @@ build_deps() {
   for name in nlohmann_json CLI11; do
     rm -rf "${deps:?}/share/cmake/$name"; mkdir -p "$deps/share/cmake"; cp -r "/usr/share/cmake/$name" "$deps/share/cmake/"
   done
+  echo "$versions" >"$deps/.built-headers"
 }
 
 fetch_sources
