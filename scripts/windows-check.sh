@@ -120,7 +120,9 @@ build_asst4() {
     -DCMAKE_CXX_FLAGS="-DFREEGLUT_STATIC" -DCMAKE_EXE_LINKER_FLAGS="-static" \
     -DCMAKE_CXX_STANDARD_LIBRARIES="-lwinmm -lgdi32 -luser32 -lkernel32"
   logged "$exe_dir/build.log" cmake --build "$exe_dir" -j"$jobs" --target asst4 asst4-compare
-  [ -f "$exe_dir/asst4.exe" ] && [ -f "$exe_dir/asst4-compare.exe" ] || die "no asst4.exe or asst4-compare.exe in $exe_dir after the build"
+  if [ ! -f "$exe_dir/asst4.exe" ] || [ ! -f "$exe_dir/asst4-compare.exe" ]; then
+    die "no asst4.exe or asst4-compare.exe in $exe_dir after the build"
+  fi
   # The build log must show no compiler warning (the project builds warning-free).
   if grep -n "warning:" "$exe_dir/build.log" >&2; then die "the MinGW build has warnings (log: $exe_dir/build.log)"; fi
 }
