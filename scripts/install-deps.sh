@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|cross|all]  (default: all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|cross|all|windows]  (default: all; windows is
+# what `make windows-check` needs, and is not part of all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -14,13 +15,19 @@ HEADLESS="$WINDOW pkg-config libosmesa6-dev"
 # The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
 CROSS="g++-mingw-w64-x86-64-posix"
 ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# make windows-check: the MinGW-w64 C compiler besides CROSS, MinGW zlib, what unpacks Debian
+# source packages (dpkg-source), Wine (64-bit) and the X server it draws on, and CMake plus the
+# header-only libraries, whose headers the cross-build reuses.
+WINDOWS="$CROSS cmake make dpkg-dev xz-utils gcc-mingw-w64-x86-64-posix libz-mingw-w64-dev
+  wine wine64 xvfb xauth xdotool nlohmann-json3-dev libcli11-dev libgl1-mesa-dri"
 
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
   cross) PACKAGES=$CROSS ;;
   all) PACKAGES=$ALL ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless, cross or all" >&2; exit 2 ;;
+  windows) PACKAGES=$WINDOWS ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, cross, all or windows" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
