@@ -74,7 +74,11 @@ void parseHeader(Check& check, const std::string& key, const std::vector<std::st
   } else if (key == "what") {
     check.what = rest;
   } else if (key == "needs") {
-    check.needs = value;
+    for (const std::string& task : value) {
+      if (task.size() != 1 || task[0] < '1' || task[0] > '4')
+        throw CheckError(where + ": 'needs:' names tasks (1..4), got '" + task + "'");
+      check.needs.push_back(task[0] - '0');
+    }
   } else if (key == "options") {
     check.options = value;
   } else if (key == "probe" && value.size() == 1) {
@@ -128,6 +132,8 @@ Check parseCheck(const std::string& text, const std::string& path, bool isPublic
   }
   if (check.task == 0) throw CheckError(path + ": no '# task: N' header (N = 1..4)");
   if (check.expectations.empty()) throw CheckError(path + ": expects nothing");
+  if (!check.needs.empty() && std::find(check.needs.begin(), check.needs.end(), check.task) == check.needs.end())
+    throw CheckError(path + ": 'needs:' leaves out the check's own task " + std::to_string(check.task));
   for (const auto& e : check.expectations)
     if ((e.kind == CheckExpectKind::Accum) != !check.probe.empty())
       throw CheckError(path + ":" + std::to_string(e.line) + ": 'expect accum' belongs in probe checks only");

@@ -1,6 +1,6 @@
 // A grading check (grading/README.md): a headless event script with expectations in the syntax of
 // docs/headless.md, or a list of API probe calls, plus a header saying which task it belongs to and
-// which task files it needs. Pure text processing: no GL, no student code.
+// which tasks' code it runs. Pure text processing: no GL, no student code.
 #pragma once
 
 #include <stdexcept>
@@ -26,7 +26,7 @@ struct Check {
   int task = 0;                    // 1..4
   bool isPublic = false;           // from the folder it was found in
   std::string what;                // one line for the report
-  std::vector<std::string> needs;  // task files (app.cpp, picker.cpp, ...) the check relies on
+  std::vector<int> needs;          // the tasks whose code its run goes through, its own among them
   std::vector<std::string> options;  // for asst4-headless, e.g. --size 700x400 --shaders gl2
   std::string probe;               // non-empty: an API probe (asst4-probe PROBE) instead of a script
   double timeoutSeconds = 10;

@@ -1,7 +1,10 @@
-// asst4-grade: runs each check against a submission's asst4-headless and asst4-probe in a confined
-// child of its own (grading/sandbox.h), judges the raw outputs itself, writes report.md and
+// asst4-grade: runs the checks against a submission's asst4-headless and asst4-probe in confined
+// children (grading/sandbox.h): each task's checks on that task's build (--build N=DIR), the script
+// checks of a build in one `--batch` child, judges the raw outputs itself, writes report.md and
 // report.json. Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -26,6 +29,7 @@ struct Options {
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
+  std::vector<std::string> builds;  // N=DIR: Task N's checks run on DIR's programs
   bool makeExpected = false;
   bool unconfined = false;
   uid_t uid = 65534;
@@ -39,6 +43,18 @@ struct CheckResult {
   std::vector<Failure> failures;
   std::string frame;   // report-relative PNG of the failed run's last frame, or ""
   double seconds = 0;
+  bool timedOut = false;
+  std::string build;   // what the programs it ran were built from (Build::about)
+};
+
+// A build of the programs under test: grade.sh makes one per task, with the submission's code in
+// that task's regions and the reference's in the others. Its folder holds asst4-headless,
+// asst4-probe and shaders/, about.txt (one line: what it is built from) and not-built.txt
+// (FILE<TAB>first error, for each file that did not compile or link; then it has no programs).
+struct Build {
+  int task = 0;  // 0: the programs of --headless and --probe, for every check
+  std::string headless, probe, about;
+  std::map<std::string, std::string> notBuilt;
 };
 
 std::string readFile(const std::string& path) {
@@ -72,6 +88,23 @@ std::map<std::string, std::string> readNotBuilt(const std::string& path) {
     if (tab != std::string::npos) notBuilt[line.substr(0, tab)] = line.substr(tab + 1);
   }
   return notBuilt;
+}
+
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+Build readBuild(const std::string& spec) {
+  if (spec.size() < 3 || spec[1] != '=' || spec[0] < '1' || spec[0] > '4')
+    throw CheckError("--build " + spec + ": expected N=DIR (N = 1..4)");
+  const fs::path folder = fs::absolute(spec.substr(2));
+  if (!fs::is_directory(folder)) throw CheckError("--build " + spec + ": not a folder");
+  Build b;
+  b.task = spec[0] - '0';
+  b.headless = (folder / "asst4-headless").string();
+  b.probe = (folder / "asst4-probe").string();
+  b.about = firstLine(readFile((folder / "about.txt").string()));
+  if (b.about.empty()) b.about = "the Task " + std::to_string(b.task) + " build in " + folder.string();
+  b.notBuilt = readNotBuilt((folder / "not-built.txt").string());
+  return b;
 }
 
 std::vector<std::string> headlessArgs(const std::string& program, const Check& check, const std::string& script) {
@@ -146,14 +179,16 @@ void ensureExpected(const Options& o, const Check& check) {
   fs::remove(folder / "stderr.txt");
 }
 
-void runProbe(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
+void runProbe(const Options& o, const Build& build, const Check& check, const RunFolders& folders,
+              CheckResult& result) {
   std::string calls;
   for (const auto& e : check.expectations)
     calls += e.source + " " + e.destination + " " + std::to_string(e.offset) + "\n";
   const fs::path input = folders.input / "calls.txt";
   writeFile(input.string(), calls);
-  const SandboxResult r = runSubmission(o, check, {o.probe, check.probe, input.string()}, folders);
+  const SandboxResult r = runSubmission(o, check, {build.probe, check.probe, input.string()}, folders);
   result.seconds = r.seconds;
+  result.timedOut = r.end == SandboxResult::End::TimedOut;
   std::vector<std::string> lines;
   std::istringstream out(readFile((folders.run / "stdout.txt").string()));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
@@ -161,13 +196,9 @@ void runProbe(const Options& o, const Check& check, const RunFolders& folders, C
   result.reason = runFailure(r, folders);
 }
 
-void runScript(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
-  const fs::path script = folders.input / "run.txt";
-  writeFile(script.string(), childScript(check, false));
-  const SandboxResult r = runSubmission(o, check, headlessArgs(o.headless, check, script.string()), folders);
-  result.seconds = r.seconds;
-  result.reason = runFailure(r, folders);
-  const fs::path& work = folders.run;
+// Judges a script check's outputs in `work` (the folder its script wrote into); a failed check's
+// frame goes into the report folder.
+void judgeScript(const Options& o, const Check& check, const fs::path& work, CheckResult& result) {
   std::string failedImage;
   for (size_t i = 0; i < check.expectations.size(); ++i) {
     const Expectation& e = check.expectations[i];
@@ -185,24 +216,159 @@ void runScript(const Options& o, const Check& check, const RunFolders& folders, 
   }
 }
 
-CheckResult runCheck(const Options& o, const Check& check, const std::map<std::string, std::string>& notBuilt) {
-  CheckResult result;
-  result.check = &check;
-  for (const auto& file : check.needs) {
-    const auto found = notBuilt.find(file);
-    if (found == notBuilt.end()) continue;
-    result.reason = "not run: " + file + " does not compile: " + found->second;
-    return result;
-  }
+void runScript(const Options& o, const Build& build, const Check& check, const RunFolders& folders,
+               CheckResult& result) {
+  const fs::path script = folders.input / "run.txt";
+  writeFile(script.string(), childScript(check, false));
+  const SandboxResult r = runSubmission(o, check, headlessArgs(build.headless, check, script.string()), folders);
+  result.seconds = r.seconds;
+  result.timedOut = r.end == SandboxResult::End::TimedOut;
+  result.reason = runFailure(r, folders);
+  judgeScript(o, check, folders.run, result);
+}
+
+// Why no check runs on the build, or "": a file of it that did not compile or link.
+std::string notBuiltReason(const Build& build) {
+  if (build.notBuilt.empty()) return "";
+  const auto& [file, error] = *build.notBuilt.begin();
+  return "not run: " + file + (error.rfind("does not link", 0) == 0 ? " " : " does not compile: ") + error;
+}
+
+// Runs one check in a child of its own.
+void runCheck(const Options& o, const Build& build, CheckResult& result) {
+  const Check& check = *result.check;
+  result.reason = notBuiltReason(build);
+  if (!result.reason.empty()) return;
   const fs::path work = fs::path(o.work) / check.name;
   fs::remove_all(work);
   const RunFolders folders{work / "input", work / "run"};
   fs::create_directories(folders.input);
   fs::create_directories(folders.run);
-  if (check.probe.empty()) runScript(o, check, folders, result);
-  else runProbe(o, check, folders, result);
+  if (check.probe.empty()) runScript(o, build, check, folders, result);
+  else runProbe(o, build, check, folders, result);
   result.passed = result.reason.empty() && result.failures.empty();
-  return result;
+}
+
+// The submission's runs that timed out: after kHangsPerBuild in one build, that build's remaining
+// checks are not run, and after kHangsPerGrade none is, so that a program that hangs in every check
+// costs a few timeouts, not one per check.
+constexpr size_t kHangsPerBuild = 2;
+constexpr size_t kHangsPerGrade = 4;
+
+struct Hangs {
+  std::map<int, std::vector<std::string>> byBuild;  // the checks that timed out
+  size_t total = 0;
+
+  void note(const Build& build, const CheckResult& r) {
+    if (!r.timedOut) return;
+    byBuild[build.task].push_back(r.check->name);
+    ++total;
+  }
+  // Why the build's next check is not run, or "".
+  std::string stop(const Build& build) const {
+    const auto found = byBuild.find(build.task);
+    if (found != byBuild.end() && found->second.size() >= kHangsPerBuild) {
+      std::string names;
+      for (const auto& name : found->second) names += (names.empty() ? "" : ", ") + name;
+      return "not run: the program of this build timed out in " + std::to_string(found->second.size()) +
+             " checks (" + names + "); its other checks are not run";
+    }
+    if (total >= kHangsPerGrade)
+      return "not run: the submission's programs timed out in " + std::to_string(total) +
+             " checks; no more checks are run";
+    return "";
+  }
+};
+
+// One finished script's line of a batch's summary (docs/headless.md): "NAME  WORD  T ms  ...".
+struct BatchLine {
+  std::string word;
+  double seconds = 0;
+};
+
+std::map<std::string, BatchLine> readBatchSummary(const std::string& path) {
+  std::map<std::string, BatchLine> lines;
+  std::istringstream in(readFile(path));
+  for (std::string line; std::getline(in, line);) {
+    const size_t a = line.find("  ");
+    if (a == std::string::npos) continue;
+    const size_t b = line.find("  ", a + 2);
+    BatchLine l;
+    l.word = line.substr(a + 2, b == std::string::npos ? std::string::npos : b - a - 2);
+    if (b != std::string::npos) l.seconds = std::atof(line.c_str() + b + 2) / 1000;
+    lines.emplace(line.substr(0, a), l);
+  }
+  return lines;
+}
+
+// A finished script's reason for failing, as its run alone would give it.
+std::string batchFailure(const BatchLine& line, const fs::path& outputs) {
+  static const std::map<std::string, int> statuses{{"error", 1}, {"bad-input", 2}, {"failed", 3}};
+  if (line.word == "passed") return "";
+  const auto found = statuses.find(line.word);
+  const std::string what = found == statuses.end() ? "stopped (" + line.word + ")"
+                                                   : "exit status " + std::to_string(found->second);
+  const std::string err = lastLine(readFile((outputs / "stderr.txt").string()));
+  return err.empty() ? what : what + ": " + err;
+}
+
+// Runs the script checks `group` (one build, one set of options and limits) as one `asst4-headless
+// --batch` in one confined child, so that the context and the shaders are made once. When the child
+// ends inside a script (a crash, an exit, the time limit), the scripts before it are judged; that
+// one is run alone in a child of its own (or, if it had the batch's whole time to itself, it timed
+// out), and a new batch runs the rest.
+void runBatches(const Options& o, const Build& build, const std::vector<CheckResult*>& group, Hangs& hangs,
+                int& batches) {
+  size_t next = 0;
+  while (next < group.size()) {
+    const std::string stop = hangs.stop(build);
+    if (!stop.empty()) {
+      for (; next < group.size(); ++next) group[next]->reason = stop;
+      return;
+    }
+    if (next + 1 == group.size()) {
+      runCheck(o, build, *group[next]);
+      hangs.note(build, *group[next++]);
+      continue;
+    }
+    const fs::path folder = fs::path(o.work) / ("batch-" + std::to_string(++batches));
+    fs::remove_all(folder);
+    const RunFolders folders{folder / "input", folder / "run"};
+    fs::create_directories(folders.input);
+    fs::create_directories(folders.run);
+    const Check& first = *group[next]->check;
+    const fs::path out = folders.run / "out";
+    std::vector<std::string> argv{build.headless, "--out-dir", out.string()};
+    argv.insert(argv.end(), first.options.begin(), first.options.end());
+    argv.push_back("--batch");
+    for (size_t i = next; i < group.size(); ++i) {
+      const fs::path script = folders.input / (group[i]->check->name + ".txt");
+      writeFile(script.string(), childScript(*group[i]->check, false));
+      argv.push_back(script.string());
+    }
+    const SandboxResult r = runSubmission(o, first, argv, folders);
+    const auto summary = readBatchSummary((folders.run / "stdout.txt").string());
+    for (; next < group.size(); ++next) {  // the scripts it finished, in order
+      CheckResult& result = *group[next];
+      const auto line = summary.find(result.check->name);
+      if (line == summary.end()) break;
+      const fs::path outputs = out / result.check->name;
+      result.seconds = line->second.seconds;
+      result.reason = batchFailure(line->second, outputs);
+      judgeScript(o, *result.check, outputs, result);
+      result.passed = result.reason.empty() && result.failures.empty();
+    }
+    if (next == group.size()) return;
+    CheckResult& ended = *group[next++];  // the script the child ended in
+    if (r.end == SandboxResult::End::TimedOut && ended.check == &first) {
+      ended.timedOut = true;
+      ended.seconds = r.seconds;
+      ended.reason = r.describe();
+    } else {
+      runCheck(o, build, ended);
+    }
+    hangs.note(build, ended);
+  }
 }
 
 // Markdown-safe text on one line: what a submission prints cannot open a table row, a link, code
@@ -251,7 +417,7 @@ json reportJson(const std::vector<CheckResult>& results, const std::map<std::str
     report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
                                 {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                                 {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
-                                {"seconds", r.seconds}});
+                                {"seconds", r.seconds}, {"build", r.build}});
   }
   return report;
 }
@@ -275,6 +441,9 @@ std::string reportMarkdown(const std::vector<CheckResult>& results, const std::m
   }
   for (int t = 1; t <= 4; ++t) {
     md << "\n## Task " << t << "\n\n";
+    std::set<std::string> builds;  // which build the task's checks ran on, said once
+    for (const auto& r : results)
+      if (r.check->task == t && builds.insert(r.build).second) md << "Ran on " << escapeMarkdown(r.build) << ".\n\n";
     for (const auto& r : results) {
       if (r.check->task != t) continue;
       md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
@@ -344,25 +513,84 @@ std::vector<Check> loadAllChecks(const Options& o) {
 }
 
 // Runs every check, writes the reports; 0 if all passed, else 1.
+// The builds the checks run on: --build N=DIR for Task N's checks, else the programs of --headless
+// and --probe.
+std::vector<Build> loadBuilds(Options& o) {
+  std::vector<Build> builds;
+  for (const auto& spec : o.builds) builds.push_back(readBuild(spec));
+  if (!o.headless.empty() || !o.probe.empty()) {
+    if (o.headless.empty() || o.probe.empty()) throw CheckError("--headless and --probe go together");
+    Build b;
+    b.headless = fs::absolute(o.headless).string();
+    b.probe = fs::absolute(o.probe).string();
+    b.about = "the programs " + b.headless + " and " + b.probe;
+    b.notBuilt = readNotBuilt(o.notBuilt);
+    builds.push_back(b);
+  }
+  return builds;
+}
+
+const Build& buildFor(const std::vector<Build>& builds, const Check& check) {
+  for (const auto& b : builds)
+    if (b.task == check.task) return b;
+  for (const auto& b : builds)
+    if (b.task == 0) return b;
+  throw CheckError("no build for Task " + std::to_string(check.task) + "'s checks (" + check.name +
+                   "): give --build " + std::to_string(check.task) + "=DIR, or --headless and --probe");
+}
+
+// Runs every check on its build: per build, the probes one child each, the script checks one batch
+// child per set of options and limits.
+std::vector<CheckResult> runAll(const Options& o, const std::vector<Build>& builds, const std::vector<Check>& checks) {
+  std::vector<CheckResult> results(checks.size());
+  for (size_t i = 0; i < checks.size(); ++i) {
+    results[i].check = &checks[i];
+    results[i].build = buildFor(builds, checks[i]).about;
+  }
+  Hangs hangs;
+  int batches = 0;
+  for (const auto& build : builds) {
+    std::vector<std::pair<std::string, std::vector<CheckResult*>>> groups;  // in the checks' order
+    for (auto& r : results) {
+      if (&buildFor(builds, *r.check) != &build) continue;
+      if (!r.check->probe.empty() || !notBuiltReason(build).empty()) {
+        const std::string stop = hangs.stop(build);
+        if (stop.empty()) runCheck(o, build, r);
+        else r.reason = stop;
+        hangs.note(build, r);
+        continue;
+      }
+      std::ostringstream key;
+      for (const auto& option : r.check->options) key << option << ' ';
+      key << '\n' << r.check->timeoutSeconds << '\n';
+      for (const auto& limit : r.check->limits) key << limit << ' ';
+      auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key.str(); });
+      if (group == groups.end()) group = groups.insert(groups.end(), {key.str(), {}});
+      group->second.push_back(&r);
+    }
+    for (const auto& group : groups) runBatches(o, build, group.second, hangs, batches);
+  }
+  return results;
+}
+
+// Runs every check, writes the reports; 0 if all passed, else 1.
 int gradeAll(Options& o, const std::vector<Check>& checks) {
-  if (o.headless.empty() || o.probe.empty() || o.out.empty())
-    throw CheckError("grading needs --headless, --probe and --out");
+  if (o.out.empty()) throw CheckError("grading needs --out");
+  const std::vector<Build> builds = loadBuilds(o);
+  for (const auto& c : checks) buildFor(builds, c);
   if (!announceConfinement(o)) return 2;
   if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
   fs::create_directories(o.out);
   o.out = fs::absolute(o.out).string();
   o.work = fs::absolute(o.work).string();
-  o.headless = fs::absolute(o.headless).string();
-  o.probe = fs::absolute(o.probe).string();
-  const auto notBuilt = readNotBuilt(o.notBuilt);
-  std::vector<CheckResult> results;
+  std::map<std::string, std::string> notBuilt;  // every build's, the first error of each file
+  for (const auto& b : builds) notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
+  for (const auto& c : checks) ensureExpected(o, c);
+  const std::vector<CheckResult> results = runAll(o, builds, checks);
   int passed = 0;
-  for (const auto& c : checks) {
-    ensureExpected(o, c);
-    results.push_back(runCheck(o, c, notBuilt));
-    passed += results.back().passed ? 1 : 0;
-    std::cout << (results.back().passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n"
-              << std::flush;
+  for (const auto& r : results) {
+    passed += r.passed ? 1 : 0;
+    std::cout << (r.passed ? "pass " : "FAIL ") << "task " << r.check->task << " " << r.check->name << "\n";
   }
   writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt, !o.unconfined).dump(2) + "\n");
   writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt, !o.unconfined));
@@ -378,13 +606,16 @@ int main(int argc, char** argv) {
   CLI::App cli("asst4-grade: run the check suite against a submission's built programs");
   cli.add_option("--checks", o.checkFolders, "folders of *.check files (a folder named private holds private checks)")
       ->required();
-  cli.add_option("--headless", o.headless, "the submission's asst4-headless");
+  cli.add_option("--headless", o.headless, "the submission's asst4-headless (for the checks without a --build)");
   cli.add_option("--probe", o.probe, "the submission's asst4-probe");
   cli.add_option("--reference", o.reference, "the reference asst4-headless, to make missing expected files");
   cli.add_option("--expected", o.expected, "the reference's files for state and image expectations")->required();
   cli.add_option("--out", o.out, "where report.md, report.json and failed frames go");
   cli.add_option("--work", o.work, "scratch folder for the runs (default OUT/runs)");
   cli.add_option("--not-built", o.notBuilt, "FILE<TAB>first error lines for task files that do not compile");
+  cli.add_option("--build", o.builds,
+                 "N=DIR: Task N's checks run on DIR's asst4-headless and asst4-probe (DIR/about.txt says what it "
+                 "is built from, DIR/not-built.txt which files did not compile); repeatable");
   cli.add_option("--only", o.only, "run only checks whose name contains this (or one of several, comma-separated)");
   cli.add_option("--timeout", o.timeout, "seconds per check, overriding the checks' own limits");
   cli.add_flag("--make-expected", o.makeExpected, "only make the expected files with --reference");

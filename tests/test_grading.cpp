@@ -14,14 +14,14 @@
 namespace {
 
 const char* kPickCheck =
-    "# task: 2\n# what: sky\n# needs: picker.cpp app.cpp\n# options: --size 64x32\n"
+    "# task: 2\n# what: sky\n# needs: 2 1\n# options: --size 64x32\n"
     "key p\nclick left 5 5\nexpect picked none\nexpect image sky.png 0.01\n";
 
 TEST(CheckFile, HeaderAndExpectationsAreRead) {
   const Check c = parseCheck(kPickCheck, "dir/t2_sky.check", true);
   EXPECT_EQ(c.name, "t2_sky");
   EXPECT_EQ(c.task, 2);
-  EXPECT_EQ(c.needs, (std::vector<std::string>{"picker.cpp", "app.cpp"}));
+  EXPECT_EQ(c.needs, (std::vector<int>{2, 1}));
   EXPECT_EQ(c.options, (std::vector<std::string>{"--size", "64x32"}));
   ASSERT_EQ(c.expectations.size(), 2u);
   EXPECT_EQ(c.expectations[0].kind, CheckExpectKind::Picked);
@@ -45,6 +45,9 @@ TEST(CheckFile, BadChecksAreErrorsNamingTheLine) {
   EXPECT_THROW(parseCheck("# task: 5\nexpect picked none\n", "x.check", true), CheckError);
   EXPECT_THROW(parseCheck("# task: 1\nkey p\n", "x.check", true), CheckError);  // expects nothing
   EXPECT_THROW(parseCheck("# task: 1\nexpect image ../x.png\n", "x.check", true), CheckError);
+  // needs: names tasks, the check's own among them
+  EXPECT_THROW(parseCheck("# task: 2\n# needs: picker.cpp\nexpect picked none\n", "x.check", true), CheckError);
+  EXPECT_THROW(parseCheck("# task: 2\n# needs: 1 4\nexpect picked none\n", "x.check", true), CheckError);
   try {
     parseCheck("# task: 1\n\nexpect colour red\n", "x.check", true);
     FAIL() << "no error";
