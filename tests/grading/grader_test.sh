@@ -1,12 +1,16 @@
 #!/bin/sh
-# make grade grades: the reference's task files pass every check, the starter's fail every Task 2
-# and Task 3 check; each seeded mistake
-# (grading/mistakes/*.patch, a small patch to one region) fails the check its header names; a task
-# file that does not compile fails only the checks that need it; a folder that is not a submission
-# exits 2. All grades share one built harness (WORK_DIR/cache), so each rebuilds one file.
-# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, git (git apply).
+# make grade grades each task alone: the reference's task files pass every check; a submission with
+# the reference's code in the regions of some tasks and the starter's in the others passes exactly
+# those tasks' checks and scores their weights (within 2 points), for every single task, every task
+# but one, and the subsets 1, 1+2, 1+2+3, 1+4, 1+2+4; each seeded mistake (grading/mistakes/*.patch,
+# a small patch to one region) fails the check its header names and costs points only in its own
+# task; a task file that does not compile fails only its task's checks; a file that lost its region
+# markers is used as submitted, and the report says so; two grades at once give the scores they give
+# one at a time; a folder that is not a submission exits 2. All grades share one harness and one
+# object cache (WORK_DIR/cache), so each compiles only the files it changed.
+# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, git (git apply).
 set -eu
-src=$1 ref=$2 work=$3
+src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3
 cache=$work/cache
 fail() { echo "FAIL: $*" >&2; exit 1; }
 task_files=$(cat "$src/grading/task-files.txt")
@@ -14,13 +18,28 @@ task_files=$(cat "$src/grading/task-files.txt")
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 mkdir -p "$work"
 
+weight() { case $1 in 1) echo 20;; 2) echo 35;; 3) echo 35;; 4) echo 10;; esac; }
+starter_of() { awk -f "$src/grading/regions.awk" "$src/$1"; }
+# mixed DIR "TASKS": the reference's code in the regions of TASKS, the starter's in the others
+mixed() {
+  rm -rf "$1"; mkdir -p "$1"
+  for f in $task_files; do
+    starter_of "$f" > "$1/$f.starter"
+    awk -v tasks="$2" -f "$src/grading/splice.awk" "$src/$f" "$1/$f.starter" > "$1/$f"
+    rm "$1/$f.starter"
+  done
+}
 reference_submission() {  # reference_submission DIR: the reference's task files
   rm -rf "$1"; mkdir -p "$1"
   for f in $task_files; do cp "$src/$f" "$1/"; done
 }
-grade() {  # grade SUBMISSION REPORT [ONLY]: the exit status in $status
+grade() {  # grade SUBMISSION REPORT [ONLY]: the exit status in $status, the log in REPORT.log
   status=0
   GRADE_ONLY=${3:-} "$src/grading/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
+}
+score() { sed -n 's/^score \([0-9.]*\) .*/\1/p' "$1.log"; }
+near() {  # near SCORE WANT: within 2 points
+  awk -v s="$1" -v w="$2" 'BEGIN { d = s - w; exit !(s != "" && d <= 2 && d >= -2) }'
 }
 check_result() {  # check_result REPORT NAME: prints true or false, the check's "passed"
   tr -d '\n' < "$1/report.json" | sed 's/}, *{/}\n{/g' | grep "\"name\": \"$2\"" | sed -n 's/.*"passed": \([a-z]*\).*/\1/p'
@@ -29,48 +48,92 @@ check_result() {  # check_result REPORT NAME: prints true or false, the check's 
 # ---- the reference passes every check
 reference_submission "$work/reference"
 grade "$work/reference" "$work/reference-report"
-[ $status -eq 0 ] || fail "the reference does not pass every check (exit $status): $(grep FAIL "$work/reference-report.log")"
+[ $status -eq 0 ] || fail "the reference does not pass every check (exit $status): $(grep -v '^pass' "$work/reference-report.log" | tail -5)"
 checks=$(grep -c '^pass ' "$work/reference-report.log")
 echo "reference: all $checks checks pass"
+grep -q 'Ran on the Task 2 build' "$work/reference-report/report.md" || fail "the report does not say which build the checks ran on"
 
-# ---- the starter's task files fail every Task 2 and Task 3 check, public and private
-sub=$work/starter
-rm -rf "$sub"; mkdir -p "$sub"
-for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$sub/$f"; done
-grade "$sub" "$sub-report"
-[ $status -eq 1 ] || fail "the starter's files: exit $status, not 1"
-! grep -q '^pass task [23] ' "$sub-report.log" || fail "the starter passes $(grep '^pass task [23] ' "$sub-report.log")"
-echo "starter: every Task 2 and 3 check fails ($(grep -c '^FAIL task [23] ' "$sub-report.log") checks)"
+# ---- some tasks the reference's, the others the starter's: exactly those tasks' checks pass
+for tasks in 1 2 3 4 "1 2" "1 2 3" "1 4" "1 2 4" "2 3 4" "1 3 4"; do
+  name=tasks-$(echo "$tasks" | tr ' ' '-')
+  mixed "$work/$name" "$tasks"
+  grade "$work/$name" "$work/$name-report"
+  [ $status -eq 1 ] || fail "$name: exit $status, not 1: $(tail -3 "$work/$name-report.log")"
+  want=0
+  for t in 1 2 3 4; do
+    case " $tasks " in
+      *" $t "*) want=$((want + $(weight $t)))
+                ! grep -q "^FAIL task $t " "$work/$name-report.log" ||
+                  fail "$name: a Task $t check fails: $(grep "^FAIL task $t " "$work/$name-report.log" | head -3)";;
+      *) ! grep -q "^pass task $t " "$work/$name-report.log" ||
+           fail "$name: a Task $t check passes on its starter: $(grep "^pass task $t " "$work/$name-report.log" | head -3)";;
+    esac
+  done
+  near "$(score "$work/$name-report")" $want || fail "$name: score $(score "$work/$name-report"), not $want"
+  echo "reference for tasks $tasks, starter for the others: $(score "$work/$name-report") (want $want)"
+done
 
-# ---- each seeded mistake fails the check named in its header
+# ---- each seeded mistake fails the check named in its header and costs only its task's points
 mistakes=0
 for patch in "$src"/grading/mistakes/*.patch; do
   name=$(basename "$patch" .patch)
   check=$(sed -n 's/^# check: //p' "$patch")
   [ -n "$check" ] || fail "$patch names no check"
+  task=$(sed -n 's/^# task: //p' "$src"/grading/checks/*/"$check.check")
+  [ -n "$task" ] || fail "$name: no check $check"
   sub=$work/mistake-$name
   reference_submission "$sub"
   (cd "$sub" && git apply "$patch") || fail "$patch does not apply to the reference's task files"
-  grade "$sub" "$sub-report" "$check"
+  grade "$sub" "$sub-report"
   [ $status -eq 1 ] || fail "$name: grading exited $status, not 1: $(tail -3 "$sub-report.log")"
   [ "$(check_result "$sub-report" "$check")" = false ] || fail "$name: check $check does not fail"
-  echo "mistake $name: fails $check"
+  ! grep '^FAIL task' "$sub-report.log" | grep -qv "^FAIL task $task " ||
+    fail "$name (Task $task): checks of other tasks fail: $(grep '^FAIL task' "$sub-report.log" | grep -v "^FAIL task $task " | head -3)"
+  awk -v s="$(score "$sub-report")" -v w=$((100 - $(weight "$task"))) 'BEGIN { exit !(s >= w - 0.001) }' ||
+    fail "$name: score $(score "$sub-report") is below 100 - Task $task's weight"
+  echo "mistake $name: fails $check, costs $(awk -v s="$(score "$sub-report")" 'BEGIN { print 100 - s }') of Task $task's $(weight "$task") points"
   mistakes=$((mistakes + 1))
 done
 [ $mistakes -ge 10 ] || fail "only $mistakes seeded mistakes"
 
-# ---- a file that does not compile: reported with its first error; only the checks that need it fail
+# ---- a file that does not compile: reported with its first error; only its task's checks fail
 sub=$work/compile-error
 reference_submission "$sub"
 printf '\nint broken( { return 0; }\n' >> "$sub/picker.cpp"
-grade "$sub" "$sub-report" "t2_pick_sky"
+grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "compile error: exit $status, not 1"
 grep -q '"file": "picker.cpp"' "$sub-report/report.json" || fail "the report does not name picker.cpp as not compiling"
 grep -q 'picker.cpp:[0-9]*:[0-9]*: error' "$sub-report/report.md" || fail "the report does not quote the compiler's error"
-grep -q 'does not compile' "$sub-report/report.md" || fail "the Task 2 check does not say why it failed"
-grade "$sub" "$sub-report-task3" "t3_getPathAccumRbt"
-[ $status -eq 0 ] || fail "Task 3's probe checks do not pass while picker.cpp does not compile (exit $status)"
-echo "compile error in picker.cpp: Task 2 checks fail with the error, Task 3's probes pass"
+grep -q 'does not compile' "$sub-report/report.md" || fail "the Task 2 checks do not say why they failed"
+! grep -q "$cache" "$sub-report/report.md" || fail "the compile error names the grader's folders"
+! grep '^FAIL task' "$sub-report.log" | grep -qv '^FAIL task 2 ' || fail "checks of other tasks fail: $(grep '^FAIL task [134]' "$sub-report.log" | head -3)"
+echo "compile error in picker.cpp: only Task 2's checks fail, with the error"
+
+# ---- a file without its region markers is used as submitted, and the report says so
+sub=$work/no-markers
+reference_submission "$sub"
+grep -v '// TASK [1-4] ' "$src/app.cpp" > "$sub/app.cpp"
+grade "$sub" "$sub-report"
+[ $status -eq 0 ] || fail "app.cpp without markers (the reference's code): exit $status, not 0: $(grep -v '^pass' "$sub-report.log" | tail -3)"
+grep -q 'app.cpp has lost its region markers' "$sub-report/report.md" || fail "the report does not say app.cpp lost its markers"
+echo "app.cpp without region markers: used as submitted, and the report says so"
+
+# ---- two grades at once (one tree, one cache) give the scores they give one at a time
+GRADE_ONLY= "$src/grading/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \
+  >"$work/together-reference.log" 2>&1 &
+one=$!
+GRADE_ONLY= "$src/grading/grade.sh" "$src" "$ref" "$work/tasks-1-4" "$work/together-tasks-1-4" "$cache" \
+  >"$work/together-tasks-1-4.log" 2>&1 &
+two=$!
+wait $one || true; wait $two || true
+for name in reference tasks-1-4; do
+  grep '^\(pass\|FAIL\|score\)' "$work/together-$name.log" > "$work/together-$name.lines" || true
+  grep '^\(pass\|FAIL\|score\)' "$work/$name-report.log" | sed "s|$name-report|together-$name|" > "$work/alone-$name.lines"
+  cmp -s "$work/together-$name.lines" "$work/alone-$name.lines" ||
+    fail "$name graded beside another grade: $(diff "$work/alone-$name.lines" "$work/together-$name.lines" | head -5)"
+done
+[ -z "$(ls -A "$cache/grades")" ] || fail "grades left their work folders behind: $(ls "$cache/grades")"
+echo "two grades at once: the same scores as one at a time"
 
 # ---- not a submission
 mkdir -p "$work/empty"
