@@ -16,23 +16,45 @@ public:
   explicit Recorder(std::string stopAt = "") : stopAt_(std::move(stopAt)) {}
   bool visit(SgTransformNode& node) override {
     log.push_back("visit " + node.getName());
-    parents_.push_back(node.getName());
     return node.getName() != stopAt_;
   }
   bool postVisit(SgTransformNode& node) override {
     log.push_back("post " + node.getName());
-    parents_.pop_back();
     return true;
   }
   bool visit(SgShapeNode&) override {
-    log.push_back("shape@" + parents_.back());
+    log.push_back("shape@" + path().back()->getName());  // the base's path ends at the shape's parent
     return true;
   }
   std::vector<std::string> log;
 
 private:
   std::string stopAt_;
-  std::vector<std::string> parents_;
+};
+
+// Records the names on the base's path at every visit and postVisit.
+class PathRecorder : public SgNodeVisitor {
+public:
+  bool visit(SgTransformNode& node) override { return record("visit", node); }
+  bool postVisit(SgTransformNode& node) override { return record("post", node); }
+  bool visit(SgShapeNode&) override {
+    log.push_back("shape " + names());
+    return true;
+  }
+  std::vector<std::string> log;
+  bool endsAtNode = true;
+
+private:
+  bool record(const char* what, SgTransformNode& node) {
+    endsAtNode = endsAtNode && !path().empty() && *path().back() == node;
+    log.push_back(std::string(what) + " " + names());
+    return true;
+  }
+  std::string names() const {
+    std::string s;
+    for (const auto& n : path()) s += (s.empty() ? "" : "/") + n->getName();
+    return s;
+  }
 };
 
 class NullShape : public SgShapeNode {
@@ -137,6 +159,35 @@ TEST(SgTransformNode, AddRemoveAndGetChildren) {
   EXPECT_THROW(root->getChild(5), std::out_of_range);
 }
 
+TEST(Visitor, TheBaseKeepsThePathFromTheTraversalsStart) {
+  auto root = std::make_shared<SgRootNode>("w");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  a->addChild(std::make_shared<NullShape>());
+  root->addChild(b);
+  PathRecorder recorder;
+  ASSERT_TRUE(root->accept(recorder));
+  const std::vector<std::string> expected{"visit w", "visit w/a", "shape w/a", "post w/a", "visit w/b", "post w/b",
+                                          "post w"};
+  EXPECT_EQ(recorder.log, expected);
+  EXPECT_TRUE(recorder.endsAtNode);
+  EXPECT_TRUE(recorder.path().empty());  // a traversal that ran to the end leaves no path
+  PathRecorder fromA;
+  a->accept(fromA);
+  EXPECT_EQ(fromA.log.front(), "visit a");  // the path starts where the traversal does
+}
+
+TEST(Visitor, AfterAnEarlyStopThePathEndsWhereItStopped) {
+  auto root = std::make_shared<SgRootNode>("w");
+  auto a = std::make_shared<SgRbtNode>("a"), b = std::make_shared<SgRbtNode>("b");
+  root->addChild(a);
+  a->addChild(b);
+  Recorder recorder("b");
+  EXPECT_FALSE(root->accept(recorder));
+  const SgPath expected{root, a, b};
+  EXPECT_EQ(recorder.path(), expected);
+}
+
 TEST(GetPathAccumRbt, WorldToElbowIsOSL) {
   Chain c;
   EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l), c.O * c.S * c.L));
@@ -177,6 +228,33 @@ TEST(AccumRbt, FollowsTheGivenPathInADag) {
   const SgPath viaOther{c.w, other, c.s, c.l};
   EXPECT_TRUE(near(accumRbt(viaOther), other->getRbt() * c.S * c.L));
   EXPECT_TRUE(near(accumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));  // the first path found
+}
+
+TEST(GetPathAccumRbt, AlongAPathInADagIsThatPathsProduct) {
+  Chain c;
+  auto other = std::make_shared<SgRbtNode>("other", RigTForm(Cvec3(-5, 0, 0), Quat::makeYRotation(40)));
+  c.w->addChild(other);
+  other->addChild(c.s);  // s (and l below it) is now reachable through o and through other
+  const SgPath viaOther{c.w, other, c.s, c.l};
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther), other->getRbt() * c.S * c.L));
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 1), other->getRbt() * c.S));
+  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 2), other->getRbt()));
+  // The (source, destination) form follows the first path depth-first, through o.
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l), c.O * c.S * c.L));
+  EXPECT_TRUE(near(getPathAccumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));
+  EXPECT_THROW(getPathAccumRbt(SgPath{c.w, c.s, c.l}), std::invalid_argument);  // no such path
+  EXPECT_THROW(getPathAccumRbt(viaOther, 4), std::invalid_argument);
+}
+
+TEST(GetPathAccumRbt, AlongThePathInATreeIsTheSourceDestinationForm) {
+  const Scene scene = makeScene();
+  for (const auto& visit : listPaths(scene.world)) {
+    if (visit.shape) continue;
+    const auto& node = visit.path.back();
+    for (int offset = 0; offset < static_cast<int>(visit.path.size()); ++offset)
+      EXPECT_TRUE(near(getPathAccumRbt(visit.path, offset), getPathAccumRbt(scene.world, node, offset), 0))
+          << node->getName() << " offset " << offset;
+  }
 }
 
 TEST(DefaultScene, HasTheNamedNodesAndTwoCompleteRobots) {
