@@ -1,23 +1,30 @@
-// The confinement layer (see sandbox.h). Confined runs: clone(2) into new mount, PID, network, IPC
-// and UTS namespaces; the clone is PID 1 there (it builds the view, then supervises); its child
-// drops to the unprivileged user, sets the limits and execs. Killing PID 1 kills the namespace.
+// The confinement layer (see sandbox.h): limits and reasons, the choice of level, and the
+// grader's side of a run: start the supervisor (in bubblewrap for namespaces and rootless, a fork
+// of this process for uid and none), wait up to the wall limit, end every process the child
+// started, make the work folder safe to read and say how the child ended.
 #include "grading/sandbox.h"
 
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -114,60 +121,33 @@ std::string SandboxResult::describe() const {
   return "?";
 }
 
-// ---- the child's side, shared by confined and unconfined runs (async-signal-safe calls only)
 
-namespace {
-
-void setLimit(int resource, rlim_t value) {
-  const rlimit limit{value == 0 ? RLIM_INFINITY : value, value == 0 ? RLIM_INFINITY : value};
-  setrlimit(resource, &limit);
+const char* confinementName(Confinement level) {
+  switch (level) {
+    case Confinement::Auto: return "auto";
+    case Confinement::Namespaces: return "namespaces";
+    case Confinement::Rootless: return "rootless";
+    case Confinement::Uid: return "uid";
+    case Confinement::None: return "none";
+  }
+  return "?";
 }
 
-[[noreturn]] void failChild(const char* step) {
-  const char* reason = std::strerror(errno);  // not async-signal-safe in theory; glibc's is a table lookup
-  const char prefix[] = "sandbox: ";
-  (void)!write(2, prefix, sizeof prefix - 1);
-  (void)!write(2, step, std::strlen(step));
-  (void)!write(2, ": ", 2);
-  (void)!write(2, reason, std::strlen(reason));
-  (void)!write(2, "\n", 1);
-  _exit(127);
+Confinement parseConfinement(const std::string& name) {
+  for (Confinement level : {Confinement::Auto, Confinement::Namespaces, Confinement::Rootless, Confinement::Uid,
+                            Confinement::None})
+    if (name == confinementName(level)) return level;
+  throw std::invalid_argument("confinement '" + name + "': expected auto, namespaces, rootless, uid or none");
 }
 
-}  // namespace
-
-void applyLimits(const SandboxLimits& limits) {
-  const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
-  const rlimit cpuLimit{cpu == 0 ? RLIM_INFINITY : cpu, cpu == 0 ? RLIM_INFINITY : cpu + 1};  // SIGXCPU, then SIGKILL
-  setrlimit(RLIMIT_CPU, &cpuLimit);
-  setLimit(RLIMIT_AS, limits.memoryBytes);
-  setLimit(RLIMIT_FSIZE, limits.fileBytes);
-  setLimit(RLIMIT_NOFILE, static_cast<rlim_t>(limits.openFiles));
-  setLimit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
-  const rlimit noCore{0, 0};
-  setrlimit(RLIMIT_CORE, &noCore);
+char* const* PlanStrings::list(const std::vector<std::string>& items) {
+  std::vector<char*>& pointers = lists_.emplace_back();
+  for (const std::string& item : items) pointers.push_back(const_cast<char*>(keep(item)));
+  pointers.push_back(nullptr);
+  return pointers.data();
 }
 
-[[noreturn]] void execChild(const ChildPlan& plan) {
-  if (chdir(plan.workFolder) != 0) failChild("chdir to the work folder");
-  const int in = open("/dev/null", O_RDONLY);
-  const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  if (in < 0 || out < 0 || err < 0) failChild("open stdin, stdout.txt or stderr.txt");
-  dup2(in, 0);
-  dup2(out, 1);
-  dup2(err, 2);
-  closeFrom(3);  // nothing of the grader's: report files, the status pipe
-  for (int s = 1; s < NSIG; ++s) signal(s, SIG_DFL);
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  applyLimits(*plan.limits);
-  execve(plan.argv[0], plan.argv, plan.envp);
-  failChild(plan.argv[0]);
-}
-
-// ---- the harness's side
+// ---- the grader's side
 
 namespace {
 
@@ -235,42 +215,183 @@ void reclaimWorkFolder(const fs::path& folder) {
 
 void giveWorkFolderTo(const fs::path& folder, uid_t uid, gid_t gid) {
   std::error_code error;
-  if (lchown(folder.c_str(), uid, gid) != 0) throw std::runtime_error("sandbox: cannot hand " + folder.string() + " to the child's user: " + std::strerror(errno));
+  if (lchown(folder.c_str(), uid, gid) != 0)
+    throw std::runtime_error("sandbox: cannot hand " + folder.string() + " to the child's user: " + std::strerror(errno));
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
     if (lchown(it->path().c_str(), uid, gid) != 0) {}
 }
 
-// Waits for `pid` up to the wall limit, reading the init's report from `reportFd`; kills `group`
-// (a process group, or the namespace's init) at the limit.
-bool waitWithDeadline(pid_t pid, int reportFd, double wallSeconds, InitReport& report, int& status,
-                      double& seconds) {
+// What one run started: the supervisor's pid (bwrap, or a fork of this process) and its pipes.
+struct Started {
+  pid_t pid = -1;
+  int reportFd = -1, infoFd = -1, errorFd = -1;
+  pid_t initPid = -1;  // bwrap: the supervisor inside, from --info-fd
+  std::string info;
+};
+
+// Reads the report (and bwrap's info) until the report is complete, its writer is gone or the
+// wall limit passes; returns true at the wall limit.
+bool waitForReport(Started& s, double wallSeconds, InitReport& report, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
-  bool timedOut = false;
   size_t got = 0;
   char* bytes = reinterpret_cast<char*>(&report);
   for (;;) {
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = wallSeconds - seconds;
-    if (left <= 0) {
-      timedOut = true;
-      break;
+    if (left <= 0) return true;
+    pollfd p[2] = {{s.reportFd, POLLIN, 0}, {s.infoFd, POLLIN, 0}};
+    const int ready = poll(p, s.infoFd >= 0 ? 2 : 1, static_cast<int>(std::min(left * 1000 + 1, 100.0)));
+    if (ready < 0 && errno != EINTR) return false;
+    if (ready <= 0) continue;
+    if (s.infoFd >= 0 && p[1].revents) {
+      char chunk[512];
+      const ssize_t n = read(s.infoFd, chunk, sizeof chunk);
+      if (n > 0) s.info.append(chunk, static_cast<size_t>(n));
+      const size_t key = s.info.find("\"child-pid\":");
+      if (key != std::string::npos && s.initPid < 0) s.initPid = std::atoi(s.info.c_str() + key + 12);
+      if (n <= 0) {
+        close(s.infoFd);
+        s.infoFd = -1;
+      }
     }
-    pollfd p{reportFd, POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min(left * 1000 + 1, 100.0)));
-    if (ready < 0 && errno != EINTR) break;
-    if (ready > 0) {
-      const ssize_t n = read(reportFd, bytes + got, sizeof report - got);
+    if (p[0].revents) {
+      const ssize_t n = read(s.reportFd, bytes + got, sizeof report - got);
       if (n > 0) got += static_cast<size_t>(n);
-      if (n == 0 || got == sizeof report) break;  // the writer is gone, or the report is complete
+      if (n == 0 || got == sizeof report) return false;  // the writer is gone, or the report is complete
     }
   }
-  if (timedOut) {
-    kill(-pid, SIGKILL);
-    kill(pid, SIGKILL);
+}
+
+std::string bwrapMessages(int errorFd) {
+  if (errorFd < 0) return "";
+  char text[512] = {};
+  const ssize_t n = pread(errorFd, text, sizeof text - 1, 0);
+  std::string message(text, n > 0 ? static_cast<size_t>(n) : 0);
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  for (char& c : message)
+    if (c == '\n') c = ' ';
+  return message;
+}
+
+SandboxResult setupFailed(Confinement level, const SandboxLimits& limits, const std::string& why) {
+  SandboxResult result;
+  result.confinement = level;
+  result.limits = limits;
+  result.detail = why;
+  return result;
+}
+
+// Why `level` cannot even be tried by this process ("" when it can).
+std::string precondition(Confinement level) {
+#ifndef __linux__
+  if (level != Confinement::None) return "needs Linux";
+#endif
+  const bool root = geteuid() == 0;
+  switch (level) {
+    case Confinement::Namespaces:
+      if (!root) return "needs root";
+      return findBwrap().empty() ? "bubblewrap (bwrap) is not installed (scripts/install-deps.sh)" : "";
+    case Confinement::Rootless:
+      if (root) return "the grader is root (namespaces is the level for root)";
+      return findBwrap().empty() ? "bubblewrap (bwrap) is not installed (scripts/install-deps.sh)" : "";
+    case Confinement::Uid: return root ? "" : "needs root (to run the child as a uid of its own)";
+    default: return "";
   }
-  waitpid(pid, &status, 0);
-  kill(-pid, SIGKILL);  // whatever the program left in its group (unconfined runs)
-  return timedOut;
+}
+
+SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, const SandboxView& view,
+                    const SandboxOptions& options) {
+  const fs::path work = fs::absolute(view.workFolder).lexically_normal();
+  if (const std::string why = precondition(level); !why.empty())
+    return setupFailed(level, options.limits, std::string(confinementName(level)) + " confinement " + why);
+  const bool ownUid = level == Confinement::Namespaces || level == Confinement::Uid;
+  std::unique_ptr<UidLease> lease;
+  if (ownUid) {
+    lease = std::make_unique<UidLease>(options);
+    giveWorkFolderTo(work, lease->uid, lease->gid);
+    if (level == Confinement::Uid && chmod(work.c_str(), 0700) != 0) {}
+  }
+  int pipeFds[2];
+  if (pipe2(pipeFds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("sandbox: pipe: ") + std::strerror(errno));
+  Started s;
+  s.reportFd = pipeFds[0];
+  PlanStrings strings;
+  ChildPlan plan;
+  try {
+    if (level == Confinement::Namespaces || level == Confinement::Rootless) {
+      const BwrapStart b = startBwrap(argv, view, options, level, lease ? lease->uid : 0, lease ? lease->gid : 0, pipeFds[1]);
+      s.pid = b.pid;
+      s.infoFd = b.infoFd;
+      s.errorFd = b.errorFd;
+    } else {
+      std::vector<std::string> env = {"PATH=/usr/bin:/bin", "HOME=" + work.string(), "LANG=C.UTF-8",
+                                      "TMPDIR=" + (level == Confinement::Uid ? work.string() : "/tmp")};
+      env.insert(env.end(), options.environment.begin(), options.environment.end());
+      plan.argv = strings.list(argv);
+      plan.envp = strings.list(env);
+      plan.workFolder = strings.keep(work.string());
+      plan.limits = options.limits;
+      plan.processLimit = static_cast<rlim_t>(options.limits.processes);
+      plan.reportFd = pipeFds[1];
+      if (level == Confinement::Uid) {
+        std::vector<std::string> readable = view.readOnly;
+        readable.push_back(argv[0]);
+        plan.mustRead = strings.list(readable);
+        plan.mustReadCount = readable.size();
+        plan.dropUser = true;
+        plan.uid = lease->uid;
+        plan.gid = lease->gid;
+        plan.count = TaskCount::User;
+        plan.reapOrphans = true;
+      }
+      s.pid = fork();
+      if (s.pid == 0) {
+        setpgid(0, 0);
+#ifdef __linux__
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+#endif
+        superviseChild(plan);
+      }
+      if (s.pid < 0) throw std::runtime_error(std::string("sandbox: cannot start the child: ") + std::strerror(errno));
+      setpgid(s.pid, s.pid);
+    }
+  } catch (...) {
+    close(pipeFds[0]);
+    close(pipeFds[1]);
+    throw;
+  }
+  close(pipeFds[1]);
+
+  SandboxResult result;
+  result.limits = options.limits;
+  result.confinement = level;
+  InitReport report;
+  const bool timedOut = waitForReport(s, options.limits.wallSeconds, report, result.seconds);
+  if (timedOut) {
+    if (level == Confinement::Uid) endEveryTaskOf(lease->uid);
+    if (s.initPid > 0) kill(s.initPid, SIGKILL);  // the namespace's init: every process in it goes too
+    if (level == Confinement::None) kill(-s.pid, SIGKILL);
+    if (s.initPid <= 0) kill(s.pid, SIGKILL);
+  }
+  int status = 0;
+  waitpid(s.pid, &status, 0);
+  if (level == Confinement::None) kill(-s.pid, SIGKILL);  // whatever the program left in its group
+  if (lease && level == Confinement::Uid) {
+    endEveryTaskOf(lease->uid);
+    removeLeftoversOf(lease->uid);
+  }
+  close(s.reportFd);
+  if (s.infoFd >= 0) close(s.infoFd);
+  reclaimWorkFolder(work);
+  if (timedOut) result.end = SandboxResult::End::TimedOut;
+  else if (!report.complete) {  // the supervisor, or bwrap before it, ended without a report
+    const std::string messages = bwrapMessages(s.errorFd);
+    result.end = SandboxResult::End::SetupFailed;
+    result.detail = !messages.empty() ? messages
+                                      : "the sandbox's supervisor ended without a report (status " + std::to_string(status) + ")";
+  } else classify(result, report, work);
+  if (s.errorFd >= 0) close(s.errorFd);
+  return result;
 }
 
 }  // namespace
@@ -281,57 +402,60 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxVi
     throw std::runtime_error("sandbox: the program must be an absolute path");
   const fs::path work = fs::absolute(view.workFolder);
   if (!fs::is_directory(work)) throw std::runtime_error("sandbox: no work folder " + work.string());
-
-  PlanStorage storage(argv, view, options, work);
-  const bool dropUser = options.confined && geteuid() == 0;
-  if (dropUser) giveWorkFolderTo(work, options.uid, options.gid);
-
-  int pipeFds[2];
-  if (pipe2(pipeFds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("sandbox: pipe: ") + std::strerror(errno));
-  storage.plan.reportFd = pipeFds[1];
-  const pid_t pid = options.confined ? startConfined(storage.plan) : startUnconfined(storage.plan);
-  const int startErrno = errno;
-  close(pipeFds[1]);
-  if (pid < 0) {
-    close(pipeFds[0]);
-    throw std::runtime_error(std::string("sandbox: cannot start the child: ") + std::strerror(startErrno));
+  Confinement level = options.confined ? options.confinement : Confinement::None;
+  if (level == Confinement::Auto) {
+    level = confinementLevels().best;
+    if (level == Confinement::None) return setupFailed(level, options.limits, confinementProblem());  // none only when asked
   }
-  SandboxResult result;
-  result.limits = options.limits;
-  InitReport report;
-  int status = 0;
-  const bool timedOut = waitWithDeadline(pid, pipeFds[0], options.limits.wallSeconds, report, status, result.seconds);
-  close(pipeFds[0]);
-  storage.removeRoot();
-  reclaimWorkFolder(work);
-  if (timedOut) result.end = SandboxResult::End::TimedOut;
-  else if (!report.complete) {  // the supervisor itself died: report what ended it
-    result.end = SandboxResult::End::SetupFailed;
-    result.detail = "the sandbox's supervisor ended without a report (status " + std::to_string(status) + ")";
-  } else classify(result, report, work);
-  return result;
+  return runAt(level, argv, view, options);
+}
+
+std::string ConfinementReport::describe() const {
+  std::string text = confinementName(best);
+  if (unavailable.empty()) return text;
+  text += " (";
+  for (size_t i = 0; i < unavailable.size(); ++i)
+    text += (i ? "; " : "") + std::string(confinementName(unavailable[i].first)) + ": " + unavailable[i].second;
+  return text + ")";
+}
+
+const ConfinementReport& confinementLevels() {
+  static ConfinementReport report;
+  static std::once_flag found;
+  std::call_once(found, [] {
+    std::error_code error;
+    const fs::path work = fs::temp_directory_path() / ("asst4-sandbox-probe-" + std::to_string(getpid()));
+    for (Confinement level : {Confinement::Namespaces, Confinement::Rootless, Confinement::Uid}) {
+      std::string why = precondition(level);
+      if (why.empty()) {
+        fs::remove_all(work, error);
+        fs::create_directories(work, error);
+        SandboxOptions options;
+        options.confinement = level;
+        options.limits.wallSeconds = 20;
+        try {
+          const SandboxResult r = runAt(level, {"/usr/bin/true"}, SandboxView{{}, work.string()}, options);
+          if (!r.succeeded()) why = "a test run of /usr/bin/true failed: " + r.describe();
+        } catch (const std::exception& e) {
+          why = e.what();
+        }
+      }
+      if (why.empty()) {
+        report.best = level;
+        break;
+      }
+      report.unavailable.emplace_back(level, why);
+    }
+    fs::remove_all(work, error);
+  });
+  return report;
 }
 
 std::string confinementProblem() {
-#ifndef __linux__
-  return "confining submissions needs Linux namespaces, and this is not Linux";
-#else
-  if (geteuid() != 0)
-    return "confining submissions needs root (run the grader with sudo): it builds each child's file system view "
-           "in a mount namespace and runs the child as an unprivileged user";
-  std::error_code error;
-  const fs::path work = fs::temp_directory_path() / ("asst4-sandbox-probe-" + std::to_string(getpid()));
-  fs::create_directories(work, error);
-  std::string problem;
-  try {
-    SandboxOptions options;
-    options.limits.wallSeconds = 10;
-    const SandboxResult result = runSandboxed({"/usr/bin/true"}, SandboxView{{}, work.string()}, options);
-    if (!result.succeeded()) problem = "a confined test run of /usr/bin/true failed: " + result.describe();
-  } catch (const std::exception& e) {
-    problem = e.what();
-  }
-  fs::remove_all(work, error);
-  return problem;
-#endif
+  const ConfinementReport& report = confinementLevels();
+  if (report.best != Confinement::None) return "";
+  std::string text = "no confinement works here (";
+  for (size_t i = 0; i < report.unavailable.size(); ++i)
+    text += (i ? "; " : "") + std::string(confinementName(report.unavailable[i].first)) + ": " + report.unavailable[i].second;
+  return text + ")";
 }

@@ -1,12 +1,14 @@
 // Confinement for code the grader did not write: runs one command as a child with resource limits,
-// a private file system view, no network and an unprivileged user (Linux namespaces; the README's
-// "What the grader confines"). Relies on being started as root; elsewhere only limits apply.
+// and, as strongly as this machine allows, a private file system view, no network and an
+// unprivileged user (grading/README.md, "Confinement levels"). Namespaces come from bubblewrap
+// (bwrap); limits, supervision and the reasons are this layer's own.
 #pragma once
 
 #include <sys/types.h>
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 // What a child may use. 0 means "no limit" for every field but wallSeconds.
@@ -14,7 +16,7 @@ struct SandboxLimits {
   double wallSeconds = 10;                 // the whole process group is killed after this
   double cpuSeconds = 60;                  // per process (RLIMIT_CPU); llvmpipe runs threads
   std::uint64_t memoryBytes = 2ull << 30;  // address space per process (RLIMIT_AS)
-  int processes = 128;                     // processes and threads of the child's user (RLIMIT_NPROC)
+  int processes = 128;                     // processes and threads of the child, counted (README)
   std::uint64_t fileBytes = 256ull << 20;  // the largest file it may write (RLIMIT_FSIZE)
   int openFiles = 256;                     // descriptors per process (RLIMIT_NOFILE)
 };
@@ -24,19 +26,40 @@ struct SandboxLimits {
 // std::invalid_argument naming the problem for an unknown name or a bad value.
 void setSandboxLimit(SandboxLimits& limits, const std::string& assignment);
 
-// What the child sees: every path in readOnly at the same place, read-only (files or folders),
-// /usr and the library folders read-only, a private /proc, /dev with null, zero, random and
-// urandom only, an empty /tmp, and workFolder writable. Nothing else of the machine exists there.
+// What the child sees (namespaces and rootless): every path in readOnly at the same place,
+// read-only (files or folders), /usr and the library folders read-only, a private /proc, /dev with
+// the devices named in `devices` only, an empty /tmp, and workFolder writable. Nothing else of the
+// machine exists there. With uid confinement the child sees the machine's files as an unprivileged
+// user: readOnly must be readable by others, and the caller locks its own files (lockDownForSandbox).
 struct SandboxView {
   std::vector<std::string> readOnly;
   std::string workFolder;  // the child's working folder; it gets stdout.txt and stderr.txt
+  std::vector<std::string> devices = {"null", "zero", "full", "random", "urandom"};  // names in /dev
 };
+
+// How strongly a child is confined, strongest first (grading/README.md, "Confinement levels").
+enum class Confinement {
+  Auto,        // the strongest level this process can have (confinementLevels())
+  Namespaces,  // root: bubblewrap's namespaces, the child as a uid of its own
+  Rootless,    // an ordinary user: bubblewrap in a user namespace
+  Uid,         // root where no namespace can be made: the child as a uid of its own, limits
+  None,        // limits and a process group only
+};
+const char* confinementName(Confinement level);  // "auto", "namespaces", "rootless", "uid", "none"
+// "auto", "namespaces", ... back to the level; throws std::invalid_argument for anything else.
+Confinement parseConfinement(const std::string& name);
 
 struct SandboxOptions {
   SandboxLimits limits;
-  bool confined = true;   // false: limits and a process group only (the grader's --unconfined)
-  uid_t uid = 65534;      // who the child runs as when the grader is root (nobody on Debian)
-  gid_t gid = 65534;      // nogroup
+  bool confined = true;   // false: Confinement::None, whatever `confinement` says (the grader's --unconfined)
+  Confinement confinement = Confinement::Auto;
+  // Who the child runs as when the grader is root (namespaces, uid). 0: a uid of the pool
+  // poolUid .. poolUid + poolSize - 1 that no other run uses at the same time (gid the same
+  // number); otherwise exactly uid/gid, shared by every run that asks for it (runs wait for it).
+  uid_t uid = 0;
+  gid_t gid = 0;
+  uid_t poolUid = 65100;
+  int poolSize = 64;
   std::vector<std::string> environment;  // NAME=value; the child gets only these and PATH, HOME
 };
 
@@ -57,6 +80,7 @@ struct SandboxResult {
   double seconds = 0;  // wall clock
   std::string detail;  // SetupFailed: the failing step and errno text
   SandboxLimits limits;
+  Confinement confinement = Confinement::None;  // the level the child had (never Auto)
 
   bool succeeded() const { return end == End::Exited && status == 0; }
   // "exit status 1", "crashed: SIGSEGV", "timed out after 10 s", "killed: memory limit (2 GiB)",
@@ -72,9 +96,21 @@ struct SandboxResult {
 SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxView& view,
                            const SandboxOptions& options);
 
-// Why this process cannot confine children ("" when it can): not Linux, not root, or the kernel
-// refused a namespace. It runs /usr/bin/true confined once to find out.
+// Which level this process can have, and why not the stronger ones. Found once per process by
+// running /usr/bin/true at each level, strongest first, until one works.
+struct ConfinementReport {
+  Confinement best = Confinement::None;
+  std::vector<std::pair<Confinement, std::string>> unavailable;  // stronger levels and why not
+  std::string describe() const;  // "rootless (namespaces: needs root)"
+};
+const ConfinementReport& confinementLevels();
+
+// Why this process cannot confine children at all ("" when some level above None works).
 std::string confinementProblem();
+
+// Takes read, write and search permission for others from `path` and everything under it, so
+// that the uid level's child (an "other" to every file) cannot reach it. Throws on failure.
+void lockDownForSandbox(const std::string& path);
 
 // The number of bytes written as "2 GiB", "256 MiB", "512 KiB" or "100 B".
 std::string describeBytes(std::uint64_t bytes);

@@ -1,0 +1,204 @@
+// The supervisor of one sandboxed child (sandbox_internal.h): it forks the child, which drops to
+// its user, sets the limits and execs; then it reaps, counts the child's tasks against the process
+// limit and reports how the child ended. It runs as PID 1 inside bubblewrap (asst4-sandbox-init) or
+// as a forked process of the grader (uid, none). Only async-signal-safe calls, plus opendir.
+#include "grading/sandbox_internal.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#ifdef __linux__
+#include <grp.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#endif
+
+namespace {
+
+void setLimit(int resource, rlim_t value) {
+  const rlimit limit{value == 0 ? RLIM_INFINITY : value, value == 0 ? RLIM_INFINITY : value};
+  setrlimit(resource, &limit);
+}
+
+// The child's failure before exec goes to the supervisor through `errorFd` (closed by a
+// successful exec), so that it is reported as the sandbox's, not as the program's.
+[[noreturn]] void failChild(int errorFd, const char* step, const char* what) {
+  char message[240];
+  std::snprintf(message, sizeof message, "%s %s: %s", step, what, std::strerror(errno));
+  (void)!write(errorFd, message, std::strlen(message));
+  _exit(127);
+}
+
+#ifdef __linux__
+void dropPrivileges(const ChildPlan& plan, int errorFd) {
+  if (setgroups(0, nullptr) != 0 || setresgid(plan.gid, plan.gid, plan.gid) != 0 ||
+      setresuid(plan.uid, plan.uid, plan.uid) != 0)
+    failChild(errorFd, "becoming the sandbox's user", "");
+}
+#endif
+
+[[noreturn]] void execChild(const ChildPlan& plan, int errorFd) {
+#ifdef __linux__
+  if (plan.dropUser) dropPrivileges(plan, errorFd);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
+#endif
+  for (size_t i = 0; i < plan.mustReadCount; ++i)
+    if (access(plan.mustRead[i], R_OK) != 0)
+      failChild(errorFd, "the sandbox's user cannot read", plan.mustRead[i]);  // README: "Locking files down"
+  if (chdir(plan.workFolder) != 0) failChild(errorFd, "chdir to the work folder", plan.workFolder);
+  const int in = open("/dev/null", O_RDONLY);
+  const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  if (in < 0 || out < 0 || err < 0) failChild(errorFd, "opening", "stdin, stdout.txt or stderr.txt");
+  dup2(in, 0);
+  dup2(out, 1);
+  dup2(err, 2);
+  if (errorFd != 3) {
+    dup2(errorFd, 3);
+    errorFd = 3;
+  }
+  fcntl(errorFd, F_SETFD, FD_CLOEXEC);
+  closeFrom(4);  // nothing of the grader's: report files, the status pipe
+  for (int s = 1; s < NSIG; ++s) signal(s, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  applyLimits(plan.limits, plan.processLimit);
+  execve(plan.argv[0], plan.argv, plan.envp);
+  failChild(errorFd, "exec", plan.argv[0]);
+}
+
+int tasksOf(const char* pid) {
+  char path[300];
+  std::snprintf(path, sizeof path, "/proc/%s/task", pid);
+  int count = 0;
+  if (DIR* tasks = opendir(path)) {
+    while (const dirent* task = readdir(tasks)) count += task->d_name[0] != '.';
+    closedir(tasks);
+  }
+  return count;
+}
+
+void reportSetupError(InitReport& report, const char* step) {
+  std::snprintf(report.setupError, sizeof report.setupError, "%s: %s", step, std::strerror(errno));
+}
+
+}  // namespace
+
+void applyLimits(const SandboxLimits& limits, rlim_t processLimit) {
+  const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
+  const rlimit cpuLimit{cpu == 0 ? RLIM_INFINITY : cpu, cpu == 0 ? RLIM_INFINITY : cpu + 1};  // SIGXCPU, then SIGKILL
+  setrlimit(RLIMIT_CPU, &cpuLimit);
+  setLimit(RLIMIT_AS, limits.memoryBytes);
+  setLimit(RLIMIT_FSIZE, limits.fileBytes);
+  setLimit(RLIMIT_NOFILE, static_cast<rlim_t>(limits.openFiles));
+  setLimit(RLIMIT_NPROC, processLimit);
+  const rlimit noCore{0, 0};
+  setrlimit(RLIMIT_CORE, &noCore);
+}
+
+void closeFrom(int firstFd) {
+#if defined(__linux__) && defined(SYS_close_range)
+  if (syscall(SYS_close_range, firstFd, ~0U, 0) == 0) return;
+#endif
+  const long last = sysconf(_SC_OPEN_MAX);
+  for (long fd = firstFd; fd < (last > 0 ? last : 4096); ++fd) close(static_cast<int>(fd));
+}
+
+void killUser(uid_t uid) {
+  const pid_t killer = fork();
+  if (killer == 0) {
+    if (setresuid(uid, uid, uid) == 0) kill(-1, SIGKILL);  // every process it may signal: those of uid
+    _exit(0);
+  }
+  if (killer > 0) waitpid(killer, nullptr, 0);
+}
+
+int countTasks(TaskCount count, uid_t uid) {
+  if (count == TaskCount::None) return 0;
+  int tasks = 0;
+  DIR* proc = opendir("/proc");
+  if (!proc) return 0;
+  while (const dirent* entry = readdir(proc)) {
+    if (entry->d_name[0] < '1' || entry->d_name[0] > '9') continue;
+    if (count == TaskCount::Namespace) {
+      if (std::strcmp(entry->d_name, "1") != 0) tasks += tasksOf(entry->d_name);
+      continue;
+    }
+    char path[300];
+    std::snprintf(path, sizeof path, "/proc/%s", entry->d_name);
+    struct stat info{};
+    if (stat(path, &info) == 0 && info.st_uid == uid) tasks += tasksOf(entry->d_name);
+  }
+  closedir(proc);
+  return tasks;
+}
+
+[[noreturn]] void superviseChild(const ChildPlan& plan) {
+  InitReport report;
+#ifdef __linux__
+  if (plan.reapOrphans) prctl(PR_SET_CHILD_SUBREAPER, 1);
+#endif
+  sigset_t childSignal;
+  sigemptyset(&childSignal);
+  sigaddset(&childSignal, SIGCHLD);
+  sigprocmask(SIG_BLOCK, &childSignal, nullptr);
+  int errorPipe[2] = {-1, -1};
+  if (pipe(errorPipe) != 0) reportSetupError(report, "pipe");
+  const pid_t child = report.setupError[0] ? -1 : fork();
+  if (child < 0 && !report.setupError[0]) reportSetupError(report, "fork of the child");
+  if (child == 0) {
+    close(errorPipe[0]);
+    fcntl(errorPipe[1], F_SETFD, FD_CLOEXEC);
+    execChild(plan, errorPipe[1]);
+  }
+  if (errorPipe[1] >= 0) close(errorPipe[1]);
+  auto endAll = [&] {
+    if (plan.count == TaskCount::User) killUser(plan.uid);
+    else if (plan.count == TaskCount::Namespace) kill(-1, SIGKILL);  // from a namespace's init: all but itself
+  };
+  for (bool childDone = child < 0;;) {
+    int status = 0;
+    rusage usage{};
+    pid_t reaped;
+    while ((reaped = wait4(-1, &status, WNOHANG, &usage)) > 0) {
+      if (reaped != child) continue;  // an orphan of the child's, adopted by this supervisor
+      report.waitStatus = status;
+      report.maxRssKiB = usage.ru_maxrss;
+      report.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+      childDone = true;
+    }
+    const bool noneLeft = reaped < 0 && errno == ECHILD;
+    if (childDone && (!plan.reapOrphans || noneLeft)) break;
+    if (childDone) endAll();  // the child is gone: what it left running goes too
+    else if (!report.tooManyProcesses && plan.limits.processes > 0 &&
+             countTasks(plan.count, plan.uid) >= plan.limits.processes) {
+      report.tooManyProcesses = true;  // a fork loop: the kernel holds it at the limit, the count ends it
+      endAll();
+    }
+#ifdef __linux__
+    const timespec tick{0, 10 * 1000 * 1000};
+    sigtimedwait(&childSignal, nullptr, &tick);
+#else
+    usleep(10 * 1000);
+#endif
+  }
+  if (errorPipe[0] >= 0 && !report.setupError[0]) {
+    const ssize_t n = read(errorPipe[0], report.setupError, sizeof report.setupError - 1);
+    report.setupError[n > 0 ? n : 0] = '\0';
+  }
+  report.complete = true;
+  (void)!write(plan.reportFd, &report, sizeof report);
+  _exit(0);  // as a namespace's init, this kills whatever the child left running
+}
