@@ -343,6 +343,7 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
         plan.gid = lease->gid;
         plan.count = TaskCount::User;
         plan.reapOrphans = true;
+        plan.denyNetwork = true;
       }
       s.pid = fork();
       if (s.pid == 0) {

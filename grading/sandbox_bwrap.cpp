@@ -77,7 +77,10 @@ BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& v
   }
   // /usr, the library and program folders (or, with merged /usr, the links to them), and the
   // dynamic linker's cache, all read-only: what any dynamically linked program needs.
-  for (const char* name : {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
+  const std::vector<std::string> systemFolders = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32",
+                                                  "/etc", "/proc", "/dev"};
+  for (const std::string& name : systemFolders) {
+    if (name == "/etc") break;
     std::error_code error;
     const fs::file_status status = fs::symlink_status(name, error);
     if (fs::is_symlink(status)) a.insert(a.end(), {"--symlink", fs::read_symlink(name, error).string(), name});
@@ -101,6 +104,18 @@ BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& v
     binds.emplace_back(absolute, false);
   }
   std::stable_sort(binds.begin(), binds.end(), [](const auto& x, const auto& y) { return depth(x.first) < depth(y.first); });
+  // bwrap gives the folders it makes for a mount point the host folders' modes: a parent of mode
+  // 0700 (mkdtemp's) would shut the child out of its own work folder. Make them 0755 first.
+  std::vector<std::string> parents;
+  for (const auto& bind : binds)
+    for (fs::path p = fs::path(bind.first).parent_path(); p != p.root_path() && !p.empty(); p = p.parent_path()) {
+      const std::string top = (fs::path("/") / *std::next(p.begin())).string();
+      const bool system = std::find(systemFolders.begin(), systemFolders.end(), top) != systemFolders.end();
+      if (!system && p != "/tmp") parents.push_back(p.string());
+    }
+  std::sort(parents.begin(), parents.end(), [](const std::string& x, const std::string& y) { return depth(x) < depth(y) || (depth(x) == depth(y) && x < y); });
+  parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
+  for (const std::string& parent : parents) a.insert(a.end(), {"--perms", "0755", "--dir", parent});
   for (const auto& [path, writable] : binds) a.insert(a.end(), {writable ? "--bind" : "--ro-bind", path, path});
   a.insert(a.end(), {"--ro-bind", ASST4_SANDBOX_INIT, "/.sandbox-init", "--remount-ro", "/", "--chdir", work,
                      "--info-fd", "4", "--", "/.sandbox-init", "3"});

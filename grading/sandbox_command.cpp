@@ -36,6 +36,10 @@ const char* endName(SandboxResult::End end) {
 void moveOutput(const fs::path& from, const std::string& to) {
   if (to.empty()) return;
   std::error_code error;
+  if (!fs::exists(from, error)) {  // the program never ran: an empty output
+    writeFileAtomic(to, "", FileSync::NoWait);
+    return;
+  }
   fs::rename(from, to, error);
   if (!error) return;
   fs::copy_file(from, to, fs::copy_options::overwrite_existing);

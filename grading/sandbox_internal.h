@@ -32,6 +32,7 @@ struct ChildPlan {
   uid_t uid = 0;
   gid_t gid = 0;
   TaskCount count = TaskCount::None;
+  bool denyNetwork = false;  // uid confinement: no sockets but Unix ones (a seccomp filter)
   bool reapOrphans = false;  // uid confinement: the supervisor is a subreaper and waits for every task of uid
   int reportFd = -1;
 };

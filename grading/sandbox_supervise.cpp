@@ -18,8 +18,14 @@
 
 #ifdef __linux__
 #include <grp.h>
+#include <linux/audit.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
+
+#include <cstddef>
 #endif
 
 namespace {
@@ -43,6 +49,39 @@ void dropPrivileges(const ChildPlan& plan, int errorFd) {
   if (setgroups(0, nullptr) != 0 || setresgid(plan.gid, plan.gid, plan.gid) != 0 ||
       setresuid(plan.uid, plan.uid, plan.uid) != 0)
     failChild(errorFd, "becoming the sandbox's user", "");
+}
+#endif
+
+#if defined(__linux__) && (defined(__x86_64__) || defined(__aarch64__))
+// The uid level has the machine's network namespace: a seccomp filter lets the child make Unix
+// sockets only (socket(2) of any other family fails with EACCES), and no io_uring (which can
+// open sockets of its own). System calls of another ABI (x86's 32-bit ones) fail with EPERM.
+bool denyNetwork() {
+#ifdef __x86_64__
+  const unsigned arch = AUDIT_ARCH_X86_64, otherAbi = 0x40000000;  // x32's system call bit
+#else
+  const unsigned arch = AUDIT_ARCH_AARCH64, otherAbi = 0;
+#endif
+  sock_filter filter[] = {
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, arch)),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, arch, 0, 8),  // another architecture: deny
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+      BPF_JUMP(BPF_JMP | BPF_JSET | BPF_K, otherAbi, 6, 0),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_io_uring_setup, 5, 0),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_socket, 0, 3),
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, args[0])),  // the family (low half)
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, AF_UNIX, 1, 0),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | EACCES),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | EPERM),
+  };
+  sock_fprog program{static_cast<unsigned short>(sizeof filter / sizeof filter[0]), filter};
+  return prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) == 0;
+}
+#else
+bool denyNetwork() {
+  errno = ENOSYS;
+  return false;
 }
 #endif
 
@@ -74,6 +113,7 @@ void dropPrivileges(const ChildPlan& plan, int errorFd) {
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
   applyLimits(plan.limits, plan.processLimit);
+  if (plan.denyNetwork && !denyNetwork()) failChild(errorFd, "installing the network filter", "(seccomp)");
   execve(plan.argv[0], plan.argv, plan.envp);
   failChild(errorFd, "exec", plan.argv[0]);
 }

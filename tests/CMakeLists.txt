@@ -115,6 +115,12 @@ target_compile_definitions(test_sandbox PRIVATE ASST4_HOSTILE="$<TARGET_FILE:san
                                                 ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                 ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_sandbox sandbox_hostile asst4-headless)
+# No namespace can be made under it (as in Docker): the sandbox's tests of the uid level.
+add_executable(deny_namespaces sandbox/deny_namespaces.cpp)
+set_property(TARGET deny_namespaces PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET deny_namespaces PROPERTY LINK_OPTIONS "")
+target_compile_options(deny_namespaces PRIVATE ${ASST4_WARNINGS})
+add_dependencies(test_sandbox deny_namespaces)
 
 # Hostile submissions against make grade (needs root, else skipped); shares the grader test's
 # harness cache, so it rebuilds only picker.cpp.
