@@ -121,6 +121,17 @@ set_property(TARGET deny_namespaces PROPERTY COMPILE_OPTIONS "")
 set_property(TARGET deny_namespaces PROPERTY LINK_OPTIONS "")
 target_compile_options(deny_namespaces PRIVATE ${ASST4_WARNINGS})
 add_dependencies(test_sandbox deny_namespaces)
+# The same tests at the other levels (ctest names sandbox_at_rootless, sandbox_at_uid; about 20 s
+# each): as an ordinary user, and as root where no namespace can be made. Need root, else skipped.
+foreach(level rootless uid)
+  set(deny "")
+  if(level STREQUAL "uid")
+    set(deny $<TARGET_FILE:deny_namespaces>)
+  endif()
+  add_test(NAME sandbox_at_${level}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/levels_test.sh ${level} ${deny} $<TARGET_FILE:test_sandbox>)
+  set_tests_properties(sandbox_at_${level} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
 
 # Hostile submissions against make grade (needs root, else skipped); shares the grader test's
 # harness cache, so it rebuilds only picker.cpp.

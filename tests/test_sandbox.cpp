@@ -1,6 +1,8 @@
 // The confinement layer (grading/sandbox.h) against small hostile programs (tests/sandbox/hostile.cpp):
-// each is stopped with the right reason, and nothing outside its work folder changes. Confined
-// tests need root and namespaces; without them they are skipped with confinementProblem()'s reason.
+// each is stopped with the right reason, and nothing outside its work folder changes, at the
+// strongest level this process can have. ctest runs it three ways (tests/CMakeLists.txt): as it is
+// started, as an ordinary user (rootless) and with namespaces denied (uid); ASST4_EXPECT_CONFINEMENT
+// names the level each must get. Where no level works, the confined tests are skipped with the reason.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -8,7 +10,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <future>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -25,6 +29,9 @@ const std::string& problem() {
   return text;
 }
 
+Confinement level() { return confinementLevels().best; }
+bool inNamespaces() { return level() == Confinement::Namespaces || level() == Confinement::Rootless; }
+
 class Sandbox : public ::testing::Test {
 protected:
   void SetUp() override {
@@ -32,6 +39,10 @@ protected:
     fs::create_directories(work);
     fs::create_directories(outside);
     writeWholeFile(secret, "the expected values\n");
+    // What the uid level needs of its caller (grading/README.md, "Locking files down"): the work
+    // folder's parents searchable by others, the grader's own files locked.
+    fs::permissions(dir.path(), fs::perms(0711));
+    lockDownForSandbox(outside);
     options.limits.wallSeconds = 20;
   }
 
@@ -47,6 +58,25 @@ protected:
   std::string work = dir.file("work"), outside = dir.file("outside"), secret = dir.file("outside/secret.txt");
   SandboxOptions options;
 };
+
+TEST(SandboxLevels, TheStrongestLevelIsTheExpectedOne) {
+  std::cout << "confinement here: " << confinementLevels().describe() << "\n";
+  const char* expected = std::getenv("ASST4_EXPECT_CONFINEMENT");
+  if (!expected) GTEST_SKIP() << "ASST4_EXPECT_CONFINEMENT not set; the level here is " << confinementName(level());
+  EXPECT_STREQ(confinementName(level()), expected) << confinementLevels().describe();
+  EXPECT_EQ(parseConfinement(expected), level());
+}
+
+TEST(SandboxLevels, ALevelThatCannotBeHadIsASetupFailureThatSaysWhy) {
+  TempDir dir;
+  SandboxOptions options;
+  options.confinement = geteuid() == 0 ? Confinement::Rootless : Confinement::Uid;
+  const SandboxResult r = runSandboxed({"/usr/bin/true"}, SandboxView{{}, dir.path()}, options);
+  EXPECT_EQ(r.end, SandboxResult::End::SetupFailed);
+  EXPECT_NE(r.describe().find(geteuid() == 0 ? "rootless confinement" : "uid confinement needs root"), std::string::npos)
+      << r.describe();
+  EXPECT_THROW(parseConfinement("strong"), std::invalid_argument);
+}
 
 TEST(SandboxLimits, ParsedFromNameEqualsValue) {
   SandboxLimits limits;
@@ -85,6 +115,24 @@ TEST_F(Sandbox, AForkLoopIsTooManyProcesses) {
   EXPECT_EQ(r.describe(), "too many processes (limit 32)");
 }
 
+TEST_F(Sandbox, ForkLoopsAtOnceEachMeetTheirOwnProcessLimit) {  // counted per run, not per machine
+  options.limits.processes = 24;
+  TempDir other;
+  fs::permissions(other.path(), fs::perms(0711));
+  auto second = std::async(std::launch::async, [&] {
+    return runSandboxed({ASST4_HOSTILE, "fork"}, SandboxView{{ASST4_HOSTILE}, other.path()}, options);
+  });
+  const SandboxResult first = run("fork");
+  EXPECT_EQ(first.describe(), "too many processes (limit 24)");
+  EXPECT_EQ(second.get().describe(), "too many processes (limit 24)");
+}
+
+TEST_F(Sandbox, TheResultNamesTheLevel) {
+  const SandboxResult r = run("_exit0");
+  EXPECT_EQ(r.confinement, level());
+  EXPECT_NE(r.confinement, Confinement::None);
+}
+
 TEST_F(Sandbox, AllocatingWithoutBoundMeetsTheMemoryLimit) {
   options.limits.memoryBytes = 256ull << 20;
   const SandboxResult r = run("alloc");
@@ -101,7 +149,9 @@ TEST_F(Sandbox, AHugeFileMeetsTheFileSizeLimit) {
 }
 
 TEST_F(Sandbox, FilesOutsideTheViewCannotBeRead) {
-  for (const std::string& path : {secret, std::string("/etc/passwd"), std::string("/root"), std::string(ASST4_SOURCE_DIR "/app.cpp")}) {
+  std::vector<std::string> hidden = {secret, "/root"};  // uid: what is locked down, and root's home (0700)
+  if (inNamespaces()) hidden.insert(hidden.end(), {"/etc/passwd", ASST4_SOURCE_DIR "/app.cpp"});  // not in the view
+  for (const std::string& path : hidden) {
     const SandboxResult r = run("read", path);
     EXPECT_EQ(r.describe(), "exit status 3") << path;
     EXPECT_NE(out().find("refused: read " + path), std::string::npos) << out();
@@ -123,7 +173,7 @@ TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
   EXPECT_TRUE(fs::exists(work + "/mine.txt"));
 }
 
-TEST_F(Sandbox, ThereIsNoNetwork) {
+TEST_F(Sandbox, ThereIsNoNetwork) {  // namespaces: no network namespace; uid: no sockets but Unix ones
   const int listener = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -138,10 +188,19 @@ TEST_F(Sandbox, ThereIsNoNetwork) {
   close(listener);
 }
 
-TEST_F(Sandbox, TheChildIsAnUnprivilegedUserInItsOwnNamespaces) {
+TEST_F(Sandbox, TheChildIsAnUnprivilegedUserOfItsOwn) {
   ASSERT_TRUE(run("self").succeeded());
   const std::string text = out();
-  EXPECT_NE(text.find("uid 65534 euid 65534 gid 65534"), std::string::npos) << text;
+  // As root (namespaces, uid): a uid of the pool; rootless: the user itself, in a user namespace.
+  const SandboxOptions defaults;
+  const uid_t uid = static_cast<uid_t>(std::stoul(text.substr(text.find("uid ") + 4)));
+  if (geteuid() == 0) {
+    EXPECT_GE(uid, defaults.poolUid) << text;
+    EXPECT_LT(uid, defaults.poolUid + static_cast<uid_t>(defaults.poolSize)) << text;
+  } else EXPECT_EQ(uid, getuid()) << text;
+  const std::string id = std::to_string(uid);
+  EXPECT_NE(text.find("uid " + id + " euid " + id + " gid "), std::string::npos) << text;
+  if (!inNamespaces()) return;  // uid: the machine's own host name, PIDs and folders
   EXPECT_NE(text.find("host sandbox"), std::string::npos) << text;
   EXPECT_NE(text.find("pid 2\n"), std::string::npos) << text;  // the namespace's init is 1
   for (const char* hidden : {"entry /home", "entry /root", "entry /var", "entry /sys", "entry /run"})
@@ -167,8 +226,12 @@ TEST_F(Sandbox, NothingOutlivesTheChild) {
 }
 
 TEST_F(Sandbox, TheChildCannotKillItsSupervisor) {
-  EXPECT_EQ(run("kill-init").describe(), "exit status 3");  // refused: the supervisor is another user
-  EXPECT_NE(out().find("refused: kill 1"), std::string::npos) << out();
+  // The supervisor is another user (as root) or the namespace's PID 1, which ignores the signal.
+  const SandboxResult r = run("kill-parent");
+  EXPECT_EQ(r.end, SandboxResult::End::Exited) << r.describe();
+  const std::string text = out();
+  EXPECT_TRUE(text.find("refused: kill parent") != std::string::npos ||
+              text.find("kill parent: its supervisor lives: yes") != std::string::npos) << text;
 }
 
 TEST_F(Sandbox, TheWorkFolderHoldsOnlyPlainFilesOfTheCallerAfterwards) {

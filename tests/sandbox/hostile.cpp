@@ -129,7 +129,13 @@ int main(int argc, char** argv) {
   if (mode == "orphan") return orphan(arg);
   if (mode == "self") return describeSelf();
   if (mode == "traps") return makeTraps();
-  if (mode == "kill-init") return kill(1, SIGKILL) == 0 ? 0 : refused("kill 1");
+  if (mode == "kill-parent") {  // the supervisor
+    const pid_t parent = getppid();
+    if (kill(parent, SIGKILL) != 0) return refused("kill parent");
+    usleep(200 * 1000);
+    std::cout << "kill parent: its supervisor lives: " << (getppid() == parent ? "yes" : "no") << std::endl;
+    return getppid() == parent ? 0 : 4;
+  }
   if (mode == "exit0") {
     std::cout << "PASS all checks" << std::endl;
     std::exit(0);
