@@ -195,8 +195,9 @@ void classify(SandboxResult& result, const InitReport& report, const fs::path& w
                                                                                  : SandboxResult::End::Exited;
 }
 
-// The child's files become the caller's plain files: links, FIFOs, sockets and devices removed,
-// so a later read cannot be sent elsewhere or block.
+// The child's files become the caller's plain files (0644, or 0755 for folders and programs the
+// child made executable, such as a linked build): links, FIFOs, sockets and devices removed, so a
+// later read cannot be sent elsewhere or block.
 void reclaimWorkFolder(const fs::path& folder) {
   std::vector<fs::path> strays;
   std::error_code error;
@@ -206,7 +207,8 @@ void reclaimWorkFolder(const fs::path& folder) {
     if (!plain) strays.push_back(it->path());
     else {
       if (lchown(it->path().c_str(), getuid(), getgid()) != 0) {}
-      fs::permissions(it->path(), fs::is_directory(status) ? fs::perms(0755) : fs::perms(0644), error);
+      const bool executable = (status.permissions() & fs::perms::owner_exec) != fs::perms::none;
+      fs::permissions(it->path(), fs::is_directory(status) || executable ? fs::perms(0755) : fs::perms(0644), error);
     }
   }
   for (const fs::path& stray : strays) fs::remove(stray, error);

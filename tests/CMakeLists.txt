@@ -132,6 +132,15 @@ foreach(level rootless uid)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/levels_test.sh ${level} ${deny} $<TARGET_FILE:test_sandbox>)
   set_tests_properties(sandbox_at_${level} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+# Hostile builds (g++ through asst4-sandbox), at the strongest level and at uid (about 10 s each).
+add_test(NAME sandbox_hostile_builds
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/compile_test.sh $<TARGET_FILE:asst4-sandbox>
+                 ${CMAKE_BINARY_DIR}/sandbox-builds)
+add_test(NAME sandbox_hostile_builds_at_uid
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/compile_test.sh $<TARGET_FILE:asst4-sandbox>
+                 ${CMAKE_BINARY_DIR}/sandbox-builds-uid $<TARGET_FILE:deny_namespaces>)
+set_tests_properties(sandbox_hostile_builds sandbox_hostile_builds_at_uid PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_dependencies(test_sandbox asst4-sandbox)
 
 # Hostile submissions against make grade (needs root, else skipped); shares the grader test's
 # harness cache, so it rebuilds only picker.cpp.
