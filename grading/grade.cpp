@@ -28,8 +28,8 @@ struct Options {
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   bool makeExpected = false;
   bool unconfined = false;
-  uid_t uid = 65534;
-  gid_t gid = 65534;
+  uid_t uid = 0;  // 0: the sandbox gives each run a uid of its own (SandboxOptions)
+  gid_t gid = 0;
 };
 
 struct CheckResult {
@@ -322,9 +322,20 @@ bool announceConfinement(const Options& o) {
     return true;
   }
   const std::string problem = confinementProblem();
-  if (problem.empty()) return true;
+  if (problem.empty()) {
+    std::cerr << "asst4-grade: confinement: " << confinementLevels().describe() << "\n";
+    // The uid level's child sees the machine's files as "others": lock the grader's own away
+    // (grading/README.md, "Locking files down"; grade.sh locks the reference's sources).
+    if (confinementLevels().best == Confinement::Uid) {
+      fs::create_directories(o.expected);
+      lockDownForSandbox(o.expected);
+      for (const auto& folder : o.checkFolders) lockDownForSandbox(folder);
+    }
+    return true;
+  }
   std::cerr << "asst4-grade: cannot confine the programs under test: " << problem
-            << ".\nGrade as root on Linux, or pass --unconfined to run them with limits only (only for code you trust).\n";
+            << ".\nGrade on Linux with bubblewrap installed, or pass --unconfined to run them with limits only (only for "
+               "code you trust).\n";
   return false;
 }
 
@@ -395,7 +406,7 @@ int main(int argc, char** argv) {
                "run the programs under test with limits only: no private file system view, no network namespace, "
                "not as another user. For your own code, or where confinement is not available");
   std::string user;
-  cli.add_option("--sandbox-user", user, "UID:GID the programs under test run as when the grader is root (default 65534:65534)");
+  cli.add_option("--sandbox-user", user, "UID:GID the programs under test run as when the grader is root (default: a uid of its own per run)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

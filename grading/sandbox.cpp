@@ -379,13 +379,11 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
   int status = 0;
   waitpid(s.pid, &status, 0);
   if (level == Confinement::None) kill(-s.pid, SIGKILL);  // whatever the program left in its group
-  if (lease && level == Confinement::Uid) {
-    endEveryTaskOf(lease->uid);
-    removeLeftoversOf(lease->uid);
-  }
+  if (level == Confinement::Uid) endEveryTaskOf(lease->uid);
   close(s.reportFd);
   if (s.infoFd >= 0) close(s.infoFd);
-  reclaimWorkFolder(work);
+  reclaimWorkFolder(work);  // before the leftovers go: the work folder itself may lie in /tmp
+  if (level == Confinement::Uid) removeLeftoversOf(lease->uid);
   if (timedOut) result.end = SandboxResult::End::TimedOut;
   else if (!report.complete) {  // the supervisor, or bwrap before it, ended without a report
     const std::string messages = bwrapMessages(s.errorFd);
