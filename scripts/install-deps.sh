@@ -7,8 +7,9 @@ set -euo pipefail
 # The window program: compiler, CMake, OpenGL (Mesa), freeglut, GLEW, libpng, and the header-only
 # nlohmann_json and CLI11.
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
-# The headless runner adds OSMesa, found through pkg-config.
-HEADLESS="$WINDOW pkg-config libosmesa6-dev"
+# The headless runner adds OSMesa, found through pkg-config; the grader adds bubblewrap, which
+# confines the programs it runs (grading/README.md, "Confinement levels").
+HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).
 ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
