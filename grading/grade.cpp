@@ -324,12 +324,12 @@ bool announceConfinement(const Options& o) {
   const std::string problem = confinementProblem();
   if (problem.empty()) {
     std::cerr << "asst4-grade: confinement: " << confinementLevels().describe() << "\n";
-    // The uid level's child sees the machine's files as "others": lock the grader's own away
-    // (grading/README.md, "Locking files down"; grade.sh locks the reference's sources).
+    // The uid level's child sees the machine's files as "others": the expected files, which this
+    // grader makes, are locked away here; the checks and the reference's sources are the
+    // installation's to lock (grading/README.md, "Locking files down").
     if (confinementLevels().best == Confinement::Uid) {
       fs::create_directories(o.expected);
       lockDownForSandbox(o.expected);
-      for (const auto& folder : o.checkFolders) lockDownForSandbox(folder);
     }
     return true;
   }
