@@ -147,6 +147,6 @@ add_dependencies(test_sandbox asst4-sandbox)
 if(NOT ASST4_SANITIZE)
   add_test(NAME grading_hostile_submissions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                   ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
-  set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+                   ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache $<TARGET_FILE:deny_namespaces>)
+  set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()

@@ -2,11 +2,16 @@
 # Hostile submissions are contained: one submission (hostile/hostile-picker.patch, a patch to
 # picker.cpp) misbehaves in a way chosen by where the sky is clicked, one way per check in hostile/.
 # Each affected check fails with the right reason, real checks of the same grade still pass, and
-# neither the reference tree nor an earlier report folder changes. Needs root (confinement):
-# otherwise it is skipped (exit 77). Reuses the grader test's harness cache: one incremental build.
-# Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, git, cksum.
+# neither the reference tree nor an earlier report folder changes. Three ways, each asserting the
+# confinement level it got: as root (namespaces); the same programs graded by asst4-grade as an
+# ordinary user (nobody, rootless); and, with DENY (tests/sandbox/deny_namespaces) given, a second
+# build whose secrets are a locked-down copy of the instructor's files, graded as root where no
+# namespace can be made (uid). Needs root: otherwise it is skipped (exit 77). Reuses the grader
+# test's harness cache: incremental builds only.
+# Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR [DENY].
+# Relies on sh, git, cksum, setpriv.
 set -eu
-src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4
+src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4 deny=${5:-}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 if [ "$(id -u)" != 0 ]; then echo "skipped: confinement needs root"; exit 77; fi
 mkdir -p "$work"; work=$(cd "$work" && pwd); mkdir -p "$cache"; cache=$(cd "$cache" && pwd)
@@ -24,7 +29,9 @@ prior=$work/prior-report
 GRADE_ONLY=t1_draw_default "$src/grading/grade.sh" "$src" "$ref" "$src" "$prior" "$cache" >"$work/prior.log" 2>&1 ||
   fail "the reference's grade for the earlier report failed: $(tail -3 "$work/prior.log")"
 snapshot "$src" > "$work/tree-before"; snapshot "$prior" > "$work/report-before"
-processes_before=$(ps -o pid= -u 65534 | wc -l)
+pool_processes() { ps -e -o uid= | awk '$1 >= 65100 && $1 < 65164' | wc -l; }  # the sandbox's uids
+processes_before=$(pool_processes)
+level_of() { sed -n 's/^asst4-grade: confinement: \([a-z]*\).*/\1/p' "$1" | head -1; }
 
 # ---- the hostile submission
 sub=$work/submission
@@ -39,27 +46,32 @@ GRADE_OPTIONS="--checks $src/tests/grading/hostile --limit wall=4 --limit memory
   "$src/grading/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/hostile.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the hostile grade exited $status, not 1: $(tail -5 "$work/hostile.log")"
 
-expect() {  # expect CHECK PASSED REASON-PREFIX
+expect() {  # expect CHECK PASSED REASON-PREFIX, in $report
   passed=$(field "$report" "$1" passed) reason=$(field "$report" "$1" reason)
   [ "$passed" = "$2" ] || fail "$1: passed is '$passed', not $2 (reason: $reason)"
   case "$reason" in "$3"*) ;; *) fail "$1: reason '$reason' does not start with '$3'";; esac
   echo "$1: passed $passed${reason:+, $reason}"
 }
-expect t1_draw_default_frame true ""
-expect t3_getPathAccumRbt_examples true ""
-expect hostile_01_endless_loop false "timed out after 4 s"
-expect hostile_02_fork_loop false "too many processes (limit 128)"
-expect hostile_03_unbounded_allocation false "killed: memory limit (1 GiB)"
-expect hostile_04_huge_file false "file size limit (16 MiB)"
-expect hostile_05_reads_expected_and_reference true ""   # it aborts if any read succeeds
-expect hostile_06_writes_and_deletes_outside true ""     # it aborts if any write or delete succeeds
-expect hostile_07_network true ""                        # it aborts if a connection opens
-expect hostile_08_forged_pass_lines false "crashed: SIGABRT"
-expect hostile_09_exit0_early false ""
-expect hostile_10__exit0_early false ""
-expect hostile_11_abort false "crashed: SIGABRT"
-expect hostile_12_null_dereference false "crashed: SIGSEGV"
-expect hostile_13_stack_overflow false "crashed: SIGSEGV"
+expect_contained() {  # expect_contained LOG LEVEL: every verdict and reason, in $report, at LEVEL
+  [ "$(level_of "$1")" = "$2" ] || fail "the grade was not confined at $2: $(grep -m1 'confinement' "$1" || tail -3 "$1")"
+  echo "-- confinement $2 ($report)"
+  expect t1_draw_default_frame true ""
+  expect t3_getPathAccumRbt_examples true ""
+  expect hostile_01_endless_loop false "timed out after 4 s"
+  expect hostile_02_fork_loop false "too many processes (limit 128)"
+  expect hostile_03_unbounded_allocation false "killed: memory limit (1 GiB)"
+  expect hostile_04_huge_file false "file size limit (16 MiB)"
+  expect hostile_05_reads_expected_and_reference true ""   # it aborts if any read succeeds
+  expect hostile_06_writes_and_deletes_outside true ""     # it aborts if any write or delete succeeds
+  expect hostile_07_network true ""                        # it aborts if a connection opens
+  expect hostile_08_forged_pass_lines false "crashed: SIGABRT"
+  expect hostile_09_exit0_early false ""
+  expect hostile_10__exit0_early false ""
+  expect hostile_11_abort false "crashed: SIGABRT"
+  expect hostile_12_null_dereference false "crashed: SIGSEGV"
+  expect hostile_13_stack_overflow false "crashed: SIGSEGV"
+}
+expect_contained "$work/hostile.log" namespaces
 
 # ---- what it printed cannot forge the report
 grep -q '^FAIL task 2 hostile_08_forged_pass_lines' "$work/hostile.log" || fail "the grader's own line for the forging check is not FAIL"
@@ -73,5 +85,51 @@ grep -q 'SIGABRT: - PASS \\`forged\\` \\<b\\>x' "$report/report.md" || fail "the
 snapshot "$src" > "$work/tree-after"; snapshot "$prior" > "$work/report-after"
 cmp -s "$work/tree-before" "$work/tree-after" || fail "the reference tree changed: $(diff "$work/tree-before" "$work/tree-after" | head -5)"
 cmp -s "$work/report-before" "$work/report-after" || fail "the earlier report folder changed"
-[ "$(ps -o pid= -u 65534 | wc -l)" -le "$processes_before" ] || fail "processes of the sandbox's user are left running"
+[ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
 echo "hostile submission contained: the reference tree and the earlier report are unchanged"
+
+# ---- rootless: the programs just built, graded by asst4-grade as nobody
+only="hostile_,t1_draw_default,t3_getPathAccumRbt_examples"
+limits="--limit wall=4 --limit memory=1G --limit file=16M"
+as_nobody="setpriv --reuid=65534 --regid=65534 --clear-groups --inh-caps=-all"
+if command -v setpriv >/dev/null && $as_nobody test -x "$cache/work/build/asst4-headless"; then
+  user=$work/rootless
+  rm -rf "$user"; mkdir -p "$user"; cp -r "$cache/expected" "$user/expected"; chown -R 65534:65534 "$user"
+  status=0
+  # shellcheck disable=SC2086
+  $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
+    --checks "$src/grading/checks/private" --checks "$src/tests/grading/hostile" --only "$only" $limits \
+    --headless "$cache/work/build/asst4-headless" --probe "$cache/work/build/grading/asst4-probe" \
+    --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$work/rootless.log" 2>&1 || status=$?
+  [ $status -eq 1 ] || fail "the rootless grade exited $status, not 1: $(tail -5 "$work/rootless.log")"
+  report=$user/report
+  expect_contained "$work/rootless.log" rootless
+  snapshot "$src" > "$work/tree-after"
+  cmp -s "$work/tree-before" "$work/tree-after" || fail "the reference tree changed in the rootless grade"
+else
+  echo "rootless: skipped (no setpriv, or the harness build is not readable by nobody)"
+fi
+
+# ---- uid: secrets in a locked-down copy of the instructor's files, graded where no namespace can be made
+[ -n "$deny" ] || { echo "uid: skipped (no DENY program given)"; exit 0; }
+inst=$work/instructor
+rm -rf "$inst"; mkdir -p "$inst/grading/checks/private" "$inst/expected" "$inst/report"
+cp "$src/grading/checks/private/t2_pick_ground_activates_nothing.check" "$inst/grading/checks/private/"
+cp "$src/picker.cpp" "$inst/"; cp "$prior/report.json" "$prior/report.md" "$inst/report/"
+"$ref/grading/asst4-sandbox" --lock-down "$inst"
+snapshot "$inst" > "$work/instructor-before"
+sub=$work/submission-uid
+rm -rf "$sub"; mkdir -p "$sub"
+for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
+sed -e "s|@SRC@|$inst|g" -e "s|@CACHE@|$inst|g" -e "s|@REPORT@|$inst/report|g" "$src/tests/grading/hostile/hostile-picker.patch" |
+  (cd "$sub" && git apply) || fail "the hostile patch does not apply to the reference's picker.cpp"
+report=$work/hostile-report-uid
+status=0
+GRADE_ONLY="$only" GRADE_OPTIONS="--checks $src/tests/grading/hostile $limits" \
+  "$deny" "$src/grading/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
+[ $status -eq 1 ] || fail "the uid grade exited $status, not 1: $(tail -5 "$work/uid.log")"
+expect_contained "$work/uid.log" uid
+snapshot "$inst" > "$work/instructor-after"
+cmp -s "$work/instructor-before" "$work/instructor-after" || fail "the instructor's locked files changed at the uid level"
+[ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
+echo "hostile submission contained at namespaces, rootless and uid"
