@@ -141,6 +141,10 @@ add_test(NAME sandbox_hostile_builds_at_uid
                  ${CMAKE_BINARY_DIR}/sandbox-builds-uid $<TARGET_FILE:deny_namespaces>)
 set_tests_properties(sandbox_hostile_builds sandbox_hostile_builds_at_uid PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_dependencies(test_sandbox asst4-sandbox)
+# In a chroot whose / is not a mount point, namespaces fail and the sandbox falls back (< 1 s).
+add_test(NAME sandbox_falls_back_in_a_chroot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/chroot_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/sandbox-chroot)
+set_tests_properties(sandbox_falls_back_in_a_chroot PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # Hostile submissions against make grade (needs root, else skipped); shares the grader test's
 # harness cache, so it rebuilds only picker.cpp.
