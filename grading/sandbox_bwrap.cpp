@@ -41,6 +41,9 @@ int bwrapVersion(const std::string& bwrap) {
   return version;
 }
 
+// Bound read-only from the host: what any dynamically linked program needs.
+const std::vector<std::string> programFolders = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"};
+
 size_t depth(const std::string& path) { return static_cast<size_t>(std::count(path.begin(), path.end(), '/')); }
 
 }  // namespace
@@ -51,10 +54,13 @@ std::string findBwrap() {
   return "";
 }
 
-BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& view, const SandboxOptions& options,
-                      Confinement level, uid_t uid, gid_t gid, int reportFd) {
-  const std::string bwrap = findBwrap();
-  if (bwrap.empty()) throw std::runtime_error("sandbox: bubblewrap (bwrap) is not installed");
+namespace {
+
+// bwrap's command line: the namespaces, the view, then asst4-sandbox-init with the plan in its
+// arguments (sandbox_init.cpp) and the program after them.
+std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vector<std::string>& argv,
+                                        const SandboxView& view, const SandboxOptions& options, Confinement level,
+                                        uid_t uid, gid_t gid) {
   const bool asRoot = level == Confinement::Namespaces;
   const std::string work = fs::absolute(view.workFolder).lexically_normal().string();
   std::vector<std::string> a = {bwrap};
@@ -77,10 +83,7 @@ BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& v
   }
   // /usr, the library and program folders (or, with merged /usr, the links to them), and the
   // dynamic linker's cache, all read-only: what any dynamically linked program needs.
-  const std::vector<std::string> systemFolders = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32",
-                                                  "/etc", "/proc", "/dev"};
-  for (const std::string& name : systemFolders) {
-    if (name == "/etc") break;
+  for (const std::string& name : programFolders) {
     std::error_code error;
     const fs::file_status status = fs::symlink_status(name, error);
     if (fs::is_symlink(status)) a.insert(a.end(), {"--symlink", fs::read_symlink(name, error).string(), name});
@@ -110,10 +113,13 @@ BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& v
   for (const auto& bind : binds)
     for (fs::path p = fs::path(bind.first).parent_path(); p != p.root_path() && !p.empty(); p = p.parent_path()) {
       const std::string top = (fs::path("/") / *std::next(p.begin())).string();
-      const bool system = std::find(systemFolders.begin(), systemFolders.end(), top) != systemFolders.end();
+      const bool system = std::find(programFolders.begin(), programFolders.end(), top) != programFolders.end() ||
+                          top == "/etc" || top == "/proc" || top == "/dev";
       if (!system && p != "/tmp") parents.push_back(p.string());
     }
-  std::sort(parents.begin(), parents.end(), [](const std::string& x, const std::string& y) { return depth(x) < depth(y) || (depth(x) == depth(y) && x < y); });
+  std::sort(parents.begin(), parents.end(), [](const std::string& x, const std::string& y) {
+    return depth(x) < depth(y) || (depth(x) == depth(y) && x < y);
+  });
   parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
   for (const std::string& parent : parents) a.insert(a.end(), {"--perms", "0755", "--dir", parent});
   for (const auto& [path, writable] : binds) a.insert(a.end(), {writable ? "--bind" : "--ro-bind", path, path});
@@ -128,7 +134,16 @@ BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& v
         std::to_string(l.openFiles), std::to_string(processLimit), work, std::string("--")})
     a.push_back(value);
   a.insert(a.end(), argv.begin(), argv.end());
+  return a;
+}
 
+}  // namespace
+
+BwrapStart startBwrap(const std::vector<std::string>& argv, const SandboxView& view, const SandboxOptions& options,
+                      Confinement level, uid_t uid, gid_t gid, int reportFd) {
+  const std::string bwrap = findBwrap();
+  if (bwrap.empty()) throw std::runtime_error("sandbox: bubblewrap (bwrap) is not installed");
+  const std::vector<std::string> a = bwrapArguments(bwrap, argv, view, options, level, uid, gid);
   PlanStrings strings;
   char* const* args = strings.list(a);
   char* const* envp = strings.list({"PATH=/usr/bin:/bin"});
