@@ -13,7 +13,7 @@
 
 // What a child may use. 0 means "no limit" for every field but wallSeconds.
 struct SandboxLimits {
-  double wallSeconds = 10;                 // the whole process group is killed after this
+  double wallSeconds = 10;                 // every process of the child is killed after this
   double cpuSeconds = 60;                  // per process (RLIMIT_CPU); llvmpipe runs threads
   std::uint64_t memoryBytes = 2ull << 30;  // address space per process (RLIMIT_AS)
   int processes = 128;                     // processes and threads of the child, counted (README)
@@ -92,6 +92,8 @@ struct SandboxResult {
 // stdout and stderr to stdout.txt and stderr.txt there. Returns when every process the child
 // started is gone. Afterwards the work folder holds only regular files and folders, owned by the
 // caller (links, FIFOs and devices the child made are removed), so it is safe to read.
+// A level that cannot be had (options.confinement, or Auto where no level above None works)
+// gives End::SetupFailed with the reason, never a weaker level.
 // Throws std::runtime_error if the child cannot be started at all.
 SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxView& view,
                            const SandboxOptions& options);
