@@ -115,12 +115,42 @@ target_compile_definitions(test_sandbox PRIVATE ASST4_HOSTILE="$<TARGET_FILE:san
                                                 ASST4_HEADLESS="$<TARGET_FILE:asst4-headless>"
                                                 ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_sandbox sandbox_hostile asst4-headless)
+# No namespace can be made under it (as in Docker): the sandbox's tests of the uid level.
+add_executable(deny_namespaces sandbox/deny_namespaces.cpp)
+set_property(TARGET deny_namespaces PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET deny_namespaces PROPERTY LINK_OPTIONS "")
+target_compile_options(deny_namespaces PRIVATE ${ASST4_WARNINGS})
+add_dependencies(test_sandbox deny_namespaces)
+# The same tests at the other levels (ctest names sandbox_at_rootless, sandbox_at_uid; about 20 s
+# each): as an ordinary user, and as root where no namespace can be made. Need root, else skipped.
+foreach(level rootless uid)
+  set(deny "")
+  if(level STREQUAL "uid")
+    set(deny $<TARGET_FILE:deny_namespaces>)
+  endif()
+  add_test(NAME sandbox_at_${level}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/levels_test.sh ${level} ${deny} $<TARGET_FILE:test_sandbox>)
+  set_tests_properties(sandbox_at_${level} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
+# Hostile builds (g++ through asst4-sandbox), at the strongest level and at uid (about 10 s each).
+add_test(NAME sandbox_hostile_builds
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/compile_test.sh $<TARGET_FILE:asst4-sandbox>
+                 ${CMAKE_BINARY_DIR}/sandbox-builds)
+add_test(NAME sandbox_hostile_builds_at_uid
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/compile_test.sh $<TARGET_FILE:asst4-sandbox>
+                 ${CMAKE_BINARY_DIR}/sandbox-builds-uid $<TARGET_FILE:deny_namespaces>)
+set_tests_properties(sandbox_hostile_builds sandbox_hostile_builds_at_uid PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_dependencies(test_sandbox asst4-sandbox)
+# In a chroot whose / is not a mount point, namespaces fail and the sandbox falls back (< 1 s).
+add_test(NAME sandbox_falls_back_in_a_chroot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/chroot_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/sandbox-chroot)
+set_tests_properties(sandbox_falls_back_in_a_chroot PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 
 # Hostile submissions against make grade (needs root, else skipped); shares the grader test's
 # harness cache, so it rebuilds only picker.cpp.
 if(NOT ASST4_SANITIZE)
   add_test(NAME grading_hostile_submissions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                   ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
-  set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+                   ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache $<TARGET_FILE:deny_namespaces>)
+  set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
