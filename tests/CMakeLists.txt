@@ -83,9 +83,10 @@ add_test(NAME window_bad_gl_version COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/win
 set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)
 
 # The grader (grading/): the reference passes every check, each seeded mistake fails the check it
-# names, a compile error fails only the checks that need the file; and the starter (make starter)
-# holds no reference code, builds, and fails the Task 2 and Task 3 checks. Each builds a tree of
-# its own once (kept in the build folder), so they run one at a time.
+# names and costs points only in its task, submissions with some tasks done score their weights, a
+# compile error fails only its task's checks, two grades at once agree with one at a time; the
+# starter (make starter) holds no reference code, builds, and fails the Task 2 and Task 3 checks.
+# Each builds a tree of its own once (kept in the build folder), so they run one at a time.
 asst4_test(test_grading test_grading.cpp)
 target_link_libraries(test_grading PRIVATE asst4_grading)
 
@@ -96,7 +97,12 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
   add_test(NAME grading_starter
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/starter-test)
-  set_tests_properties(grading_reference_and_mistakes grading_starter PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+  set_tests_properties(grading_reference_and_mistakes grading_starter PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+  # Submissions whose build reaches for the reference, a private check or /dev/zero do not compile.
+  add_test(NAME grading_hostile_builds
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_build_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/hostile-build-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_hostile_builds PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
   # The check files are the runner's own scripts: its expect lines pass on the reference too.
   add_test(NAME grading_checks_pass_the_runners_expectations
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/runner_agrees_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
