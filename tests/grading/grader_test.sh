@@ -119,10 +119,10 @@ grep -q 'app.cpp has lost its region markers' "$sub-report/report.md" || fail "t
 echo "app.cpp without region markers: used as submitted, and the report says so"
 
 # ---- two grades at once (one tree, one cache) give the scores they give one at a time
-GRADE_ONLY= "$src/grading/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \
+GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \
   >"$work/together-reference.log" 2>&1 &
 one=$!
-GRADE_ONLY= "$src/grading/grade.sh" "$src" "$ref" "$work/tasks-1-4" "$work/together-tasks-1-4" "$cache" \
+GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$work/tasks-1-4" "$work/together-tasks-1-4" "$cache" \
   >"$work/together-tasks-1-4.log" 2>&1 &
 two=$!
 wait $one || true; wait $two || true

@@ -41,7 +41,7 @@ sed -e "s|@SRC@|$src|g" -e "s|@CACHE@|$cache|g" -e "s|@REPORT@|$prior|g" "$src/t
   (cd "$sub" && git apply) || fail "the hostile patch does not apply to the reference's picker.cpp"
 report=$work/hostile-report
 status=0
-GRADE_ONLY="hostile_,t1_draw_default,t3_getPathAccumRbt_examples" \
+GRADE_ONLY="hostile_,t1_draw_default,t3_getPathAccumRbt_examples" GRADE_BUILDS_OUT=$work/builds \
 GRADE_OPTIONS="--checks $src/tests/grading/hostile --limit wall=4 --limit memory=1G --limit file=16M" \
   "$src/grading/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/hostile.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the hostile grade exited $status, not 1: $(tail -5 "$work/hostile.log")"
@@ -92,14 +92,16 @@ echo "hostile submission contained: the reference tree and the earlier report ar
 only="hostile_,t1_draw_default,t3_getPathAccumRbt_examples"
 limits="--limit wall=4 --limit memory=1G --limit file=16M"
 as_nobody="setpriv --reuid=65534 --regid=65534 --clear-groups --inh-caps=-all"
-if command -v setpriv >/dev/null && $as_nobody test -x "$cache/work/build/asst4-headless"; then
+chmod -R a+rX "$work/builds"
+if command -v setpriv >/dev/null && $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
   user=$work/rootless
   rm -rf "$user"; mkdir -p "$user"; cp -r "$cache/expected" "$user/expected"; chown -R 65534:65534 "$user"
   status=0
   # shellcheck disable=SC2086
   $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
     --checks "$src/grading/checks/private" --checks "$src/tests/grading/hostile" --only "$only" $limits \
-    --headless "$cache/work/build/asst4-headless" --probe "$cache/work/build/grading/asst4-probe" \
+    --build "1=$work/builds/build-1" --build "2=$work/builds/build-2" --build "3=$work/builds/build-3" \
+    --build "4=$work/builds/build-4" \
     --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$work/rootless.log" 2>&1 || status=$?
   [ $status -eq 1 ] || fail "the rootless grade exited $status, not 1: $(tail -5 "$work/rootless.log")"
   report=$user/report
@@ -107,7 +109,7 @@ if command -v setpriv >/dev/null && $as_nobody test -x "$cache/work/build/asst4-
   snapshot "$src" > "$work/tree-after"
   cmp -s "$work/tree-before" "$work/tree-after" || fail "the reference tree changed in the rootless grade"
 else
-  echo "rootless: skipped (no setpriv, or the harness build is not readable by nobody)"
+  echo "rootless: skipped (no setpriv, or the builds are not readable by nobody)"
 fi
 
 # ---- uid: secrets in a locked-down copy of the instructor's files, graded where no namespace can be made
