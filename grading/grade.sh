@@ -14,7 +14,8 @@
 # - Each grade works in a folder of its own (CACHE_DIR/grades/XXXXXX), so grades can run at once.
 # Usage: grading/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
-# with --unconfined the build is not confined either. Relies on POSIX sh, awk, git, flock, sha256sum.
+# with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
+# same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum.
 # Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build).
 set -eu
 if [ $# -lt 4 ] || [ $# -gt 5 ]; then
@@ -41,8 +42,11 @@ if [ ! -x "$sandbox" ]; then
   sandbox=$src/grading/sandbox-standin.sh
   echo "grade: WARNING: $ref/grading/asst4-sandbox is not built: the submission is compiled UNCONFINED" >&2
 fi
-mkdir -p "$cache/grades" "$cache/objects" "$cache/links"
+mkdir -p "$cache/grades" "$cache/objects" "$cache/links" "$cache/results"
 cache=$(cd "$cache" && pwd)
+# At the uid level the confined child sees the cache as "others": it may pass through to its own
+# folders, never list them, and never enter the kept objects, programs and results.
+chmod 711 "$cache" "$cache/grades"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 
 # ---- the pristine harness: the starter tree, configured and built once per version of the sources
 harness_files() {  # what the harness is built from: not the tests, checks, mistakes or documents
@@ -59,6 +63,7 @@ tasks_of() {  # tasks_of FILE: the tasks with regions in the reference's FILE, e
 
 build_harness() {
   rm -rf "$harness"; mkdir -p "$harness/src" "$harness/reference" "$harness/given"
+  chmod 700 "$harness/reference" "$harness/given"  # the reference's objects: never the child's
   (cd "$src" && harness_files | tar -cf - -T -) | (cd "$harness/src" && tar -xf -)
   for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$harness/src/$f"; done
   cmake -S "$harness/src" -B "$harness/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON \
@@ -70,13 +75,15 @@ build_harness() {
   object=$(cd "$harness/build" && find . -name "$first.o" -path '*CMakeFiles/*' | head -1)
   target_dir=$(dirname "$object"); target=$(basename "$target_dir" .dir)
   flags=$target_dir/flags.make
-  compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$harness/build/CMakeCache.txt")
+  # The sandbox's /etc holds no alternatives links: the compiler by its real path.
+  compiler=$(readlink -f "$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$harness/build/CMakeCache.txt")")
   echo "$compiler $(sed -n 's/^CXX_\(DEFINES\|INCLUDES\|FLAGS\) = //p' "$harness/build/$flags" | tr '\n' ' ') -pipe" \
     > "$harness/compile.txt"
   for program in asst4-headless asst4-probe; do
     link=$(find "$harness/build" -path "*/$program.dir/link.txt" | head -1)
     dir=$(cd "$(dirname "$link")/../.." && pwd)
-    tr -d '"' < "$link" | tr ' ' '\n' | awk -v dir="$dir" -v lib="lib$target.a" '
+    tr -d '"' < "$link" | tr ' ' '\n' | awk -v dir="$dir" -v lib="lib$target.a" -v compiler="$compiler" '
+      NR == 1 { printf "%s", compiler; next }
       out { printf " @OUT@"; out = 0; next }
       $0 == "-o" { printf " -o"; out = 1; next }
       $0 == "" { next }
@@ -101,7 +108,8 @@ if ! flock -n 9; then echo "grade: waiting for another grade to finish setting u
 if [ ! -f "$harness/stamp" ]; then
   echo "grade: building the starter harness once in $harness (later grades compile only the task files)"
   for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
-  rm -rf "$cache/expected" "$cache/objects" "$cache/links"; mkdir -p "$cache/objects" "$cache/links"
+  rm -rf "$cache/expected" "$cache/objects" "$cache/links" "$cache/results"
+  mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
   build_harness
 fi
 private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/grading/checks/private"
@@ -111,6 +119,7 @@ private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/gradi
 flock -u 9
 
 grade=$(mktemp -d "$cache/grades/XXXXXX")
+chmod 711 "$grade"
 trap 'rm -rf "$grade"' EXIT
 trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
@@ -224,11 +233,44 @@ for k in 1 2 3 4; do
   cp -rl "$programs/shaders" "$b/"
 done
 
+# GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
+if [ -n "${GRADE_BUILDS_OUT:-}" ]; then
+  mkdir -p "$GRADE_BUILDS_OUT"
+  for k in 1 2 3 4; do rm -rf "$GRADE_BUILDS_OUT/build-$k"; cp -r "$grade/build-$k" "$GRADE_BUILDS_OUT/"; done
+fi
+
+# ---- the same programs graded by the same grader with the same checks give the same grade: a kept
+# one (CACHE/results) is reused, unless GRADE_FRESH is set. Grades where a run timed out or the
+# sandbox failed are not kept.
+checks_text() {
+  cat "$src"/grading/checks/public/*.check; [ -z "$private" ] || cat "$src"/grading/checks/private/*.check
+  # shellcheck disable=SC2086
+  set -- ${GRADE_OPTIONS:-}
+  while [ $# -gt 1 ]; do [ "$1" = --checks ] && cat "$2"/*.check; shift; done
+}
+key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}"
+        for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
+      digest)
+kept=$cache/results/$key
+if [ -f "$kept/status" ] && [ -z "${GRADE_FRESH:-}" ]; then
+  rm -rf "$report.new.$$"; mkdir -p "$(dirname "$report")"; cp -r "$kept/report" "$report.new.$$"
+  rm -rf "$report"; mv "$report.new.$$" "$report"
+  sed "s|@REPORT@|$report|g" "$kept/log"
+  exit "$(cat "$kept/status")"
+fi
+
 mkdir -p "$report"
 status=0
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
   --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" \
-  ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} || status=$?
+  ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
+cat "$grade/grade.log"
+if [ $status -le 1 ] && [ -f "$report/report.json" ] &&
+   ! grep -q '"reason": "\(timed out\|not run: the \|sandbox failed\)' "$report/report.json"; then
+  mkdir -p "$kept.$$"; cp -r "$report" "$kept.$$/report"
+  sed "s|$report|@REPORT@|g" "$grade/grade.log" > "$kept.$$/log"; echo $status > "$kept.$$/status"
+  mv -T "$kept.$$" "$kept" 2>/dev/null || rm -rf "$kept.$$"
+fi
 exit $status
