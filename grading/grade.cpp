@@ -249,31 +249,35 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
   result.passed = result.reason.empty() && result.failures.empty();
 }
 
-// The submission's runs that timed out: after kHangsPerBuild in one build, that build's remaining
-// checks are not run, and after kHangsPerGrade none is, so that a program that hangs in every check
-// costs a few timeouts, not one per check.
-constexpr size_t kHangsPerBuild = 2;
-constexpr size_t kHangsPerGrade = 4;
+// The submission's runs that timed out: once they took kHangSecondsPerBuild in one build, that
+// build's remaining checks are not run, and once kHangSecondsPerGrade in all, none is, so that a
+// program that hangs in every check costs a few timeouts (4 of the default 10 s), not one per check.
+constexpr double kHangSecondsPerBuild = 20;
+constexpr double kHangSecondsPerGrade = 40;
 
 struct Hangs {
   std::map<int, std::vector<std::string>> byBuild;  // the checks that timed out
+  std::map<int, double> secondsByBuild;
+  double seconds = 0;
   size_t total = 0;
 
   void note(const Build& build, const CheckResult& r) {
     if (!r.timedOut) return;
     byBuild[build.task].push_back(r.check->name);
+    secondsByBuild[build.task] += r.seconds;
+    seconds += r.seconds;
     ++total;
   }
   // Why the build's next check is not run, or "".
   std::string stop(const Build& build) const {
     const auto found = byBuild.find(build.task);
-    if (found != byBuild.end() && found->second.size() >= kHangsPerBuild) {
+    if (found != byBuild.end() && secondsByBuild.at(build.task) >= kHangSecondsPerBuild) {
       std::string names;
       for (const auto& name : found->second) names += (names.empty() ? "" : ", ") + name;
       return "not run: the program of this build timed out in " + std::to_string(found->second.size()) +
              " checks (" + names + "); its other checks are not run";
     }
-    if (total >= kHangsPerGrade)
+    if (seconds >= kHangSecondsPerGrade)
       return "not run: the submission's programs timed out in " + std::to_string(total) +
              " checks; no more checks are run";
     return "";
