@@ -135,7 +135,7 @@ soak: deps
 	"$(BUILD)/tests/asst4-soak" --events $(SOAK_EVENTS) --seed $(SOAK_SEED)
 
 # ---- the assignment: checks, the starter tree and grading (grading/README.md)
-GRADE_TARGETS := asst4-headless asst4-probe asst4-grade
+GRADE_TARGETS := asst4-headless asst4-probe asst4-grade asst4-sandbox
 REPORT ?= out/grade/$(notdir $(patsubst %/,%,$(SUBMISSION)))
 
 grader: deps-headless
