@@ -39,8 +39,11 @@ done
 sandbox=$ref/grading/asst4-sandbox confinement=auto
 case " ${GRADE_OPTIONS:-} " in *" --unconfined "*) confinement=none;; esac
 if [ ! -x "$sandbox" ]; then
-  sandbox=$src/grading/sandbox-standin.sh
-  echo "grade: WARNING: $ref/grading/asst4-sandbox is not built: the submission is compiled UNCONFINED" >&2
+  if [ $confinement != none ]; then
+    echo "grade: $sandbox is missing: build it (make grader does), or grade unconfined (GRADE_OPTIONS=--unconfined)" >&2
+    exit 2
+  fi
+  sandbox=$src/grading/sandbox-standin.sh  # --unconfined: limits only, no confinement
 fi
 mkdir -p "$cache/grades" "$cache/objects" "$cache/links" "$cache/results"
 cache=$(cd "$cache" && pwd)

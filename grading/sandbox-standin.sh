@@ -2,7 +2,7 @@
 # STAND-IN, NOT A SANDBOX: the command line of asst4-sandbox (grading/README.md) with no
 # confinement at all: PROGRAM runs as this user and sees every file this user can. It applies the
 # wall clock (timeout), CPU, memory and file size limits as rlimits, and writes the --result JSON
-# with "confinement": "none". grade.sh uses it only where asst4-sandbox is not built.
+# with "confinement": "none". grade.sh uses it only with --unconfined where asst4-sandbox is not built.
 #   sandbox-standin.sh --work DIR [--ro PATH]... [--limit NAME=VALUE]... [--confinement MODE]
 #     [--result FILE] [--stdout FILE] [--stderr FILE] -- PROGRAM ARGS...
 set -eu
