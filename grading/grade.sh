@@ -164,7 +164,7 @@ for k in 1 2 3 4; do
     input=$submission/$f
     [ -f "$input" ] || input=$harness/src/$f  # a missing file is the starter's
     others=$(echo "$tasks" | tr ' ' '\n' | grep -v "^$k\$" | tr '\n' ' ')
-    if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -f "$src/grading/splice.awk" "$src/$f" "$input" \
+    if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -v fromname="the reference" -f "$src/grading/splice.awk" "$src/$f" "$input" \
          > "$b/src/$f" 2>"$b/splice.log"; then
       cp "$input" "$b/src/$f"
       notes="$notes; $f has lost its region markers ($(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")): this build uses it as submitted, with its own code for Task$(echo " $others" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//') too"

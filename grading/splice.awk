@@ -1,8 +1,8 @@
 # Task regions (grading/README.md) mixed from two versions of one task file: prints INTO with the
 # body of every region of the tasks in TASKS replaced by the body of the same region in FROM.
-#   awk -v tasks="1 3" [-v lines=1] -f splice.awk FROM INTO
+#   awk -v tasks="1 3" [-v lines=1] [-v fromname=NAME] -f splice.awk FROM INTO
 # With lines=1, a `#line` directive after each replaced region keeps INTO's line numbers for the
-# compiler's messages.
+# compiler's messages. fromname names FROM in the messages (default: its path).
 # A region is known by its task and its place among that task's regions of the file (the second
 # TASK 1 region, ...); its body is what lies between its BEGIN and END lines, without a STARTER
 # part (in the reference's form, the lines between BEGIN and STARTER). Everything outside the
@@ -18,6 +18,7 @@ function marker(line) {  # "begin", "starter", "end" or ""; sets task
   return ""
 }
 BEGIN {
+  if (fromname == "") fromname = ARGV[1]
   n = split(tasks, list, " ")
   for (i = 1; i <= n; i++) chosen[list[i]] = 1
 }
@@ -44,7 +45,7 @@ file == 1 {
   if (m == "begin") {
     print
     if (current in chosen) {
-      if (!(region in found)) fail("the region TASK " current " number " seen[current] " is not in " ARGV[1])
+      if (!(region in found)) fail("region TASK " current " number " seen[current] " is not in " fromname)
       printf "%s", body[region]
       used[region] = 1
     }
@@ -64,6 +65,6 @@ END {
   if (state != "") { printf "%s: region begun on line %d has no TASK END\n", FILENAME, begun > "/dev/stderr"; exit 3 }
   for (r in found) {
     split(r, part, ":")
-    if ((part[1] in chosen) && !(r in used)) { printf "%s has no region TASK %s number %s (as %s has)\n", FILENAME, part[1], part[2], ARGV[1] > "/dev/stderr"; exit 3 }
+    if ((part[1] in chosen) && !(r in used)) { printf "%s: %s's region TASK %s number %s is missing\n", FILENAME, fromname, part[1], part[2] > "/dev/stderr"; exit 3 }
   }
 }
