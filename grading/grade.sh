@@ -56,7 +56,7 @@ harness_files() {  # what the harness is built from: not the tests, checks, mist
   git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
-stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child|sandbox)|\.sh$' | tr '\n' '\0' |
+stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child|sandbox|splice)|\.sh$' | tr '\n' '\0' |
   xargs -0 cksum | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
 
@@ -110,10 +110,11 @@ exec 9>"$cache/lock"
 if ! flock -n 9; then echo "grade: waiting for another grade to finish setting up $cache"; flock 9; fi
 if [ ! -f "$harness/stamp" ]; then
   echo "grade: building the starter harness once in $harness (later grades compile only the task files)"
+  build_harness
+  # The older versions' harnesses and everything made with them (a grade still using one fails).
   for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
   rm -rf "$cache/expected" "$cache/objects" "$cache/links" "$cache/results"
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
-  build_harness
 fi
 private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/grading/checks/private"
 # shellcheck disable=SC2086
