@@ -183,6 +183,7 @@ starter: grader
 
 grade: grader
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=DIR [REPORT=DIR]"; exit 2; }
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-sandbox
 	grading/grade.sh . "$(BUILD)" "$(SUBMISSION)" "$(REPORT)"
 
 clean:
