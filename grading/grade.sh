@@ -27,8 +27,11 @@ done
 
 # ---- the pristine harness: the reference tree configured and built once at $cache/work, then kept
 # as $cache/pristine. Every grade starts from a copy at the same path, so CMake's absolute paths hold.
+tracked_files() {  # the tree's files: git's list, or the list a packaged tree carries (make autograder)
+  if [ -f "$src/.tracked-files" ]; then cat "$src/.tracked-files"; else git -C "$src" ls-files; fi
+}
 harness_files() {  # what the harness is built from: not the tests, checks, mistakes or documents
-  git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
+  tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
 stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child)\.|\.sh$' | tr '\n' '\0' |

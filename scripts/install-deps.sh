@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|all]  (default: all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|autograder|all]  (default: all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -9,15 +9,19 @@ set -euo pipefail
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
 # The headless runner adds OSMesa, found through pkg-config.
 HEADLESS="$WINDOW pkg-config libosmesa6-dev"
+# Grading inside a grading service's container (grading/autograder/setup.sh): the headless set
+# and jq, which turns the grader's report into the service's results file.
+AUTOGRADER="$HEADLESS jq"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).
-ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
 
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
+  autograder) PACKAGES=$AUTOGRADER ;;
   all) PACKAGES=$ALL ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless or all" >&2; exit 2 ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, autograder or all" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then

@@ -1,0 +1,47 @@
+#!/bin/sh
+# One-time set-up of a grading service's image (Gradescope runs it once as root when the autograder
+# zip is uploaded; the PrairieLearn Dockerfile runs it while the image is built): installs the
+# packages, copies the grader's tree (asst4/, beside this script) to /opt/asst4-grader, builds the
+# grader and the harness there, grades the reference's own task files once (every check must pass,
+# else the set-up fails), then makes the install and the uploaded files readable by root only, so
+# that the uid a submission runs as can read none of the instructor's files.
+# Usage: setup.sh (as root). Running it again rebuilds only what changed.
+# Relies on POSIX sh, scripts/install-deps.sh (apt-get), CMake.
+set -eu
+fail() { echo "setup: $*" >&2; exit 1; }
+[ "$(id -u)" = 0 ] || fail "run as root (the grading service does)"
+here=$(cd "$(dirname "$0")" && pwd)
+install=/opt/asst4-grader
+[ -f "$here/asst4/grading/task-files.txt" ] || fail "$here/asst4 is not the grader's tree (make autograder writes it)"
+
+bash "$here/asst4/scripts/install-deps.sh" autograder
+
+umask 077
+mkdir -p "$install"
+chown 0:0 "$install"
+chmod 700 "$install"
+rm -rf "$install/asst4"
+cp -Rp "$here/asst4" "$install/asst4"  # kept time stamps: a second run recompiles only what changed
+src=$install/asst4 build=$install/build
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON -DBUILD_TESTING=OFF -DASST4_BENCH=OFF
+cmake --build "$build" -j"$(nproc)" --target asst4-headless asst4-probe asst4-grade
+
+# The reference's own task files: builds the harness once and makes every check's expected files,
+# so that a submission's grade rebuilds only its task files. It is the instructor's code: limits only.
+reference=$install/reference-submission
+rm -rf "$reference"; mkdir -p "$reference"
+for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$reference/$f"; done
+status=0
+GRADE_OPTIONS="--unconfined" JOBS=$(nproc) sh "$src/grading/grade.sh" "$src" "$build" "$reference" \
+  "$install/reference-report" >"$install/reference-grade.log" 2>&1 || status=$?
+if [ $status -ne 0 ]; then
+  tail -n 20 "$install/reference-grade.log" >&2
+  fail "the reference's own task files do not pass every check (grade.sh exit status $status; log: $install/reference-grade.log)"
+fi
+echo "setup: the reference passes every check: $(grep -c '^pass ' "$install/reference-grade.log") checks"
+
+# Root's alone: the install (the reference, the private checks, the expected files, the harness)
+# and the uploaded copy of it.
+chown -R 0:0 "$install" "$here"
+chmod -R go-rwx "$install" "$here"
+echo "setup: the grader is in $install (root only)"
