@@ -29,7 +29,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade
+  grader check starter grade grade-all autograder
 
 deps:
 	@scripts/install-deps.sh all
@@ -137,6 +137,8 @@ soak: deps
 # ---- the assignment: checks, the starter tree and grading (grading/README.md)
 GRADE_TARGETS := asst4-headless asst4-probe asst4-grade
 REPORT ?= out/grade/$(notdir $(patsubst %/,%,$(SUBMISSION)))
+REPORTS ?= reports
+FORMAT ?= gradescope
 
 grader: deps-headless
 	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=ON >/dev/null
@@ -162,6 +164,17 @@ starter: grader
 grade: grader
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=DIR [REPORT=DIR]"; exit 2; }
 	grading/grade.sh . "$(BUILD)" "$(SUBMISSION)" "$(REPORT)"
+
+# Every folder of SUBMISSIONS into REPORTS/NAME/, with REPORTS/scores.csv; folders graded before
+# whose files did not change are not graded again (grading/README.md).
+grade-all: grader
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-all SUBMISSIONS=DIR [REPORTS=DIR]"; exit 2; }
+	grading/grade-all.sh . "$(BUILD)" "$(SUBMISSIONS)" "$(REPORTS)"
+
+# The grader packed for a grading service: FORMAT=gradescope (default) or prairielearn.
+autograder:
+	@test -n "$(OUT)" || { echo "usage: make autograder OUT=autograder.zip [FORMAT=gradescope|prairielearn]"; exit 2; }
+	grading/make-autograder.sh . "$(OUT)" "$(FORMAT)"
 
 clean:
 	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)"

@@ -124,3 +124,22 @@ if(NOT ASST4_SANITIZE)
                    ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
+
+# The grading services' autograders played in a private root (needs root, else skipped): the
+# Gradescope and PrairieLearn zips, setup.sh once, then run_autograder with namespace creation
+# denied by deny_namespaces where that program is built; and make grade-all on a class of 20.
+if(NOT ASST4_SANITIZE)
+  if(TARGET deny_namespaces)
+    set(asst4_deny_namespaces $<TARGET_FILE:deny_namespaces>)
+  else()
+    set(asst4_deny_namespaces none)
+  endif()
+  add_test(NAME grading_autograder_services
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/autograder_test.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/autograder-test ${asst4_deny_namespaces})
+  add_test(NAME grading_grade_all
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/grade_all_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/grade-all-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_autograder_services grading_grade_all PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77)
+endif()

@@ -1,8 +1,9 @@
 # Shared by gradescope.jq and prairielearn.jq: reading asst4-grade's report.json (grading/README.md)
 # defensively, so that a field it lacks gives a plain default instead of an error.
 
-# One decimal, for text.
-def dec1: (. * 10 | round) / 10 | tostring;
+# Rounded to one decimal; as text.
+def round1: (. * 10 | round) / 10;
+def dec1: round1 | tostring;
 
 # The confinement the programs under test had: the report's own word, else its older yes/no.
 def confinement:

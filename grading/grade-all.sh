@@ -1,0 +1,87 @@
+#!/bin/sh
+# Grades every folder of a class: SUBMISSIONS_DIR/NAME (a folder with the student's task files) into
+# REPORTS_DIR/NAME/ with grading/grade.sh, then writes REPORTS_DIR/scores.csv (name, score, the four
+# tasks' scores, the confinement the programs ran with, and graded or why not). A folder whose task
+# files are the ones its report was made from, by the same checks, reference and grader, keeps its
+# report and is not graded again (REPORTS_DIR/NAME/graded-from.sha256 holds that key).
+# Up to JOBS folders (default: the number of cores) are taken on at once; grade.sh builds every grade
+# in the one work folder of its cache, so the grades themselves take turns on the cache's lock
+# (flock) while the rest of each folder's work runs beside them.
+# Usage: grading/grade-all.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSIONS_DIR REPORTS_DIR. GRADE_CACHE: the
+# cache grade.sh builds in (default REFERENCE_BUILD_DIR/grade-cache); GRADE_ONLY, GRADE_OPTIONS go to it.
+# Exit status: 0 every folder has a report, 1 some could not be graded, 2 bad arguments.
+# Relies on POSIX sh, find, xargs -0 -P, flock, sha256sum and jq.
+set -eu
+self=$0
+if [ "${1:-}" = "--one" ]; then  # the part each worker runs: --one SOURCE REF SUBMISSIONS REPORTS KEY_BASE NAME
+  shift
+  src=$1 ref=$2 submissions=$3 reports=$4 base=$5 name=$6
+  cache=${GRADE_CACHE:-$ref/grade-cache}
+  task_files=$(cat "$src/grading/task-files.txt")
+  dir=$submissions/$name out=$reports/$name
+  key=$( { echo "$base"; for f in $task_files; do
+             if [ -f "$dir/$f" ]; then printf '%s ' "$f"; sha256sum < "$dir/$f"; else echo "$f missing"; fi
+           done; } | sha256sum | cut -d" " -f1)
+  if [ -f "$out/report.json" ] && [ "$(cat "$out/graded-from.sha256" 2>/dev/null)" = "$key" ]; then
+    echo "unchanged $name"; exit 0
+  fi
+  log=$reports/.logs/$name.log
+  status=0
+  flock "$cache.lock" sh "$src/grading/grade.sh" "$src" "$ref" "$dir" "$out" "$cache" >"$log" 2>&1 || status=$?
+  mkdir -p "$out"
+  cp "$log" "$out/grade.log"
+  if [ $status -le 1 ] && [ -f "$out/report.json" ]; then
+    echo "$key" > "$out/graded-from.sha256"
+    echo "graded $name"
+  else
+    rm -f "$out/graded-from.sha256"
+    echo "not graded $name (grade.sh exit status $status)"
+  fi
+  exit 0
+fi
+
+if [ $# -ne 4 ]; then echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSIONS_DIR REPORTS_DIR" >&2; exit 2; fi
+[ -d "$1" ] && [ -d "$2" ] || { echo "grade-all: $1 or $2 is not a folder" >&2; exit 2; }
+[ -d "$3" ] || { echo "grade-all: $3 is not a folder of submissions" >&2; exit 2; }
+src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) submissions=$(cd "$3" && pwd)
+mkdir -p "$4/.logs"
+reports=$(cd "$4" && pwd)
+jobs=${JOBS:-$(nproc 2>/dev/null || echo 2)}
+[ -x "$ref/grading/asst4-grade" ] || { echo "grade-all: $ref/grading/asst4-grade is missing: build the grader first (make grade-all does)" >&2; exit 2; }
+
+# What every report depends on besides the submission: the checks chosen, the reference's task files,
+# the grader's program and scripts, its options.
+base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/grade.sh; do sha256sum "$f"; done
+          find grading/checks -type f -name '*.check' | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
+          sha256sum < "$ref/grading/asst4-grade"; } | sha256sum | cut -d" " -f1)
+
+list=$reports/.logs/folders
+(cd "$submissions" && find . -mindepth 1 -maxdepth 1 -type d ! -name '.*' | sed 's|^\./||' | LC_ALL=C sort) > "$list"
+count=$(grep -c '' "$list" || true)
+echo "grade-all: $count folders in $submissions, $jobs at once"
+tr '\n' '\0' < "$list" | xargs -0 -r -P "$jobs" -n 1 sh "$self" --one "$src" "$ref" "$submissions" "$reports" "$base" |
+  tee "$reports/.logs/last-run.txt"
+
+# ---- scores.csv, in the folders' order
+csv=$reports/scores.csv
+{
+  echo "name,score,task1,task2,task3,task4,confinement,status"
+  while IFS= read -r name; do
+    out=$reports/$name
+    if [ -f "$out/graded-from.sha256" ] && [ -f "$out/report.json" ]; then
+      jq -r -L "$src/grading/autograder" --arg name "$name" 'include "common";
+        task_table as $t
+        | [$name, (.score // 0 | round1), ($t["1","2","3","4"] | .score // 0 | round1), confinement, "graded"] | @csv' \
+        "$out/report.json"
+    else
+      why=$(grep -m1 -E '^grade: |error' "$out/grade.log" 2>/dev/null | head -c 200 || true)
+      jq -rn --arg name "$name" --arg why "not graded: ${why:-see $name/grade.log}" '[$name, "", "", "", "", "", "", $why] | @csv'
+    fi
+  done < "$list"
+} > "$csv.tmp"
+mv -f "$csv.tmp" "$csv"
+graded=$(grep -c '^graded ' "$reports/.logs/last-run.txt" || true)
+unchanged=$(grep -c '^unchanged ' "$reports/.logs/last-run.txt" || true)
+failed=$(grep -c '^not graded ' "$reports/.logs/last-run.txt" || true)
+echo "grade-all: $graded graded, $unchanged unchanged, $failed not graded; scores in $csv"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,70 @@
+#!/bin/sh
+# make grade-all: a class of 20 submissions made here (the reference, the starter, each seeded
+# mistake, and three mixtures) gives 20 reports and scores.csv; a second run grades none again
+# (every report.json keeps a marker put into it after the first run); after one submission changes,
+# a third run grades that one alone. The grades run on one check per task (GRADE_ONLY), which is
+# enough to tell the submissions apart.
+# Usage: grade_all_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, git, jq.
+set -eu
+src=$1 ref=$2 work=$3
+export GRADE_CACHE=$4
+fail() { echo "FAIL: $*" >&2; exit 1; }
+task_files=$(cat "$src/grading/task-files.txt")
+[ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
+export GRADE_ONLY=t1_draw_default_frame,t2_pick_sky_activates_nothing,t3_getPathAccumRbt_examples,t4_complete_robot_head_arms_legs
+start=$(date +%s)
+rm -rf "$work"; mkdir -p "$work/class"
+class=$work/class reports=$work/reports
+
+reference() { mkdir -p "$1"; for f in $task_files; do cp "$src/$f" "$1/"; done; }
+reference "$class/reference"
+mkdir -p "$class/starter"
+for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$class/starter/$f"; done
+for patch in "$src"/grading/mistakes/*.patch; do
+  sub=$class/mistake-$(basename "$patch" .patch)
+  reference "$sub"; (cd "$sub" && git apply "$patch") || fail "$patch does not apply"
+done
+reference "$class/starter-picker"; cp "$class/starter/picker.cpp" "$class/starter-picker/"
+reference "$class/no-scene"; rm "$class/no-scene/scene.cpp"
+reference "$class/two-mistakes"
+(cd "$class/two-mistakes" && git apply "$src"/grading/mistakes/02-*.patch "$src"/grading/mistakes/13-*.patch) || fail "two mistakes"
+count=$(ls "$class" | wc -l)
+[ "$count" -eq 20 ] || fail "$count submissions made, not 20"
+
+all() { sh "$src/grading/grade-all.sh" "$src" "$ref" "$class" "$reports" >"$work/run$1.log" 2>&1 || { tail -n 20 "$work/run$1.log" >&2; fail "grade-all run $1 failed"; }; }
+
+# ---- first run: 20 reports and a CSV
+all 1
+[ "$(ls "$reports"/*/report.json | wc -l)" -eq 20 ] || fail "$(ls "$reports"/*/report.json | wc -l) reports, not 20"
+csv=$reports/scores.csv
+[ "$(head -n 1 "$csv")" = "name,score,task1,task2,task3,task4,confinement,status" ] || fail "scores.csv header: $(head -n 1 "$csv")"
+[ "$(grep -c ',"graded"$' "$csv")" -eq 20 ] || fail "not every row is graded: $(grep -v ',"graded"$' "$csv")"
+row() { grep "^\"$1\"," "$csv"; }
+field() { row "$1" | cut -d, -f"$2"; }
+[ "$(field reference 2)" = 100 ] || fail "the reference: $(row reference)"
+[ "$(field mistake-02-accum-includes-source 5)" = 0 ] || fail "mistake 02 keeps Task 3's points: $(row mistake-02-accum-includes-source)"
+[ "$(field mistake-13-robot-without-legs 6)" = 0 ] || fail "mistake 13 keeps Task 4's points: $(row mistake-13-robot-without-legs)"
+awk -F, -v s="$(field starter 2)" 'BEGIN { exit !(s < 100) }' || fail "the starter: $(row starter)"
+[ -n "$(field reference 7 | tr -d '"')" ] || fail "no confinement in $(row reference)"
+for name in $(ls "$class"); do
+  [ "$(jq -r .score "$reports/$name/report.json" | awk '{ printf "%.1f", $1 }')" = "$(printf '%.1f' "$(field "$name" 2)")" ] ||
+    fail "$name: the CSV's score is not the report's"
+done
+echo "first run: 20 reports, scores.csv ($(grep -c '^graded ' "$work/run1.log") graded) in $(( $(date +%s) - start )) s"
+
+# ---- second run: nothing changed, nothing graded (each report.json keeps the marker put into it)
+for r in "$reports"/*/report.json; do jq '. + {"grade_all_test_marker": true}' "$r" > "$r.tmp" && mv "$r.tmp" "$r"; done
+cp "$csv" "$work/scores-1.csv"
+all 2
+grep -q '^grade-all: 0 graded, 20 unchanged, 0 not graded' "$work/run2.log" || fail "second run: $(tail -n 1 "$work/run2.log")"
+for r in "$reports"/*/report.json; do jq -e '.grade_all_test_marker' "$r" >/dev/null || fail "$r was written again"; done
+cmp -s "$csv" "$work/scores-1.csv" || fail "the second run's scores.csv differs"
+echo "second run: nothing graded again, every report as it was"
+
+# ---- one submission changes: it alone is graded again
+(cd "$class/reference" && git apply "$src"/grading/mistakes/13-*.patch)
+all 3
+grep -q '^grade-all: 1 graded, 19 unchanged, 0 not graded' "$work/run3.log" || fail "third run: $(tail -n 1 "$work/run3.log")"
+! jq -e '.grade_all_test_marker' "$reports/reference/report.json" >/dev/null || fail "the changed submission was not graded"
+[ "$(field reference 6)" = 0 ] || fail "the changed reference keeps Task 4's points: $(row reference)"
+echo "third run: the changed submission alone graded again; $(( $(date +%s) - start )) s in all"
