@@ -31,7 +31,7 @@ tracked_files() {  # the tree's files: git's list, or the list a packaged tree c
   if [ -f "$src/.tracked-files" ]; then cat "$src/.tracked-files"; else git -C "$src" ls-files; fi
 }
 harness_files() {  # what the harness is built from: not the tests, checks, mistakes or documents
-  tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
+  tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/|grading/autograder/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
 stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child)\.|\.sh$' | tr '\n' '\0' |
