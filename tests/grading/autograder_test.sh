@@ -86,7 +86,7 @@ FORGE
 
   phase "into the private root"
   INSIDE=1 sh "$here/private_root.sh" /autograder="$work/autograder" /grade="$work/grade" /opt/asst4-grader="$work/opt" -- \
-    env INSIDE=1 sh "$0" "$src" "$work" "$deny" || { status=$?; [ $status -eq 77 ] && exit 77; fail "inside the private root: exit $status"; }
+    env INSIDE=1 sh "$here/$(basename "$0")" "$src" "$work" "$deny" || { status=$?; [ $status -eq 77 ] && exit 77; fail "inside the private root: exit $status"; }
   phase "out of the private root"
   [ ! -e /autograder ] && [ ! -e /opt/asst4-grader ] || fail "the machine's own / has /autograder or /opt/asst4-grader"
 
