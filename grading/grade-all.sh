@@ -26,6 +26,7 @@ if [ "${1:-}" = "--one" ]; then  # the part each worker runs: --one SOURCE REF S
     echo "unchanged $name"; exit 0
   fi
   log=$reports/.logs/$name.log
+  rm -f "$out/graded-from.sha256"  # a grade stopped half way leaves no key
   status=0
   flock "$cache.lock" sh "$src/grading/grade.sh" "$src" "$ref" "$dir" "$out" "$cache" >"$log" 2>&1 || status=$?
   mkdir -p "$out"
