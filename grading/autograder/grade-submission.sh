@@ -6,8 +6,9 @@
 # written by this script, as root, after the grade (and with it every process of the submission)
 # has ended, into a folder the submission's uid cannot write; it replaces whatever is there.
 # Usage: grade-submission.sh gradescope|prairielearn SUBMISSION_DIR RESULTS_FILE
-# Layout: this script is INSTALL/asst4/grading/autograder/; setup.sh built INSTALL/build. Scratch
-# goes to INSTALL/work. Exit status 0 when the results file was written, 2 otherwise.
+# Layout: this script is INSTALL/asst4/grading/autograder/; setup.sh built INSTALL/build and the
+# harness in INSTALL/cache. Scratch goes to INSTALL/work (root only). Exit status 0 when the results
+# file was written, 2 otherwise.
 # Relies on POSIX sh, jq and grade.sh's own tools.
 set -eu
 if [ $# -ne 3 ]; then echo "usage: $0 gradescope|prairielearn SUBMISSION_DIR RESULTS_FILE" >&2; exit 2; fi
@@ -16,11 +17,11 @@ case $format in gradescope|prairielearn) ;; *) echo "grade-submission: unknown f
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
 install=$(dirname "$src")
-build=$install/build work=$install/work
+build=$install/build cache=$install/cache work=$install/work
 start=$(date +%s)
 task_files=$(cat "$src/grading/task-files.txt")
-umask 077
-rm -rf "$work"; mkdir -p "$work/submission"
+umask 022  # the programs grade.sh builds in the cache must stay readable by the uid they run as
+rm -rf "$work"; mkdir -m 700 "$work"; mkdir "$work/submission"  # root's alone: the copy, the report
 
 # ---- where the task files are: the top of the submission, else the one folder below it that holds
 # any (a zip of the folder; __MACOSX and hidden folders are skipped)
@@ -59,7 +60,7 @@ fi
 status=2
 if [ -z "$problem" ]; then
   status=0
-  sh "$src/grading/grade.sh" "$src" "$build" "$work/submission" "$work/report" >"$work/grade.log" 2>&1 || status=$?
+  sh "$src/grading/grade.sh" "$src" "$build" "$work/submission" "$work/report" "$cache" >"$work/grade.log" 2>&1 || status=$?
   cat "$work/grade.log"  # the service keeps this output for the instructor (hidden from students)
   if [ $status -gt 1 ] || [ ! -f "$work/report/report.json" ]; then
     problem="the grader could not grade this submission (exit status $status): $(tail -n 3 "$work/grade.log" | sed "s|$install/||g")"

@@ -3,8 +3,11 @@
 # zip is uploaded; the PrairieLearn Dockerfile runs it while the image is built): installs the
 # packages, copies the grader's tree (asst4/, beside this script) to /opt/asst4-grader, builds the
 # grader and the harness there, grades the reference's own task files once (every check must pass,
-# else the set-up fails), then makes the install and the uploaded files readable by root only, so
-# that the uid a submission runs as can read none of the instructor's files.
+# else the set-up fails), then locks the instructor's files (the sources with the checks, the
+# reference's build, the uploaded copy) to root, so that the uid a submission runs as can read none
+# of them. The grade cache (install/cache: the harness, the submission's programs, their run
+# folders) stays searchable by others, as the uid confinement needs; asst4-grade locks the expected
+# files in it.
 # Usage: setup.sh (as root). Running it again rebuilds only what changed.
 # Relies on POSIX sh, scripts/install-deps.sh (apt-get), CMake.
 set -eu
@@ -16,10 +19,10 @@ install=/opt/asst4-grader
 
 bash "$here/asst4/scripts/install-deps.sh" autograder
 
-umask 077
+umask 022
 mkdir -p "$install"
 chown 0:0 "$install"
-chmod 700 "$install"
+chmod 711 "$install"  # others may pass through to the cache, not list
 rm -rf "$install/asst4"
 cp -Rp "$here/asst4" "$install/asst4"  # kept time stamps: a second run recompiles only what changed
 src=$install/asst4 build=$install/build
@@ -33,15 +36,15 @@ rm -rf "$reference"; mkdir -p "$reference"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$reference/$f"; done
 status=0
 GRADE_OPTIONS="--unconfined" JOBS=$(nproc) sh "$src/grading/grade.sh" "$src" "$build" "$reference" \
-  "$install/reference-report" >"$install/reference-grade.log" 2>&1 || status=$?
+  "$install/reference-report" "$install/cache" >"$install/reference-grade.log" 2>&1 || status=$?
 if [ $status -ne 0 ]; then
   tail -n 20 "$install/reference-grade.log" >&2
   fail "the reference's own task files do not pass every check (grade.sh exit status $status; log: $install/reference-grade.log)"
 fi
 echo "setup: the reference passes every check: $(grep -c '^pass ' "$install/reference-grade.log") checks"
 
-# Root's alone: the install (the reference, the private checks, the expected files, the harness)
-# and the uploaded copy of it.
+# Root's alone: the sources (the reference, the checks), the reference's build, its grade, and the
+# uploaded copy of them.
 chown -R 0:0 "$install" "$here"
-chmod -R go-rwx "$install" "$here"
-echo "setup: the grader is in $install (root only)"
+chmod -R go-rwx "$src" "$build" "$reference" "$install/reference-report" "$install/reference-grade.log" "$here"
+echo "setup: the grader is in $install (its sources, checks and reference build root's only)"
