@@ -180,9 +180,11 @@ if command -v ccache >/dev/null 2>&1; then export CMAKE_CXX_COMPILER_LAUNCHER=cc
 unset CMAKE_CXX_COMPILER_LAUNCHER
 grep 'setup: ' "$work/setup.log"
 cp /autograder/source/run_autograder /autograder/run_autograder
-[ "$(stat -c '%u %a' /opt/asst4-grader)" = "0 700" ] || fail "/opt/asst4-grader is not root's alone"
-for secret in /opt/asst4-grader/asst4/grading/checks/private /autograder/source/asst4/grading/checks/private /opt/asst4-grader/build; do
-  ! setpriv --reuid=65534 --regid=65534 --clear-groups ls "$secret" >/dev/null 2>&1 || fail "uid 65534 can read $secret"
+[ "$(stat -c "%u %a" /opt/asst4-grader)" = "0 711" ] || fail "/opt/asst4-grader is not root's with mode 711"
+for secret in /opt/asst4-grader/asst4/grading/checks/private /opt/asst4-grader/asst4/app.cpp /opt/asst4-grader/build/asst4-headless \
+    /opt/asst4-grader/reference-report /autograder/source/asst4/grading/checks/private; do
+  ! setpriv --reuid=65534 --regid=65534 --clear-groups sh -c 'if [ -d "$1" ]; then ls "$1"; else cat "$1"; fi' sh "$secret" \
+    >/dev/null 2>&1 || fail "uid 65534 can read $secret"
 done
 echo "setup: installed, and uid 65534 reads none of the grader's files"
 
