@@ -27,7 +27,11 @@ rm -rf "$install/asst4"
 cp -Rp "$here/asst4" "$install/asst4"  # kept time stamps: a second run recompiles only what changed
 src=$install/asst4 build=$install/build
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON -DBUILD_TESTING=OFF -DASST4_BENCH=OFF
-cmake --build "$build" -j"$(nproc)" --target asst4-headless asst4-probe asst4-grade
+targets="asst4-headless asst4-probe asst4-grade"
+# grade.sh compiles the submission through asst4-sandbox where the tree has it.
+if cmake --build "$build" --target help 2>/dev/null | grep -q 'asst4-sandbox'; then targets="$targets asst4-sandbox"; fi
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$(nproc)" --target $targets
 
 # The reference's own task files: builds the harness once and makes every check's expected files,
 # so that a submission's grade rebuilds only its task files. It is the instructor's code: limits only.
