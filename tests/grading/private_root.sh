@@ -11,6 +11,7 @@ if [ "$(id -u)" != 0 ] || ! unshare -m true 2>/dev/null; then
 fi
 mountpoint=$(mktemp -d "${TMPDIR:-/tmp}/private-root.XXXXXX")
 trap 'rmdir "$mountpoint" 2>/dev/null || true' EXIT
+trap 'exit 143' INT TERM  # the EXIT trap runs then too
 status=0
 unshare -m sh -eu -c '
   new=$1; shift
