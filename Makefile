@@ -30,7 +30,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade windows-check
+  grader check starter grade grade-all autograder windows-check
 
 deps:
 	@scripts/install-deps.sh all
@@ -144,6 +144,8 @@ soak: deps
 
 # ---- the assignment: checks, the starter tree and grading (grading/README.md)
 REPORT ?= out/grade/$(notdir $(patsubst %/,%,$(SUBMISSION)))
+REPORTS ?= reports
+FORMAT ?= gradescope
 
 # The checks' runner: asst4-headless where OSMesa is installed (CHECK_HEADLESS=auto), else the
 # window program replaying each check in a window on DISPLAY (asst4 --script). CHECK_HEADLESS=OFF
@@ -185,6 +187,17 @@ grade: grader
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=DIR [REPORT=DIR]"; exit 2; }
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-sandbox
 	grading/grade.sh . "$(BUILD)" "$(SUBMISSION)" "$(REPORT)"
+
+# Every folder of SUBMISSIONS into REPORTS/NAME/, with REPORTS/scores.csv; folders graded before
+# whose files did not change are not graded again (grading/README.md).
+grade-all: grader
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-all SUBMISSIONS=DIR [REPORTS=DIR]"; exit 2; }
+	grading/grade-all.sh . "$(BUILD)" "$(SUBMISSIONS)" "$(REPORTS)"
+
+# The grader packed for a grading service: FORMAT=gradescope (default) or prairielearn.
+autograder:
+	@test -n "$(OUT)" || { echo "usage: make autograder OUT=autograder.zip [FORMAT=gradescope|prairielearn]"; exit 2; }
+	grading/make-autograder.sh . "$(OUT)" "$(FORMAT)"
 
 clean:
 	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)"

@@ -52,8 +52,11 @@ cache=$(cd "$cache" && pwd)
 chmod 711 "$cache" "$cache/grades"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 
 # ---- the pristine harness: the starter tree, configured and built once per version of the sources
+tracked_files() {  # the tree's files: git's list, or the list a packaged tree carries (make autograder)
+  if [ -f "$src/.tracked-files" ]; then cat "$src/.tracked-files"; else git -C "$src" ls-files; fi
+}
 harness_files() {  # what the harness is built from: not the tests, checks, mistakes or documents
-  git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
+  tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/|grading/autograder/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
 stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child|sandbox|splice)|\.sh$' | tr '\n' '\0' |

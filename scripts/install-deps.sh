@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|cross|all|windows]  (default: all; windows is
-# what `make windows-check` needs, and is not part of all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|autograder|cross|all|windows]  (default: all;
+# windows is what `make windows-check` needs, and is not part of all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -15,7 +15,10 @@ HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap"
 # the sanitizer build and the fuzzers (clang with its runtime).
 # The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
 CROSS="g++-mingw-w64-x86-64-posix"
-ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# Grading inside a grading service's container (grading/autograder/setup.sh): the headless set
+# and jq, which turns the grader's report into the service's results file.
+AUTOGRADER="$HEADLESS jq"
+ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
 # make windows-check: the MinGW-w64 C compiler besides CROSS, MinGW zlib, what unpacks Debian
 # source packages (dpkg-source), Wine (64-bit) and the X server it draws on, and CMake plus the
 # header-only libraries, whose headers the cross-build reuses.
@@ -25,10 +28,11 @@ WINDOWS="$CROSS cmake make dpkg-dev xz-utils gcc-mingw-w64-x86-64-posix libz-min
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
+  autograder) PACKAGES=$AUTOGRADER ;;
   cross) PACKAGES=$CROSS ;;
   all) PACKAGES=$ALL ;;
   windows) PACKAGES=$WINDOWS ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless, cross, all or windows" >&2; exit 2 ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, autograder, cross, all or windows" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
