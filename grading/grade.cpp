@@ -38,6 +38,7 @@ struct CheckResult {
   std::string reason;  // why the run itself failed ("crashed: SIGSEGV"), or ""
   std::vector<Failure> failures;
   std::string frame;   // report-relative PNG of the failed run's last frame, or ""
+  std::string confinement = "none";  // the level the run had (sandbox.h), "none" if it did not run
   double seconds = 0;
 };
 
@@ -154,6 +155,7 @@ void runProbe(const Options& o, const Check& check, const RunFolders& folders, C
   writeFile(input.string(), calls);
   const SandboxResult r = runSubmission(o, check, {o.probe, check.probe, input.string()}, folders);
   result.seconds = r.seconds;
+  result.confinement = confinementName(r.confinement);
   std::vector<std::string> lines;
   std::istringstream out(readFile((folders.run / "stdout.txt").string()));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
@@ -166,6 +168,7 @@ void runScript(const Options& o, const Check& check, const RunFolders& folders, 
   writeFile(script.string(), childScript(check, false));
   const SandboxResult r = runSubmission(o, check, headlessArgs(o.headless, check, script.string()), folders);
   result.seconds = r.seconds;
+  result.confinement = confinementName(r.confinement);
   result.reason = runFailure(r, folders);
   const fs::path& work = folders.run;
   std::string failedImage;
@@ -251,7 +254,7 @@ json reportJson(const std::vector<CheckResult>& results, const std::map<std::str
     report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
                                 {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                                 {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
-                                {"seconds", r.seconds}});
+                                {"seconds", r.seconds}, {"confinement", r.confinement}});
   }
   return report;
 }
