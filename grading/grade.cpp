@@ -265,9 +265,12 @@ std::string reportMarkdown(const std::vector<CheckResult>& results, const std::m
   std::ostringstream md;
   md.precision(1);
   md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
-  md << (confined ? "The programs under test ran confined: limits, a private file system view, no network, "
-                    "an unprivileged user.\n\n"
-                  : "The programs under test ran **unconfined** (limits only).\n\n");
+  const bool ownView = confinementLevels().best != Confinement::Uid;
+  md << (!confined ? "The programs under test ran **unconfined** (limits only).\n\n"
+         : ownView ? "The programs under test ran confined: limits, a private file system view, no network, "
+                     "an unprivileged user.\n\n"
+                   : "The programs under test ran confined by identity (`uid`): limits, a user of their own, no "
+                     "network but Unix sockets, no private file system view.\n\n");
   md << "| task | weight | passed | score |\n|---|---|---|---|\n";
   for (int t = 1; t <= 4; ++t)
     md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
