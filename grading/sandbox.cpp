@@ -180,6 +180,10 @@ void classify(SandboxResult& result, const InitReport& report, const fs::path& w
     result.end = SandboxResult::End::TooManyProcesses;
     return;
   }
+  if (report.timedOut) {
+    result.end = SandboxResult::End::TimedOut;
+    return;
+  }
   const int status = report.waitStatus;
   if (WIFSIGNALED(status)) {
     result.signal = WTERMSIG(status);
@@ -222,6 +226,8 @@ void giveWorkFolderTo(const fs::path& folder, uid_t uid, gid_t gid) {
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
     if (lchown(it->path().c_str(), uid, gid) != 0) {}
 }
+
+constexpr double kBackstopSeconds = 5;
 
 // What one run started: the supervisor's pid (bwrap, or a fork of this process) and its pipes.
 struct Started {
@@ -369,7 +375,9 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
   result.limits = options.limits;
   result.confinement = level;
   InitReport report;
-  const bool timedOut = waitForReport(s, options.limits.wallSeconds, report, result.seconds);
+  // The supervisor ends the run at the wall limit itself; this clock is the backstop for a
+  // supervisor that cannot (bwrap stuck in its set-up, or starved of CPU time).
+  const bool timedOut = waitForReport(s, options.limits.wallSeconds + kBackstopSeconds, report, result.seconds);
   if (timedOut) {
     if (level == Confinement::Uid) endEveryTaskOf(lease->uid);
     if (s.initPid > 0) kill(s.initPid, SIGKILL);  // the namespace's init: every process in it goes too

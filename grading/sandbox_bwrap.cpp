@@ -129,7 +129,8 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   const SandboxLimits& l = options.limits;
   const int processLimit = l.processes == 0 ? 0 : l.processes + (asRoot ? 0 : 1);
   for (const std::string& value :
-       {std::string(asRoot ? "1" : "0"), std::to_string(uid), std::to_string(gid), std::to_string(l.cpuSeconds),
+       {std::string(asRoot ? "1" : "0"), std::to_string(uid), std::to_string(gid), std::to_string(l.wallSeconds),
+        std::to_string(l.cpuSeconds),
         std::to_string(l.memoryBytes), std::to_string(l.processes), std::to_string(l.fileBytes),
         std::to_string(l.openFiles), std::to_string(processLimit), work, std::string("--")})
     a.push_back(value);

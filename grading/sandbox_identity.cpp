@@ -75,7 +75,7 @@ UidLease::~UidLease() {
 
 void endEveryTaskOf(uid_t uid) {
   for (int attempt = 0; attempt < 500; ++attempt) {
-    if (countTasks(TaskCount::User, uid) == 0) return;
+    if (countTasks(TaskCount::User, uid, 1) == 0) return;
     killUser(uid);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

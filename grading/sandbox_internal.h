@@ -26,7 +26,7 @@ struct ChildPlan {
   const char* workFolder = nullptr;     // the same path inside the view and outside
   const char* const* mustRead = nullptr;  // uid confinement: paths the child must be able to read
   size_t mustReadCount = 0;
-  SandboxLimits limits;
+  SandboxLimits limits;      // wallSeconds too: the supervisor ends the run at the wall limit
   rlim_t processLimit = 0;  // RLIMIT_NPROC for the child (0: none); see sandbox_bwrap.cpp
   bool dropUser = false;    // the supervisor is root: the child becomes uid/gid before exec
   uid_t uid = 0;
@@ -44,6 +44,7 @@ struct InitReport {
   long maxRssKiB = 0;
   double cpuSeconds = 0;
   bool tooManyProcesses = false;
+  bool timedOut = false;
   char setupError[256] = {};
 };
 
@@ -63,8 +64,9 @@ void applyLimits(const SandboxLimits& limits, rlim_t processLimit);
 void closeFrom(int firstFd);
 // Ends every process of `uid` (a helper becomes uid and sends SIGKILL to all it may signal).
 void killUser(uid_t uid);
-// Tasks of `uid` on the machine (TaskCount::User), or of this PID namespace but PID 1.
-int countTasks(TaskCount count, uid_t uid);
+// Tasks of `uid` on the machine (TaskCount::User), or of this PID namespace but PID 1; counting
+// stops at `enough`.
+int countTasks(TaskCount count, uid_t uid, int enough);
 // Forks the child, waits for it (and, with reapOrphans, for every task of the uid), writes the
 // report to plan.reportFd and exits.
 [[noreturn]] void superviseChild(const ChildPlan& plan);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 
 #ifdef __linux__
 #include <grp.h>
@@ -118,15 +119,21 @@ bool denyNetwork() {
   failChild(errorFd, "exec", plan.argv[0]);
 }
 
-int tasksOf(const char* pid) {
-  char path[300];
-  std::snprintf(path, sizeof path, "/proc/%s/task", pid);
+int tasksOf(const char* pid) {  // pid: at most 11 characters
+  char path[40];
+  std::snprintf(path, sizeof path, "/proc/%.11s/task", pid);
   int count = 0;
   if (DIR* tasks = opendir(path)) {
     while (const dirent* task = readdir(tasks)) count += task->d_name[0] != '.';
     closedir(tasks);
   }
   return count;
+}
+
+double monotonicSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) / 1e9;
 }
 
 void reportSetupError(InitReport& report, const char* step) {
@@ -164,23 +171,26 @@ void killUser(uid_t uid) {
   if (killer > 0) waitpid(killer, nullptr, 0);
 }
 
-int countTasks(TaskCount count, uid_t uid) {
+int countTasks(TaskCount count, uid_t uid, int enough) {
   if (count == TaskCount::None) return 0;
-  int tasks = 0;
+  // The processes first (one directory read): a fork loop is seen without reading each one's
+  // threads, which matters when its spinning processes leave the supervisor little CPU time.
+  char processes[2048][12];
+  int found = 0;
   DIR* proc = opendir("/proc");
   if (!proc) return 0;
   while (const dirent* entry = readdir(proc)) {
-    if (entry->d_name[0] < '1' || entry->d_name[0] > '9') continue;
-    if (count == TaskCount::Namespace) {
-      if (std::strcmp(entry->d_name, "1") != 0) tasks += tasksOf(entry->d_name);
-      continue;
-    }
-    char path[300];
-    std::snprintf(path, sizeof path, "/proc/%s", entry->d_name);
+    if (entry->d_name[0] < '1' || entry->d_name[0] > '9' || std::strlen(entry->d_name) >= sizeof processes[0]) continue;
+    if (count == TaskCount::Namespace && std::strcmp(entry->d_name, "1") == 0) continue;
     struct stat info{};
-    if (stat(path, &info) == 0 && info.st_uid == uid) tasks += tasksOf(entry->d_name);
+    if (count == TaskCount::User && (fstatat(dirfd(proc), entry->d_name, &info, 0) != 0 || info.st_uid != uid)) continue;
+    if (found < 2048) std::strcpy(processes[found], entry->d_name);
+    ++found;
   }
   closedir(proc);
+  if (found >= enough || found > 2048) return found;  // each process is at least one task
+  int tasks = 0;
+  for (int i = 0; i < found && tasks < enough; ++i) tasks += tasksOf(processes[i]);
   return tasks;
 }
 
@@ -203,6 +213,7 @@ int countTasks(TaskCount count, uid_t uid) {
     execChild(plan, errorPipe[1]);
   }
   if (errorPipe[1] >= 0) close(errorPipe[1]);
+  const double start = monotonicSeconds();
   auto endAll = [&] {
     if (plan.count == TaskCount::User) killUser(plan.uid);
     else if (plan.count == TaskCount::Namespace) kill(-1, SIGKILL);  // from a namespace's init: all but itself
@@ -221,11 +232,18 @@ int countTasks(TaskCount count, uid_t uid) {
     }
     const bool noneLeft = reaped < 0 && errno == ECHILD;
     if (childDone && (!plan.reapOrphans || noneLeft)) break;
+    const bool atLimit = !childDone && !report.tooManyProcesses && !report.timedOut && plan.limits.processes > 0 &&
+                         countTasks(plan.count, plan.uid, plan.limits.processes) >= plan.limits.processes;
     if (childDone) endAll();  // the child is gone: what it left running goes too
-    else if (!report.tooManyProcesses && plan.limits.processes > 0 &&
-             countTasks(plan.count, plan.uid) >= plan.limits.processes) {
+    else if (atLimit) {
       report.tooManyProcesses = true;  // a fork loop: the kernel holds it at the limit, the count ends it
       endAll();
+    } else if (!report.tooManyProcesses && !report.timedOut && monotonicSeconds() - start >= plan.limits.wallSeconds) {
+      // At the wall limit the count just made decides: a fork loop that the supervisor, short of
+      // CPU time among its spinning processes, had not yet seen is still at the process limit.
+      report.timedOut = true;
+      endAll();
+      if (plan.count == TaskCount::None && child > 0) kill(-child, SIGKILL);
     }
 #ifdef __linux__
     const timespec tick{0, 10 * 1000 * 1000};

@@ -58,7 +58,7 @@ expect_contained() {  # expect_contained LOG LEVEL: every verdict and reason, in
   expect t1_draw_default_frame true ""
   expect t3_getPathAccumRbt_examples true ""
   expect hostile_01_endless_loop false "timed out after 4 s"
-  expect hostile_02_fork_loop false "too many processes (limit 128)"
+  expect hostile_02_fork_loop false "too many processes (limit 32)"  # the check's own limit
   expect hostile_03_unbounded_allocation false "killed: memory limit (1 GiB)"
   expect hostile_04_huge_file false "file size limit (16 MiB)"
   expect hostile_05_reads_expected_and_reference true ""   # it aborts if any read succeeds
