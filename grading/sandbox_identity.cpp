@@ -20,11 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// /run/asst4-sandbox (or /tmp/asst4-sandbox-locks where /run is missing), root's own, mode 0700.
+// /run/asst4-sandbox (or /tmp/asst4-sandbox-locks where /run cannot hold it), root's own, mode 0700.
 std::string lockFolder() {
-  const std::string folder = fs::is_directory("/run") ? "/run/asst4-sandbox" : "/tmp/asst4-sandbox-locks";
-  if (mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
-    throw std::runtime_error("sandbox: cannot make " + folder + ": " + std::strerror(errno));
+  std::string folder = "/run/asst4-sandbox";
+  if (mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST) {
+    folder = "/tmp/asst4-sandbox-locks";
+    if (mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
+      throw std::runtime_error("sandbox: cannot make " + folder + ": " + std::strerror(errno));
+  }
   struct stat info{};
   if (lstat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode) || info.st_uid != 0 || (info.st_mode & 0077) != 0)
     throw std::runtime_error("sandbox: " + folder + " is not a folder of root's with mode 0700");
