@@ -43,6 +43,7 @@ struct CheckResult {
   std::string reason;  // why the run itself failed ("crashed: SIGSEGV"), or ""
   std::vector<Failure> failures;
   std::string frame;   // report-relative PNG of the failed run's last frame, or ""
+  std::string confinement = "none";  // the level the run had (sandbox.h), "none" if it did not run
   double seconds = 0;
   bool timedOut = false;
   std::string build;   // what the programs it ran were built from (Build::about)
@@ -200,6 +201,7 @@ void runProbe(const Options& o, const Build& build, const Check& check, const Ru
   const SandboxResult r = runSubmission(o, check, {build.probe, check.probe, input.string()}, folders);
   result.seconds = r.seconds;
   result.timedOut = r.end == SandboxResult::End::TimedOut;
+  result.confinement = confinementName(r.confinement);
   std::vector<std::string> lines;
   std::istringstream out(readFile((folders.run / "stdout.txt").string()));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
@@ -234,6 +236,7 @@ void runScript(const Options& o, const Build& build, const Check& check, const R
   const SandboxResult r = runSubmission(o, check, headlessArgs(build.headless, check, script.string()), folders);
   result.seconds = r.seconds;
   result.timedOut = r.end == SandboxResult::End::TimedOut;
+  result.confinement = confinementName(r.confinement);
   result.reason = runFailure(r, folders);
   judgeScript(o, check, folders.run, result);
 }
@@ -369,6 +372,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
       if (line == summary.end()) break;
       const fs::path outputs = out / result.check->name;
       result.seconds = line->second.seconds;
+      result.confinement = confinementName(r.confinement);
       result.reason = batchFailure(line->second, outputs);
       judgeScript(o, *result.check, outputs, result);
       result.passed = result.reason.empty() && result.failures.empty();
@@ -377,6 +381,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
     CheckResult& ended = *group[next++];  // the script the child ended in
     if (r.end == SandboxResult::End::TimedOut && ended.check == &first) {
       ended.timedOut = true;
+      ended.confinement = confinementName(r.confinement);
       ended.seconds = r.seconds;
       ended.reason = r.describe();
     } else {
@@ -432,7 +437,7 @@ json reportJson(const std::vector<CheckResult>& results, const std::map<std::str
     report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
                                 {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                                 {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
-                                {"seconds", r.seconds}, {"build", r.build}});
+                                {"seconds", r.seconds}, {"build", r.build}, {"confinement", r.confinement}});
   }
   return report;
 }
@@ -443,9 +448,12 @@ std::string reportMarkdown(const std::vector<CheckResult>& results, const std::m
   std::ostringstream md;
   md.precision(1);
   md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
-  md << (confined ? "The programs under test ran confined: limits, a private file system view, no network, "
-                    "an unprivileged user.\n\n"
-                  : "The programs under test ran **unconfined** (limits only).\n\n");
+  const bool ownView = confinementLevels().best != Confinement::Uid;
+  md << (!confined ? "The programs under test ran **unconfined** (limits only).\n\n"
+         : ownView ? "The programs under test ran confined: limits, a private file system view, no network, "
+                     "an unprivileged user.\n\n"
+                   : "The programs under test ran confined by identity (`uid`): limits, a user of their own, no "
+                     "network but Unix sockets, no private file system view.\n\n");
   md << "| task | weight | passed | score |\n|---|---|---|---|\n";
   for (int t = 1; t <= 4; ++t)
     md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
