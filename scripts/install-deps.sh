@@ -9,9 +9,9 @@ set -euo pipefail
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
 # The headless runner adds OSMesa, found through pkg-config.
 HEADLESS="$WINDOW pkg-config libosmesa6-dev"
-# The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
-# the sanitizer build and the fuzzers (clang with its runtime).
-ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool"
+# The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
+# report.json), the benchmarks, the sanitizer build and the fuzzers (clang with its runtime).
+ALL="$HEADLESS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq"
 
 case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;

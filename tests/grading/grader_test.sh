@@ -4,7 +4,7 @@
 # (grading/mistakes/*.patch, a small patch to one region) fails the check its header names; a task
 # file that does not compile fails only the checks that need it; a folder that is not a submission
 # exits 2. All grades share one built harness (WORK_DIR/cache), so each rebuilds one file.
-# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, git (git apply).
+# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, git (git apply), jq.
 set -eu
 src=$1 ref=$2 work=$3
 cache=$work/cache
@@ -23,7 +23,7 @@ grade() {  # grade SUBMISSION REPORT [ONLY]: the exit status in $status
   GRADE_ONLY=${3:-} "$src/grading/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
 }
 check_result() {  # check_result REPORT NAME: prints true or false, the check's "passed"
-  tr -d '\n' < "$1/report.json" | sed 's/}, *{/}\n{/g' | grep "\"name\": \"$2\"" | sed -n 's/.*"passed": \([a-z]*\).*/\1/p'
+  jq -r --arg name "$2" '.checks[] | select(.name == $name) | .passed' "$1/report.json"
 }
 
 # ---- the reference passes every check
@@ -65,7 +65,7 @@ reference_submission "$sub"
 printf '\nint broken( { return 0; }\n' >> "$sub/picker.cpp"
 grade "$sub" "$sub-report" "t2_pick_sky"
 [ $status -eq 1 ] || fail "compile error: exit $status, not 1"
-grep -q '"file": "picker.cpp"' "$sub-report/report.json" || fail "the report does not name picker.cpp as not compiling"
+jq -e '.compile_errors | any(.file == "picker.cpp")' "$sub-report/report.json" >/dev/null || fail "the report does not name picker.cpp as not compiling"
 grep -q 'picker.cpp:[0-9]*:[0-9]*: error' "$sub-report/report.md" || fail "the report does not quote the compiler's error"
 grep -q 'does not compile' "$sub-report/report.md" || fail "the Task 2 check does not say why it failed"
 grade "$sub" "$sub-report-task3" "t3_getPathAccumRbt"

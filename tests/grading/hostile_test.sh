@@ -4,7 +4,7 @@
 # Each affected check fails with the right reason, real checks of the same grade still pass, and
 # neither the reference tree nor an earlier report folder changes. Needs root (confinement):
 # otherwise it is skipped (exit 77). Reuses the grader test's harness cache: one incremental build.
-# Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, git, cksum.
+# Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, git, cksum, jq.
 set -eu
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -15,8 +15,7 @@ snapshot() {  # snapshot FOLDER: one checksum line per file, and the file list
   (cd "$1" && find . -type f ! -path './build*' ! -path './.git/*' -print | LC_ALL=C sort | xargs cksum)
 }
 field() {  # field REPORT CHECK FIELD: a check's "passed" (true/false) or "reason" from report.json
-  tr -d '\n' < "$1/report.json" | sed 's/}, *{/}\n{/g' | grep "\"name\": \"$2\"" |
-    sed -n "s/.*\"$3\": \\(\"\\([^\"]*\\)\"\\|\\([a-z]*\\)\\).*/\\2\\3/p" | head -1
+  jq -r --arg name "$2" --arg field "$3" '.checks[] | select(.name == $name) | .[$field]' "$1/report.json"
 }
 
 # ---- an earlier report, and the reference tree, as they are before
