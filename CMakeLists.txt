@@ -66,10 +66,13 @@ target_link_libraries(asst4_files PUBLIC GLEW::GLEW PNG::PNG)
 add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
+# State files read back (session/statefile.h): needs no App, so that the grader reads them too.
+add_library(asst4_statefile STATIC session/statefile.cpp)
+target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
+
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statefile.cpp
-  session/statejson.cpp)
-target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
+add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statejson.cpp)
+target_link_libraries(asst4_session PUBLIC asst4_core asst4_statefile nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
 # The image part needs files/ only, so that the grader can use it without any task file.

@@ -71,6 +71,25 @@ Image diffImage(const Image& expected, const Image& seen, int channelThreshold) 
   return diff;
 }
 
+Image comparisonStrip(const Image& expected, const Image& seen, int channelThreshold) {
+  const int gap = 4;
+  const Image diff = diffImage(expected, seen, channelThreshold);
+  Image strip;
+  strip.width = 3 * expected.width + 2 * gap;
+  strip.height = expected.height;
+  strip.rgb.assign(static_cast<size_t>(strip.width) * static_cast<size_t>(strip.height) * 3, 255);
+  const size_t row = static_cast<size_t>(expected.width) * 3;
+  for (int y = 0; y < strip.height; ++y) {
+    const Image* parts[3] = {&expected, &seen, &diff};
+    for (size_t k = 0; k < 3; ++k) {
+      const size_t to = (static_cast<size_t>(y) * static_cast<size_t>(strip.width) + k * static_cast<size_t>(expected.width + gap)) * 3;
+      std::copy_n(parts[k]->rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row), row,
+                  strip.rgb.begin() + static_cast<std::ptrdiff_t>(to));
+    }
+  }
+  return strip;
+}
+
 std::string imageSummaryLine(const ImageComparison& c) {
   std::ostringstream line;
   line << (c.same() ? "same: " : "different: ") << c.differing << " of "

@@ -45,6 +45,11 @@ ImageComparison compareImages(const Image& expected, const Image& seen, const Im
 // recognisable behind the red. Same size as the inputs (precondition: they have one size).
 Image diffImage(const Image& expected, const Image& seen, int channelThreshold);
 
+// The three frames a student needs to see a difference, side by side left to right with a white
+// gap of 4 pixels between them: expected, seen and diffImage(expected, seen, channelThreshold).
+// Precondition: expected and seen have one size.
+Image comparisonStrip(const Image& expected, const Image& seen, int channelThreshold);
+
 // "same: 0 of 262144 pixels (0%) differ by more than 8 in a channel (at most 0.01% may)" or
 // "different: 8412 of 262144 pixels (3.21%) differ by more than 8 in a channel (at most 0.01%
 // may), in x 100..180 y 200..260, max difference 203".

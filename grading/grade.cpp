@@ -1,29 +1,32 @@
 // asst4-grade: runs each check against a submission's asst4-headless and asst4-probe in a confined
-// child of its own (grading/sandbox.h), judges the raw outputs itself, writes report.md and
-// report.json. Links no task file. Usage and exit status: grading/README.md.
+// child of its own (grading/sandbox.h), judges the raw outputs itself (judge.h), writes report.md
+// and report.json (report.h). Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
+#include "files/image.h"
 #include "grading/checkfile.h"
-#include "grading/sandbox.h"
 #include "grading/judge.h"
+#include "grading/report.h"
+#include "grading/sandbox.h"
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
 
 namespace {
 
-const double kTaskWeights[5] = {0, 20, 35, 35, 10};  // the assignment's weights, in percent
+// Exit statuses (grading/README.md).
+constexpr int kAllPassed = 0;
+constexpr int kSomeFailed = 1;
+constexpr int kBadInput = 2;       // before any check ran: the command line, a check file, a folder
+constexpr int kGraderFailed = 3;   // the grader itself failed while grading; the report has what it has
 
 struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
+  std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   bool makeExpected = false;
@@ -32,26 +35,13 @@ struct Options {
   gid_t gid = 65534;
 };
 
-struct CheckResult {
-  const Check* check = nullptr;
-  bool passed = false;
-  std::string reason;  // why the run itself failed ("crashed: SIGSEGV"), or ""
-  std::vector<Failure> failures;
-  std::string frame;   // report-relative PNG of the failed run's last frame, or ""
-  double seconds = 0;
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream file(path);
-  file << text;
-  if (!file) throw std::runtime_error("cannot write " + path);
+// What a run left in a file (its stdout or stderr), or "" if it left none.
+std::string outputOf(const fs::path& path) {
+  try {
+    return readWholeFile(path.string(), "output");
+  } catch (const std::runtime_error&) {
+    return "";
+  }
 }
 
 std::string lastLine(const std::string& text) {
@@ -66,7 +56,7 @@ std::string lastLine(const std::string& text) {
 std::map<std::string, std::string> readNotBuilt(const std::string& path) {
   std::map<std::string, std::string> notBuilt;
   if (path.empty()) return notBuilt;
-  std::istringstream in(readFile(path));
+  std::istringstream in(readWholeFile(path, "list of files that do not compile"));
   for (std::string line; std::getline(in, line);) {
     const size_t tab = line.find('\t');
     if (tab != std::string::npos) notBuilt[line.substr(0, tab)] = line.substr(tab + 1);
@@ -109,12 +99,35 @@ SandboxResult runSubmission(const Options& o, const Check& check, const std::vec
   return runSandboxed(argv, view, sandboxFor(o, check));
 }
 
+// text with the grader's own folders replaced by what a student knows: the child's script by the
+// check file (run.txt's line N is the check's line N, checkfile.h), the probe's calls by the
+// check, the other folders by their role.
+std::string withoutGraderPaths(std::string text, const Options& o, const Check& check, const RunFolders& folders) {
+  const std::pair<std::string, std::string> names[] = {
+      {(folders.input / "run.txt").string(), check.name + ".check"},
+      {(folders.input / "calls.txt").string(), check.name + ".check (its probe calls)"},
+      {folders.run.string() + "/", ""},
+      {folders.input.string(), "(the check's input)"},
+      {o.work, "(the grader's runs)"},
+      {o.reportFiles, "(the report)"},
+      {o.expected, "(the expected files)"},
+      {o.headless, "asst4-headless"},
+      {o.probe, "asst4-probe"},
+  };
+  for (const auto& [path, name] : names) {
+    if (path.empty()) continue;
+    for (size_t at = text.find(path); at != std::string::npos; at = text.find(path, at + name.size()))
+      text.replace(at, path.size(), name);
+  }
+  return text;
+}
+
 // The run's reason for failing, if it did not exit with status 0: the sandbox's reason and the
-// last line the program printed on stderr.
-std::string runFailure(const SandboxResult& r, const RunFolders& folders) {
+// last line the program printed on stderr, without the grader's folders.
+std::string runFailure(const Options& o, const Check& check, const SandboxResult& r, const RunFolders& folders) {
   if (r.succeeded()) return "";
-  const std::string err = lastLine(readFile((folders.run / "stderr.txt").string()));
-  return err.empty() ? r.describe() : r.describe() + ": " + err;
+  const std::string err = lastLine(outputOf(folders.run / "stderr.txt"));
+  return withoutGraderPaths(err.empty() ? r.describe() : r.describe() + ": " + err, o, check, folders);
 }
 
 bool needsReference(const Check& check) {
@@ -127,13 +140,13 @@ bool needsReference(const Check& check) {
 void ensureExpected(const Options& o, const Check& check) {
   if (!needsReference(check)) return;
   const fs::path folder = fs::path(o.expected) / check.name;
-  bool complete = fs::exists(folder / "run.txt") && readFile((folder / "run.txt").string()) == childScript(check, true);
+  bool complete = fs::exists(folder / "run.txt") && outputOf(folder / "run.txt") == childScript(check, true);
   for (const auto& e : check.expectations)
     if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
   if (complete || o.reference.empty()) return;
   fs::remove_all(folder);
   fs::create_directories(folder);
-  writeFile((folder / "run.txt").string(), childScript(check, true));
+  writeFileAtomic((folder / "run.txt").string(), childScript(check, true));
   SandboxOptions reference;  // the instructor's own program: limits only
   reference.confined = false;
   reference.limits.wallSeconds = 60;
@@ -141,7 +154,7 @@ void ensureExpected(const Options& o, const Check& check) {
                                        SandboxView{{}, folder.string()}, reference);
   if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
-                             "): " + lastLine(readFile((folder / "stderr.txt").string())));
+                             "): " + lastLine(outputOf(folder / "stderr.txt")));
   fs::remove(folder / "stdout.txt");
   fs::remove(folder / "stderr.txt");
 }
@@ -151,36 +164,40 @@ void runProbe(const Options& o, const Check& check, const RunFolders& folders, C
   for (const auto& e : check.expectations)
     calls += e.source + " " + e.destination + " " + std::to_string(e.offset) + "\n";
   const fs::path input = folders.input / "calls.txt";
-  writeFile(input.string(), calls);
+  writeFileAtomic(input.string(), calls, FileSync::NoWait);
   const SandboxResult r = runSubmission(o, check, {o.probe, check.probe, input.string()}, folders);
   result.seconds = r.seconds;
   std::vector<std::string> lines;
-  std::istringstream out(readFile((folders.run / "stdout.txt").string()));
+  std::istringstream out(outputOf(folders.run / "stdout.txt"));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
   result.failures = judgeProbe(check, lines);
-  result.reason = runFailure(r, folders);
+  result.reason = runFailure(o, check, r, folders);
 }
 
 void runScript(const Options& o, const Check& check, const RunFolders& folders, CheckResult& result) {
   const fs::path script = folders.input / "run.txt";
-  writeFile(script.string(), childScript(check, false));
+  writeFileAtomic(script.string(), childScript(check, false), FileSync::NoWait);
   const SandboxResult r = runSubmission(o, check, headlessArgs(o.headless, check, script.string()), folders);
   result.seconds = r.seconds;
-  result.reason = runFailure(r, folders);
+  result.reason = runFailure(o, check, r, folders);
   const fs::path& work = folders.run;
-  std::string failedImage;
   for (size_t i = 0; i < check.expectations.size(); ++i) {
     const Expectation& e = check.expectations[i];
     Failure f;
     const std::string reference = (fs::path(o.expected) / check.name / e.value).string();
-    if (!judgeScriptExpectation(e, (work / outputFile(check, i)).string(), reference, f, failedImage))
-      result.failures.push_back(f);
+    if (judgeScriptExpectation(e, (work / outputFile(check, i)).string(), reference, f)) continue;
+    if (f.comparison.width > 0) {  // expected | seen | difference
+      f.picture = check.name + "-line-" + std::to_string(e.line) + ".png";
+      writePngAtomic((fs::path(o.reportFiles) / f.picture).string(), f.comparison);
+      f.comparison = Image();
+    }
+    result.failures.push_back(std::move(f));
   }
   if (!result.failures.empty() || !result.reason.empty()) {
-    const fs::path frame = failedImage.empty() ? work / "final.png" : fs::path(failedImage);
-    if (fs::exists(frame)) {
+    const fs::path frame = work / "final.png";
+    if (fs::is_regular_file(frame)) {
       result.frame = check.name + ".png";
-      fs::copy_file(frame, fs::path(o.out) / result.frame, fs::copy_options::overwrite_existing);
+      fs::copy_file(frame, fs::path(o.reportFiles) / result.frame, fs::copy_options::overwrite_existing);
     }
   }
 }
@@ -192,6 +209,7 @@ CheckResult runCheck(const Options& o, const Check& check, const std::map<std::s
     const auto found = notBuilt.find(file);
     if (found == notBuilt.end()) continue;
     result.reason = "not run: " + file + " does not compile: " + found->second;
+    result.notCompiled = file;
     return result;
   }
   const fs::path work = fs::path(o.work) / check.name;
@@ -203,90 +221,6 @@ CheckResult runCheck(const Options& o, const Check& check, const std::map<std::s
   else runProbe(o, check, folders, result);
   result.passed = result.reason.empty() && result.failures.empty();
   return result;
-}
-
-// Markdown-safe text on one line: what a submission prints cannot open a table row, a link, code
-// or HTML ([ and | and ` and < are escaped).
-std::string escapeMarkdown(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '\n' || c == '\r') out += ' ';
-    else if (std::string("\\`*_[]<>|").find(c) != std::string::npos) out += std::string("\\") + c;
-    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
-    else out += c;
-  }
-  return out;
-}
-
-struct Summary {
-  int passed[5] = {0, 0, 0, 0, 0}, total[5] = {0, 0, 0, 0, 0};
-  double score = 0;
-};
-
-Summary summarize(const std::vector<CheckResult>& results) {
-  Summary s;
-  for (const auto& r : results) {
-    ++s.total[r.check->task];
-    if (r.passed) ++s.passed[r.check->task];
-  }
-  for (int t = 1; t <= 4; ++t)
-    if (s.total[t] > 0) s.score += kTaskWeights[t] * s.passed[t] / s.total[t];
-  return s;
-}
-
-json reportJson(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
-                bool confined) {
-  const Summary s = summarize(results);
-  json report{{"format", 1}, {"score", s.score}, {"confined", confined}, {"tasks", json::array()}, {"compile_errors", json::array()},
-              {"checks", json::array()}};
-  for (int t = 1; t <= 4; ++t)
-    report["tasks"].push_back({{"task", t}, {"weight", kTaskWeights[t]}, {"passed", s.passed[t]},
-                               {"total", s.total[t]},
-                               {"score", s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0}});
-  for (const auto& [file, error] : notBuilt) report["compile_errors"].push_back({{"file", file}, {"error", error}});
-  for (const auto& r : results) {
-    json failures = json::array();
-    for (const auto& f : r.failures)
-      failures.push_back({{"line", f.line}, {"expectation", f.expectation}, {"expected", f.expected}, {"seen", f.seen}});
-    report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
-                                {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
-                                {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
-                                {"seconds", r.seconds}});
-  }
-  return report;
-}
-
-std::string reportMarkdown(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
-                           bool confined) {
-  const Summary s = summarize(results);
-  std::ostringstream md;
-  md.precision(1);
-  md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
-  md << (confined ? "The programs under test ran confined: limits, a private file system view, no network, "
-                    "an unprivileged user.\n\n"
-                  : "The programs under test ran **unconfined** (limits only).\n\n");
-  md << "| task | weight | passed | score |\n|---|---|---|---|\n";
-  for (int t = 1; t <= 4; ++t)
-    md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
-       << (s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0) << " |\n";
-  if (!notBuilt.empty()) {
-    md << "\n## Files that do not compile\n\n";
-    for (const auto& [file, error] : notBuilt) md << "- `" << file << "`: " << escapeMarkdown(error) << "\n";
-  }
-  for (int t = 1; t <= 4; ++t) {
-    md << "\n## Task " << t << "\n\n";
-    for (const auto& r : results) {
-      if (r.check->task != t) continue;
-      md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
-         << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
-      if (!r.reason.empty()) md << "  - " << escapeMarkdown(r.reason) << "\n";
-      for (const auto& f : r.failures)
-        md << "  - line " << f.line << ", `" << f.expectation << "`: expected " << escapeMarkdown(f.expected)
-           << "; seen " << escapeMarkdown(f.seen) << "\n";
-      if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
-    }
-  }
-  return md.str();
 }
 
 // Whether a check is chosen by --only: every check when it is empty, else those whose name contains
@@ -343,32 +277,55 @@ std::vector<Check> loadAllChecks(const Options& o) {
   return checks;
 }
 
-// Runs every check, writes the reports; 0 if all passed, else 1.
+// Runs every check and writes the report: kAllPassed, kSomeFailed, or kGraderFailed when the
+// grader failed on the way (the report then holds the checks run before, and the error). Throws
+// (bad input) only before the first check runs.
 int gradeAll(Options& o, const std::vector<Check>& checks) {
   if (o.headless.empty() || o.probe.empty() || o.out.empty())
     throw CheckError("grading needs --headless, --probe and --out");
-  if (!announceConfinement(o)) return 2;
-  if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
-  fs::create_directories(o.out);
-  o.out = fs::absolute(o.out).string();
+  if (!announceConfinement(o)) return kBadInput;
+  GradeReport report;
+  report.confined = !o.unconfined;
+  report.notBuilt = readNotBuilt(o.notBuilt);
+  ReportFolder folder(o.out);
+  o.out = folder.path();
+  o.reportFiles = folder.staging();
+  if (o.work.empty()) o.work = (fs::path(o.reportFiles) / "runs").string();  // OUT/runs once committed
   o.work = fs::absolute(o.work).string();
   o.headless = fs::absolute(o.headless).string();
   o.probe = fs::absolute(o.probe).string();
-  const auto notBuilt = readNotBuilt(o.notBuilt);
-  std::vector<CheckResult> results;
   int passed = 0;
-  for (const auto& c : checks) {
-    ensureExpected(o, c);
-    results.push_back(runCheck(o, c, notBuilt));
-    passed += results.back().passed ? 1 : 0;
-    std::cout << (results.back().passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n"
-              << std::flush;
+  try {
+    for (const auto& c : checks) {
+      ensureExpected(o, c);
+      report.results.push_back(runCheck(o, c, report.notBuilt));
+      passed += report.results.back().passed ? 1 : 0;
+      std::cout << (report.results.back().passed ? "pass " : "FAIL ") << "task " << c.task << " " << c.name << "\n"
+                << std::flush;
+    }
+  } catch (const std::exception& e) {
+    report.graderError = e.what();
+    for (size_t i = report.results.size(); i < checks.size(); ++i) {
+      CheckResult notRun;
+      notRun.check = &checks[i];
+      notRun.reason = "not run: the grader failed before this check";
+      report.results.push_back(notRun);
+    }
   }
-  writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt, !o.unconfined).dump(2) + "\n");
-  writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt, !o.unconfined));
-  std::cout << "score " << summarize(results).score << " / 100: " << passed << " of " << results.size()
+  try {
+    folder.commit(report);
+  } catch (const std::exception& e) {
+    std::cerr << "asst4-grade: " << e.what() << "\n";
+    return kGraderFailed;
+  }
+  if (!report.graderError.empty()) {
+    std::cerr << "asst4-grade: the grader failed: " << report.graderError << "\n(the report in " << o.out
+              << " holds the checks run before it)\n";
+    return kGraderFailed;
+  }
+  std::cout << "score " << summarize(report.results).score << " / 100: " << passed << " of " << report.results.size()
             << " checks passed; report in " << o.out << "/report.md\n";
-  return passed == static_cast<int>(results.size()) ? 0 : 1;
+  return passed == static_cast<int>(report.results.size()) ? kAllPassed : kSomeFailed;
 }
 
 }  // namespace
@@ -399,7 +356,7 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : 2;
+    return cli.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
     parseUser(user, o);
@@ -407,7 +364,7 @@ int main(int argc, char** argv) {
     for (const auto& limit : o.limits) setSandboxLimit(ignored, limit);
   } catch (const std::invalid_argument& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   }
   try {
     const std::vector<Check> checks = loadAllChecks(o);
@@ -420,6 +377,6 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   }
 }

@@ -1,42 +1,38 @@
-// Judging outputs (see judge.h): states by node name within tolerances, images by the fraction of
-// pixels that differ, getPathAccumRbt results against products the harness computes itself.
+// Judging outputs (see judge.h): states (read by session/statefile.h) by node name within
+// tolerances, images by the fraction of pixels that differ, getPathAccumRbt results against
+// products the harness computes itself.
 #include "grading/judge.h"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "compare/imagecompare.h"
 #include "compare/rbtdifference.h"
 #include "files/image.h"
 #include "grading/probe_graph.h"
-
-using json = nlohmann::json;
+#include "session/statefile.h"
 
 namespace {
 
-bool readJson(const std::string& path, json& out, std::string& problem) {
-  std::ifstream file(path);
-  if (!file) {
+// The state file at path, parsed (session/statefile.h); false and `problem` if there is none or it
+// is not a state file.
+bool readState(const std::string& path, SceneState& state, std::string& problem) {
+  std::string text;
+  try {
+    text = readWholeFile(path, "state file");
+  } catch (const std::runtime_error&) {
     problem = "no state was written (the run ended before this line)";
     return false;
   }
   try {
-    out = json::parse(file);
+    state = parseStateFile(text, std::filesystem::path(path).filename().string());
     return true;
-  } catch (const std::exception&) {
-    problem = "the state file is not JSON";
+  } catch (const StateFileError& e) {
+    problem = std::string("the state written is not a state file: ") + e.what();
     return false;
   }
-}
-
-std::string nameOr(const json& state, const char* key, const char* ifNull) {
-  if (!state.contains(key)) return std::string("(no \"") + key + "\" in the state)";
-  const json& v = state[key];
-  return v.is_string() ? v.get<std::string>() : v.is_null() ? ifNull : v.dump();
 }
 
 std::string fixed(double v, int digits) {
@@ -46,81 +42,51 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-struct Pose {
-  Cvec3 t;
-  Quat q;
-};
-
-// Reads {"t": [x, y, z], "q": [w, x, y, z]}; false for anything else, a zero quaternion included.
-bool readRbt(const json& rbt, Pose& pose) {
-  if (!rbt.is_object() || !rbt.contains("t") || !rbt.contains("q")) return false;
-  const json &t = rbt["t"], &q = rbt["q"];
-  if (!t.is_array() || t.size() != 3 || !q.is_array() || q.size() != 4) return false;
-  for (int i = 0; i < 3; ++i) {
-    if (!t[i].is_number()) return false;
-    pose.t[i] = t[i].get<double>();
-  }
-  for (int i = 0; i < 4; ++i) {
-    if (!q[i].is_number()) return false;
-    pose.q[i] = q[i].get<double>();
-  }
-  if (!(dot(pose.q, pose.q) > 0)) return false;
-  pose.q = normalize(pose.q);
-  return true;
+std::map<std::string, RigTForm> nodeRbts(const SceneState& state) {
+  std::map<std::string, RigTForm> rbts;
+  for (const NodeState& node : state.nodes)
+    if (node.hasRbt) rbts[node.name] = node.rbt;
+  return rbts;
 }
 
-RbtDifference difference(const Pose& a, const Pose& b) { return rbtDifference(RigTForm(a.t, a.q), RigTForm(b.t, b.q)); }
-
-std::map<std::string, Pose> nodePoses(const json& state) {
-  std::map<std::string, Pose> poses;
-  if (!state.contains("nodes") || !state["nodes"].is_array()) return poses;
-  for (const json& node : state["nodes"]) {
-    Pose pose;
-    if (node.is_object() && node.contains("name") && node["name"].is_string() && node.contains("rbt") &&
-        readRbt(node["rbt"], pose))
-      poses[node["name"].get<std::string>()] = pose;
-  }
-  return poses;
-}
-
-bool judgeState(const Expectation& e, const json& seen, const std::string& reference, Failure& f) {
-  json expected;
+bool judgeState(const Expectation& e, const SceneState& seen, const std::string& reference, Failure& f) {
+  SceneState expected;
   std::string problem;
-  if (!readJson(reference, expected, problem)) {
+  if (!readState(reference, expected, problem)) {
     f.expected = "the reference state " + std::filesystem::path(reference).filename().string();
     f.seen = "the reference state is missing: the grader's expected files are incomplete";
     return false;
   }
   const double tt = e.tolerance >= 0 ? e.tolerance : kGradingTranslationTolerance;
   const double at = e.angleTolerance >= 0 ? e.angleTolerance : kGradingAngleTolerance;
-  const auto want = nodePoses(expected), got = nodePoses(seen);
+  const auto got = nodeRbts(seen);
   // Nodes the submission lacks are the complete robot's business (Task 4's checks): a state check
   // judges the nodes both have, so that one missing part does not fail every other task's checks.
-  std::string differences;
-  int count = 0, common = 0;
-  for (const auto& [name, pose] : want) {
-    const auto found = got.find(name);
-    if (found == got.end()) continue;
+  int common = 0;
+  for (const NodeState& node : expected.nodes) {
+    const auto found = got.find(node.name);
+    if (!node.hasRbt || found == got.end()) continue;
     ++common;
-    const RbtDifference d = difference(pose, found->second);
-    if (d.distance <= tt && d.angleDegrees <= at) continue;
-    if (++count <= 4)
-      differences += (differences.empty() ? "" : "; ") + name + ": off by " + fixed(d.distance, 4) + " and " +
-                     fixed(d.angleDegrees, 2) + " deg";
+    const RbtDifference d = rbtDifference(node.rbt, found->second);
+    if (d.distance > tt || d.angleDegrees > at) f.nodesOff.push_back({node.name, d.distance, d.angleDegrees});
   }
   if (common == 0) {
     f.expected = "the reference's nodes";
     f.seen = "none of them";
     return false;
   }
-  if (count == 0) return true;
-  f.expected = "every node's RBT as the reference's (within " + fixed(tt, 4) + " and " + fixed(at, 2) + " deg)";
-  f.seen = std::to_string(count) + " node(s) differ: " + differences + (count > 4 ? "; ..." : "");
+  if (f.nodesOff.empty()) return true;
+  f.expected = "every node's RBT as the reference's (within " + fixed(tt, 4) + " world units and " + fixed(at, 2) +
+               " degrees)";
+  std::string list;
+  for (size_t i = 0; i < f.nodesOff.size() && i < 4; ++i)
+    list += (i ? "; " : "") + f.nodesOff[i].name + " is " + fixed(f.nodesOff[i].units, 4) + " world units and " +
+            fixed(f.nodesOff[i].degrees, 2) + " degrees off";
+  f.seen = std::to_string(f.nodesOff.size()) + " node(s) differ: " + list + (f.nodesOff.size() > 4 ? "; ..." : "");
   return false;
 }
 
-bool judgeImage(const Expectation& e, const std::string& output, const std::string& reference, Failure& f,
-                std::string& failedImage) {
+bool judgeImage(const Expectation& e, const std::string& output, const std::string& reference, Failure& f) {
   const double allowed = e.tolerance >= 0 ? e.tolerance : kGradingImageFraction;
   f.expected = "the frame as the reference's, at most " + fixed(100 * allowed, 2) + "% of the pixels different";
   Image seen, want;
@@ -136,15 +102,18 @@ bool judgeImage(const Expectation& e, const std::string& output, const std::stri
     f.seen = "no frame was written (the run ended before this line)";
     return false;
   }
-  failedImage = output;
   if (seen.width != want.width || seen.height != want.height) {
     f.seen = "a " + std::to_string(seen.width) + "x" + std::to_string(seen.height) + " frame, not " +
              std::to_string(want.width) + "x" + std::to_string(want.height);
     return false;
   }
   const ImageComparison c = compareImages(want, seen, ImageTolerance{kGradingChannelThreshold, allowed});
+  f.fraction = c.fraction;
   if (c.same()) return true;
-  f.seen = fixed(100 * c.fraction, 2) + "% of the pixels differ (" + std::to_string(c.differing) + ")";
+  f.seen = fixed(100 * c.fraction, 2) + "% of the pixels differ (" + std::to_string(c.differing) + ", in x " +
+           std::to_string(c.left) + ".." + std::to_string(c.right) + " y " + std::to_string(c.top) + ".." +
+           std::to_string(c.bottom) + ")";
+  f.comparison = comparisonStrip(want, seen, kGradingChannelThreshold);
   return false;
 }
 
@@ -175,21 +144,24 @@ std::string describeRbt(const Cvec3& t, const Quat& q) {
 }  // namespace
 
 bool judgeScriptExpectation(const Expectation& e, const std::string& output, const std::string& reference,
-                            Failure& f, std::string& failedImage) {
+                            Failure& f) {
   f.line = e.line;
   f.expectation = e.text;
-  if (e.kind == CheckExpectKind::Image) return judgeImage(e, output, reference, f, failedImage);
-  json seen;
+  if (e.kind == CheckExpectKind::Image) return judgeImage(e, output, reference, f);
+  SceneState seen;
   std::string problem;
-  if (!readJson(output, seen, problem)) {
+  if (!readState(output, seen, problem)) {
     f.expected = e.kind == CheckExpectKind::State ? "a state to compare" : e.value;
     f.seen = problem;
     return false;
   }
+  const auto named = [](bool has, const std::string& name, const char* ifEmpty, const char* key) {
+    return !has ? std::string("(no \"") + key + "\" in the state)" : name.empty() ? std::string(ifEmpty) : name;
+  };
   switch (e.kind) {
-    case CheckExpectKind::Picked: f.seen = nameOr(seen, "picked", "none"); break;
-    case CheckExpectKind::Eye: f.seen = nameOr(seen, "eye", "(none)"); break;
-    case CheckExpectKind::Mode: f.seen = nameOr(seen, "mode", "(none)"); break;
+    case CheckExpectKind::Picked: f.seen = named(seen.hasPicked, seen.picked, "none", "picked"); break;
+    case CheckExpectKind::Eye: f.seen = named(seen.hasEye, seen.eye, "(none)", "eye"); break;
+    case CheckExpectKind::Mode: f.seen = named(seen.hasMode, seen.mode, "(none)", "mode"); break;
     case CheckExpectKind::State: return judgeState(e, seen, reference, f);
     default: break;
   }
@@ -211,12 +183,13 @@ std::vector<Failure> judgeProbe(const Check& check, const std::vector<std::strin
     std::string status;
     in >> status;
     if (status == "ok") {
-      Pose got;
-      for (int k = 0; k < 3; ++k) in >> got.t[k];
-      for (int k = 0; k < 4; ++k) in >> got.q[k];
-      f.seen = in ? describeRbt(got.t, got.q) : "unreadable output";
-      if (in && defined && dot(got.q, got.q) > 0) {
-        const RbtDifference d = rbtDifference(want, RigTForm(got.t, normalize(got.q)));
+      Cvec3 t;
+      Quat q;
+      for (int k = 0; k < 3; ++k) in >> t[k];
+      for (int k = 0; k < 4; ++k) in >> q[k];
+      f.seen = in ? describeRbt(t, q) : "unreadable output";
+      if (in && defined && dot(q, q) > 0) {
+        const RbtDifference d = rbtDifference(want, RigTForm(t, normalize(q)));
         if (d.distance <= 1e-9 && d.angleDegrees <= 1e-6) continue;
       }
     } else if (status == "error") {

@@ -67,6 +67,12 @@ void readTopLevel(const json& state, const std::string& fileName, SceneState& s)
       throw StateFileError(fileName + ": \"picked\" must be a name or null");
     if (picked.is_string()) s.picked = picked.get<std::string>();
   }
+  if ((s.hasMode = state.contains("mode"))) {
+    const json& mode = state["mode"];
+    if (!mode.is_string() || (mode != "world-sky" && mode != "sky-sky"))
+      throw StateFileError(fileName + ": \"mode\" must be \"world-sky\" or \"sky-sky\"");
+    s.mode = mode.get<std::string>();
+  }
   if ((s.hasWindow = state.contains("window"))) {
     const json& w = state["window"];
     const auto size = [&](const char* key) {

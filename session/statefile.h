@@ -1,6 +1,7 @@
-// State files read back: the poses, eye, picked node and window of a state JSON (format 1) written
-// by --state-out or a script's `state` line, checked completely. Used by --pose (posefile.h), by
-// the compare command and by scripts' `expect state`. Needs no App and no GL.
+// State files read back: the poses, eye, picked node, mode and window of a state JSON (format 1)
+// written by --state-out or a script's `state` line, checked completely. Used by --pose
+// (posefile.h), by the compare command, by scripts' `expect state` and by the grader's judge. Needs
+// no App and no GL: its own library (asst4_statefile), which the grader links without any task file.
 #pragma once
 
 #include <stdexcept>
@@ -29,6 +30,8 @@ struct SceneState {
   std::string eye;             // the eye node's name
   bool hasPicked = false;      // the file has a "picked" entry
   std::string picked;          // "" = nothing picked (null)
+  bool hasMode = false;
+  std::string mode;            // the sky camera's frame: "world-sky" or "sky-sky"
   std::vector<NodeState> nodes;  // in the file's order (depth first)
 };
 
