@@ -1,7 +1,7 @@
 #!/bin/sh
 # Writes the starter tree: the project with every task region's reference code replaced by its
-# starter text (grading/regions.awk), without the project's own tests, benchmarks, CI and the
-# private checks, plus the public checks' expected files made by the reference program.
+# starter text (grading/regions.awk), without anything that is the instructor's alone (below), plus
+# the public checks' expected files made by the reference program.
 # Usage: grading/make-starter.sh SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR. Relies on POSIX sh, awk, git.
 set -eu
 if [ $# -ne 3 ]; then echo "usage: $0 SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR" >&2; exit 2; fi
@@ -14,8 +14,16 @@ if [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
 fi
 mkdir -p "$out"
 
-# What the starter holds: the tracked files, minus what is the instructor's alone.
-git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|grading/checks/private/|grading/mistakes/)' |
+# What the starter holds: the tracked files (the task files, the given code, the public checks, the
+# grader's and the headless runner's sources that `make check` builds), minus what is the
+# instructor's alone: the project's tests, benchmarks and CI, the private checks, the seeded
+# mistakes, and the documents and scripts that describe them or how grading works (grading/README.md,
+# this script, grade.sh, regions.awk, the instructors' and testers' docs). The top-level README is
+# replaced by STARTER-README.md, which is not shipped a second time.
+instructors_only='^(tests/|bench/|\.ci/|\.github/|grading/checks/private/|grading/mistakes/)'
+instructors_only="$instructors_only|^grading/(README\.md|STARTER-README\.md|make-starter\.sh|grade\.sh|regions\.awk)\$"
+instructors_only="$instructors_only|^docs/(instructors|testing)\.md\$"
+git -C "$src" ls-files | grep -Ev "$instructors_only" |
 while IFS= read -r file; do
   mkdir -p "$out/$(dirname "$file")"
   if grep -qx "$file" "$src/grading/task-files.txt"; then

@@ -123,4 +123,10 @@ if(NOT ASST4_SANITIZE)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/hostile-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_hostile_submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+  # The report arrives whatever a submission prints or holds (not UTF-8, binary), and replaces the
+  # previous one whole; shares the grader test's harness cache too.
+  add_test(NAME grading_report_always_arrives
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/report_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/report-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_report_always_arrives PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()

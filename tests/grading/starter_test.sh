@@ -1,6 +1,8 @@
 #!/bin/sh
-# The starter tree (make starter): no line of any region's reference code survives in it; it
-# configures and builds (window and headless); its public checks run, Task 2's and Task 3's fail.
+# The starter tree (make starter): no line of any region's reference code survives in it; it holds
+# what a student needs (task files, given code, public checks and their expected files, its README)
+# and no instructor's document; it configures and builds (window and headless); its public checks
+# run, Task 2's and Task 3's fail.
 # Usage: starter_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, cmake, git.
 set -eu
 src=$1 ref=$2 work=$3
@@ -38,6 +40,20 @@ done
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
 [ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
+# ---- what a student needs, and nothing that describes the private checks or how grading works
+for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/regions.awk \
+         docs/instructors.md docs/testing.md .github; do
+  [ ! -e "$out/$f" ] || fail "the starter ships the instructor's $f"
+done
+for f in $(cat "$src/grading/task-files.txt") README.md docs/headless.md grading/checks/public; do
+  [ -e "$out/$f" ] || fail "the starter lacks $f"
+done
+for check in "$src"/grading/checks/public/*.check; do
+  [ -f "$out/grading/checks/public/$(basename "$check")" ] || fail "the starter lacks the public check $(basename "$check")"
+done
+[ -n "$(ls "$out/grading/checks/expected")" ] || fail "the starter has no expected files for its public checks"
+leaks=$(find "$out" -name '*.md' -type f -exec grep -l -i 'private check\|checks/private\|grading/mistakes\|seeded mistake' {} + || true)
+[ -z "$leaks" ] || fail "documents in the starter describe the private checks or the seeded mistakes: $leaks"
 
 # ---- it builds, window and headless, without warnings in the task files
 cmake -S "$out" -B "$out/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON >"$work/configure.log" 2>&1 ||
