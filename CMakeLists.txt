@@ -70,6 +70,11 @@ target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 add_library(asst4_statefile STATIC session/statefile.cpp)
 target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
 
+# The headless runner's event scripts, parsed (headless/script.h): text only, so that the grader
+# reads its check files' expectations with the same parser.
+add_library(asst4_script STATIC headless/script.cpp)
+target_link_libraries(asst4_script PUBLIC asst4_files)
+
 # What a session reads and writes: the command line, the state file and pose files.
 add_library(asst4_session STATIC session/options.cpp session/posefile.cpp session/signals.cpp session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core asst4_statefile nlohmann_json::nlohmann_json CLI11::CLI11)
@@ -111,8 +116,8 @@ if(ASST4_HEADLESS)
   # libOSMesa must be the first GL library on every executable's link line, ahead of the libGL
   # that GLEW pulls in (docs/platform.md); asst4_link_headless(target) does that.
   add_library(asst4_headless STATIC headless/batch.cpp headless/expect.cpp headless/offscreen.cpp headless/replay.cpp
-              headless/run.cpp headless/script.cpp)
-  target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare PkgConfig::OSMESA)
+              headless/run.cpp)
+  target_link_libraries(asst4_headless PUBLIC asst4_session asst4_compare asst4_script PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
                                             asst4_headless)

@@ -8,7 +8,7 @@ target_compile_options(asst4_sandbox PRIVATE ${ASST4_WARNINGS})
 
 add_library(asst4_grading STATIC checkfile.cpp judge.cpp report.cpp)
 target_include_directories(asst4_grading PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asst4_grading PUBLIC asst4_sandbox asst4_imagecompare asst4_statefile OpenGL::GL
+target_link_libraries(asst4_grading PUBLIC asst4_sandbox asst4_imagecompare asst4_statefile asst4_script OpenGL::GL
                       nlohmann_json::nlohmann_json)
 target_compile_options(asst4_grading PUBLIC ${ASST4_WARNINGS})
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "grading/sandbox.h"
+#include "headless/script.h"
 
 namespace {
 
@@ -32,38 +33,59 @@ bool isSafeFileName(const std::string& name) {
   return !name.empty() && name.find('/') == std::string::npos && name[0] != '.';
 }
 
-Expectation parseExpectation(const std::vector<std::string>& w, const std::string& where) {
+// An `expect` line: accum (a probe's call, checks only) here, every other kind by the headless
+// runner's own parser (headless/script.h), so that both read the same syntax.
+Expectation parseExpectation(const std::string& line, const std::vector<std::string>& w, const std::string& path,
+                             int lineNumber) {
+  const std::string where = path + ":" + std::to_string(lineNumber);
   Expectation e;
-  const std::string& kind = w.size() > 1 ? w[1] : "";
-  const size_t n = w.size();
-  if (kind == "picked" && n == 3) {
-    e.kind = CheckExpectKind::Picked;
-    e.value = w[2];
-  } else if (kind == "eye" && n == 3) {
-    e.kind = CheckExpectKind::Eye;
-    e.value = w[2];
-  } else if (kind == "mode" && n == 3 && (w[2] == "world-sky" || w[2] == "sky-sky")) {
-    e.kind = CheckExpectKind::Mode;
-    e.value = w[2];
-  } else if (kind == "state" && n >= 3 && n <= 5 && isSafeFileName(w[2])) {
-    e.kind = CheckExpectKind::State;
-    e.value = w[2];
-    if (n > 3) e.tolerance = number(w[3], where);
-    if (n > 4) e.angleTolerance = number(w[4], where);
-  } else if (kind == "image" && n >= 3 && n <= 4 && isSafeFileName(w[2])) {
-    e.kind = CheckExpectKind::Image;
-    e.value = w[2];
-    if (n > 3) e.tolerance = number(w[3], where);
-  } else if (kind == "accum" && (n == 4 || n == 5)) {
+  e.line = lineNumber;
+  if (w.size() > 1 && w[1] == "accum") {
+    if (w.size() != 4 && w.size() != 5)
+      throw CheckError(where + ": expected 'expect accum SOURCE DESTINATION [OFFSET]'");
     e.kind = CheckExpectKind::Accum;
     e.source = w[2];
     e.destination = w[3];
-    e.offset = n == 5 ? static_cast<int>(number(w[4], where)) : 0;
-  } else {
-    throw CheckError(where + ": expected 'expect picked NAME|none', 'expect eye NAME', 'expect mode "
-                     "world-sky|sky-sky', 'expect state FILE [TT [AT]]', 'expect image FILE [F]' or 'expect "
-                     "accum SOURCE DESTINATION [OFFSET]'");
+    e.offset = w.size() == 5 ? static_cast<int>(number(w[4], where)) : 0;
+    e.text = "expect accum " + e.source + " " + e.destination + (w.size() == 5 ? " " + w[4] : "");
+    return e;
   }
+  ScriptEvent event;
+  try {
+    event = parseScriptLine(line, path, lineNumber).value();
+  } catch (const ScriptError& error) {
+    const bool knownKind = w.size() > 1 && std::string(" picked eye mode state image ").find(" " + w[1] + " ") != std::string::npos;
+    throw CheckError(std::string(error.what()) + (knownKind ? "" : " (or accum, in a probe check)"));
+  }
+  e.text = expectationText(event);
+  switch (event.expect) {
+    case ExpectKind::Picked:
+      e.kind = CheckExpectKind::Picked;
+      e.value = event.name.empty() ? "none" : event.name;
+      break;
+    case ExpectKind::Eye:
+      e.kind = CheckExpectKind::Eye;
+      e.value = event.name;
+      break;
+    case ExpectKind::Mode:
+      e.kind = CheckExpectKind::Mode;
+      e.value = event.worldSky ? "world-sky" : "sky-sky";
+      break;
+    case ExpectKind::State:
+      e.kind = CheckExpectKind::State;
+      e.value = event.path;
+      e.tolerance = event.translationTolerance.value_or(-1);
+      e.angleTolerance = event.angleTolerance.value_or(-1);
+      break;
+    case ExpectKind::Image:
+      e.kind = CheckExpectKind::Image;
+      e.value = event.path;
+      e.tolerance = event.maxFraction.value_or(-1);
+      break;
+  }
+  // The reference's files are made in the check's own folder of expected files: a name, no path.
+  if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !isSafeFileName(e.value))
+    throw CheckError(where + ": '" + e.value + "' must be a file name (no '/', not starting with '.')");
   return e;
 }
 
@@ -118,10 +140,7 @@ Check parseCheck(const std::string& text, const std::string& path, bool isPublic
                   first == std::string::npos ? "" : line.substr(first), where);
       event.clear();
     } else if (!w.empty() && w[0] == "expect") {
-      Expectation e = parseExpectation(w, where);
-      e.line = lineNumber;
-      e.text = line.substr(line.find("expect"));
-      check.expectations.push_back(e);
+      check.expectations.push_back(parseExpectation(line, w, path, lineNumber));
       event = "\x01";  // placeholder: the expectation's output line goes here
     }
     check.scriptLines.push_back(event);

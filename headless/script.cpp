@@ -229,34 +229,35 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
 
 }  // namespace
 
+std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::string& fileName, int lineNumber) {
+  const std::string content = trim(line.substr(0, line.find('#')));
+  if (content.empty()) return std::nullopt;
+  const std::vector<std::string> words = splitWords(content);
+  const LineParser p(fileName, lineNumber, content, words);
+
+  const EventForm* form = nullptr;
+  for (const EventForm& f : kForms)
+    if (words[0] == f.name) form = &f;
+  if (!form) p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, expect)");
+  const int count = static_cast<int>(words.size());
+  if (form->type != ScriptEventType::Expect && (count < form->minWords || count > form->maxWords))
+    p.fail(std::string("'") + form->usage + "'");
+  if (form->type == ScriptEventType::Expect && count < 2) p.fail(std::string("'") + form->usage + "'");
+
+  ScriptEvent e = parseLine(p, *form, words);
+  e.file = fileName;
+  e.line = lineNumber;
+  return e;
+}
+
 std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName) {
   std::vector<ScriptEvent> events;
   // Editors on Windows may start a UTF-8 file with a byte-order mark: it is not part of line 1.
   const std::string bom = "\xEF\xBB\xBF";
   std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   int lineNumber = 0;
-  for (std::string raw; std::getline(in, raw);) {
-    ++lineNumber;
-    const std::string content = trim(raw.substr(0, raw.find('#')));
-    if (content.empty()) continue;
-    const std::vector<std::string> words = splitWords(content);
-    const LineParser p(fileName, lineNumber, content, words);
-
-    const EventForm* form = nullptr;
-    for (const EventForm& f : kForms)
-      if (words[0] == f.name) form = &f;
-    if (!form)
-      p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, expect)");
-    const int count = static_cast<int>(words.size());
-    if (form->type != ScriptEventType::Expect && (count < form->minWords || count > form->maxWords))
-      p.fail(std::string("'") + form->usage + "'");
-    if (form->type == ScriptEventType::Expect && count < 2) p.fail(std::string("'") + form->usage + "'");
-
-    ScriptEvent e = parseLine(p, *form, words);
-    e.file = fileName;
-    e.line = lineNumber;
-    events.push_back(std::move(e));
-  }
+  for (std::string raw; std::getline(in, raw);)
+    if (auto e = parseScriptLine(raw, fileName, ++lineNumber)) events.push_back(std::move(*e));
   return events;
 }
 

@@ -1,5 +1,6 @@
 // The headless runner's event script: one event per line, parsed and checked completely before
-// anything is replayed (replay.h replays it). Pure text processing: no GL, no App.
+// anything is replayed (replay.h replays it). Pure text processing: no GL, no App (its own library,
+// asst4_script, which the grader links to read check files' expectations).
 #pragma once
 
 #include <optional>
@@ -70,6 +71,11 @@ struct ScriptError : std::runtime_error {
 // Parses a whole script; fileName is used only in messages (and copied into each event).
 // Throws ScriptError for the first malformed line. An empty script is valid (no events).
 std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& fileName);
+
+// Parses one line of a script (lineNumber is 1-based, for messages): no event for a blank or
+// comment-only line. Throws ScriptError if it is malformed. parseScript calls it for every line;
+// the grader's check files (grading/checkfile.h) call it for their `expect` lines.
+std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::string& fileName, int lineNumber);
 
 // The script's spelling of a key, for messages: "p", "Esc", "space", "ctrl-z", ...
 std::string keyName(unsigned char key);
