@@ -15,6 +15,7 @@ namespace {
 struct HeadlessOptions {
   RunOptions run;
   std::vector<std::string> batch;  // --batch SCRIPT...
+  std::string color = "rgba8";      // --color, into run.color
 };
 
 void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
@@ -27,6 +28,11 @@ void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
                  "write every output (--screenshot, --state-out, the script's screenshot and state, s) under DIR, "
                  "made if missing")
       ->type_name("DIR");
+  cli.add_option("--color", options.color,
+                 "the framebuffer's colour bits: rgba8 (8 per channel, the default) or rgb565 (5/6/5, as on some "
+                 "displays: colour picking must round the channels it reads back)")
+      ->type_name("rgba8|rgb565")
+      ->check(CLI::IsMember({"rgba8", "rgb565"}));
   cli.add_flag("--strict", run.strict,
                "fail a click or drag that starts outside the window, and a pick that activates nothing without an "
                "'expect picked' after it");
@@ -61,6 +67,7 @@ int main(int argc, char** argv) {
   addCommonOptions(cli, options.run.common);
   addRunOptions(cli, options);
   if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;
+  options.run.color = options.color == "rgb565" ? ColorFormat::RGB565 : ColorFormat::RGBA8;
   catchStopSignals(/*restartCalls=*/false);  // so that a blocking read of the script from stdin returns
   if (!options.batch.empty() && options.run.outDir.empty()) {
     std::cerr << "asst4-headless: --batch needs --out-dir DIR: each script writes into DIR/NAME/\n\n" << cli.help();

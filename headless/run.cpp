@@ -157,7 +157,7 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
     if (error) throw std::runtime_error("cannot make --out-dir '" + options.outDir + "': " + error.message());
   }
   const AppOptions& appOptions = options.common.app;
-  OffscreenContext& context = gl.context(appOptions);
+  OffscreenContext& context = gl.context(appOptions, options.color);
   p.app->initGL(gl.shaders(appOptions));
   ReplaySettings settings;
   settings.outDir = options.outDir;
@@ -210,11 +210,15 @@ RunResult stopAfterSignal(const RunOptions& options, const App& app, std::ostrea
 RunGl::RunGl() = default;
 RunGl::~RunGl() { shaders_.reset(); }  // while the context is still there
 
-OffscreenContext& RunGl::context(const AppOptions& options) {
+OffscreenContext& RunGl::context(const AppOptions& options, ColorFormat color) {
+  if (context_ && context_->format() != color) {
+    shaders_.reset();  // the programs belong to the context
+    context_.reset();
+  }
   if (!context_)
     context_ = std::make_unique<OffscreenContext>(
         options.width, options.height,
-        options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+        options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility, color);
   else
     context_->resize(options.width, options.height);  // the previous run may have resized it
   return *context_;

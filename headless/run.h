@@ -10,9 +10,8 @@
 #include <vector>
 
 #include "app.h"
+#include "headless/offscreen.h"
 #include "session/options.h"
-
-class OffscreenContext;
 
 // Exit statuses of asst4-headless (docs/headless.md).
 constexpr int kExitOk = 0;
@@ -26,6 +25,7 @@ struct RunOptions {
   std::string screenshot;      // the final frame, as PNG
   std::string outDir;          // every file the run writes goes under it ("" = as named); made if missing
   bool strict = false;         // --strict (replay.h)
+  ColorFormat color = ColorFormat::RGBA8;  // --color: the framebuffer's bits per channel (8/8/8 or 5/6/5)
   int frames = 0;              // benchmark frames to draw at the end
   std::vector<std::string> reservedNames;  // output names the run may not write under outDir (the batch's logs)
 };
@@ -40,8 +40,9 @@ public:
   RunGl(const RunGl&) = delete;
   RunGl& operator=(const RunGl&) = delete;
 
-  // The context, current, sized options.width x options.height. Throws if OSMesa or GLEW fail.
-  OffscreenContext& context(const AppOptions& options);
+  // The context, current, sized options.width x options.height, with the colour format asked for
+  // (made anew when it differs from the last run's). Throws if OSMesa or GLEW fail.
+  OffscreenContext& context(const AppOptions& options, ColorFormat color = ColorFormat::RGBA8);
   // The programs for options' variant and folder, loaded the first time. Throws ShaderError.
   std::shared_ptr<const AppShaders> shaders(const AppOptions& options);
 
