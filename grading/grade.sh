@@ -5,7 +5,8 @@
 # replaced by its starter version, and the checks that need it fail with the compiler's first error.
 # Usage: grading/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade.
-# Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build).
+# Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
+# grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
 set -eu
 if [ $# -lt 4 ] || [ $# -gt 5 ]; then
   echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]" >&2; exit 2
@@ -65,14 +66,14 @@ build() { cmake --build "$cache/work/build" -j"${JOBS:-2}" --target asst4-headle
 not_built=$tmp/not-built.txt; : > "$not_built"
 if ! build "$tmp/build.log"; then
   for f in $task_files; do
-    first=$(grep -m1 -E "(^|/)$f:[0-9]+:([0-9]+:)? (fatal )?error:" "$tmp/build.log" || true)
+    first=$(grep -a -m1 -E "(^|/)$f:[0-9]+:([0-9]+:)? (fatal )?error:" "$tmp/build.log" || true)
     if [ -n "$first" ]; then
-      printf '%s\t%s\n' "$f" "$(echo "$first" | sed "s|^.*/$f:|$f:|")" >> "$not_built"
+      printf '%s\t%s\n' "$f" "$(echo "$first" | LC_ALL=C sed "s|^.*/$f:|$f:|")" >> "$not_built"
       starter_of "$f" > "$tmp/$f"; use_file "$f" "$tmp/$f"
     fi
   done
   if ! build "$tmp/build2.log"; then
-    first=$(grep -m1 -E "error" "$tmp/build2.log" | sed "s|$work/||g")
+    first=$(grep -a -m1 -E "error" "$tmp/build2.log" | LC_ALL=C sed "s|$work/||g")
     for f in $task_files; do
       grep -q "^$f	" "$not_built" || printf '%s\t%s\n' "$f" "does not link with the harness: $first" >> "$not_built"
     done
