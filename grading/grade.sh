@@ -32,7 +32,7 @@ harness_files() {  # what the harness is built from: not the tests, checks, mist
   git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
-stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child)\.|\.sh$' | tr '\n' '\0' |
+stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|report|child)\.|\.sh$' | tr '\n' '\0' |
   xargs -0 cksum | cksum | cut -d" " -f1)
 if [ ! -f "$cache/pristine/stamp" ] || [ "$(cat "$cache/pristine/stamp")" != "$stamp" ]; then
   echo "grade: building the harness once in $cache (later grades rebuild only the task files)"
