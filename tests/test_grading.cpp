@@ -11,6 +11,7 @@
 #include "grading/judge.h"
 #include "grading/probe_graph.h"
 #include "grading/report.h"
+#include "headless/script.h"
 #include "support/test_files.h"
 
 namespace {
@@ -52,6 +53,46 @@ TEST(CheckFile, BadChecksAreErrorsNamingTheLine) {
     FAIL() << "no error";
   } catch (const CheckError& e) {
     EXPECT_NE(std::string(e.what()).find("x.check:3"), std::string::npos) << e.what();
+  }
+}
+
+// The check files' expect lines are the runner's: a line is a good expectation in a check exactly
+// when the runner's script parser takes it, and both read the same values from it.
+TEST(CheckFile, ExpectLinesAreReadByTheRunnersParser) {
+  const std::vector<std::string> lines = {
+      "expect picked none", "expect picked robot1/left-elbow", "expect eye robot2", "expect mode sky-sky",
+      "expect state a.json", "expect state a.json 0.001 0.5", "expect image b.png 0.01", "expect image b.png 0.01 # c",
+      "expect picked", "expect mode up", "expect state a.json -1", "expect image b.png 2", "expect colour red",
+      "expect state a.json 1 2 3", "expect image"};
+  for (const std::string& line : lines) {
+    bool runner = true, check = true;
+    ScriptEvent event;
+    Expectation e;
+    try {
+      event = parseScript(line + "\n", "s.txt").at(0);
+    } catch (const ScriptError&) {
+      runner = false;
+    }
+    try {
+      e = parseCheck("# task: 2\n" + line + "\n", "c.check", true).expectations.at(0);
+    } catch (const CheckError& error) {
+      check = false;
+      EXPECT_NE(std::string(error.what()).find("c.check:2"), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(runner, check) << line;
+    if (!runner || !check) continue;
+    EXPECT_EQ(e.text, expectationText(event)) << line;
+    if (event.expect == ExpectKind::State) {
+      EXPECT_EQ(e.value, event.path);
+      EXPECT_DOUBLE_EQ(e.tolerance, event.translationTolerance.value_or(-1)) << line;
+      EXPECT_DOUBLE_EQ(e.angleTolerance, event.angleTolerance.value_or(-1)) << line;
+    }
+    if (event.expect == ExpectKind::Image) {
+      EXPECT_DOUBLE_EQ(e.tolerance, event.maxFraction.value_or(-1)) << line;
+    }
+    if (event.expect == ExpectKind::Picked) {
+      EXPECT_EQ(e.value, event.name.empty() ? "none" : event.name) << line;
+    }
   }
 }
 
