@@ -81,10 +81,19 @@ add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp key
             scene.cpp scenegraph.cpp views.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
+# State files read back (session/statefile.h): needs no App, so that the grader reads them too.
+add_library(asst4_statefile STATIC session/statefile.cpp)
+target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
+
+# The headless runner's event scripts, parsed (headless/script.h): text only, so that the grader
+# reads its check files' expectations with the same parser.
+add_library(asst4_script STATIC headless/script.cpp)
+target_link_libraries(asst4_script PUBLIC asst4_files)
+
 # What a session reads and writes: the command line, the state file and pose files.
-add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp session/statefile.cpp
+add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp
   session/statejson.cpp)
-target_link_libraries(asst4_session PUBLIC asst4_core nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(asst4_session PUBLIC asst4_core asst4_statefile nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSION}")  # kVersion, for --version
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
@@ -112,8 +121,8 @@ add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
 # Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
 # headless runner and the window program's --script.
-add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp headless/script.cpp)
-target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare)
+add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp)
+target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_script)
 
 # The window program.
 add_executable(asst4 asst4.cpp)

@@ -82,7 +82,10 @@ RunOptions g_run;
 
 class WindowRunGl final : public RunGl, public ReplaySurface {
 public:
-  ReplaySurface& surface(const AppOptions& options) override {
+  ReplaySurface& surface(const AppOptions& options, ColorFormat color) override {
+    if (color != ColorFormat::RGBA8)
+      throw std::runtime_error("the window replays a script on its own framebuffer only; use asst4-headless for "
+                               "--color rgb565");
     resize(options.width, options.height);
     return *this;
   }

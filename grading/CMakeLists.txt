@@ -1,5 +1,5 @@
-# The grader: asst4-grade (the harness: only its own files, the PNG reader and JSON; never a task
-# file), asst4-probe (the API-level checks' program, built from the task files like the app), and
+# The grader: asst4-grade (the harness: only its own files, the PNG and state-file readers and JSON;
+# never a task file), asst4-probe (the API-level checks' program, built from the task files like the app), and
 # asst4_sandbox, which runs code the grader did not write with limits, a private file system view,
 # no network and an unprivileged user (sandbox.h), with asst4-sandbox-init (its supervisor inside
 # bubblewrap) and asst4-sandbox (the same as a command, for grade.sh's confined builds).
@@ -17,13 +17,13 @@ target_compile_definitions(asst4_sandbox PRIVATE ASST4_SANDBOX_INIT="$<TARGET_FI
 add_dependencies(asst4_sandbox asst4-sandbox-init)
 
 add_executable(asst4-sandbox sandbox_command.cpp)
-# OpenGL::GL only resolves files/image.cpp's framebuffer readback, which it never calls.
-target_link_libraries(asst4-sandbox PRIVATE asst4_sandbox asst4_files OpenGL::GL CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(asst4-sandbox PRIVATE asst4_sandbox asst4_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(asst4-sandbox PRIVATE ${ASST4_WARNINGS})
 
-add_library(asst4_grading STATIC checkfile.cpp judge.cpp)
+add_library(asst4_grading STATIC checkfile.cpp judge.cpp report.cpp)
 target_include_directories(asst4_grading PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asst4_grading PUBLIC asst4_sandbox asst4_imagecompare nlohmann_json::nlohmann_json)
+target_link_libraries(asst4_grading PUBLIC asst4_sandbox asst4_imagecompare asst4_statefile asst4_script
+                      nlohmann_json::nlohmann_json)
 target_compile_options(asst4_grading PUBLIC ${ASST4_WARNINGS})
 
 add_executable(asst4-grade grade.cpp)

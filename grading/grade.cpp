@@ -1,32 +1,35 @@
 // asst4-grade: runs the checks against a submission's asst4-headless and asst4-probe in confined
 // children (grading/sandbox.h): each task's checks on that task's build (--build N=DIR), the script
-// checks of a build in one `--batch` child, judges the raw outputs itself, writes report.md and
-// report.json. Links no task file. Usage and exit status: grading/README.md.
+// checks of a build in one `--batch` child, judges the raw outputs itself (judge.h), writes report.md
+// and report.json (report.h). Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
+#include "files/image.h"
 #include "grading/checkfile.h"
-#include "grading/sandbox.h"
 #include "grading/judge.h"
+#include "grading/report.h"
+#include "grading/sandbox.h"
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
 
 namespace {
 
-const double kTaskWeights[5] = {0, 20, 35, 35, 10};  // the assignment's weights, in percent
+// Exit statuses (grading/README.md).
+constexpr int kAllPassed = 0;
+constexpr int kSomeFailed = 1;
+constexpr int kBadInput = 2;       // before any check ran: the command line, a check file, a folder
+constexpr int kGraderFailed = 3;   // the grader itself failed while grading; the report has what it has
 
 struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
+  std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   std::vector<std::string> builds;  // N=DIR: Task N's checks run on DIR's programs
@@ -35,18 +38,6 @@ struct Options {
   bool display = false;  // the runner is the window program (asst4 --script): it gets DISPLAY
   uid_t uid = 0;  // 0: the sandbox gives each run a uid of its own (SandboxOptions)
   gid_t gid = 0;
-};
-
-struct CheckResult {
-  const Check* check = nullptr;
-  bool passed = false;
-  std::string reason;  // why the run itself failed ("crashed: SIGSEGV"), or ""
-  std::vector<Failure> failures;
-  std::string frame;   // report-relative PNG of the failed run's last frame, or ""
-  std::string confinement = "none";  // the level the run had (sandbox.h), "none" if it did not run
-  double seconds = 0;
-  bool timedOut = false;
-  std::string build;   // what the programs it ran were built from (Build::about)
 };
 
 // A build of the programs under test: grade.sh makes one per task, with the submission's code in
@@ -59,18 +50,16 @@ struct Build {
   std::map<std::string, std::string> notBuilt;
 };
 
-std::string readFile(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
+// What a run left in a file (its stdout or stderr), or "" if it left none.
+std::string outputOf(const fs::path& path) {
+  try {
+    return readWholeFile(path.string(), "output");
+  } catch (const std::runtime_error&) {
+    return "";
+  }
 }
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream file(path);
-  file << text;
-  if (!file) throw std::runtime_error("cannot write " + path);
-}
+void writeFile(const fs::path& path, const std::string& text) { writeFileAtomic(path.string(), text, FileSync::NoWait); }
 
 std::string lastLine(const std::string& text) {
   std::istringstream in(text);
@@ -84,7 +73,7 @@ std::string lastLine(const std::string& text) {
 std::map<std::string, std::string> readNotBuilt(const std::string& path) {
   std::map<std::string, std::string> notBuilt;
   if (path.empty()) return notBuilt;
-  std::istringstream in(readFile(path));
+  std::istringstream in(readWholeFile(path, "list of files that do not compile"));
   for (std::string line; std::getline(in, line);) {
     const size_t tab = line.find('\t');
     if (tab != std::string::npos) notBuilt[line.substr(0, tab)] = line.substr(tab + 1);
@@ -103,7 +92,7 @@ Build readBuild(const std::string& spec) {
   b.task = spec[0] - '0';
   b.headless = (folder / "asst4-headless").string();
   b.probe = (folder / "asst4-probe").string();
-  b.about = firstLine(readFile((folder / "about.txt").string()));
+  b.about = firstLine(outputOf(folder / "about.txt"));
   if (b.about.empty()) b.about = "the Task " + std::to_string(b.task) + " build in " + folder.string();
   b.notBuilt = readNotBuilt((folder / "not-built.txt").string());
   return b;
@@ -153,12 +142,38 @@ SandboxResult runSubmission(const Options& o, const Check& check, const std::vec
   return runSandboxed(argv, view, sandboxFor(o, check));
 }
 
+// text with the grader's own folders replaced by what a student knows: the child's script by the
+// check file (run.txt's line N is the check's line N, checkfile.h), the probe's calls by the
+// check, the other folders by their role, the programs by their names.
+std::string withoutGraderPaths(std::string text, const Options& o, const Check& check, const RunFolders& folders,
+                               const std::string& program) {
+  const std::pair<std::string, std::string> names[] = {
+      {(folders.input / "run.txt").string(), check.name + ".check"},
+      {(folders.input / (check.name + ".txt")).string(), check.name + ".check"},
+      {(folders.input / "calls.txt").string(), check.name + ".check (its probe calls)"},
+      {folders.run.string() + "/", ""},
+      {folders.input.string(), "(the check's input)"},
+      {o.work, "(the grader's runs)"},
+      {o.reportFiles, "(the report)"},
+      {o.expected, "(the expected files)"},
+      {program, fs::path(program).filename().string()},
+      {fs::path(program).parent_path().string(), "(the build)"},
+  };
+  for (const auto& [path, name] : names) {
+    if (path.empty()) continue;
+    for (size_t at = text.find(path); at != std::string::npos; at = text.find(path, at + name.size()))
+      text.replace(at, path.size(), name);
+  }
+  return text;
+}
+
 // The run's reason for failing, if it did not exit with status 0: the sandbox's reason and the
-// last line the program printed on stderr.
-std::string runFailure(const SandboxResult& r, const RunFolders& folders) {
+// last line the program printed on stderr, without the grader's folders.
+std::string runFailure(const Options& o, const Check& check, const SandboxResult& r, const RunFolders& folders,
+                       const std::string& program) {
   if (r.succeeded()) return "";
-  const std::string err = lastLine(readFile((folders.run / "stderr.txt").string()));
-  return err.empty() ? r.describe() : r.describe() + ": " + err;
+  const std::string err = lastLine(outputOf(folders.run / "stderr.txt"));
+  return withoutGraderPaths(err.empty() ? r.describe() : r.describe() + ": " + err, o, check, folders, program);
 }
 
 bool needsReference(const Check& check) {
@@ -171,7 +186,7 @@ bool needsReference(const Check& check) {
 void ensureExpected(const Options& o, const Check& check) {
   if (!needsReference(check)) return;
   const fs::path folder = fs::path(o.expected) / check.name;
-  bool complete = fs::exists(folder / "run.txt") && readFile((folder / "run.txt").string()) == childScript(check, true);
+  bool complete = fs::exists(folder / "run.txt") && outputOf(folder / "run.txt") == childScript(check, true);
   for (const auto& e : check.expectations)
     if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
   if (complete || o.reference.empty()) return;
@@ -186,7 +201,7 @@ void ensureExpected(const Options& o, const Check& check) {
                                        SandboxView{{}, folder.string()}, reference);
   if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
-                             "): " + lastLine(readFile((folder / "stderr.txt").string())));
+                             "): " + lastLine(outputOf(folder / "stderr.txt")));
   fs::remove(folder / "stdout.txt");
   fs::remove(folder / "stderr.txt");
 }
@@ -203,28 +218,33 @@ void runProbe(const Options& o, const Build& build, const Check& check, const Ru
   result.timedOut = r.end == SandboxResult::End::TimedOut;
   result.confinement = confinementName(r.confinement);
   std::vector<std::string> lines;
-  std::istringstream out(readFile((folders.run / "stdout.txt").string()));
+  std::istringstream out(outputOf(folders.run / "stdout.txt"));
   for (std::string line; std::getline(out, line);) lines.push_back(line);
   result.failures = judgeProbe(check, lines);
-  result.reason = runFailure(r, folders);
+  result.reason = runFailure(o, check, r, folders, build.probe);
 }
 
-// Judges a script check's outputs in `work` (the folder its script wrote into); a failed check's
-// frame goes into the report folder.
+// Judges a script check's outputs in `work` (the folder its script wrote into); a failed image
+// expectation's expected | seen | difference picture and a failed check's last frame go into the
+// report's folder.
 void judgeScript(const Options& o, const Check& check, const fs::path& work, CheckResult& result) {
-  std::string failedImage;
   for (size_t i = 0; i < check.expectations.size(); ++i) {
     const Expectation& e = check.expectations[i];
     Failure f;
     const std::string reference = (fs::path(o.expected) / check.name / e.value).string();
-    if (!judgeScriptExpectation(e, (work / outputFile(check, i)).string(), reference, f, failedImage))
-      result.failures.push_back(f);
+    if (judgeScriptExpectation(e, (work / outputFile(check, i)).string(), reference, f)) continue;
+    if (f.comparison.width > 0) {
+      f.picture = check.name + "-line-" + std::to_string(e.line) + ".png";
+      writePngAtomic((fs::path(o.reportFiles) / f.picture).string(), f.comparison);
+      f.comparison = Image();
+    }
+    result.failures.push_back(std::move(f));
   }
   if (!result.failures.empty() || !result.reason.empty()) {
-    const fs::path frame = failedImage.empty() ? work / "final.png" : fs::path(failedImage);
-    if (fs::exists(frame)) {
+    const fs::path frame = work / "final.png";
+    if (fs::is_regular_file(frame)) {
       result.frame = check.name + ".png";
-      fs::copy_file(frame, fs::path(o.out) / result.frame, fs::copy_options::overwrite_existing);
+      fs::copy_file(frame, fs::path(o.reportFiles) / result.frame, fs::copy_options::overwrite_existing);
     }
   }
 }
@@ -237,7 +257,7 @@ void runScript(const Options& o, const Build& build, const Check& check, const R
   result.seconds = r.seconds;
   result.timedOut = r.end == SandboxResult::End::TimedOut;
   result.confinement = confinementName(r.confinement);
-  result.reason = runFailure(r, folders);
+  result.reason = runFailure(o, check, r, folders, build.headless);
   judgeScript(o, check, folders.run, result);
 }
 
@@ -248,11 +268,17 @@ std::string notBuiltReason(const Build& build) {
   return "not run: " + file + (error.rfind("does not link", 0) == 0 ? " " : " does not compile: ") + error;
 }
 
+// The task file that kept the build from being made ("" if it was made).
+std::string notBuiltFile(const Build& build) { return build.notBuilt.empty() ? "" : build.notBuilt.begin()->first; }
+
 // Runs one check in a child of its own.
 void runCheck(const Options& o, const Build& build, CheckResult& result) {
   const Check& check = *result.check;
   result.reason = notBuiltReason(build);
-  if (!result.reason.empty()) return;
+  if (!result.reason.empty()) {
+    result.notCompiled = notBuiltFile(build);
+    return;
+  }
   const fs::path work = fs::path(o.work) / check.name;
   fs::remove_all(work);
   const RunFolders folders{work / "input", work / "run"};
@@ -306,7 +332,7 @@ struct BatchLine {
 
 std::map<std::string, BatchLine> readBatchSummary(const std::string& path) {
   std::map<std::string, BatchLine> lines;
-  std::istringstream in(readFile(path));
+  std::istringstream in(outputOf(path));
   for (std::string line; std::getline(in, line);) {
     const size_t a = line.find("  ");
     if (a == std::string::npos) continue;
@@ -319,15 +345,16 @@ std::map<std::string, BatchLine> readBatchSummary(const std::string& path) {
   return lines;
 }
 
-// A finished script's reason for failing, as its run alone would give it.
-std::string batchFailure(const BatchLine& line, const fs::path& outputs) {
+// A finished script's reason for failing, as its run alone would give it, without the grader's folders.
+std::string batchFailure(const Options& o, const Check& check, const RunFolders& folders, const std::string& program,
+                         const BatchLine& line, const fs::path& outputs) {
   static const std::map<std::string, int> statuses{{"error", 1}, {"bad-input", 2}, {"failed", 3}};
   if (line.word == "passed") return "";
   const auto found = statuses.find(line.word);
   const std::string what = found == statuses.end() ? "stopped (" + line.word + ")"
                                                    : "exit status " + std::to_string(found->second);
-  const std::string err = lastLine(readFile((outputs / "stderr.txt").string()));
-  return err.empty() ? what : what + ": " + err;
+  const std::string err = lastLine(outputOf(outputs / "stderr.txt"));
+  return withoutGraderPaths(err.empty() ? what : what + ": " + err, o, check, folders, program);
 }
 
 // Runs the script checks `group` (one build, one set of options and limits) as one `asst4-headless
@@ -373,7 +400,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
       const fs::path outputs = out / result.check->name;
       result.seconds = line->second.seconds;
       result.confinement = confinementName(r.confinement);
-      result.reason = batchFailure(line->second, outputs);
+      result.reason = batchFailure(o, *result.check, folders, build.headless, line->second, outputs);
       judgeScript(o, *result.check, outputs, result);
       result.passed = result.reason.empty() && result.failures.empty();
     }
@@ -389,96 +416,6 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
     }
     hangs.note(build, ended);
   }
-}
-
-// Markdown-safe text on one line: what a submission prints cannot open a table row, a link, code
-// or HTML ([ and | and ` and < are escaped).
-std::string escapeMarkdown(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '\n' || c == '\r') out += ' ';
-    else if (std::string("\\`*_[]<>|").find(c) != std::string::npos) out += std::string("\\") + c;
-    else if (static_cast<unsigned char>(c) < 0x20) out += '?';
-    else out += c;
-  }
-  return out;
-}
-
-struct Summary {
-  int passed[5] = {0, 0, 0, 0, 0}, total[5] = {0, 0, 0, 0, 0};
-  double score = 0;
-};
-
-Summary summarize(const std::vector<CheckResult>& results) {
-  Summary s;
-  for (const auto& r : results) {
-    ++s.total[r.check->task];
-    if (r.passed) ++s.passed[r.check->task];
-  }
-  for (int t = 1; t <= 4; ++t)
-    if (s.total[t] > 0) s.score += kTaskWeights[t] * s.passed[t] / s.total[t];
-  return s;
-}
-
-json reportJson(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
-                bool confined) {
-  const Summary s = summarize(results);
-  json report{{"format", 1}, {"score", s.score}, {"confined", confined}, {"tasks", json::array()}, {"compile_errors", json::array()},
-              {"checks", json::array()}};
-  for (int t = 1; t <= 4; ++t)
-    report["tasks"].push_back({{"task", t}, {"weight", kTaskWeights[t]}, {"passed", s.passed[t]},
-                               {"total", s.total[t]},
-                               {"score", s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0}});
-  for (const auto& [file, error] : notBuilt) report["compile_errors"].push_back({{"file", file}, {"error", error}});
-  for (const auto& r : results) {
-    json failures = json::array();
-    for (const auto& f : r.failures)
-      failures.push_back({{"line", f.line}, {"expectation", f.expectation}, {"expected", f.expected}, {"seen", f.seen}});
-    report["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
-                                {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
-                                {"failures", failures}, {"frame", r.frame.empty() ? json(nullptr) : json(r.frame)},
-                                {"seconds", r.seconds}, {"build", r.build}, {"confinement", r.confinement}});
-  }
-  return report;
-}
-
-std::string reportMarkdown(const std::vector<CheckResult>& results, const std::map<std::string, std::string>& notBuilt,
-                           bool confined) {
-  const Summary s = summarize(results);
-  std::ostringstream md;
-  md.precision(1);
-  md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
-  const bool ownView = confinementLevels().best != Confinement::Uid;
-  md << (!confined ? "The programs under test ran **unconfined** (limits only).\n\n"
-         : ownView ? "The programs under test ran confined: limits, a private file system view, no network, "
-                     "an unprivileged user.\n\n"
-                   : "The programs under test ran confined by identity (`uid`): limits, a user of their own, no "
-                     "network but Unix sockets, no private file system view.\n\n");
-  md << "| task | weight | passed | score |\n|---|---|---|---|\n";
-  for (int t = 1; t <= 4; ++t)
-    md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.passed[t] << " / " << s.total[t] << " | "
-       << (s.total[t] ? kTaskWeights[t] * s.passed[t] / s.total[t] : 0.0) << " |\n";
-  if (!notBuilt.empty()) {
-    md << "\n## Files that do not compile\n\n";
-    for (const auto& [file, error] : notBuilt) md << "- `" << file << "`: " << escapeMarkdown(error) << "\n";
-  }
-  for (int t = 1; t <= 4; ++t) {
-    md << "\n## Task " << t << "\n\n";
-    std::set<std::string> builds;  // which build the task's checks ran on, said once
-    for (const auto& r : results)
-      if (r.check->task == t && builds.insert(r.build).second) md << "Ran on " << escapeMarkdown(r.build) << ".\n\n";
-    for (const auto& r : results) {
-      if (r.check->task != t) continue;
-      md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
-         << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
-      if (!r.reason.empty()) md << "  - " << escapeMarkdown(r.reason) << "\n";
-      for (const auto& f : r.failures)
-        md << "  - line " << f.line << ", `" << f.expectation << "`: expected " << escapeMarkdown(f.expected)
-           << "; seen " << escapeMarkdown(f.seen) << "\n";
-      if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
-    }
-  }
-  return md.str();
 }
 
 // Whether a check is chosen by --only: every check when it is empty, else those whose name contains
@@ -575,12 +512,9 @@ const Build& buildFor(const std::vector<Build>& builds, const Check& check) {
 
 // Runs every check on its build: per build, the probes one child each, the script checks one batch
 // child per set of options and limits.
-std::vector<CheckResult> runAll(const Options& o, const std::vector<Build>& builds, const std::vector<Check>& checks) {
-  std::vector<CheckResult> results(checks.size());
-  for (size_t i = 0; i < checks.size(); ++i) {
-    results[i].check = &checks[i];
-    results[i].build = buildFor(builds, checks[i]).about;
-  }
+// `results` holds one result per check (its check and build set); the grader's own failure
+// (an exception) leaves the results of the checks run before it.
+void runAll(const Options& o, const std::vector<Build>& builds, std::vector<CheckResult>& results) {
   Hangs hangs;
   int batches = 0;
   for (const auto& build : builds) {
@@ -604,33 +538,58 @@ std::vector<CheckResult> runAll(const Options& o, const std::vector<Build>& buil
     }
     for (const auto& group : groups) runBatches(o, build, group.second, hangs, batches);
   }
-  return results;
 }
 
-// Runs every check, writes the reports; 0 if all passed, else 1.
+// Runs every check and writes the report: kAllPassed, kSomeFailed, or kGraderFailed when the
+// grader failed on the way (the report then holds the checks run before, and the error). Throws
+// (bad input) only before the first check runs.
 int gradeAll(Options& o, const std::vector<Check>& checks) {
   if (o.out.empty()) throw CheckError("grading needs --out");
   const std::vector<Build> builds = loadBuilds(o);
   for (const auto& c : checks) buildFor(builds, c);
-  if (!announceConfinement(o)) return 2;
-  if (o.work.empty()) o.work = (fs::path(o.out) / "runs").string();
-  fs::create_directories(o.out);
-  o.out = fs::absolute(o.out).string();
+  if (!announceConfinement(o)) return kBadInput;
+  GradeReport report;
+  report.confined = !o.unconfined;
+  report.identityOnly = !o.unconfined && confinementLevels().best == Confinement::Uid;
+  for (const auto& b : builds) report.notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
+  ReportFolder folder(o.out);
+  o.out = folder.path();
+  o.reportFiles = folder.staging();
+  if (o.work.empty()) o.work = (fs::path(o.reportFiles) / "runs").string();  // OUT/runs once committed
   o.work = fs::absolute(o.work).string();
-  std::map<std::string, std::string> notBuilt;  // every build's, the first error of each file
-  for (const auto& b : builds) notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
-  for (const auto& c : checks) ensureExpected(o, c);
-  const std::vector<CheckResult> results = runAll(o, builds, checks);
+  report.results.resize(checks.size());
+  for (size_t i = 0; i < checks.size(); ++i) {
+    report.results[i].check = &checks[i];
+    report.results[i].build = buildFor(builds, checks[i]).about;
+  }
+  try {
+    for (const auto& c : checks) ensureExpected(o, c);
+    runAll(o, builds, report.results);
+  } catch (const std::exception& e) {
+    report.graderError = e.what();
+    for (auto& r : report.results)
+      if (!r.passed && r.reason.empty() && r.failures.empty())
+        r.reason = "not run: the grader failed before this check";
+  }
   int passed = 0;
-  for (const auto& r : results) {
+  for (const auto& r : report.results) {
     passed += r.passed ? 1 : 0;
     std::cout << (r.passed ? "pass " : "FAIL ") << "task " << r.check->task << " " << r.check->name << "\n";
   }
-  writeFile((fs::path(o.out) / "report.json").string(), reportJson(results, notBuilt, !o.unconfined).dump(2) + "\n");
-  writeFile((fs::path(o.out) / "report.md").string(), reportMarkdown(results, notBuilt, !o.unconfined));
-  std::cout << "score " << summarize(results).score << " / 100: " << passed << " of " << results.size()
+  try {
+    folder.commit(report);
+  } catch (const std::exception& e) {
+    std::cerr << "asst4-grade: " << e.what() << "\n";
+    return kGraderFailed;
+  }
+  if (!report.graderError.empty()) {
+    std::cerr << "asst4-grade: the grader failed: " << report.graderError << "\n(the report in " << o.out
+              << " says so)\n";
+    return kGraderFailed;
+  }
+  std::cout << "score " << summarize(report.results).score << " / 100: " << passed << " of " << report.results.size()
             << " checks passed; report in " << o.out << "/report.md\n";
-  return passed == static_cast<int>(results.size()) ? 0 : 1;
+  return passed == static_cast<int>(report.results.size()) ? kAllPassed : kSomeFailed;
 }
 
 }  // namespace
@@ -668,7 +627,7 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : 2;
+    return cli.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
     parseUser(user, o);
@@ -677,7 +636,7 @@ int main(int argc, char** argv) {
     for (const auto& limit : o.limits) setSandboxLimit(ignored, limit);
   } catch (const std::invalid_argument& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   }
   try {
     const std::vector<Check> checks = loadAllChecks(o);
@@ -690,6 +649,6 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";
-    return 2;
+    return kBadInput;
   }
 }

@@ -16,7 +16,8 @@
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
 # with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
 # same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum.
-# Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build).
+# Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
+# grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
 set -eu
 if [ $# -lt 4 ] || [ $# -gt 5 ]; then
   echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]" >&2; exit 2
@@ -59,7 +60,7 @@ harness_files() {  # what the harness is built from: not the tests, checks, mist
   tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/|grading/autograder/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
-stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|child|sandbox|splice)|\.sh$' | tr '\n' '\0' |
+stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|report|sandbox|splice)|\.sh$' | tr '\n' '\0' |
   xargs -0 cksum | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
 
@@ -134,7 +135,7 @@ limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 
 
 digest() { sha256sum | cut -c1-32; }
 first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
-  grep -m1 -E '(error|Error)' "$1" | sed -e "s|$harness/src/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
+  grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
 }
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 

@@ -15,10 +15,6 @@
 // for the lifetime of the context (setUpGlewAndVertexArray, glsupport.h).
 enum class GlProfile { Compatibility, Core };
 
-// Colour buffer layout. RGB565 exists to test code (e.g. colour picking) against a
-// framebuffer with fewer than 8 bits per channel.
-enum class ColorFormat { RGBA8, RGB565 };
-
 // Owns one OSMesa context and the memory it renders into.
 //
 // Contract:

@@ -15,12 +15,16 @@ public:
   OffscreenRunGl(const OffscreenRunGl&) = delete;
   OffscreenRunGl& operator=(const OffscreenRunGl&) = delete;
 
-  // Throws if OSMesa or GLEW fail.
-  ReplaySurface& surface(const AppOptions& options) override {
+  // Throws if OSMesa or GLEW fail. A colour format other than the last run's makes a new context.
+  ReplaySurface& surface(const AppOptions& options, ColorFormat color) override {
+    if (context_ && context_->format() != color) {
+      shaders_.reset();  // the programs belong to the context
+      context_.reset();
+    }
     if (!context_)
       context_ = std::make_unique<OffscreenContext>(
           options.width, options.height,
-          options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility);
+          options.shaders == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility, color);
     else
       context_->resize(options.width, options.height);  // the previous run may have resized it
     return *context_;

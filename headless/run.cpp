@@ -155,7 +155,7 @@ ReplayOutcome replayAndWrite(const RunOptions& options, Prepared& p, RunGl& gl, 
     if (error) throw std::runtime_error("cannot make --out-dir '" + options.outDir + "': " + error.message());
   }
   const AppOptions& appOptions = options.common.app;
-  ReplaySurface& context = gl.surface(appOptions);
+  ReplaySurface& context = gl.surface(appOptions, options.color);
   p.app->initGL(gl.shaders(appOptions));
   ReplaySettings settings;
   settings.outDir = options.outDir;

@@ -11,9 +11,8 @@
 #include <vector>
 
 #include "app.h"
+#include "headless/surface.h"
 #include "session/options.h"
-
-class ReplaySurface;
 
 // Exit statuses of asst4-headless (docs/headless.md).
 constexpr int kExitOk = 0;
@@ -27,17 +26,18 @@ struct RunOptions {
   std::string screenshot;      // the final frame, as PNG
   std::string outDir;          // every file the run writes goes under it ("" = as named); made if missing
   bool strict = false;         // --strict (replay.h)
+  ColorFormat color = ColorFormat::RGBA8;  // --color: the framebuffer's bits per channel (8/8/8 or 5/6/5)
   int frames = 0;              // benchmark frames to draw at the end
   std::vector<std::string> reservedNames;  // output names the run may not write under outDir (the batch's logs)
   std::string program = "asst4-headless";  // the prefix of error messages
 };
 
-// The GL a run draws with: the surface, current and sized options.width x options.height (throws
-// if it cannot be made), and the app's shader programs for options' variant and folder (throws
+// The GL a run draws with: the surface, current, sized options.width x options.height and with the
+// colour format asked for (throws if it cannot be made), and the app's shader programs for options' variant and folder (throws
 // ShaderError). Implementations may keep both for the next run, as a batch does.
 class RunGl {
 public:
-  virtual ReplaySurface& surface(const AppOptions& options) = 0;
+  virtual ReplaySurface& surface(const AppOptions& options, ColorFormat color) = 0;
   virtual std::shared_ptr<const AppShaders> shaders(const AppOptions& options) = 0;
 
 protected:

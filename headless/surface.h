@@ -4,6 +4,10 @@
 
 #include <string>
 
+// Colour buffer layout. RGB565 exists to test code (e.g. colour picking) against a
+// framebuffer with fewer than 8 bits per channel (asst4-headless --color rgb565).
+enum class ColorFormat { RGBA8, RGB565 };
+
 class ReplaySurface {
 public:
   // Makes the surface width x height (at least 1x1) and its context current. Throws

@@ -11,7 +11,8 @@ WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-d
 # The headless runner adds OSMesa, found through pkg-config; the grader adds bubblewrap, which
 # confines the programs it runs (grading/README.md, "Confinement levels").
 HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap"
-# The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool), the benchmarks,
+# The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
+# report.json), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).
 # The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
 CROSS="g++-mingw-w64-x86-64-posix"

@@ -8,7 +8,7 @@
 # markers is used as submitted, and the report says so; two grades at once give the scores they give
 # one at a time; a folder that is not a submission exits 2. All grades share one harness and one
 # object cache (WORK_DIR/cache), so each compiles only the files it changed.
-# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, git (git apply).
+# Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, git (git apply), jq.
 set -eu
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3
 cache=$work/cache
@@ -42,7 +42,7 @@ near() {  # near SCORE WANT: within 2 points
   awk -v s="$1" -v w="$2" 'BEGIN { d = s - w; exit !(s != "" && d <= 2 && d >= -2) }'
 }
 check_result() {  # check_result REPORT NAME: prints true or false, the check's "passed"
-  tr -d '\n' < "$1/report.json" | sed 's/}, *{/}\n{/g' | grep "\"name\": \"$2\"" | sed -n 's/.*"passed": \([a-z]*\).*/\1/p'
+  jq -r --arg name "$2" '.checks[] | select(.name == $name) | .passed' "$1/report.json"
 }
 
 # ---- the reference passes every check
@@ -102,7 +102,7 @@ reference_submission "$sub"
 printf '\nint broken( { return 0; }\n' >> "$sub/picker.cpp"
 grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "compile error: exit $status, not 1"
-grep -q '"file": "picker.cpp"' "$sub-report/report.json" || fail "the report does not name picker.cpp as not compiling"
+jq -e '.compile_errors | any(.file == "picker.cpp")' "$sub-report/report.json" >/dev/null || fail "the report does not name picker.cpp as not compiling"
 grep -q 'picker.cpp:[0-9]*:[0-9]*: error' "$sub-report/report.md" || fail "the report does not quote the compiler's error"
 grep -q 'does not compile' "$sub-report/report.md" || fail "the Task 2 checks do not say why they failed"
 ! grep -q "$cache" "$sub-report/report.md" || fail "the compile error names the grader's folders"
