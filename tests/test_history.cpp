@@ -349,11 +349,23 @@ TEST(Keys, HelpListsTheNewKeysAndSaysWhereARobotLooksAndHowFarTheBallTurns) {
   Session s;
   s.app.keyboard('h');
   const std::string help = s.out.str();
-  for (const char* line : {"  r      reset every robot", "  Ctrl-Z undo", "Ctrl-Y redo", "  Ctrl-S save the pose as pose-NNNN.json",
-                           "Ctrl-O load the last saved", "twice the\n", "angle between the two points on the ball",
-                           "A robot's eye looks along its -z, away from the sky camera",
-                           "shows sky and ground only"})
-    EXPECT_NE(help.find(line), std::string::npos) << line;
+  // Each key's name, then its words on the same line (keys.h's table, whatever the padding).
+  for (const auto& [key, words] : std::vector<std::pair<std::string, std::string>>{
+           {"r", "reset every robot"}, {"Ctrl-Z", "undo"}, {"Ctrl-Y", "redo"},
+           {"Ctrl-S", "save the pose as pose-NNNN.json"}, {"Ctrl-O", "load the pose saved last"}}) {
+    std::istringstream lines(help);
+    bool found = false;
+    for (std::string line; std::getline(lines, line);) {
+      const size_t at = line.find_first_not_of(' ');
+      if (at != std::string::npos && line.compare(at, key.size() + 1, key + " ") == 0 &&
+          line.find(words) != std::string::npos)
+        found = true;
+    }
+    EXPECT_TRUE(found) << key << " with '" << words << "' in:\n" << help;
+  }
+  for (const char* words : {"twice the angle", "between the two points on the ball",
+                            "A robot's eye looks along its -z, away from the sky camera", "shows sky and ground only"})
+    EXPECT_NE(help.find(words), std::string::npos) << words;
 }
 
 // ---------------------------------------------------------------- saving and loading poses
