@@ -521,7 +521,9 @@ void runAll(const Options& o, const std::vector<Build>& builds, std::vector<Chec
     std::vector<std::pair<std::string, std::vector<CheckResult*>>> groups;  // in the checks' order
     for (auto& r : results) {
       if (&buildFor(builds, *r.check) != &build) continue;
-      if (!r.check->probe.empty() || !notBuiltReason(build).empty()) {
+      // Probes, checks of a build that was not made, and every check of the window program (which
+      // replays one script a run: no --batch) run one child each.
+      if (!r.check->probe.empty() || !notBuiltReason(build).empty() || o.display) {
         const std::string stop = hangs.stop(build);
         if (stop.empty()) runCheck(o, build, r);
         else r.reason = stop;

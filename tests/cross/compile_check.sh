@@ -10,6 +10,8 @@ set -eu
 system=$1 source_dir=$2 work=$3
 shift 3
 warnings="-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror"
+# What CMake defines for the sources (CMakeLists.txt): the version, for --version.
+defines="-DASST4_VERSION=\"compile-check\""
 include="$work/include"
 rm -rf "$work"
 mkdir -p "$include/GL"
@@ -74,7 +76,7 @@ count=0
 for file in "$@"; do
   count=$((count + 1))
   # shellcheck disable=SC2086
-  if ! $compiler -std=c++17 -fsyntax-only $warnings $flags -I"$source_dir" "$source_dir/$file"; then
+  if ! $compiler -std=c++17 -fsyntax-only $warnings $defines $flags -I"$source_dir" "$source_dir/$file"; then
     echo "compile_check ($system): $file does not compile" >&2
     failed=$((failed + 1))
   fi

@@ -35,14 +35,23 @@ fail() { echo "FAIL: $*"; echo "--- headless"; cat "$work/headless.txt"; echo "-
 [ -s "$work/headless.verdicts" ] || fail "the grader ran no check with asst4-headless"
 diff "$work/headless.verdicts" "$work/window.verdicts" || fail "the verdicts differ"
 
+# A check's outputs are in runs/CHECK/run/ when it ran alone (every check of the window program)
+# or runs/batch-N/run/out/CHECK/ when it ran in a batch (asst4-headless).
+output_of() {  # output_of RUNNER CHECK FILE: the path of the file that CHECK's run wrote
+  for candidate in "$work/$1/runs/$2/run/$3" "$work/$1"/runs/batch-*/run/out/"$2/$3"; do
+    [ -e "$candidate" ] && { echo "$candidate"; return; }
+  done
+}
 compared=0
-for seen in "$work"/headless/runs/*/run/*.json "$work"/headless/runs/*/run/*.png; do
+for seen in "$work"/headless/runs/*/run/*.json "$work"/headless/runs/*/run/*.png \
+            "$work"/headless/runs/batch-*/run/out/*/*.json "$work"/headless/runs/batch-*/run/out/*/*.png; do
   [ -e "$seen" ] || continue
-  relative=${seen#"$work"/headless/}
-  other="$work/window/$relative"
-  [ -e "$other" ] || fail "the window did not write $relative"
+  file=$(basename "$seen") check=$(basename "$(dirname "$seen")")
+  [ "$check" = run ] && check=$(basename "$(dirname "$(dirname "$seen")")")
+  other=$(output_of window "$check" "$file")
+  [ -n "$other" ] || fail "the window did not write $file for $check"
   "$build/asst4-compare" "$seen" "$other" >"$work/compare.txt" 2>&1 ||
-    fail "$relative differs between asst4-headless and the window: $(cat "$work/compare.txt")"
+    fail "$check/$file differs between asst4-headless and the window: $(cat "$work/compare.txt")"
   compared=$((compared + 1))
 done
 [ "$compared" -gt 0 ] || fail "no outputs to compare"
