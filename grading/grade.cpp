@@ -361,7 +361,8 @@ std::string batchFailure(const Options& o, const Check& check, const RunFolders&
 // --batch` in one confined child, so that the context and the shaders are made once. When the child
 // ends inside a script (a crash, an exit, the time limit), the scripts before it are judged; that
 // one is run alone in a child of its own (or, if it had the batch's whole time to itself, it timed
-// out), and a new batch runs the rest.
+// out), and a new batch runs the rest. A script that stopped with an error the batch survived runs
+// alone too, for its own reason.
 void runBatches(const Options& o, const Build& build, const std::vector<CheckResult*>& group, Hangs& hangs,
                 int& batches) {
   size_t next = 0;
@@ -397,6 +398,13 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
       CheckResult& result = *group[next];
       const auto line = summary.find(result.check->name);
       if (line == summary.end()) break;
+      if (line->second.word != "passed" && line->second.word != "failed") {
+        // It stopped with an error inside the batch's process (an exception, say std::bad_alloc at
+        // the memory limit), which the batch survives: alone, it gets the reason of its own run.
+        runCheck(o, build, result);
+        hangs.note(build, result);
+        continue;
+      }
       const fs::path outputs = out / result.check->name;
       result.seconds = line->second.seconds;
       result.confinement = confinementName(r.confinement);
