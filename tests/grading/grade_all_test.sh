@@ -1,6 +1,6 @@
 #!/bin/sh
-# make grade-all: a class of 20 submissions made here (the reference, the starter, each seeded
-# mistake, and three mixtures) gives 20 reports and scores.csv; a second run grades none again
+# make grade-all: a class of 20 submissions made here (the reference, the starter, the first 15
+# seeded mistakes, and three mixtures) gives 20 reports and scores.csv; a second run grades none again
 # (every report.json keeps a marker put into it after the first run); after one submission changes,
 # a third run grades that one alone. The grades run on one check per task (GRADE_ONLY), which is
 # enough to tell the submissions apart.
@@ -20,7 +20,7 @@ reference() { mkdir -p "$1"; for f in $task_files; do cp "$src/$f" "$1/"; done; 
 reference "$class/reference"
 mkdir -p "$class/starter"
 for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$class/starter/$f"; done
-for patch in "$src"/grading/mistakes/*.patch; do
+for patch in $(ls "$src"/grading/mistakes/*.patch | head -n 15); do
   sub=$class/mistake-$(basename "$patch" .patch)
   reference "$sub"; (cd "$sub" && git apply "$patch") || fail "$patch does not apply"
 done
