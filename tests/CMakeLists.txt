@@ -27,10 +27,14 @@ target_compile_definitions(test_keys PRIVATE ASST4_SOURCE_DIR="${PROJECT_SOURCE_
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
 # Every public check replayed by the window program (asst4 --script, on Xvfb) and by asst4-headless,
-# through the grader: the same verdicts, states and frames within the compare tolerances.
-add_test(NAME window_replays_like_headless
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/replay_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(window_replays_like_headless PROPERTIES TIMEOUT 300)
+# through the grader: the same verdicts, states and frames within the compare tolerances. Not in
+# the sanitizer build: the grader runs the programs under an address-space limit, where ASan cannot
+# map its shadow memory.
+if(NOT ASST4_SANITIZE)
+  add_test(NAME window_replays_like_headless
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/replay_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(window_replays_like_headless PROPERTIES TIMEOUT 300)
+endif()
 asst4_test(test_pose test_pose.cpp)
 asst4_test(test_history test_history.cpp)
 
