@@ -7,8 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "files/image.h"
 #include "grading/checkfile.h"
@@ -30,12 +33,14 @@ struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
   std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
+  std::string shaderCache;  // Mesa's shader cache made by the reference's runs (--shader-cache), or ""
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   std::vector<std::string> builds;  // N=DIR: Task N's checks run on DIR's programs
   bool makeExpected = false;
   bool unconfined = false;
   bool display = false;  // the runner is the window program (asst4 --script): it gets DISPLAY
+  int jobs = 2;  // builds whose checks run at once
   uid_t uid = 0;  // 0: the sandbox gives each run a uid of its own (SandboxOptions)
   gid_t gid = 0;
 };
@@ -132,6 +137,23 @@ SandboxOptions sandboxFor(const Options& o, const Check& check) {
   return options;
 }
 
+// The shader cache (--shader-cache): Mesa keeps the machine code it compiled for each shader there,
+// keyed by the shader's source and the driver, so that a program started again skips compiling its
+// shaders (most of a short run's time with llvmpipe). The reference's runs make it; a submission's
+// run gets a copy of its own in its run folder, which it may change without reaching any other run.
+// Whatever is in it, Mesa compiles what it does not find, so a grade never depends on it.
+constexpr const char* kShaderCacheMade = "made-by-asst4-grade";
+constexpr const char* kShaderCacheCopy = "mesa-shader-cache";
+
+void giveShaderCache(const Options& o, const RunFolders& folders, SandboxOptions& options) {
+  if (o.shaderCache.empty() || !fs::exists(fs::path(o.shaderCache) / kShaderCacheMade)) return;
+  const fs::path copy = folders.run / kShaderCacheCopy;
+  std::error_code error;
+  fs::copy(o.shaderCache, copy, fs::copy_options::recursive | fs::copy_options::overwrite_existing, error);
+  if (error) return;  // no cache: Mesa compiles the shaders
+  options.environment.push_back("MESA_SHADER_CACHE_DIR=" + copy.string());
+}
+
 // Runs the submission's `program` for a check: it sees itself, the shaders beside it and the input
 // folder, read-only, and writes only into the run folder.
 SandboxResult runSubmission(const Options& o, const Check& check, const std::vector<std::string>& argv,
@@ -139,7 +161,9 @@ SandboxResult runSubmission(const Options& o, const Check& check, const std::vec
   SandboxView view{{argv[0], folders.input.string()}, folders.run.string()};
   const fs::path shaders = fs::path(argv[0]).parent_path() / "shaders";
   if (fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
-  return runSandboxed(argv, view, sandboxFor(o, check));
+  SandboxOptions options = sandboxFor(o, check);
+  giveShaderCache(o, folders, options);
+  return runSandboxed(argv, view, options);
 }
 
 // text with the grader's own folders replaced by what a student knows: the child's script by the
@@ -204,6 +228,47 @@ void ensureExpected(const Options& o, const Check& check) {
                              "): " + lastLine(outputOf(folder / "stderr.txt")));
   fs::remove(folder / "stdout.txt");
   fs::remove(folder / "stderr.txt");
+}
+
+// Makes the shader cache (--shader-cache) if it is not made yet: the reference runs every script
+// check once, one --batch per set of options, with Mesa's cache in a new folder, which then takes
+// the cache's place.
+void makeShaderCache(const Options& o, const std::vector<Check>& checks) {
+  if (o.shaderCache.empty() || o.reference.empty() || fs::exists(fs::path(o.shaderCache) / kShaderCacheMade)) return;
+  const fs::path fresh = o.shaderCache + ".new";
+  fs::remove_all(fresh);
+  fs::create_directories(fresh / "cache");
+  std::map<std::vector<std::string>, std::vector<const Check*>> groups;
+  for (const auto& c : checks)
+    if (c.probe.empty()) groups[c.options].push_back(&c);
+  int n = 0;
+  for (const auto& [options, group] : groups) {
+    const fs::path run = fresh / ("run-" + std::to_string(++n));
+    fs::create_directories(run);
+    std::vector<std::string> argv{o.reference, "--out-dir", (run / "out").string()};
+    argv.insert(argv.end(), options.begin(), options.end());
+    argv.push_back("--batch");
+    for (const Check* c : group) {
+      const fs::path script = run / (c->name + ".txt");
+      writeFile(script, childScript(*c, false));
+      argv.push_back(script.string());
+    }
+    SandboxOptions reference;  // the instructor's own program: limits only
+    reference.confined = false;
+    reference.limits.wallSeconds = 60;
+    reference.environment.push_back("MESA_SHADER_CACHE_DIR=" + (fresh / "cache").string());
+    passDisplay(o, reference);
+    // A batch whose checks fail still leaves the shaders it compiled: only the cache is kept.
+    runSandboxed(argv, SandboxView{{}, run.string()}, reference);
+    fs::remove_all(run);
+  }
+  writeFile(fresh / "cache" / kShaderCacheMade, "Mesa's shader cache, made by the reference's runs\n");
+  const fs::path old = o.shaderCache + ".old";
+  fs::remove_all(old);
+  if (fs::exists(o.shaderCache)) fs::rename(o.shaderCache, old);
+  fs::rename(fresh / "cache", o.shaderCache);
+  fs::remove_all(fresh);
+  fs::remove_all(old);
 }
 
 void runProbe(const Options& o, const Build& build, const Check& check, const RunFolders& folders,
@@ -295,14 +360,17 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
 constexpr double kHangSecondsPerBuild = 20;
 constexpr double kHangSecondsPerGrade = 40;
 
+// Builds run on threads of their own (--jobs): every member is read and changed under `lock`.
 struct Hangs {
   std::map<int, std::vector<std::string>> byBuild;  // the checks that timed out
   std::map<int, double> secondsByBuild;
   double seconds = 0;
   size_t total = 0;
+  mutable std::mutex lock;
 
   void note(const Build& build, const CheckResult& r) {
     if (!r.timedOut) return;
+    const std::lock_guard<std::mutex> hold(lock);
     byBuild[build.task].push_back(r.check->name);
     secondsByBuild[build.task] += r.seconds;
     seconds += r.seconds;
@@ -310,6 +378,7 @@ struct Hangs {
   }
   // Why the build's next check is not run, or "".
   std::string stop(const Build& build) const {
+    const std::lock_guard<std::mutex> hold(lock);
     const auto found = byBuild.find(build.task);
     if (found != byBuild.end() && secondsByBuild.at(build.task) >= kHangSecondsPerBuild) {
       std::string names;
@@ -364,7 +433,7 @@ std::string batchFailure(const Options& o, const Check& check, const RunFolders&
 // out), and a new batch runs the rest. A script that stopped with an error the batch survived runs
 // alone too, for its own reason.
 void runBatches(const Options& o, const Build& build, const std::vector<CheckResult*>& group, Hangs& hangs,
-                int& batches) {
+                std::atomic<int>& batches) {
   size_t next = 0;
   while (next < group.size()) {
     const std::string stop = hangs.stop(build);
@@ -518,36 +587,66 @@ const Build& buildFor(const std::vector<Build>& builds, const Check& check) {
                    "): give --build " + std::to_string(check.task) + "=DIR, or --headless and --probe");
 }
 
-// Runs every check on its build: per build, the probes one child each, the script checks one batch
-// child per set of options and limits.
+// Runs one build's checks: the probes one child each, the script checks one batch child per set of
+// options and limits.
+void runBuild(const Options& o, const std::vector<Build>& builds, const Build& build, std::vector<CheckResult>& results,
+              Hangs& hangs, std::atomic<int>& batches) {
+  std::vector<std::pair<std::string, std::vector<CheckResult*>>> groups;  // in the checks' order
+  for (auto& r : results) {
+    if (&buildFor(builds, *r.check) != &build) continue;
+    // Probes, checks of a build that was not made, and every check of the window program (which
+    // replays one script a run: no --batch) run one child each.
+    if (!r.check->probe.empty() || !notBuiltReason(build).empty() || o.display) {
+      const std::string stop = hangs.stop(build);
+      if (stop.empty()) runCheck(o, build, r);
+      else r.reason = stop;
+      hangs.note(build, r);
+      continue;
+    }
+    std::ostringstream key;
+    for (const auto& option : r.check->options) key << option << ' ';
+    key << '\n' << r.check->timeoutSeconds << '\n';
+    for (const auto& limit : r.check->limits) key << limit << ' ';
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key.str(); });
+    if (group == groups.end()) group = groups.insert(groups.end(), {key.str(), {}});
+    group->second.push_back(&r);
+  }
+  for (const auto& group : groups) runBatches(o, build, group.second, hangs, batches);
+}
+
+// Runs every check on its build, o.jobs builds at once (each on a thread of its own, its checks one
+// after another; the build with the most checks first). Each thread writes only its own build's
+// results. The window program's checks (--display) run one at a time, as one window at a time is
+// what the display is sure to take.
 // `results` holds one result per check (its check and build set); the grader's own failure
-// (an exception) leaves the results of the checks run before it.
+// (an exception) leaves the results of the checks run before it, and is thrown again at the end.
 void runAll(const Options& o, const std::vector<Build>& builds, std::vector<CheckResult>& results) {
   Hangs hangs;
-  int batches = 0;
-  for (const auto& build : builds) {
-    std::vector<std::pair<std::string, std::vector<CheckResult*>>> groups;  // in the checks' order
-    for (auto& r : results) {
-      if (&buildFor(builds, *r.check) != &build) continue;
-      // Probes, checks of a build that was not made, and every check of the window program (which
-      // replays one script a run: no --batch) run one child each.
-      if (!r.check->probe.empty() || !notBuiltReason(build).empty() || o.display) {
-        const std::string stop = hangs.stop(build);
-        if (stop.empty()) runCheck(o, build, r);
-        else r.reason = stop;
-        hangs.note(build, r);
-        continue;
+  std::atomic<int> batches{0};
+  std::vector<const Build*> order;
+  std::map<const Build*, size_t> checksOf;
+  for (const auto& r : results) ++checksOf[&buildFor(builds, *r.check)];
+  for (const auto& b : builds) order.push_back(&b);
+  std::stable_sort(order.begin(), order.end(), [&](const Build* a, const Build* b) { return checksOf[a] > checksOf[b]; });
+  std::atomic<size_t> next{0};
+  std::mutex failure;
+  std::exception_ptr first;
+  auto work = [&] {
+    for (size_t i; (i = next++) < order.size();) {
+      try {
+        runBuild(o, builds, *order[i], results, hangs, batches);
+      } catch (...) {
+        const std::lock_guard<std::mutex> hold(failure);
+        if (!first) first = std::current_exception();
       }
-      std::ostringstream key;
-      for (const auto& option : r.check->options) key << option << ' ';
-      key << '\n' << r.check->timeoutSeconds << '\n';
-      for (const auto& limit : r.check->limits) key << limit << ' ';
-      auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key.str(); });
-      if (group == groups.end()) group = groups.insert(groups.end(), {key.str(), {}});
-      group->second.push_back(&r);
     }
-    for (const auto& group : groups) runBatches(o, build, group.second, hangs, batches);
-  }
+  };
+  const size_t threads = o.display ? 1 : std::min(order.size(), static_cast<size_t>(std::max(1, o.jobs)));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (first) std::rethrow_exception(first);
 }
 
 // Runs every check and writes the report: kAllPassed, kSomeFailed, or kGraderFailed when the
@@ -574,6 +673,7 @@ int gradeAll(Options& o, const std::vector<Check>& checks) {
   }
   try {
     for (const auto& c : checks) ensureExpected(o, c);
+    makeShaderCache(o, checks);
     runAll(o, builds, report.results);
   } catch (const std::exception& e) {
     report.graderError = e.what();
@@ -632,6 +732,11 @@ int main(int argc, char** argv) {
   cli.add_flag("--unconfined", o.unconfined,
                "run the programs under test with limits only: no private file system view, no network namespace, "
                "not as another user. For your own code, or where confinement is not available");
+  cli.add_option("--shader-cache", o.shaderCache,
+                 "a folder for Mesa's shader cache: made by the reference's runs (with --reference) if it is not "
+                 "made yet, then copied into each run of the submission's programs, which skip compiling shaders");
+  cli.add_option("--jobs", o.jobs, "builds whose checks run at the same time (default 2)")
+      ->check(CLI::Range(1, 64));
   std::string user;
   cli.add_option("--sandbox-user", user, "UID:GID the programs under test run as when the grader is root (default: a uid of its own per run)");
   try {
@@ -652,10 +757,12 @@ int main(int argc, char** argv) {
     const std::vector<Check> checks = loadAllChecks(o);
     // The children run in folders of their own: every path they are given is absolute.
     o.expected = fs::absolute(o.expected).string();
+    if (!o.shaderCache.empty()) o.shaderCache = fs::absolute(o.shaderCache).string();
     if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
     if (!o.makeExpected) return gradeAll(o, checks);
     if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
     for (const auto& c : checks) ensureExpected(o, c);
+    makeShaderCache(o, checks);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "asst4-grade: " << e.what() << "\n";

@@ -60,12 +60,36 @@ harness_files() {  # what the harness is built from: not the tests, checks, mist
   tracked_files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/checks/|grading/mistakes/|grading/autograder/)|\.md$|^Makefile$'
 }
 # The stamp leaves out the grader's own sources: the harness builds only the programs under test.
-stamp=$(cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|report|sandbox|splice)|\.sh$' | tr '\n' '\0' |
-  xargs -0 cksum | cksum | cut -d" " -f1)
+# HARNESS_FORMAT changes when build_harness makes the harness differently.
+HARNESS_FORMAT=3
+stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|report|sandbox|splice)|\.sh$' |
+  tr '\n' '\0' | xargs -0 cksum) | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
 
 tasks_of() {  # tasks_of FILE: the tasks with regions in the reference's FILE, e.g. "1 3"
   sed -n 's/^[ \t]*\/\/ TASK \([1-4]\) BEGIN: .*/\1/p' "$src/$1" | sort -u | tr '\n' ' '
+}
+
+system_headers() {  # the <...> includes of the files named on stdin and of the "..." headers they include, first seen first
+  awk '
+    function visit(file,   line, name, depth) {
+      if (file in seen) return
+      seen[file] = 1
+      depth = 0
+      while ((getline line < file) > 0) {
+        if (line ~ /^[ \t]*#[ \t]*if/) depth++
+        else if (line ~ /^[ \t]*#[ \t]*endif/) depth--
+        else if (depth == 0 && line ~ /^[ \t]*#[ \t]*include[ \t]*</) {
+          name = line; sub(/^[^<]*</, "", name); sub(/>.*/, "", name)
+          if (!(name in found)) { found[name] = 1; print name }
+        } else if (depth == 0 && line ~ /^[ \t]*#[ \t]*include[ \t]*"/) {
+          name = line; sub(/^[^"]*"/, "", name); sub(/".*/, "", name)
+          visit(name)
+        }
+      }
+      close(file)
+    }
+    { visit($0) }'
 }
 
 build_harness() {
@@ -86,6 +110,15 @@ build_harness() {
   compiler=$(readlink -f "$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$harness/build/CMakeCache.txt")")
   echo "$compiler $(sed -n 's/^CXX_\(DEFINES\|INCLUDES\|FLAGS\) = //p' "$harness/build/$flags" | tr '\n' ' ') -pipe" \
     > "$harness/compile.txt"
+  # The system headers the task files include (directly or through the given headers, in the order
+  # they are first included), precompiled once with the same line: each compile of a task file then
+  # starts with them read (-include), not parsed. If they do not precompile, there is no such header.
+  mkdir -p "$harness/pch"
+  (cd "$harness/src" && printf '%s\n' $task_files | system_headers) | sed 's/.*/#include <&>/' > "$harness/pch/asst4-pch.h"
+  if $(cat "$harness/compile.txt") -x c++-header -o "$harness/pch/asst4-pch.h.gch" "$harness/pch/asst4-pch.h" \
+       >"$harness/pch.log" 2>&1; then
+    echo "$(cat "$harness/compile.txt") -include $harness/pch/asst4-pch.h" > "$harness/compile.txt"
+  fi
   for program in asst4-headless asst4-probe; do
     link=$(find "$harness/build" -path "*/$program.dir/link.txt" | head -1)
     dir=$(cd "$(dirname "$link")/../.." && pwd)
@@ -101,11 +134,26 @@ build_harness() {
       END { print "" }' > "$harness/link-$program.txt"
   done
   cp "$harness/build/lib$target.a" "$harness/given/libcore.a"
+  objects=""
   for f in $task_files; do
     ar d "$harness/given/libcore.a" "$f.o"
     # The reference's objects, trusted: compiled here, outside the sandbox, with the harness's line.
     (cd "$src" && $(cat "$harness/compile.txt") -o "$harness/reference/$f.o" -c "$f")
+    objects="$objects $harness/reference/$f.o"
   done
+  # The fastest linker that links the reference's programs: lld, else gold, else the default (bfd).
+  for linker in lld gold ""; do
+    for program in asst4-headless asst4-probe; do
+      sed -e "s|^\([^ ]*\)|\1${linker:+ -fuse-ld=$linker}|" "$harness/link-$program.txt" > "$harness/link-$program.try"
+      # shellcheck disable=SC2046
+      sh -c "$(sed -e "s|@OUT@|$harness/try-$program|" -e "s|@CORE@|$objects $harness/given/libcore.a|" \
+        "$harness/link-$program.try")" >>"$harness/linker.log" 2>&1 || continue 2
+    done
+    break
+  done
+  for program in asst4-headless asst4-probe; do mv "$harness/link-$program.try" "$harness/link-$program.txt"; done
+  rm -f "$harness"/try-*
+  echo "grade: the builds link with ${linker:-the default linker}" >>"$harness/linker.log"
   echo "$stamp" > "$harness/stamp"
 }
 
@@ -117,13 +165,13 @@ if [ ! -f "$harness/stamp" ]; then
   build_harness
   # The older versions' harnesses and everything made with them (a grade still using one fails).
   for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
-  rm -rf "$cache/expected" "$cache/objects" "$cache/links" "$cache/results"
+  rm -rf "$cache/expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 fi
 private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/grading/checks/private"
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
-  --reference "$ref/asst4-headless" --expected "$cache/expected"
+  --reference "$ref/asst4-headless" --expected "$cache/expected" --shader-cache "$cache/shader-cache"
 flock -u 9
 
 grade=$(mktemp -d "$cache/grades/XXXXXX")
@@ -131,30 +179,9 @@ chmod 711 "$grade"
 trap 'rm -rf "$grade"' EXIT
 trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
-limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 --limit files=256"
-
+export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
+  STEP_GRADE="$grade" STEP_STAMP=$stamp
 digest() { sha256sum | cut -c1-32; }
-first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
-  grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
-}
-sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
-
-# compile_unit HASH FILE SOURCE: the object CACHE/objects/HASH.o, or HASH.error with the first error.
-compile_unit() {
-  d=$grade/units/$1
-  mkdir -p "$d"; cp "$3" "$d/$2"
-  status=0
-  # shellcheck disable=SC2086
-  "$sandbox" --work "$d" --ro "$harness/src" $limits --confinement "$confinement" --result "$d/result.json" \
-    --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" $compile -o "$2.o" -c "$2" || status=$?
-  if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
-    mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
-  elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
-    first_error "$d/err.txt" > "$cache/objects/$1.error.$$"; mv "$cache/objects/$1.error.$$" "$cache/objects/$1.error"
-  else
-    echo "the compiler was stopped: $(sandbox_reason "$d/result.json")" > "$d/error"
-  fi
-}
 
 # ---- the builds: for task N, each file with Task N's regions is the submission's with the reference's
 # code in the other tasks' regions; every other file is the reference's object.
@@ -184,62 +211,15 @@ for k in 1 2 3 4; do
     > "$b/about.txt"
 done
 
-# Compile what is not kept yet, two at a time.
-running=0
-for line in $(sort -u -k1,1 "$units" | tr ' ' ','); do
-  h=${line%%,*} rest=${line#*,}; f=${rest%%,*} source=${rest#*,}
-  [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || {
-    compile_unit "$h" "$f" "$source" &
-    running=$((running + 1))
-    if [ $running -ge "${JOBS:-2}" ]; then wait; running=0; fi
-  }
-done
-wait
-
-# Link each build (kept by the objects' hashes); a build with a file that does not compile has none.
-for k in 1 2 3 4; do
-  b=$grade/build-$k
-  while read -r f h; do
-    [ "$h" = reference ] && continue
-    if [ -f "$cache/objects/$h.error" ]; then printf '%s\t%s\n' "$f" "$(cat "$cache/objects/$h.error")" >> "$b/not-built.txt"
-    elif [ ! -f "$cache/objects/$h.o" ]; then printf '%s\t%s\n' "$f" "$(cat "$grade/units/$h/error")" >> "$b/not-built.txt"
-    fi
-  done < "$b/units.txt"
-  [ -s "$b/not-built.txt" ] && continue
-  key=$( (echo "$stamp"; cat "$b/units.txt") | digest)
-  programs=$cache/links/$key
-  if [ ! -x "$programs/asst4-headless" ]; then
-    l=$grade/link-$k; mkdir -p "$l"
-    cp "$harness/given/libcore.a" "$l/libcore.a"
-    objects=""
-    while read -r f h; do
-      if [ "$h" = reference ]; then cp "$harness/reference/$f.o" "$l/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
-      objects="$objects $f.o"
-    done < "$b/units.txt"
-    {
-      echo "set -e"
-      echo "ar r libcore.a$objects"
-      for program in asst4-headless asst4-probe; do
-        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$l/libcore.a|" "$harness/link-$program.txt"
-      done
-    } > "$l/link.sh"
-    status=0
-    # shellcheck disable=SC2086
-    "$sandbox" --work "$l" --ro "$harness/build" $limits --confinement "$confinement" --result "$l/result.json" \
-      --stdout "$l/out.txt" --stderr "$l/err.txt" -- /usr/bin/env TMPDIR="$l" /bin/sh link.sh || status=$?
-    if [ $status -ne 0 ] || [ ! -x "$l/asst4-probe" ]; then
-      reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
-      for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do
-        printf '%s\t%s\n' "$f" "does not link with the harness: $reason" >> "$b/not-built.txt"
-      done
-      continue
-    fi
-    mkdir -p "$l/keep"; mv "$l/asst4-headless" "$l/asst4-probe" "$l/keep/"; cp -r "$harness/build/shaders" "$l/keep/"
-    mv "$l/keep" "$programs.$$" && { mv -T "$programs.$$" "$programs" 2>/dev/null || rm -rf "$programs.$$"; }
-  fi
-  cp -l "$programs/asst4-headless" "$programs/asst4-probe" "$b/"
-  cp -rl "$programs/shaders" "$b/"
-done
+# Compile what is not kept yet, JOBS at a time, the largest source first (build-step.sh), then
+# link the four builds, JOBS at a time.
+jobs=${JOBS:-2}
+sort -u -k1,1 "$units" | while read -r h f source; do
+  [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
+done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/build-step.sh" compile ||
+  { echo "grade: the grader failed while compiling the submission (above)" >&2; exit 3; }
+printf '%s\n' 1 2 3 4 | xargs -n1 -P "$jobs" sh "$src/grading/build-step.sh" link ||
+  { echo "grade: the grader failed while linking the submission (above)" >&2; exit 3; }
 
 # GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
 if [ -n "${GRADE_BUILDS_OUT:-}" ]; then
@@ -272,7 +252,8 @@ status=0
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
-  --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" \
+  --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" --jobs "${JOBS:-2}" \
+  --shader-cache "$cache/shader-cache" \
   ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
 cat "$grade/grade.log"
 if [ $status -le 1 ] && [ -f "$report/report.json" ] &&

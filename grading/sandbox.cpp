@@ -359,6 +359,13 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
 #ifdef __linux__
         prctl(PR_SET_PDEATHSIG, SIGKILL);
 #endif
+        // Nothing of the grader's but the report pipe: the pipes and locks of runs that other
+        // threads started (asst4-grade --jobs) must not stay open in this supervisor.
+        if (plan.reportFd != 3) {
+          dup2(plan.reportFd, 3);
+          plan.reportFd = 3;
+        }
+        closeFrom(4);
         superviseChild(plan);
       }
       if (s.pid < 0) throw std::runtime_error(std::string("sandbox: cannot start the child: ") + std::strerror(errno));

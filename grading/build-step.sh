@@ -1,0 +1,87 @@
+#!/bin/sh
+# One step of grade.sh's builds of a submission, run confined through asst4-sandbox; grade.sh runs
+# JOBS steps at once (xargs -P), the compiles first, largest file first, then the links.
+#   build-step.sh compile HASH FILE SOURCE  compiles SOURCE (as FILE) into CACHE/objects/HASH.o, or
+#                                           keeps the compiler's first error in CACHE/objects/HASH.error
+#   build-step.sh link N                    links Task N's build (GRADE/build-N) from its objects
+# grade.sh sets the context in the environment: STEP_SANDBOX, STEP_CONFINEMENT, STEP_HARNESS,
+# STEP_CACHE, STEP_GRADE, STEP_STAMP. Relies on POSIX sh, sed, grep, sha256sum.
+set -eu
+sandbox=$STEP_SANDBOX confinement=$STEP_CONFINEMENT harness=$STEP_HARNESS cache=$STEP_CACHE grade=$STEP_GRADE
+limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 --limit files=256"
+
+digest() { sha256sum | cut -c1-32; }
+first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
+  grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
+}
+sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
+
+compile() {  # compile HASH FILE SOURCE
+  d=$grade/units/$1
+  mkdir -p "$d"; cp "$3" "$d/$2"
+  status=0
+  # shellcheck disable=SC2086
+  "$sandbox" --work "$d" --ro "$harness/src" --ro "$harness/pch" $limits --confinement "$confinement" --result "$d/result.json" \
+    --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" $(cat "$harness/compile.txt") -o "$2.o" -c "$2" ||
+    status=$?
+  if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
+    mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
+  elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
+    first_error "$d/err.txt" > "$cache/objects/$1.error.$$"; mv "$cache/objects/$1.error.$$" "$cache/objects/$1.error"
+  else
+    echo "the compiler was stopped: $(sandbox_reason "$d/result.json")" > "$d/error"
+  fi
+}
+
+# Links build N (kept by its objects' hashes); a build with a file that did not compile has none,
+# and its not-built.txt says why.
+link() {
+  k=$1 b=$grade/build-$1
+  while read -r f h; do
+    [ "$h" = reference ] && continue
+    if [ -f "$cache/objects/$h.error" ]; then printf '%s\t%s\n' "$f" "$(cat "$cache/objects/$h.error")" >> "$b/not-built.txt"
+    elif [ ! -f "$cache/objects/$h.o" ]; then printf '%s\t%s\n' "$f" "$(cat "$grade/units/$h/error")" >> "$b/not-built.txt"
+    fi
+  done < "$b/units.txt"
+  [ -s "$b/not-built.txt" ] && return 0
+  programs=$cache/links/$( (echo "$STEP_STAMP"; cat "$b/units.txt") | digest)
+  if [ ! -x "$programs/asst4-headless" ]; then
+    l=$grade/link-$k; mkdir -p "$l"
+    # The task files' objects go on the link line where the task files' library was, before the
+    # library of the given code that holds the rest (copied: the harness's copy is not the child's).
+    cp "$harness/given/libcore.a" "$l/libcore.a"
+    objects=""
+    while read -r f h; do
+      if [ "$h" = reference ]; then cp "$harness/reference/$f.o" "$l/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
+      objects="$objects $l/$f.o"
+    done < "$b/units.txt"
+    {
+      echo "set -e"
+      for program in asst4-headless asst4-probe; do
+        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
+      done
+    } > "$l/link.sh"
+    status=0
+    # shellcheck disable=SC2086
+    "$sandbox" --work "$l" --ro "$harness/build" $limits --confinement "$confinement" \
+      --result "$l/result.json" --stdout "$l/out.txt" --stderr "$l/err.txt" -- /usr/bin/env TMPDIR="$l" /bin/sh link.sh ||
+      status=$?
+    if [ $status -ne 0 ] || [ ! -x "$l/asst4-probe" ]; then
+      reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
+      for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do
+        printf '%s\t%s\n' "$f" "does not link with the harness: $reason" >> "$b/not-built.txt"
+      done
+      return 0
+    fi
+    mkdir -p "$l/keep"; mv "$l/asst4-headless" "$l/asst4-probe" "$l/keep/"; cp -r "$harness/build/shaders" "$l/keep/"
+    mv "$l/keep" "$programs.$$" && { mv -T "$programs.$$" "$programs" 2>/dev/null || rm -rf "$programs.$$"; }
+  fi
+  cp -l "$programs/asst4-headless" "$programs/asst4-probe" "$b/"
+  cp -rl "$programs/shaders" "$b/"
+}
+
+case "${1:-}" in
+  compile) [ $# -eq 4 ] || { echo "usage: $0 compile HASH FILE SOURCE" >&2; exit 2; }; compile "$2" "$3" "$4" ;;
+  link) [ $# -eq 2 ] || { echo "usage: $0 link N" >&2; exit 2; }; link "$2" ;;
+  *) echo "usage: $0 compile HASH FILE SOURCE | link N" >&2; exit 2 ;;
+esac
