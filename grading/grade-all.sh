@@ -27,7 +27,9 @@ if [ "${1:-}" = "--one" ]; then  # the part each worker runs: --one SOURCE REF S
   log=$reports/.logs/$name.log
   rm -f "$out/graded-from.sha256"  # a grade stopped half way leaves no key
   status=0
-  sh "$src/grading/grade.sh" "$src" "$ref" "$dir" "$out" "$cache" >"$log" 2>&1 || status=$?
+  # The folders are graded JOBS at once, so each grade builds and runs one step at a time
+  # (GRADE_JOBS=1): JOBS processes in all, not JOBS times JOBS.
+  GRADE_JOBS=1 sh "$src/grading/grade.sh" "$src" "$ref" "$dir" "$out" "$cache" >"$log" 2>&1 || status=$?
   mkdir -p "$out"
   cp "$log" "$out/grade.log"
   if [ $status -le 1 ] && [ -f "$out/report.json" ]; then
@@ -51,7 +53,7 @@ jobs=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # What every report depends on besides the submission: the checks chosen, the reference's task files,
 # the grader's program and scripts, its options.
-base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/grade.sh; do sha256sum "$f"; done
+base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/grade.sh grading/build-step.sh; do sha256sum "$f"; done
           find grading/checks -type f -name '*.check' | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
           sha256sum < "$ref/grading/asst4-grade"; } | sha256sum | cut -d" " -f1)
 

@@ -13,6 +13,8 @@
 #   (CACHE_DIR/objects, CACHE_DIR/links): an unchanged file is not compiled again.
 # - Each grade works in a folder of its own (CACHE_DIR/grades/XXXXXX), so grades can run at once.
 # Usage: grading/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
+# JOBS (default 2): how many compiles, links and builds' checks run at once, and the harness's
+# build jobs; GRADE_JOBS, if set, overrides it for the submission's steps (grade-all.sh sets 1).
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
 # with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
 # same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum.
@@ -213,7 +215,7 @@ done
 
 # Compile what is not kept yet, JOBS at a time, the largest source first (build-step.sh), then
 # link the four builds, JOBS at a time.
-jobs=${JOBS:-2}
+jobs=${GRADE_JOBS:-${JOBS:-2}}
 sort -u -k1,1 "$units" | while read -r h f source; do
   [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
 done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/build-step.sh" compile ||
@@ -252,7 +254,7 @@ status=0
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
-  --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" --jobs "${JOBS:-2}" \
+  --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
   --shader-cache "$cache/shader-cache" \
   ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
 cat "$grade/grade.log"

@@ -9,8 +9,9 @@ set -euo pipefail
 # nlohmann_json and CLI11.
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
 # The headless runner adds OSMesa, found through pkg-config; the grader adds bubblewrap, which
-# confines the programs it runs (grading/README.md, "Confinement levels").
-HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap"
+# confines the programs it runs (grading/README.md, "Confinement levels"), and lld, the fastest
+# linker for a submission's builds (grade.sh falls back to gold, then the default, without it).
+HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
 # report.json), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).

@@ -120,6 +120,12 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/runner_agrees_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/runner-agrees-test)
   set_tests_properties(grading_checks_pass_the_runners_expectations PROPERTIES TIMEOUT 300)
+  # The shader cache the reference makes: copied into each run, never changed by one, and a grade
+  # that does not depend on it.
+  add_test(NAME grading_shader_cache
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/shader_cache_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/shader-cache-test)
+  set_tests_properties(grading_shader_cache PROPERTIES TIMEOUT 300)
 endif()
 
 # The grader's confinement layer against small hostile programs. The hostile program is built

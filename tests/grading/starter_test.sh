@@ -42,7 +42,7 @@ done
 [ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
 # ---- what a student needs, and nothing that describes the private checks or how grading works
-for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/regions.awk \
+for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/build-step.sh grading/regions.awk \
          docs/instructors.md docs/testing.md .github; do
   [ ! -e "$out/$f" ] || fail "the starter ships the instructor's $f"
 done
