@@ -357,8 +357,11 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
 // The submission's runs that timed out: once they took kHangSecondsPerBuild in one build, that
 // build's remaining checks are not run, and once kHangSecondsPerGrade in all, none is, so that a
 // program that hangs in every check costs a few timeouts (4 of the default 10 s), not one per check.
+// A run that timed out is measured a little short of its limit (the supervisor's clock starts
+// after the grader's), so two timeouts of 10 s can add up to 19.98 s: the budgets allow for it.
 constexpr double kHangSecondsPerBuild = 20;
 constexpr double kHangSecondsPerGrade = 40;
+constexpr double kClockSlack = 0.5;
 
 // Builds run on threads of their own (--jobs): every member is read and changed under `lock`.
 struct Hangs {
@@ -380,13 +383,13 @@ struct Hangs {
   std::string stop(const Build& build) const {
     const std::lock_guard<std::mutex> hold(lock);
     const auto found = byBuild.find(build.task);
-    if (found != byBuild.end() && secondsByBuild.at(build.task) >= kHangSecondsPerBuild) {
+    if (found != byBuild.end() && secondsByBuild.at(build.task) >= kHangSecondsPerBuild - kClockSlack) {
       std::string names;
       for (const auto& name : found->second) names += (names.empty() ? "" : ", ") + name;
       return "not run: the program of this build timed out in " + std::to_string(found->second.size()) +
              " checks (" + names + "); its other checks are not run";
     }
-    if (seconds >= kHangSecondsPerGrade)
+    if (seconds >= kHangSecondsPerGrade - kClockSlack)
       return "not run: the submission's programs timed out in " + std::to_string(total) +
              " checks; no more checks are run";
     return "";

@@ -74,7 +74,9 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   a.insert(a.end(), {"--hostname", "sandbox"});
   if (asRoot) a.insert(a.end(), {"--cap-add", "CAP_SETUID", "--cap-add", "CAP_SETGID", "--cap-add", "CAP_KILL"});
   a.push_back("--clearenv");
-  std::vector<std::string> env = {"PATH=/usr/bin:/bin", "HOME=" + work, "TMPDIR=/tmp", "LANG=C.UTF-8"};
+  // TMPDIR is the work folder: /tmp is a read-only tmpfs (below), which only holds the folders the
+  // binds need.
+  std::vector<std::string> env = {"PATH=/usr/bin:/bin", "HOME=" + work, "TMPDIR=" + work, "LANG=C.UTF-8"};
   env.insert(env.end(), options.environment.begin(), options.environment.end());
   for (const std::string& e : env) {
     const size_t equals = e.find('=');
@@ -123,6 +125,10 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
   for (const std::string& parent : parents) a.insert(a.end(), {"--perms", "0755", "--dir", parent});
   for (const auto& [path, writable] : binds) a.insert(a.end(), {writable ? "--bind" : "--ro-bind", path, path});
+  // Then /tmp read-only too: the folders made in it for a work folder below /tmp (/tmp/x/y for
+  // /tmp/x/y/work) are the child's own at the rootless level, and would be somewhere to write
+  // outside its work folder. The binds are mounts of their own and stay as they are.
+  a.insert(a.end(), {"--remount-ro", "/tmp"});
   a.insert(a.end(), {"--ro-bind", ASST4_SANDBOX_INIT, "/.sandbox-init", "--remount-ro", "/", "--chdir", work,
                      "--info-fd", "4", "--", "/.sandbox-init", "3"});
   // The init is uid 0 (root) or the child's own uid (rootless), and counts in RLIMIT_NPROC there.

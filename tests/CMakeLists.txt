@@ -183,6 +183,11 @@ if(NOT ASST4_SANITIZE)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/report_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/report-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_report_always_arrives PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # A submission that hangs in every check costs the grade's timeout budget, not a timeout a check.
+  add_test(NAME grading_hang_budget
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hang_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/hang-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_hang_budget PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 
 # Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)

@@ -166,6 +166,16 @@ TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
     EXPECT_EQ(run("delete", path).describe(), "exit status 3") << path << ": " << out();
   }
   EXPECT_EQ(run("delete", outside).describe(), "exit status 3");
+  // Nor the folders made in the child's view to hold its work folder (its own at the rootless
+  // level, where a work folder below /tmp has them in the view's /tmp), nor /tmp itself, except at
+  // the uid level, where the child shares the machine's /tmp and what it leaves there is removed
+  // after the run (grading/README.md).
+  const fs::path parent = fs::path(work).parent_path() / "planted";
+  EXPECT_EQ(run("write", parent.string()).describe(), "exit status 3") << out();
+  const SandboxResult shared = run("write", "/tmp/planted-by-the-sandbox-test");
+  if (level() == Confinement::Uid) EXPECT_EQ(shared.describe(), "exit status 0") << out();
+  else EXPECT_EQ(shared.describe(), "exit status 3") << out();
+  EXPECT_FALSE(fs::exists("/tmp/planted-by-the-sandbox-test"));
   expectSecretUntouched();
   EXPECT_TRUE(readWholeFile(ASST4_HOSTILE) == program);
   EXPECT_FALSE(fs::exists("/usr/bin/planted"));
