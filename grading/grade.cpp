@@ -355,8 +355,12 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
 }
 
 // The submission's runs that timed out: once they took kHangSecondsPerBuild in one build, that
-// build's remaining checks are not run, and once kHangSecondsPerGrade in all, none is, so that a
-// program that hangs in every check costs a few timeouts (4 of the default 10 s), not one per check.
+// build's remaining checks are not run, and once kHangSecondsPerGrade of wall time per thread in
+// all (--jobs: builds at once), none is, so that a program that hangs in every check costs a few
+// timeouts (2 of the default 10 s a build), not one per check, and about 40 s of wall time however
+// many builds run at once. With two at once, the grade's budget is the four builds' own: a build
+// that does not hang is never stopped by the others' timeouts, and which checks run does not
+// depend on which thread was first.
 // A run that timed out is measured a little short of its limit (the supervisor's clock starts
 // after the grader's), so two timeouts of 10 s can add up to 19.98 s: the budgets allow for it.
 constexpr double kHangSecondsPerBuild = 20;
@@ -365,6 +369,8 @@ constexpr double kClockSlack = 0.5;
 
 // Builds run on threads of their own (--jobs): every member is read and changed under `lock`.
 struct Hangs {
+  explicit Hangs(size_t threads) : gradeBudget(kHangSecondsPerGrade * static_cast<double>(threads)) {}
+  double gradeBudget;
   std::map<int, std::vector<std::string>> byBuild;  // the checks that timed out
   std::map<int, double> secondsByBuild;
   double seconds = 0;
@@ -389,7 +395,7 @@ struct Hangs {
       return "not run: the program of this build timed out in " + std::to_string(found->second.size()) +
              " checks (" + names + "); its other checks are not run";
     }
-    if (seconds >= kHangSecondsPerGrade - kClockSlack)
+    if (seconds >= gradeBudget - kClockSlack)
       return "not run: the submission's programs timed out in " + std::to_string(total) +
              " checks; no more checks are run";
     return "";
@@ -624,13 +630,15 @@ void runBuild(const Options& o, const std::vector<Build>& builds, const Build& b
 // `results` holds one result per check (its check and build set); the grader's own failure
 // (an exception) leaves the results of the checks run before it, and is thrown again at the end.
 void runAll(const Options& o, const std::vector<Build>& builds, std::vector<CheckResult>& results) {
-  Hangs hangs;
   std::atomic<int> batches{0};
   std::vector<const Build*> order;
   std::map<const Build*, size_t> checksOf;
   for (const auto& r : results) ++checksOf[&buildFor(builds, *r.check)];
   for (const auto& b : builds) order.push_back(&b);
   std::stable_sort(order.begin(), order.end(), [&](const Build* a, const Build* b) { return checksOf[a] > checksOf[b]; });
+  const size_t threads =
+      std::max<size_t>(1, o.display ? 1 : std::min(order.size(), static_cast<size_t>(std::max(1, o.jobs))));
+  Hangs hangs(threads);
   std::atomic<size_t> next{0};
   std::mutex failure;
   std::exception_ptr first;
@@ -644,7 +652,6 @@ void runAll(const Options& o, const std::vector<Build>& builds, std::vector<Chec
       }
     }
   };
-  const size_t threads = o.display ? 1 : std::min(order.size(), static_cast<size_t>(std::max(1, o.jobs)));
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
