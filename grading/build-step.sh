@@ -12,7 +12,7 @@ limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 
 
 digest() { sha256sum | cut -c1-32; }
 first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
-  grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
+  grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$harness/pch/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
 }
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 

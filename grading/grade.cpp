@@ -4,10 +4,10 @@
 // and report.json (report.h). Links no task file. Usage and exit status: grading/README.md.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <atomic>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -206,6 +206,16 @@ bool needsReference(const Check& check) {
   return false;
 }
 
+// How the reference runs: it is the instructor's own program, so limits only (60 s); it may be the
+// window program too (--display).
+SandboxOptions referenceRun(const Options& o) {
+  SandboxOptions reference;
+  reference.confined = false;
+  reference.limits.wallSeconds = 60;
+  passDisplay(o, reference);
+  return reference;
+}
+
 // Makes the reference's files for the check's state and image expectations, if any is missing.
 void ensureExpected(const Options& o, const Check& check) {
   if (!needsReference(check)) return;
@@ -217,12 +227,8 @@ void ensureExpected(const Options& o, const Check& check) {
   fs::remove_all(folder);
   fs::create_directories(folder);
   writeFile((folder / "run.txt").string(), childScript(check, true));
-  SandboxOptions reference;  // the instructor's own program: limits only
-  reference.confined = false;
-  reference.limits.wallSeconds = 60;
-  passDisplay(o, reference);  // it may be the window program too
   const SandboxResult r = runSandboxed(headlessArgs(o.reference, check, "run.txt"),
-                                       SandboxView{{}, folder.string()}, reference);
+                                       SandboxView{{}, folder.string()}, referenceRun(o));
   if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
                              "): " + lastLine(outputOf(folder / "stderr.txt")));
@@ -253,11 +259,8 @@ void makeShaderCache(const Options& o, const std::vector<Check>& checks) {
       writeFile(script, childScript(*c, false));
       argv.push_back(script.string());
     }
-    SandboxOptions reference;  // the instructor's own program: limits only
-    reference.confined = false;
-    reference.limits.wallSeconds = 60;
+    SandboxOptions reference = referenceRun(o);
     reference.environment.push_back("MESA_SHADER_CACHE_DIR=" + (fresh / "cache").string());
-    passDisplay(o, reference);
     // A batch whose checks fail still leaves the shaders it compiled: only the cache is kept.
     runSandboxed(argv, SandboxView{{}, run.string()}, reference);
     fs::remove_all(run);

@@ -219,9 +219,11 @@ jobs=${GRADE_JOBS:-${JOBS:-2}}
 sort -u -k1,1 "$units" | while read -r h f source; do
   [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
 done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/build-step.sh" compile ||
-  { echo "grade: the grader failed while compiling the submission (above)" >&2; exit 3; }
+  { echo "grade: the grader itself failed while compiling the submission (the lines above say which step; a" \
+         "submission that does not compile is reported, not this): fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
 printf '%s\n' 1 2 3 4 | xargs -n1 -P "$jobs" sh "$src/grading/build-step.sh" link ||
-  { echo "grade: the grader failed while linking the submission (above)" >&2; exit 3; }
+  { echo "grade: the grader itself failed while linking the submission (the lines above say which step):" \
+         "fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
 
 # GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
 if [ -n "${GRADE_BUILDS_OUT:-}" ]; then

@@ -10,6 +10,7 @@ set -eu
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
+export GRADE_JOBS=2  # two builds at once, whatever JOBS the caller has (make test JOBS=1)
 rm -rf "$work"; mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd)
 
 sub=$work/hangs

@@ -2,7 +2,8 @@
 # asst4-grade's shader cache (--shader-cache, grading/README.md): the reference's runs fill it with
 # Mesa's compiled shaders; each run of the programs under test gets a copy of its own in its run
 # folder and never changes the grader's; and a grade does not depend on what the cache holds: with
-# every file of it overwritten by garbage, every check still passes on the reference.
+# every file of it overwritten by garbage, every check still passes on the reference. With the cache
+# empty, each run's Mesa writes into its own copy: the copy is what the run's Mesa uses.
 # Usage: shader_cache_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, find, cksum.
 set -eu
 src=$1 ref=$2 work=$3
@@ -36,6 +37,16 @@ copies=$(find "$work/with-cache-runs" -type d -name mesa-shader-cache | wc -l)
 [ "$copies" -gt 0 ] || fail "no run got a copy of the cache"
 [ -n "$(find "$work/with-cache-runs" -path '*mesa-shader-cache/*' -type f ! -name made-by-asst4-grade)" ] ||
   fail "the runs' copies hold no shader"
+
+# An empty cache (the marker only): Mesa in each run finds nothing, compiles, and writes what it
+# compiled into the run's own copy, which shows that the run's Mesa was pointed at that copy.
+made_cache=$work/cache.made; cp -r "$work/cache" "$made_cache"
+find "$work/cache" -mindepth 1 ! -name made-by-asst4-grade -exec rm -rf {} +
+grade empty-cache
+[ -n "$(find "$work/empty-cache-runs" -path '*mesa-shader-cache/*' -type f ! -name made-by-asst4-grade)" ] ||
+  fail "with an empty cache no run's Mesa wrote into its copy: MESA_SHADER_CACHE_DIR does not reach the runs"
+[ -z "$(find "$work/cache" -mindepth 1 ! -name made-by-asst4-grade)" ] || fail "a run wrote into the grader's cache"
+rm -rf "$work/cache"; mv "$made_cache" "$work/cache"
 
 # Garbage in every file of the cache, in the copies too: Mesa compiles what it cannot use.
 find "$work/cache" -type f ! -name made-by-asst4-grade | while read -r f; do
