@@ -77,8 +77,9 @@ target_link_libraries(asst4_files PUBLIC asst4_platform PNG::PNG)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
 # (glsupport: shaders, frame read-back). Makes no GL context.
-add_library(asst4_core STATIC app.cpp geometry.cpp glsupport.cpp history.cpp keys.cpp pickcull.cpp picker.cpp raypick.cpp
-            scene.cpp scenegraph.cpp views.cpp)
+add_library(asst4_core STATIC app.cpp crowd.cpp geometry.cpp glsupport.cpp history.cpp keys.cpp picker.cpp scene.cpp
+            scenegraph.cpp views.cpp graph/paths.cpp oracle/pathproduct.cpp oracle/raypick.cpp pick/apppick.cpp
+            pick/idcolor.cpp pick/idpass.cpp pick/pickcull.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # State files read back (session/statefile.h): needs no App, so that the grader reads them too.

@@ -14,7 +14,7 @@
 #include "glsupport.h"
 #include "history.h"
 #include "keys.h"
-#include "picker.h"
+#include "pick/idpass.h"
 #include "scene.h"
 #include "views.h"
 
@@ -43,9 +43,6 @@ std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options);
 // What the window should do after a key: the App does no file I/O, so saving and loading a pose
 // file is the program's part (session/posefile.h).
 enum class KeyAction { None, Quit, SavePose, LoadPose };
-
-// RBTs for some of the scene's nodes, as a pose file or the starting scene gives them.
-using RbtAssignment = std::vector<std::pair<std::shared_ptr<SgRbtNode>, RigTForm>>;
 
 class App {
 public:
@@ -92,11 +89,10 @@ public:
   std::string title() const;  // with the ID view on, it names the ID and the part under the cursor
   const Scene& scene() const { return scene_; }
   const std::shared_ptr<SgRbtNode>& eyeNode() const { return eyes_[eyeIndex_]; }
-  const SgPath& eyePath() const { return eyePath_; }
   const SgPath& pickedPath() const { return pickedPath_; }  // empty: nothing picked
   std::shared_ptr<SgRbtNode> pickedNode() const;
   std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
-  RigTForm eyeRbt() const;                                // C(eye) = getPathAccumRbt(world, eye), along eyePath()
+  RigTForm eyeRbt() const;                                // C(eye) = getPathAccumRbt(world, eye)
   RigTForm viewRbt() const;                               // inv(C(eye)), what the Drawer starts from
   Matrix4 projection() const;
   double fovY() const;
@@ -129,12 +125,14 @@ private:
   bool translatingZ() const;       // the buttons (and space) down ask for a z translation
   double translateScale() const;   // eye units per pixel at the depth of what moves, now
   void retakeDragScale();          // the eye, its mode or the window changed during a drag
+  KeyAction addedKey(unsigned char key);  // the keys beyond the course's (views.cpp)
   KeyAction poseKey(unsigned char key);  // r, Ctrl-Z, Ctrl-Y; Ctrl-S and Ctrl-O are the program's
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
   Cvec2 toFramebuffer(int x, int y) const;  // window (top-left origin) -> framebuffer, GL origin
   void drawScene(const ShaderState& ss);
+  void drawPickedTint(const ShaderState& ss);
   void drawArcball(const ShaderState& ss);
   void usePickShader();  // the ID pass's program, projection and viewport
   void drawIdView();
@@ -151,12 +149,12 @@ private:
   Scene scene_;
   std::vector<std::shared_ptr<SgRbtNode>> eyes_;  // sky, robot1, robot2, ...
   size_t eyeIndex_ = 0;
-  SgPath eyePath_;
   SgPath pickedPath_;
 
   int windowWidth_, windowHeight_, framebufferWidth_, framebufferHeight_;
   bool pickingMode_ = false, worldSky_ = true, showArcball_ = true, spaceDown_ = false;
   int activeShader_ = 0;  // 0 diffuse, 1 solid
+  bool nearIsMinusOne_ = true;  // the near plane maps to NDC z = -1: the depth test keeps the smaller z
   bool leftDown_ = false, middleDown_ = false, rightDown_ = false;
   bool dragIgnored_ = false;  // the press that picked: its drag manipulates nothing
   Cvec2 lastMouse_;           // framebuffer coordinates of the last press / motion

@@ -1,5 +1,32 @@
-// Undo and redo of the pose (see history.h).
+// Undo and redo of the pose (see history.h), and the App's part of it: the keys r, Ctrl-Z and
+// Ctrl-Y, and the steps a loaded pose or a reset makes. Given code, beyond the course.
 #include "history.h"
+
+#include <ostream>
+#include <unordered_set>
+
+#include "app.h"
+
+namespace {
+class RbtCollector : public SgNodeVisitor {
+public:
+  bool visit(SgTransformNode& node) override {
+    if (auto* rbtNode = dynamic_cast<SgRbtNode*>(&node); rbtNode && seen_.insert(rbtNode).second)
+      rbts.emplace_back(std::static_pointer_cast<SgRbtNode>(rbtNode->shared_from_this()), rbtNode->getRbt());
+    return true;
+  }
+  RbtAssignment rbts;
+
+private:
+  std::unordered_set<const SgRbtNode*> seen_;
+};
+}  // namespace
+
+RbtAssignment collectRbts(const std::vector<std::shared_ptr<SgRbtNode>>& roots) {
+  RbtCollector collector;
+  for (const auto& root : roots) root->accept(collector);
+  return std::move(collector.rbts);
+}
 
 bool identicalRbt(const RigTForm& a, const RigTForm& b) {
   return a.getTranslation() == b.getTranslation() && a.getRotation() == b.getRotation();
@@ -61,4 +88,68 @@ void PoseHistory::clear() {
   done_.clear();
   undone_.clear();
   changes_ = 0;
+}
+
+KeyAction App::poseKey(unsigned char key) {
+  switch (key) {
+    case kKeyReset:
+      if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
+      else out_ << "reset: every robot is already as in the starting scene\n";
+      break;
+    case kKeyUndo:
+      printStep("undo", undo());
+      break;
+    case kKeyRedo:
+      printStep("redo", redo());
+      break;
+    case kKeySavePose:
+      return KeyAction::SavePose;
+    case kKeyLoadPose:
+      return KeyAction::LoadPose;
+    default:
+      break;
+  }
+  return KeyAction::None;
+}
+
+// ---------------------------------------------------------------- the pose's history
+
+void App::endDragForPoseChange() {
+  history_.commit();
+  if (leftDown_ || middleDown_ || rightDown_) dragIgnored_ = true;
+}
+
+size_t App::setRbts(const RbtAssignment& rbts) {
+  endDragForPoseChange();
+  size_t changed = 0;
+  for (const auto& [node, rbt] : rbts) {
+    if (identicalRbt(node->getRbt(), rbt)) continue;
+    history_.noteBeforeChange(node);
+    node->setRbt(rbt);
+    ++changed;
+  }
+  history_.commit();
+  if (changed > 0) updateUnderCursor();
+  return changed;
+}
+
+size_t App::resetRobots() { return setRbts(startingRobots_); }
+
+const PoseStep* App::undo() {
+  endDragForPoseChange();
+  return history_.undo();
+}
+
+const PoseStep* App::redo() {
+  endDragForPoseChange();
+  return history_.redo();
+}
+
+// "undo: robot1/left-elbow", "undo: 12 nodes", "undo: nothing to undo".
+void App::printStep(const char* what, const PoseStep* step) {
+  out_ << what << ": ";
+  if (!step) out_ << "nothing to " << what;
+  else if (step->size() == 1) out_ << step->front().node->getName();
+  else out_ << step->size() << " nodes";
+  out_ << '\n';
 }

@@ -1,4 +1,5 @@
-// Undo and redo of the pose: each step is the list of nodes whose RBT it changed, with the RBT
+// Undo and redo of the pose (and App's keys for them: r, Ctrl-Z, Ctrl-Y, defined in history.cpp):
+// each step is the list of nodes whose RBT it changed, with the RBT
 // before and after, so the history costs what the changed RBTs cost and nothing else (no copies of
 // the scene, of unchanged nodes or of names). Needs only the scene graph (scenegraph.h).
 #pragma once
@@ -6,6 +7,7 @@
 #include <cstddef>
 #include <deque>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "scenegraph.h"
@@ -15,6 +17,13 @@ struct RbtChange {
   RigTForm before, after;
 };
 using PoseStep = std::vector<RbtChange>;
+
+// RBTs for some of the scene's nodes, as a pose file or the starting scene gives them.
+using RbtAssignment = std::vector<std::pair<std::shared_ptr<SgRbtNode>, RigTForm>>;
+
+// Every SgRbtNode at or below the given nodes once (a shared subtree is listed once), with its
+// RBT now: what `r` puts back.
+RbtAssignment collectRbts(const std::vector<std::shared_ptr<SgRbtNode>>& roots);
 
 // Exactly the same numbers: what "unchanged" means for undo, which puts RBTs back bit for bit.
 bool identicalRbt(const RigTForm& a, const RigTForm& b);

@@ -26,7 +26,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {'f', "f", "toggle the fragment shader: diffuse-lit / solid colour"},
     {'v', "v", "cycle the eye: sky camera -> robot1 -> robot2 -> sky camera"},
     {'m', "m", "with the sky camera as eye and nothing picked: world-sky (orbit) / sky-sky (ego)"},
-    {'p', "p", "picking: the next left click picks a part (background or ground: the eye)"},
+    {'p', "p", "picking: the next left click picks a part (not a robot: the eye)"},
     {'a', "a", "show / hide the arcball"},
     {'c', "c", "ID view: the picker's ID frame (raw, then brightened, then off); the title names the ID "
                "and the part under the mouse"},

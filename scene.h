@@ -19,18 +19,19 @@ struct Scene {
 // Scene constants (docs/course.md): lights in world space, the sky camera's start.
 const Cvec3 kLight1(2.0, 3.0, 14.0), kLight2(-2.0, -3.0, -5.0);
 const Cvec3 kSkyStart(0.0, 0.25, 4.0);
+constexpr double kNearZ = -0.1, kFarZ = -50.0;  // the frustum's planes: the eye looks down -z
 const Cvec3 kClearColor(128 / 255.0, 200 / 255.0, 255 / 255.0);
 const Cvec3 kGroundColor(0.1, 0.95, 0.1);
 const Cvec3 kRobot1Color(1.0, 0.0, 0.0), kRobot2Color(0.0, 0.0, 1.0);
 constexpr double kGroundY = -2.0, kGroundHalfSize = 10.0;
 
-// numRobots == 2: the assignment's red robot1 at (-2,1,0) and blue robot2 at (2,1,0). Any other
-// count (the benchmarks' crowds): robot1..robotN on a grid centred on the origin. Precondition:
-// numRobots >= 1.
-Scene makeScene(int numRobots = 2);
+// The assignment's initScene: world, sky camera, ground, the red robot1 at (-2,1,0) and the blue
+// robot2 at (2,1,0). (The benchmarks' crowds of robots: crowd.h.)
+Scene makeScene();
 
-// Adds a complete robot under parent: the robot node (named `name`, at rbt) with the torso shape
-// directly under it and joints name/neck, name/left-shoulder, name/left-elbow, name/right-shoulder,
-// name/right-elbow, name/left-hip, name/left-knee, name/right-hip, name/right-knee.
+// Adds a robot under parent: the robot node (named `name`, at rbt) with the torso shape directly
+// under it, the course's joints name/right-shoulder and name/right-elbow, and Task 4's joints (in
+// this reference name/neck, name/left-shoulder, name/left-elbow, name/left-hip, name/left-knee,
+// name/right-hip, name/right-knee).
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
                                           const std::string& name, const RigTForm& rbt, const Cvec3& color);

@@ -1,8 +1,14 @@
-// Scene graph traversal and the RBT accumulator (assignment Task 3, "RBT Accumulator").
+// Scene graph traversal and the RBT accumulator (assignment Task 3, "RBT Accumulator"): the course's
+// scenegraph.cpp. getPathAccumRbt runs RbtAccumVisitor from the source to the destination.
 #include "scenegraph.h"
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+
+#include "graph/paths.h"
+
+using namespace std;
 
 bool SgTransformNode::accept(SgNodeVisitor& v) {
   v.path_.push_back(std::static_pointer_cast<SgTransformNode>(shared_from_this()));
@@ -28,174 +34,80 @@ bool SgShapeNode::accept(SgNodeVisitor& v) {
   return v.postVisit(*this);
 }
 
-RigTForm accumRbt(const SgPath& path, int offsetFromEnd) {
-  const int last = static_cast<int>(path.size()) - 1 - offsetFromEnd;
-  if (offsetFromEnd < 0 || last < 0)
-    throw std::invalid_argument("accumRbt: offset " + std::to_string(offsetFromEnd) + " is outside a path of " +
-                                std::to_string(path.size()) + " nodes");
-  RigTForm result;
-  for (int i = 1; i <= last; ++i) result = result * path[static_cast<size_t>(i)]->getRbt();
-  return result;
-}
-
 namespace {
 
-// Stops (visit returns false) when the target is reached, so the base's path is then the path to it.
-class PathFinder : public SgNodeVisitor {
-public:
-  explicit PathFinder(const SgTransformNode& target) : target_(target) {}
-  bool visit(SgTransformNode& node) override {
-    if (node == target_) {
-      found_ = true;
-      return false;
-    }
-    return true;
-  }
-  SgPath foundPath() const { return found_ ? path() : SgPath(); }
-
-private:
-  const SgTransformNode& target_;
-  bool found_ = false;
-};
-
-// The assignment's RbtAccumVisitor: an accumulated RBT stack whose top is C(node) relative to the
-// traversal's start (whose own RBT is excluded). It ends the traversal at the target. It keeps its
-// own stack beside the base's node path because that stack is what the handout asks the student
-// to write (Task 3, "RBT Accumulator").
+// "This visitor's job is to build up an accumulated RBT stack as the scene is traversed. For joint
+// j, this is the accumulated C(j) matrix. Once the target is hit, visit should return false."
+// The traversal starts at getPathAccumRbt's source, whose own RBT is left out.
 class RbtAccumVisitor : public SgNodeVisitor {
-public:
-  explicit RbtAccumVisitor(const SgTransformNode& target) : target_(target) {}
+protected:
+  vector<RigTForm> rbtStack_;
+  SgTransformNode& target_;
+  bool found_;
 
-  // TASK 3 BEGIN: RbtAccumVisitor::visit and postVisit
+public:
+  explicit RbtAccumVisitor(SgTransformNode& target) : target_(target), found_(false) {}
+
+  // TASK 3 BEGIN: RbtAccumVisitor: getAccumulatedRbt, visit and postVisit
+  const RigTForm getAccumulatedRbt(int offsetFromStackTop = 0) {
+    return rbtStack_[rbtStack_.size() - 1 - static_cast<size_t>(offsetFromStackTop)];
+  }
+
   bool visit(SgTransformNode& node) override {
     rbtStack_.push_back(rbtStack_.empty() ? RigTForm() : rbtStack_.back() * node.getRbt());
-    if (node == target_) {
+    if (target_ == node) {
       found_ = true;
       return false;
     }
     return true;
   }
+
   bool postVisit(SgTransformNode&) override {
     rbtStack_.pop_back();
     return true;
   }
   // TASK 3 STARTER
-//|   // TODO(Task 3): "As the scene is traversed, maintain a stack of RigTForms: for joint j the
-//|   // accumulated C(j). Once the target is hit, visit should return false", and set found_.
-//|   // The traversal's start contributes the identity, not its own RBT.
+//|   // TODO(Task 3): "Then the getAccumulatedRbt member will allow you to get the last accumulated
+//|   // matrix from that saved stack in the visitor. A non zero offset value lets you get entries
+//|   // further down the stack." The source's own RBT is excluded: getPathAccumRbt(l, l) is the
+//|   // identity. getPathAccumRbt below checks the offset before it calls this.
+//|   const RigTForm getAccumulatedRbt(int offsetFromStackTop = 0) {
+//|     (void)offsetFromStackTop;
+//|     return RigTForm();
+//|   }
+//|
+//|   // TODO(Task 3): "build up an accumulated RBT stack as the scene is traversed. For joint j, this
+//|   // is the accumulated C(j) matrix described above. Once the target target is hit, visit should
+//|   // return false. This will cause the graph traverse to exit and stop the updating of the RBT
+//|   // stack." "To compare if the two nodes, target_ and node, are the same, you can just write
+//|   // if (target_ == node)". rbtStack_ is the stack; postVisit runs when the traversal leaves a
+//|   // node for good.
 //|   bool visit(SgTransformNode& node) override {
 //|     (void)node;
 //|     return true;
 //|   }
-//|   // TODO(Task 3): undo what visit pushed.
-//|   bool postVisit(SgTransformNode&) override { return true; }
+//|
+//|   bool postVisit(SgTransformNode& node) override {
+//|     (void)node;
+//|     return true;
+//|   }
   // TASK 3 END
-
-  bool found() const { return found_; }
-  // The accumulated RBT offset entries below the top of the stack (offset 0 = the target's).
-  RigTForm getAccumulatedRbt(int offsetFromStackTop) const {
-    // TASK 3 BEGIN: the entry offsetFromStackTop below the top of the stack
-    const int index = static_cast<int>(rbtStack_.size()) - 1 - offsetFromStackTop;
-    // TASK 3 STARTER
-//|     // TODO(Task 3): "A non zero offset value lets you get entries further down the stack."
-//|     const int index = static_cast<int>(rbtStack_.size()) - 1;
-    // TASK 3 END
-    if (offsetFromStackTop < 0 || index < 0)
-      throw std::invalid_argument("getPathAccumRbt: offset " + std::to_string(offsetFromStackTop) +
-                                  " backs up past the source");
-    return rbtStack_[static_cast<size_t>(index)];
-  }
-
-private:
-  const SgTransformNode& target_;
-  std::vector<RigTForm> rbtStack_;
-  bool found_ = false;
-};
-
-class PathLister : public SgNodeVisitor {
-public:
-  bool visit(SgTransformNode&) override {
-    visits_.push_back({path(), nullptr});
-    return true;
-  }
-  bool visit(SgShapeNode& node) override {
-    visits_.push_back({path(), std::static_pointer_cast<SgShapeNode>(node.shared_from_this())});
-    return true;
-  }
-  std::vector<SgPathVisit> visits_;
-};
-
-// Passes the traversal on to an accumulator unchanged, except that the subtrees rooted at the
-// accumulator's target on paths other than `along` are hidden from it (they exist only where the
-// target is shared, in a DAG): the accumulator then meets its target only at the end of `along`.
-class AlongPath : public SgNodeVisitor {
-public:
-  AlongPath(SgNodeVisitor& accumulator, const SgPath& along) : accumulator_(accumulator), along_(along) {}
-  bool visit(SgTransformNode& node) override {
-    if (hidden_ > 0 || (node == *along_.back() && path() != along_)) {
-      ++hidden_;
-      return true;
-    }
-    return accumulator_.visit(node);
-  }
-  bool postVisit(SgTransformNode& node) override {
-    if (hidden_ > 0) {
-      --hidden_;
-      return true;
-    }
-    return accumulator_.postVisit(node);
-  }
-  bool visit(SgShapeNode& node) override { return hidden_ > 0 || accumulator_.visit(node); }
-  bool postVisit(SgShapeNode& node) override { return hidden_ > 0 || accumulator_.postVisit(node); }
-
-private:
-  SgNodeVisitor& accumulator_;
-  const SgPath& along_;
-  int hidden_ = 0;  // depth inside a hidden subtree
 };
 
 }  // namespace
 
-RigTForm getPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
-                         const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination) {
-  if (!source || !destination) throw std::invalid_argument("getPathAccumRbt: null node");
+RigTForm getPathAccumRbt(const shared_ptr<SgTransformNode>& source, const shared_ptr<SgTransformNode>& destination,
+                         int offsetFromDestination) {
+  if (!source || !destination) throw invalid_argument("getPathAccumRbt: null node");
+  // Checked here, so that the accumulator is only asked for what the path has.
+  const size_t pathLength = findPath(source, destination).size();  // source .. destination
+  if (pathLength == 0)
+    throw invalid_argument("getPathAccumRbt: '" + destination->getName() + "' is not below '" + source->getName() +
+                           "'");
+  if (offsetFromDestination < 0 || static_cast<size_t>(offsetFromDestination) >= pathLength)
+    throw invalid_argument("getPathAccumRbt: offset " + to_string(offsetFromDestination) +
+                           " backs up past the source (the path has " + to_string(pathLength) + " nodes)");
   RbtAccumVisitor accum(*destination);
   source->accept(accum);
-  if (!accum.found())
-    throw std::invalid_argument("getPathAccumRbt: '" + destination->getName() + "' is not below '" +
-                                source->getName() + "'");
   return accum.getAccumulatedRbt(offsetFromDestination);
-}
-
-RigTForm getPathAccumRbt(const SgPath& path, int offsetFromDestination) {
-  if (path.empty() || !path.front() || !path.back()) throw std::invalid_argument("getPathAccumRbt: empty path");
-  RbtAccumVisitor accum(*path.back());
-  AlongPath along(accum, path);
-  path.front()->accept(along);
-  if (!accum.found())
-    throw std::invalid_argument("getPathAccumRbt: the path to '" + path.back()->getName() + "' is not in the graph");
-  return accum.getAccumulatedRbt(offsetFromDestination);
-}
-
-SgPath findPath(const std::shared_ptr<SgTransformNode>& source, const std::shared_ptr<SgTransformNode>& destination) {
-  if (!source || !destination) return {};
-  PathFinder finder(*destination);
-  source->accept(finder);
-  return finder.foundPath();
-}
-
-std::shared_ptr<SgTransformNode> findNodeByName(const std::shared_ptr<SgTransformNode>& root, const std::string& name) {
-  if (!root) return nullptr;
-  if (root->getName() == name) return root;
-  for (int i = 0; i < root->getNumChildren(); ++i) {
-    auto child = std::dynamic_pointer_cast<SgTransformNode>(root->getChild(i));
-    if (auto found = findNodeByName(child, name)) return found;
-  }
-  return nullptr;
-}
-
-std::vector<SgPathVisit> listPaths(const std::shared_ptr<SgTransformNode>& root) {
-  PathLister lister;
-  if (root) root->accept(lister);
-  return std::move(lister.visits_);
 }

@@ -95,14 +95,13 @@ public:
   virtual void draw(const ShaderState& ss) const = 0;
 };
 
-// A shape drawn from a Geometry (geometry.h) with a colour. Pickable shapes get an ID in the pick
-// pass; the ground is not pickable (clicking it activates nothing, as on the background).
+// A shape drawn from a Geometry (geometry.h) with a colour: its draw sets uColor and delegates to
+// the Geometry's draw.
 template <typename Geometry>
 class SgGeometryShapeNode : public SgShapeNode {
 public:
-  SgGeometryShapeNode(std::shared_ptr<Geometry> geometry, const Cvec3& color, const Matrix4& affine,
-                      bool pickable = true)
-      : geometry_(std::move(geometry)), color_(color), affine_(affine), pickable_(pickable) {}
+  SgGeometryShapeNode(std::shared_ptr<Geometry> geometry, const Cvec3& color, const Matrix4& affine)
+      : geometry_(std::move(geometry)), color_(color), affine_(affine) {}
 
   Matrix4 getAffineMatrix() const override { return affine_; }
   void draw(const ShaderState& ss) const override {
@@ -111,49 +110,20 @@ public:
   }
   const std::shared_ptr<Geometry>& getGeometry() const { return geometry_; }
   const Cvec3& getColor() const { return color_; }
-  bool isPickable() const { return pickable_; }
 
 private:
   std::shared_ptr<Geometry> geometry_;
   Cvec3 color_;
   Matrix4 affine_;
-  bool pickable_;
 };
 
 // The app's shapes: a course Geometry (geometry.h: a mesh in a VBO/IBO) with a colour.
 using MyShapeNode = SgGeometryShapeNode<Geometry>;
 
-// Product of the RBTs along path[1..size-1-offset] (the root's own RBT is excluded): for the path
-// (w, o, s, l), accumRbt(path) = O·S·L = C(l) and accumRbt(path, 1) = O·S = C(s). A plain loop,
-// not the student's accumulator: the state dump and the ray-cast oracle use it, so that they stay
-// right whatever Task 3 does. The app's view, manipulation and arcball use getPathAccumRbt.
-RigTForm accumRbt(const SgPath& path, int offsetFromEnd = 0);
-
-// The assignment's getPathAccumRbt: the product of the RBTs on the path from source to destination,
-// excluding source's own RBT, backing up offsetFromDestination nodes from the destination. Uses the
-// first path found depth-first. Examples: (w,l) = O·S·L, (o,l) = S·L, (s,l) = L, (l,l) = I,
-// (w,l,1) = O·S. Throws std::invalid_argument if destination is not below source or the offset is
-// longer than the path.
+// The assignment's getPathAccumRbt (Task 3 writes the RbtAccumVisitor it runs, scenegraph.cpp):
+// the product of the RBTs on the path from source to destination, excluding source's own RBT,
+// backing up offsetFromDestination nodes from the destination. Examples: (w,l) = O·S·L, (o,l) = S·L,
+// (s,l) = L, (l,l) = I, (w,l,1) = O·S. In a DAG, the first path found depth-first. Throws
+// std::invalid_argument if destination is not below source or the offset backs up past source.
 RigTForm getPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
                          const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination = 0);
-
-// The same accumulator (RbtAccumVisitor, the same traversal from path.front()) to path.back() along
-// the given path: the destination's occurrences on other paths (only in a DAG, where it is shared)
-// are hidden from the accumulator, so the path decides which of its frames is meant. For the path
-// findPath gives (in a tree, the only one) it is getPathAccumRbt(path.front(), path.back(),
-// offsetFromDestination) exactly: what the app uses for a picked path (app.cpp, Task 3).
-RigTForm getPathAccumRbt(const SgPath& path, int offsetFromDestination = 0);
-
-// The first path (depth-first) from source down to destination; empty if there is none.
-SgPath findPath(const std::shared_ptr<SgTransformNode>& source, const std::shared_ptr<SgTransformNode>& destination);
-
-// The first transform node called name below (or at) root, or null.
-std::shared_ptr<SgTransformNode> findNodeByName(const std::shared_ptr<SgTransformNode>& root, const std::string& name);
-
-// Every transform node and every shape once per path, with the path's transform nodes: what the
-// state dump, the ray-cast picker and the benchmarks walk over.
-struct SgPathVisit {
-  SgPath path;                               // transform nodes from the root to this node (inclusive)
-  std::shared_ptr<SgShapeNode> shape;        // null for a transform node
-};
-std::vector<SgPathVisit> listPaths(const std::shared_ptr<SgTransformNode>& root);

@@ -1,10 +1,17 @@
 // The teaching views (see views.h): the brightened ID frame through a texture and a framebuffer
 // blit, and triads as thin boxes of the unit cube drawn with the solid shader (core profiles have
-// no wide lines).
+// no wide lines). Then the App's side of them, given code beyond the course: the keys c and t, the
+// title, the picked part's tint, and the screenshot (s).
 #include "views.h"
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
+#include <stdexcept>
+
+#include "app.h"
+#include "arcball.h"
+#include "files/image.h"
 
 namespace {
 const Cvec3 kOutlineColor(0.08, 0.08, 0.08);
@@ -45,7 +52,7 @@ std::vector<long> readIdFrame(const Picker& picker, int width, int height) {
   for (size_t i = 0; i < ids.size(); ++i) {
     const unsigned char* pixel = &rgba[4 * i];
     if (!last || pixel[0] != last[0] || pixel[1] != last[1] || pixel[2] != last[2])
-      id = Picker::colorToId(pixel, picker.colorBits());
+      id = decodeIdColor(PackedPixel{pixel[0], pixel[1], pixel[2]}, picker.colorBits());
     ids[i] = id;
     last = pixel;
   }
@@ -109,3 +116,153 @@ void drawTriad(const ShaderState& ss, const Geometry& cube, const RigTForm& fram
   }
   if (outline) glDepthMask(GL_TRUE);
 }
+
+// ---------------------------------------------------------------- the App's views
+
+namespace {
+// writePngNoOverwrite's pattern for `s` in folder dir ("" = the working directory); a '%' in the
+// folder's name is doubled so that it stays a literal.
+std::string screenshotPattern(const std::string& dir) {
+  std::string pattern;
+  for (char c : dir) pattern += c == '%' ? std::string("%%") : std::string(1, c);
+  if (!pattern.empty() && pattern.back() != '/') pattern += '/';
+  return pattern + "screenshot-%04d.png";
+}
+}  // namespace
+
+// The keys this app adds to the course's: c and t here, the pose's keys in history.cpp.
+KeyAction App::addedKey(unsigned char key) {
+  switch (key) {
+    case 'c':
+      cycleIdView();
+      return KeyAction::None;
+    case 't':
+      showTriads_ = !showTriads_;
+      out_ << "triads: " << (showTriads_ ? "shown (h tells which is which)" : "hidden") << '\n';
+      return KeyAction::None;
+    default:
+      return poseKey(key);
+  }
+}
+
+std::string App::title() const {
+  std::string t = "Robots and Part Picking | eye: " + eyeNode()->getName() + " | manipulating: " +
+                  manipulatedNode()->getName();
+  if (!pickedNode() && eyeNode() == scene_.sky) t += worldSky_ ? " (world-sky)" : " (sky-sky)";
+  if (pickingMode_) t += " | picking: click a part";
+  if (idView_ != IdView::Off) t += " | ID view: " + underCursorText();
+  return t;
+}
+
+std::string App::underCursorText() const {
+  if (!cursorKnown_) return "move the mouse over the frame";
+  const Cvec2 p = toFramebuffer(cursorX_, cursorY_);
+  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_)
+    return "the mouse is outside the window";
+  const long id = underCursor_.id;
+  if (id == 0) return "ID 0: nothing (the background)";
+  // The colour the pass writes: channel levels k of 2^bits - 1 (on 8 bits, the bytes read back).
+  const Cvec3 c = encodeIdColor(id, idBits_);
+  const int bits[3] = {idBits_.r, idBits_.g, idBits_.b};
+  std::string levels, maxima;
+  for (int i = 0; i < 3; ++i) {
+    const long top = (1L << bits[i]) - 1;
+    levels += (i ? ", " : "") + std::to_string(std::lround(c[i] * static_cast<double>(top)));
+    maxima += (i ? ", " : "") + std::to_string(top);
+  }
+  const bool sameBits = bits[0] == bits[1] && bits[1] == bits[2];
+  return "ID " + std::to_string(id) + " = RGB (" + levels + ")/" +
+         (sameBits ? std::to_string((1L << bits[0]) - 1) : "(" + maxima + ")") + " -> " +
+         (underCursor_.node ? underCursor_.node->getName() : std::string("nothing (no robot's part: the eye)"));
+}
+
+// The ID pass over the whole frame, through the picker's own code (drawIdFrame): what a click at
+// any pixel reads. Brightened reads it back, decodes each pixel and shows its ID's bright colour.
+void App::drawIdView() {
+  usePickShader();
+  const bool brighten = idView_ == IdView::Brightened && canShowBrightenedIds();
+  std::vector<long> ids;
+  drawIdFrame(*scene_.world, viewRbt(), *shaders_->pick, [&](const Picker& picker) {
+    if (brighten) ids = readIdFrame(picker, framebufferWidth_, framebufferHeight_);
+  });
+  if (brighten) showBrightenedIds(ids, framebufferWidth_, framebufferHeight_);
+}
+
+// Over the scene (depth cleared: joints sit inside the parts they move), outlines first. C(e)'s
+// origin is the viewpoint, where nothing can be seen: its axes are drawn at a point one unit in
+// front of the eye, in the lower-left corner. Frames at or behind the near plane are not drawn.
+void App::drawTriads() {
+  const ShaderState& ss = *shaders_->solid;
+  glUseProgram(ss.program);
+  sendProjectionMatrix(ss, projection());
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const ManipulationFrames f = manipulationFrames();
+  const RigTForm invEye = viewRbt();
+  const double cornerPixel = getScreenToEyeScale(-1.0, fovY(), framebufferHeight_);
+  const Cvec3 corner((kEyeTriadInset - (framebufferWidth_ - 1) / 2.0) * cornerPixel,
+                     (kEyeTriadInset - (framebufferHeight_ - 1) / 2.0) * cornerPixel, -1.0);
+  const std::pair<RigTForm, const TriadLook*> triads[] = {
+      {invEye * f.s, &kParentTriad}, {invEye * f.l, &kPartTriad}, {invEye * f.a, &kAuxiliaryTriad},
+      {RigTForm(corner), &kEyeTriad}};
+  for (const bool outline : {true, false})
+    for (const auto& [frameInEye, look] : triads) {
+      const double z = frameInEye.getTranslation()[2];
+      if (z >= kNearZ) continue;
+      drawTriad(ss, *scene_.cube, frameInEye, getScreenToEyeScale(z, fovY(), framebufferHeight_), *look, outline);
+    }
+}
+
+// The picked part drawn again over the frame with the highlight tint: the shapes directly under the
+// picked node, at the depth the scene was drawn with (the same programs and vertices give the same
+// depths, which pass an "or equal" test).
+void App::drawPickedTint(const ShaderState& ss) {
+  if (pickedPath_.empty()) return;
+  glDepthFunc(nearIsMinusOne_ ? GL_LEQUAL : GL_GEQUAL);
+  Drawer tint(viewRbt(), ss, &pickedPath_);
+  scene_.world->accept(tint);
+  glDepthFunc(nearIsMinusOne_ ? GL_LESS : GL_GREATER);
+}
+
+std::string App::saveScreenshot(const std::string& path) {
+  if (!shaders_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
+  if (framebufferWidth_ < 1 || framebufferHeight_ < 1)
+    throw std::runtime_error("screenshot: the window is " + sizeText(windowWidth_, windowHeight_) + ", nothing to save");
+  display();
+  const Image image = readFramebuffer(framebufferWidth_, framebufferHeight_);
+  if (path.empty()) return writePngNoOverwrite(screenshotPattern(options_.screenshotDir), image);
+  writePngAtomic(path, image);
+  return path;
+}
+
+void App::setCursor(int x, int y) {
+  cursorKnown_ = true;
+  cursorX_ = x;
+  cursorY_ = y;
+}
+
+void App::updateUnderCursor() {
+  underCursor_ = {};
+  if (idView_ == IdView::Off || !shaders_ || !cursorKnown_) return;
+  idBits_ = queryColorBits();
+  underCursor_ = pick(PickMethod::IdPass, cursorX_, cursorY_);  // exactly what a click there picks
+}
+
+void App::cycleIdView() {
+  if (idView_ == IdView::Off) {
+    idView_ = IdView::Raw;
+    out_ << "ID view: raw, the colours the picker reads (small IDs are dark reds, nearly black); c again "
+            "brightens them\n";
+  } else if (idView_ == IdView::Raw && canShowBrightenedIds()) {
+    idView_ = IdView::Brightened;
+    out_ << "ID view: brightened, each ID in a colour of its own (the title keeps the raw colour)\n";
+  } else {
+    idView_ = IdView::Off;
+    out_ << "ID view: off\n";
+  }
+}
+
+void App::passiveMotion(int x, int y) {
+  setCursor(x, y);
+  updateUnderCursor();
+}
+

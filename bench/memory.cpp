@@ -1,5 +1,7 @@
 // Counting operator new, RSS and scene-graph memory (see memory.h). Replacing the global operator
 // new/delete is allowed once per program; only the bench program links this file.
+#include "crowd.h"
+#include "graph/paths.h"
 #include "memory.h"
 
 #include <malloc.h>
@@ -54,7 +56,7 @@ SceneMemory measureSceneMemory(int robots) {
   releaseFreeMemory();
   const long heapBefore = liveHeapBytes(), rssBefore = residentBytes();
   {
-    const Scene scene = makeScene(robots);
+    const Scene scene = makeCrowdScene(robots);
     m.heapBytes = liveHeapBytes() - heapBefore;
     m.residentBytes = residentBytes() - rssBefore;
     m.nodes = listPaths(scene.world).size();  // after measuring: listPaths allocates too

@@ -1,4 +1,5 @@
 // Scripts' expectations (see expect.h).
+#include "graph/paths.h"
 #include "headless/expect.h"
 
 #include <cstdio>

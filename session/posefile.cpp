@@ -1,5 +1,6 @@
 // Pose files (see posefile.h): a parsed state file (statefile.h) checked against the app's scene,
 // then applied.
+#include "graph/paths.h"
 #include "session/posefile.h"
 
 #include <algorithm>

@@ -1,4 +1,6 @@
 // State dump (see statejson.h), with nlohmann-json.
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "session/statejson.h"
 
 #include <map>
@@ -67,7 +69,7 @@ std::string stateToJson(const App& app) {
       json entry{{"name", node->getName()},
                  {"parent", visit.path.size() > 1 ? json(visit.path[visit.path.size() - 2]->getName()) : json(nullptr)},
                  {"rbt", toJson(node->getRbt())},
-                 {"world", toJson(accumRbt(visit.path))}};
+                 {"world", toJson(pathProductRbt(visit.path))}};
       nodes.push_back(entry);
       continue;
     }
@@ -77,7 +79,7 @@ std::string stateToJson(const App& app) {
     shapes.push_back({{"parent", visit.path.back()->getName()},
                       {"geometry", mesh.name},
                       {"color", toJson(shape->getColor())},
-                      {"world_matrix", toJson(rigTFormToMatrix(accumRbt(visit.path)) * shape->getAffineMatrix())}});
+                      {"world_matrix", toJson(rigTFormToMatrix(pathProductRbt(visit.path)) * shape->getAffineMatrix())}});
     if (!geometries.contains(mesh.name)) {
       json positions = json::array(), triangles = json::array();
       for (const auto& v : mesh.vertices) positions.push_back({v.p[0], v.p[1], v.p[2]});
@@ -108,7 +110,7 @@ SceneState captureState(const App& app) {
     node.parent = visit.path.size() > 1 ? visit.path[visit.path.size() - 2]->getName() : "";
     node.hasRbt = node.hasWorld = true;
     node.rbt = visit.path.back()->getRbt();
-    node.world = accumRbt(visit.path);
+    node.world = pathProductRbt(visit.path);
     state.nodes.push_back(std::move(node));
   }
   return state;

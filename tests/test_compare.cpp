@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/paths.h"
 #include "app.h"
 #include "compare/imagecompare.h"
 #include "compare/statecompare.h"

@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "crowd.h"
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "app.h"
 #include "arcball.h"
 #include "session/posefile.h"
@@ -37,7 +40,7 @@ struct Pixel {
 Pixel partPixel(const App& app, const std::string& joint) {
   for (const auto& visit : listPaths(app.scene().world)) {
     if (!visit.shape || visit.path.back()->getName() != joint) continue;
-    const Cvec4 world = rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1);
+    const Cvec4 world = rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1);
     const Cvec2 s = getScreenSpaceCoord(Cvec3(app.viewRbt() * world), app.projection(), app.framebufferWidth(),
                                         app.framebufferHeight());
     return {static_cast<int>(std::lround(s[0])), app.windowHeight() - 1 - static_cast<int>(std::lround(s[1]))};
@@ -61,9 +64,16 @@ void drag(App& app, MouseButton button, Pixel from, Pixel to, int steps = 4) {
   app.mouse(button, false, to.x, to.y);
 }
 
+// No GL context here: clicks pick with the ray caster (the ID pass needs one).
+AppOptions rayPicking() {
+  AppOptions options;
+  options.pickMethod = PickMethod::Ray;
+  return options;
+}
+
 struct Session {
   std::ostringstream out;
-  App app{AppOptions(), out};
+  App app{rayPicking(), out};
   std::string lastLine() const {
     const std::string text = out.str();
     const size_t end = text.size() - 1, start = text.rfind('\n', end - 1);
@@ -240,7 +250,7 @@ TEST(Undo, TheHistoryKeepsTheLastThousandSteps) {
 }
 
 TEST(Undo, TheOldestStepsGoFirstWhenTheChangesHeldReachTheirBound) {
-  Scene scene = makeScene(2);
+  Scene scene = makeCrowdScene(2);
   PoseHistory history(/*maxSteps=*/10, /*maxChanges=*/25);
   std::vector<std::shared_ptr<SgRbtNode>> nodes{scene.sky, scene.robots[0], scene.robots[1]};
   for (const char* joint : {"robot1/neck", "robot1/left-elbow", "robot2/left-knee", "robot2/right-hip"})

@@ -3,6 +3,7 @@
 // drives them. Expected values are computed here, independently of app.cpp: world frames come from
 // walking the scene graph in this file, screen points from App::projection() and the GL viewport
 // mapping, and the arcball's rotation is rebuilt from the screen points as an axis-angle.
+#include "graph/paths.h"
 #include "app.h"
 #include "arcball.h"
 #include "files/image.h"

@@ -6,9 +6,10 @@
 
 #include <tuple>
 
+#include "oracle/pathproduct.h"
 #include "glsupport.h"
 #include "picker.h"
-#include "raypick.h"
+#include "oracle/raypick.h"
 #include "scene.h"
 #include "support/test_support.h"
 
@@ -238,7 +239,7 @@ TEST(Picking, SharedSubtreeInADagPicksThePathThatWasClicked) {
     const SgPath expected{world, robot, arm};
     EXPECT_EQ(id.path, expected) << robot->getName();
     EXPECT_EQ(ray.path, expected) << robot->getName();
-    EXPECT_NEAR(norm(accumRbt(id.path).getTranslation() - center), 0, 1e-12);
+    EXPECT_NEAR(norm(pathProductRbt(id.path).getTranslation() - center), 0, 1e-12);
   }
 }
 
@@ -247,12 +248,12 @@ TEST(Picking, MoreShapesThanIdsIsAClearError) {
   const std::string dir = defaultShaderDir();
   ShaderState pickSS(dir + "/basic-gl3.vshader", dir + "/pick-gl3.fshader");
   glUseProgram(pickSS.program);
-  Picker picker(t.app->viewRbt(), pickSS, ColorBits{1, 1, 1});  // 7 IDs; the scene has 20 parts
+  Picker picker(t.app->viewRbt(), pickSS, ColorBits{1, 1, 1});  // 7 IDs; the scene has 21 shapes
   try {
     t.app->scene().world->accept(picker);
     FAIL() << "no error with 20 shapes and 7 IDs";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("more than 7 pickable shapes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 7 shapes"), std::string::npos) << e.what();
   }
 }
 
@@ -277,16 +278,14 @@ TEST(IdColors, EveryIdRoundTripsAtFourFiveSixFiveAndEightBits) {
     for (bool replicate : {true, false}) {
       long failures = 0;
       for (long id = 1; id <= bits.maxId(); ++id) {
-        const Cvec3 c = Picker::idToColor(id, bits);
-        const unsigned char rgb[3] = {storeAndReadBack(c[0], bits.r, replicate),
-                                      storeAndReadBack(c[1], bits.g, replicate),
-                                      storeAndReadBack(c[2], bits.b, replicate)};
-        if (Picker::colorToId(rgb, bits) != id && ++failures < 5)
+        const Cvec3 c = encodeIdColor(id, bits);
+        const PackedPixel rgb{storeAndReadBack(c[0], bits.r, replicate), storeAndReadBack(c[1], bits.g, replicate),
+                              storeAndReadBack(c[2], bits.b, replicate)};
+        if (decodeIdColor(rgb, bits) != id && ++failures < 5)
           ADD_FAILURE() << "id " << id << " at " << bits.r << "/" << bits.g << "/" << bits.b;
       }
       EXPECT_EQ(failures, 0);
     }
   }
-  const unsigned char black[3] = {0, 0, 0};
-  EXPECT_EQ(Picker::colorToId(black, ColorBits{}), 0);  // the cleared background is ID 0
+  EXPECT_EQ(decodeIdColor(PackedPixel{0, 0, 0}, ColorBits{}), 0);  // the cleared background is ID 0
 }

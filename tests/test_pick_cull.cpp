@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "app.h"
 #include "glsupport.h"
 #include "headless/offscreen.h"
@@ -100,7 +102,7 @@ int expectSameAtPartCentres(CullFixture& f, int maxShapes = 1 << 30) {
   int hits = 0, shapes = 0;
   for (const auto& visit : listPaths(f.app->scene().world)) {
     if (!visit.shape || shapes++ >= maxShapes) continue;
-    const Cvec3 center = Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() *
+    const Cvec3 center = Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() *
                                Cvec4(0, 0, 0, 1));
     int cx = 0, cy = 0;
     if (!f.pixelOf(center, cx, cy)) continue;

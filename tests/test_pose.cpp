@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "graph/paths.h"
 #include "app.h"
 #include "session/posefile.h"
 #include "session/statejson.h"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 
+#include "graph/paths.h"
 #include "scene.h"
 #include "support/test_files.h"
 #include "support/test_support.h"

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "crowd.h"
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "scene.h"
 #include "scenegraph.h"
 
@@ -226,34 +229,42 @@ TEST(AccumRbt, FollowsTheGivenPathInADag) {
   c.w->addChild(other);
   other->addChild(c.s);  // s is now reachable through o and through other
   const SgPath viaOther{c.w, other, c.s, c.l};
-  EXPECT_TRUE(near(accumRbt(viaOther), other->getRbt() * c.S * c.L));
-  EXPECT_TRUE(near(accumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));  // the first path found
+  EXPECT_TRUE(near(pathProductRbt(viaOther), other->getRbt() * c.S * c.L));
+  EXPECT_TRUE(near(pathProductRbt(findPath(c.w, c.l)), c.O * c.S * c.L));  // the first path found
 }
 
-TEST(GetPathAccumRbt, AlongAPathInADagIsThatPathsProduct) {
+TEST(GetPathAccumRbt, InADagFollowsTheFirstPathDepthFirst) {
   Chain c;
   auto other = std::make_shared<SgRbtNode>("other", RigTForm(Cvec3(-5, 0, 0), Quat::makeYRotation(40)));
   c.w->addChild(other);
   other->addChild(c.s);  // s (and l below it) is now reachable through o and through other
-  const SgPath viaOther{c.w, other, c.s, c.l};
-  EXPECT_TRUE(near(getPathAccumRbt(viaOther), other->getRbt() * c.S * c.L));
-  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 1), other->getRbt() * c.S));
-  EXPECT_TRUE(near(getPathAccumRbt(viaOther, 2), other->getRbt()));
-  // The (source, destination) form follows the first path depth-first, through o.
   EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l), c.O * c.S * c.L));
-  EXPECT_TRUE(near(getPathAccumRbt(findPath(c.w, c.l)), c.O * c.S * c.L));
-  EXPECT_THROW(getPathAccumRbt(SgPath{c.w, c.s, c.l}), std::invalid_argument);  // no such path
-  EXPECT_THROW(getPathAccumRbt(viaOther, 4), std::invalid_argument);
+  EXPECT_TRUE(near(getPathAccumRbt(c.w, c.l, 1), c.O * c.S));
+  EXPECT_TRUE(near(getPathAccumRbt(other, c.l), c.S * c.L));
 }
 
-TEST(GetPathAccumRbt, AlongThePathInATreeIsTheSourceDestinationForm) {
+// The course's given robot (its constructRobot): the torso, and the right arm held out along +x.
+TEST(DefaultScene, TheCoursesRightArmIsHeldOutAlongX) {
   const Scene scene = makeScene();
-  for (const auto& visit : listPaths(scene.world)) {
-    if (visit.shape) continue;
-    const auto& node = visit.path.back();
-    for (int offset = 0; offset < static_cast<int>(visit.path.size()); ++offset)
-      EXPECT_TRUE(near(getPathAccumRbt(visit.path, offset), getPathAccumRbt(scene.world, node, offset), 0))
-          << node->getName() << " offset " << offset;
+  for (const auto& robot : scene.robots) {
+    const std::string name = robot->getName();
+    auto shoulder = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "/right-shoulder"));
+    auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "/right-elbow"));
+    ASSERT_TRUE(shoulder && elbow) << name;
+    EXPECT_TRUE(near(shoulder->getRbt(), RigTForm(Cvec3(0.5, 0.75, 0)))) << name;  // (TORSO_WIDTH/2, TORSO_LEN/2, 0)
+    EXPECT_TRUE(near(elbow->getRbt(), RigTForm(Cvec3(0.7, 0, 0)))) << name;        // (ARM_LEN, 0, 0)
+    for (const auto& joint : {shoulder, elbow}) {
+      ASSERT_EQ(joint->getNumChildren(), joint == shoulder ? 2 : 1) << joint->getName();
+      const auto arm = std::dynamic_pointer_cast<SgShapeNode>(joint->getChild(joint == shoulder ? 1 : 0));
+      ASSERT_NE(arm, nullptr) << joint->getName();
+      // Centred half an arm out, ARM_LEN x ARM_THICK x ARM_THICK: the unit cube's corners land there.
+      const Matrix4 m = arm->getAffineMatrix();
+      const Cvec4 lo = m * Cvec4(-0.5, -0.5, -0.5, 1), hi = m * Cvec4(0.5, 0.5, 0.5, 1);
+      EXPECT_NEAR(lo[0], 0.0, 1e-12);
+      EXPECT_NEAR(hi[0], 0.7, 1e-12);
+      EXPECT_NEAR(hi[1] - lo[1], 0.25, 1e-12);
+      EXPECT_NEAR(hi[2] - lo[2], 0.25, 1e-12);
+    }
   }
 }
 
@@ -286,21 +297,21 @@ TEST(DefaultScene, TorsoHangsDirectlyUnderTheRobotNodeAndEachJointCarriesOneShap
 
 TEST(DefaultScene, RotatingAJointTurnsItsPartAboutTheJoint) {
   const Scene scene = makeScene();
-  auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, "robot1/left-elbow"));
+  auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, "robot1/right-elbow"));
   ASSERT_NE(elbow, nullptr);
   const Cvec3 before = getPathAccumRbt(scene.world, elbow).getTranslation();
-  elbow->setRbt(elbow->getRbt() * RigTForm(Quat::makeXRotation(90)));
+  elbow->setRbt(elbow->getRbt() * RigTForm(Quat::makeZRotation(-90)));
   const RigTForm after = getPathAccumRbt(scene.world, elbow);
   EXPECT_NEAR(norm(after.getTranslation() - before), 0, 1e-12);  // the joint stays put
-  // The lower arm, hanging along -y before, now points along -z (about +x by 90°: -y -> -z).
-  const Cvec3 down = Cvec3(after * Cvec4(0, -1, 0, 0));
-  EXPECT_NEAR(down[2], -1, 1e-12);
+  // The lower arm, held out along +x before, now hangs down (about +z by -90°: +x -> -y).
+  const Cvec3 along = Cvec3(after * Cvec4(1, 0, 0, 0));
+  EXPECT_NEAR(along[1], -1, 1e-12);
 }
 
 TEST(CrowdScene, NamesRobotsOneToN) {
-  const Scene scene = makeScene(7);
+  const Scene scene = makeCrowdScene(7);
   ASSERT_EQ(scene.robots.size(), 7u);
   EXPECT_EQ(scene.robots[6]->getName(), "robot7");
   EXPECT_NE(findNodeByName(scene.world, "robot7/right-knee"), nullptr);
-  EXPECT_THROW(makeScene(0), std::invalid_argument);
+  EXPECT_THROW(makeCrowdScene(0), std::invalid_argument);
 }

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "graph/paths.h"
 #include "arcball.h"
 #include "files/image.h"
 #include "headless/replay.h"
@@ -31,7 +32,7 @@ const Rgb kAxisColors[3] = {kRed, kGreen, kBlue};
 // The ID the picker wrote at window pixel (x, y) of an ID-view frame.
 long shownId(const Image& img, int x, int y, ColorBits bits) {
   const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(img.width) + static_cast<size_t>(x)) * 3;
-  return Picker::colorToId(&img.rgb[i], bits);
+  return decodeIdColor(PackedPixel{img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]}, bits);
 }
 
 bool samePick(const PickResult& a, const PickResult& b) { return a.node == b.node && a.path == b.path && a.id == b.id; }
@@ -176,10 +177,11 @@ TEST(IdView, TheTitleNamesTheIdAndThePartUnderTheCursor) {
     EXPECT_EQ(t.app->underCursor().node, ray.node);
   }
   t.app->passiveMotion(256, 5);  // the sky
-  EXPECT_NE(t.app->title().find("ID view: ID 0: nothing (background or ground)"), std::string::npos);
+  EXPECT_NE(t.app->title().find("ID view: ID 0: nothing (the background)"), std::string::npos) << t.app->title();
+  // The ground has an ID (the Picker numbers every shape) but activates no node: it is no robot's.
   const auto ground = windowPixelOf(*t.app, Cvec3(0, kGroundY, -2));
   t.app->passiveMotion(ground.x, ground.y);
-  EXPECT_NE(t.app->title().find("ID view: ID 0: nothing"), std::string::npos);
+  EXPECT_NE(t.app->title().find("-> nothing (no robot's part: the eye)"), std::string::npos) << t.app->title();
   t.app->passiveMotion(-3, 40);
   EXPECT_NE(t.app->title().find("ID view: the mouse is outside the window"), std::string::npos);
   EXPECT_TRUE(identicalRbts(allRbts(*t.app), pose));  // hovering moves nothing
@@ -300,7 +302,7 @@ TEST_P(TriadTest, PartParentAndAuxiliaryFramesOfAPickedPart) {
   elbow->setRbt(RigTForm(elbow->getRbt().getTranslation(), Quat::makeZRotation(-50) * Quat::makeXRotation(40)));
   const auto shoulder =
       std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(t.app->scene().world, "robot1/right-shoulder"));
-  shoulder->setRbt(RigTForm(shoulder->getRbt().getTranslation(), Quat::makeZRotation(35)));
+  shoulder->setRbt(RigTForm(shoulder->getRbt().getTranslation(), Quat::makeZRotation(-35)));
   const Image off = t.frame();
   t.app->keyboard('t');
   ASSERT_TRUE(t.app->triadsVisible());
@@ -344,11 +346,11 @@ TEST_P(TriadTest, ManipulationFramesAreTheAssignmentsFromAnyEye) {
   const auto elbowPixel = windowPixelOf(*t.app, shapeCenter(*t.app, "robot2/left-elbow"));
   t.clickPick(elbowPixel.x, elbowPixel.y);
   t.app->keyboard('v');  // eye: robot1, turned so that its axes are not the world's
-  t.app->scene().robots[0]->setRbt(RigTForm(Cvec3(-2, 1, 0), Quat::makeYRotation(-80) * Quat::makeXRotation(-12)));
+  t.app->scene().robots[0]->setRbt(RigTForm(Cvec3(-2, 1, 0), Quat::makeYRotation(-80) * Quat::makeXRotation(8)));
   const auto& world = t.app->scene().world;
   const auto elbow = t.app->pickedNode();
   ASSERT_EQ(elbow->getName(), "robot2/left-elbow");
-  elbow->setRbt(RigTForm(elbow->getRbt().getTranslation(), Quat::makeZRotation(40) * Quat::makeYRotation(30)));
+  elbow->setRbt(RigTForm(elbow->getRbt().getTranslation(), Quat::makeZRotation(-40) * Quat::makeYRotation(30)));
   const App::ManipulationFrames f = t.app->manipulationFrames();
   const RigTForm cl = getPathAccumRbt(world, elbow), cs = getPathAccumRbt(world, elbow, 1);
   const RigTForm a = transFact(cl) * linFact(getPathAccumRbt(world, t.app->scene().robots[0]));

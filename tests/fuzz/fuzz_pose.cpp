@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/paths.h"
 #include "app.h"
 #include "session/posefile.h"
 #include "session/statejson.h"

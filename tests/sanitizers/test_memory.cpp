@@ -9,6 +9,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "crowd.h"
+#include "graph/paths.h"
 #include "support/test_support.h"
 #include "support/memory_probe.h"
 
@@ -52,7 +54,7 @@ TEST(Ownership, TheWholeSceneGraphDiesWithTheApp) {
 
 TEST(Ownership, RemovingARobotFreesItsSubtree) {
   std::ostringstream out;
-  Scene scene = makeScene(2);
+  Scene scene = makeCrowdScene(2);
   std::weak_ptr<SgNode> robot = scene.robots[1];
   std::weak_ptr<SgTransformNode> elbow = findNodeByName(scene.world, "robot2/left-elbow");
   ASSERT_FALSE(elbow.expired());

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "app.h"
 #include "headless/offscreen.h"
 #include "session/options.h"
@@ -153,7 +155,7 @@ private:
       std::vector<Cvec3> centres;
       for (const auto& visit : listPaths(app.scene().world))
         if (visit.shape)
-          centres.push_back(Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1)));
+          centres.push_back(Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1)));
       try {
         const Pixel p = windowPixelOf(app, centres[static_cast<size_t>(uniform(0, static_cast<int>(centres.size()) - 1))]);
         click.x = std::clamp(p.x + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
@@ -253,7 +255,7 @@ void checkApp(const App& app, Figures& figures) {
     if (visit.shape) continue;
     const auto& node = visit.path.back();
     checkFrame(node->getRbt(), node->getName() + " RBT", figures);
-    checkFrame(accumRbt(visit.path), node->getName() + " world frame", figures);
+    checkFrame(pathProductRbt(visit.path), node->getName() + " world frame", figures);
   }
   checkFrame(app.eyeRbt(), "eye", figures);
   const Matrix4 p = app.projection();

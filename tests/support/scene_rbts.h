@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "graph/paths.h"
 #include "app.h"
 
 inline std::vector<RigTForm> allRbts(const App& app) {

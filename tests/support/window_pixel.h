@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 #include "app.h"
 
 struct Pixel {  // window coordinates as GLUT reports them: origin top-left
@@ -54,7 +56,7 @@ inline Cvec2 glPoint(const App& app, const Pixel& p) { return Cvec2(p.x, app.win
 inline Cvec3 shapeCenter(const App& app, const std::string& parentName) {
   for (const auto& visit : listPaths(app.scene().world))
     if (visit.shape && visit.path.back()->getName() == parentName)
-      return Cvec3(rigTFormToMatrix(accumRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1));
+      return Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1));
   throw std::runtime_error("no shape under " + parentName);
 }
 

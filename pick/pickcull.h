@@ -1,10 +1,12 @@
 // Culling the ID pass to the clicked pixel (PickOptions::cullToRay): a shape whose bounding sphere
-// stays farther from the pixel's rays than they spread cannot reach the pixel, so the Picker need
-// not draw it. Not part of the assignment; the Picker calls it through Picker::setCuller.
+// stays farther from the pixel's rays than they spread cannot reach the pixel, so the pass need
+// not draw it. Not part of the assignment: the Picker's Drawer asks it (drawer.h's ShapeCuller),
+// after the Picker has numbered the shape, so the IDs are the same with culling and without.
 #pragma once
 
 #include <unordered_map>
 
+#include "drawer.h"
 #include "geometry.h"
 #include "glsupport.h"
 #include "rigtform.h"
@@ -23,11 +25,12 @@ struct PixelRay {
 // use) projects with and the GL viewport. Needs a current GL context.
 PixelRay pixelRay(const ShaderState& pickSS, int x, int y);
 
-class PickCuller {
+class PickCuller : public ShapeCuller {
 public:
   explicit PickCuller(const PixelRay& ray) : ray_(ray) {}
   // True only if no point of the shape can reach the pixel; toEye is inv(eye) · C(the shape's
-  // parent), the Drawer's accumulated RBT at the shape.
+  // parent), the Drawer's accumulated RBT at the shape. Shapes other than MyShapeNode are drawn.
+  bool culls(const SgShapeNode& shape, const RigTForm& toEye) override;
   bool missesRay(const MyShapeNode& shape, const RigTForm& toEye);
 
 private:

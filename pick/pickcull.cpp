@@ -1,5 +1,5 @@
 // Culling the ID pass to the clicked pixel (see pickcull.h).
-#include "pickcull.h"
+#include "pick/pickcull.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +46,11 @@ PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
 // and lies within footprint(s) of the centre ray, so the sphere's centre is within r +
 // footprint(|d| + r) of the ray's line. Farther than that (with a factor 2 of slack for the
 // rasteriser's float and sub-pixel snapping), the shape cannot reach the pixel.
+bool PickCuller::culls(const SgShapeNode& shape, const RigTForm& toEye) {
+  const auto* geometryShape = dynamic_cast<const MyShapeNode*>(&shape);
+  return geometryShape && missesRay(*geometryShape, toEye);
+}
+
 bool PickCuller::missesRay(const MyShapeNode& shape, const RigTForm& toEye) {
   const Geometry* geometry = shape.getGeometry().get();
   if (geometry->mesh().vertices.empty()) return true;  // nothing to draw

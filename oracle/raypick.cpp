@@ -1,11 +1,13 @@
 // The ray-cast picker (see raypick.h).
-#include "raypick.h"
+#include "oracle/raypick.h"
 
 #include <algorithm>
 #include <limits>
 #include <vector>
 
 #include "geometry.h"
+#include "graph/paths.h"
+#include "oracle/pathproduct.h"
 
 namespace {
 
@@ -48,15 +50,14 @@ PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTF
   const RigTForm invEye = inv(eyeRbt);
   double best = std::numeric_limits<double>::infinity();
   const SgPath* bestPath = nullptr;
-  bool bestPickable = false;
-  long id = 0, bestId = 0;  // numbered as the Picker numbers them: pickable shapes in traversal order
+  long id = 0, bestId = 0;  // numbered as the Picker numbers them: every shape in traversal order
   const auto visits = listPaths(root);
   for (const auto& visit : visits) {
     if (!visit.shape) continue;
+    ++id;
     const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
-    if (!shape || shape->isPickable()) ++id;
     if (!shape) continue;
-    const Matrix4 toEye = rigTFormToMatrix(invEye * accumRbt(visit.path)) * shape->getAffineMatrix();
+    const Matrix4 toEye = rigTFormToMatrix(invEye * pathProductRbt(visit.path)) * shape->getAffineMatrix();
     const Mesh& mesh = shape->getGeometry()->mesh();
     std::vector<Cvec3> eyePositions;
     eyePositions.reserve(mesh.vertices.size());
@@ -67,15 +68,17 @@ PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTF
       if (t >= nearDepth && t <= farDepth && t < best) {
         best = t;
         bestPath = &visit.path;
-        bestPickable = shape->isPickable();
-        bestId = bestPickable ? id : 0;
+        bestId = id;
       }
     }
   }
-  if (!bestPath || !bestPickable) return {};
+  if (!bestPath) return {};
+  // The shape's joint: the SgRbtNode nearest the shape on its path, as the Picker maps it.
   PickResult result;
   result.id = bestId;
-  result.node = std::dynamic_pointer_cast<SgRbtNode>(bestPath->back());
-  if (result.node) result.path = *bestPath;
+  for (size_t n = bestPath->size(); n > 0 && !result.node; --n) {
+    result.node = std::dynamic_pointer_cast<SgRbtNode>((*bestPath)[n - 1]);
+    if (result.node) result.path.assign(bestPath->begin(), bestPath->begin() + static_cast<long>(n));
+  }
   return result;
 }
