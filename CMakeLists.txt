@@ -122,7 +122,7 @@ add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
 # Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
 # headless runner and the window program's --script.
-add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp)
+add_library(asst4_replay STATIC headless/expect.cpp headless/partpixel.cpp headless/replay.cpp headless/run.cpp)
 target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_script)
 
 # The window program.

@@ -30,7 +30,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade grade-all autograder windows-check
+  grader check starter grade grade-all autograder windows-check docs-pictures
 
 deps:
 	@scripts/install-deps.sh all
@@ -71,6 +71,13 @@ run: build
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-headless; \
 	mkdir -p "$(dir $(HEADLESS_SHOT))"; \
 	"$(BUILD)/asst4-headless" --screenshot "$(HEADLESS_SHOT)"
+
+# The documents' pictures (docs/*.png), drawn by the headless runner from docs/*-demo.txt.
+docs-pictures: configure
+	scripts/install-deps.sh headless
+	cmake -S . -B "$(BUILD)" -DASST4_HEADLESS=ON >/dev/null
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-headless
+	scripts/docs-pictures.sh "$(BUILD)/asst4-headless" docs
 
 # The one command that proves everything: the suite (with the valgrind run, the short soak and
 # the fuzz regressions), then the same suite built with ASan + UBSan.

@@ -6,6 +6,7 @@
 
 #include "app.h"
 #include "files/image.h"
+#include "headless/partpixel.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
 
@@ -82,7 +83,9 @@ bool Replayer::pressKey(unsigned char key) {
 
 void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
   if (settings_.strict && (x < 0 || y < 0 || x >= app_.windowWidth() || y >= app_.windowHeight())) {
-    const char* what = e.type == ScriptEventType::Click ? "click" : e.type == ScriptEventType::Drag ? "drag" : "press";
+    const char* what = e.type == ScriptEventType::Click || e.type == ScriptEventType::ClickPart ? "click"
+                       : e.type == ScriptEventType::Drag                                       ? "drag"
+                                                                                               : "press";
     fail(e,
          std::string(what) + " at (" + std::to_string(x) + ", " + std::to_string(y) + ") starts outside the " +
              sizeText(app_.windowWidth(), app_.windowHeight()) + " window",
@@ -131,6 +134,17 @@ bool Replayer::replay(const ScriptEvent& e) {
       press(e, e.button, e.x, e.y);
       release(e.button, e.x, e.y);
       return true;
+    case ScriptEventType::ClickPart: {
+      PartPixel p;
+      try {
+        p = partWindowPixel(app_, e.name);
+      } catch (const std::runtime_error& error) {
+        throw ReplayError(e.where() + ": " + error.what());
+      }
+      press(e, e.button, p.x, p.y);
+      release(e.button, p.x, p.y);
+      return true;
+    }
     case ScriptEventType::Drag: {
       press(e, e.button, e.x, e.y);
       const double dx = static_cast<double>(e.x1) - e.x, dy = static_cast<double>(e.y1) - e.y;

@@ -23,7 +23,8 @@ struct ReplayError : std::runtime_error {
 // Replays events in order on app, whose GL state lives in context:
 //  - key K: app.keyboard(K) then app.keyboardUp(K); keydown / keyup: one of the two; the pose keys
 //    (Ctrl-S, Ctrl-O) save and load pose-NNNN.json, as in the window (under the output folder);
-//  - click: press and release at (X, Y); drag: press at the start, `steps` motions along the
+//  - click: press and release at (X, Y); click-part: the same at partWindowPixel (partpixel.h),
+//    a ReplayError if the part cannot be clicked; drag: press at the start, `steps` motions along the
 //    straight line (rounded to whole pixels, the last one at the end), release at the end;
 //  - down / up: app.mouse; move: app.motion while a button is down, app.passiveMotion while
 //    none is (as GLUT's motion and passive motion callbacks);

@@ -34,6 +34,7 @@ const EventForm kForms[] = {
     {"keydown", ScriptEventType::KeyDown, "keydown K", 2, 2},
     {"keyup", ScriptEventType::KeyUp, "keyup K", 2, 2},
     {"click", ScriptEventType::Click, "click BUTTON X Y", 4, 4},
+    {"click-part", ScriptEventType::ClickPart, "click-part BUTTON NODE", 3, 3},
     {"drag", ScriptEventType::Drag, "drag BUTTON X0 Y0 X1 Y1 [STEPS]", 6, 7},
     {"down", ScriptEventType::Down, "down BUTTON X Y", 4, 4},
     {"move", ScriptEventType::Move, "move X Y", 3, 3},
@@ -196,6 +197,10 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
       e.button = p.button(1);
       e.x = p.coordinate(2, "X");
       e.y = p.coordinate(3, "Y");
+      break;
+    case ScriptEventType::ClickPart:
+      e.button = p.button(1);
+      e.name = p.word(2);
       break;
     case ScriptEventType::Drag:
       e.button = p.button(1);

@@ -12,6 +12,8 @@
 //   key K                              press and release key K
 //   keydown K / keyup K                press / release only (e.g. keydown space ... keyup space)
 //   click BUTTON X Y                   press and release at (X, Y)
+//   click-part BUTTON NODE             press and release where the centre of NODE's first shape is
+//                                      drawn (headless/partpixel.h), e.g. click-part left robot1/neck
 //   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
 //   down BUTTON X Y / move X Y / up BUTTON X Y   (move with no button down: a passive motion)
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
@@ -38,7 +40,7 @@ constexpr int kDefaultDragSteps = 8;
 constexpr double kMaxTranslationTolerance = 1e6;
 constexpr double kMaxAngleTolerance = 180;
 
-enum class ScriptEventType { Key, KeyDown, KeyUp, Click, Drag, Down, Move, Up, Resize, Screenshot, State, Expect };
+enum class ScriptEventType { Key, KeyDown, KeyUp, Click, ClickPart, Drag, Down, Move, Up, Resize, Screenshot, State, Expect };
 enum class ScriptButton { Left, Middle, Right };
 enum class ExpectKind { Picked, Eye, Mode, State, Image };
 
@@ -47,14 +49,14 @@ struct ScriptEvent {
   std::string file;  // the script's name and the event's line (1-based), for messages
   int line = 0;
   unsigned char key = 0;                        // Key, KeyDown, KeyUp
-  ScriptButton button = ScriptButton::Left;     // Click, Drag, Down, Up
+  ScriptButton button = ScriptButton::Left;     // Click, ClickPart, Drag, Down, Up
   int x = 0, y = 0;                             // Click, Down, Move, Up; Drag's start
   int x1 = 0, y1 = 0;                           // Drag's end
   int steps = kDefaultDragSteps;                // Drag
   int width = 0, height = 0;                    // Resize
   std::string path;                             // Screenshot, State; Expect State / Image: the file
   ExpectKind expect = ExpectKind::Picked;       // Expect
-  std::string name;                             // Expect Picked ("" = none), Eye: a node's name
+  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye: a node's name
   bool worldSky = true;                         // Expect Mode
   std::optional<double> translationTolerance;   // Expect State: T, A (unset: the defaults)
   std::optional<double> angleTolerance;

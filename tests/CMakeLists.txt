@@ -99,6 +99,17 @@ set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)
 # compile error fails only its task's checks, two grades at once agree with one at a time; the
 # starter (make starter) holds no reference code, builds, and fails the Task 2 and Task 3 checks.
 # Each builds a tree of its own once (kept in the build folder), so they run one at a time.
+# The documents' pictures are made by the code: drawn again, they equal the committed ones.
+add_test(NAME docs_pictures_are_current
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_pictures_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+# The starter teaches without answering: no region's starter text writes a statement of its
+# reference code; and the starter README's map of the handout's names resolves in this tree.
+add_test(NAME grading_starter_texts_answer_nothing
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_answers_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME grading_handout_map_resolves
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/handout_map_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_SOURCE_DIR}/grading/STARTER-README.md)
 asst4_test(test_grading test_grading.cpp)
 target_link_libraries(test_grading PRIVATE asst4_grading)
 

@@ -39,6 +39,7 @@ std::string format(const ScriptEvent& e) {
     case ScriptEventType::KeyDown: return "keydown " + keyName(e.key);
     case ScriptEventType::KeyUp: return "keyup " + keyName(e.key);
     case ScriptEventType::Click: return "click" + button + n(e.x) + n(e.y);
+    case ScriptEventType::ClickPart: return "click-part" + button + " " + e.name;
     case ScriptEventType::Drag: return "drag" + button + n(e.x) + n(e.y) + n(e.x1) + n(e.y1) + n(e.steps);
     case ScriptEventType::Down: return "down" + button + n(e.x) + n(e.y);
     case ScriptEventType::Move: return "move" + n(e.x) + n(e.y);
@@ -102,6 +103,9 @@ void checkContract(const ScriptEvent& e, int lines) {
     case ScriptEventType::Move:
     case ScriptEventType::Up:
       if (!inRange(e.x, -c, c) || !inRange(e.y, -c, c)) broken(e, "coordinate out of range");
+      break;
+    case ScriptEventType::ClickPart:
+      if (!oneWord(e.name)) broken(e, "node name is not one word");
       break;
     case ScriptEventType::Resize:
       if (!inRange(e.width, 0, kMaxScriptWindowSize) || !inRange(e.height, 0, kMaxScriptWindowSize))

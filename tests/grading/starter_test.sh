@@ -53,6 +53,9 @@ for check in "$src"/grading/checks/public/*.check; do
   [ -f "$out/grading/checks/public/$(basename "$check")" ] || fail "the starter lacks the public check $(basename "$check")"
 done
 [ -n "$(ls "$out/grading/checks/expected")" ] || fail "the starter has no expected files for its public checks"
+# The README's map of the handout's names resolves in the starter too (the stubs keep the names).
+sh "$src/tests/grading/handout_map_test.sh" "$out" "$out/README.md" >"$work/handout-map.log" 2>&1 ||
+  fail "the starter README's map of the handout's names does not resolve: $(grep FAIL "$work/handout-map.log" | head -n 3)"
 leaks=$(find "$out" -name '*.md' -type f -exec grep -l -i 'private check\|checks/private\|grading/mistakes\|seeded mistake' {} + || true)
 [ -z "$leaks" ] || fail "documents in the starter describe the private checks or the seeded mistakes: $leaks"
 
