@@ -135,12 +135,7 @@ bool Replayer::replay(const ScriptEvent& e) {
       release(e.button, e.x, e.y);
       return true;
     case ScriptEventType::ClickPart: {
-      PartPixel p;
-      try {
-        p = partWindowPixel(app_, e.name);
-      } catch (const std::runtime_error& error) {
-        throw ReplayError(e.where() + ": " + error.what());
-      }
+      const PartPixel p = partWindowPixel(app_, e.name);  // a part that cannot be clicked throws
       press(e, e.button, p.x, p.y);
       release(e.button, p.x, p.y);
       return true;

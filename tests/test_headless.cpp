@@ -253,6 +253,33 @@ TEST(Headless, RunScriptErrorNamesTheLine) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+// click-part clicks where the part's shape is drawn: it picks that part from wherever the eye
+// is, and a part the scene lacks (or one behind the eye) is a runtime error naming the line.
+TEST(Headless, ClickPartPicksThePartFromAnyEye) {
+  OffscreenContext context(512, 512, GlProfile::Core);
+  std::ostringstream messages, log;
+  App app(AppOptions(), messages);
+  app.initGL();
+  runScript(app, context,
+            parseScript("key p\nclick-part left robot2/left-knee\nkey v\nkey v\nkey p\nclick left 256 2\ndrag left 256 256 166 256\n"
+                        "key p\nclick-part left robot1/right-elbow\n",
+                        "parts.txt"),
+            log);
+  EXPECT_TRUE(contains(messages.str(), "picked: robot2/left-knee\n")) << messages.str();
+  EXPECT_EQ(app.eyeNode()->getName(), "robot2");
+  EXPECT_TRUE(contains(messages.str(), "picked: robot1/right-elbow\n")) << messages.str();
+  for (const auto& [script, message] : {std::pair<std::string, std::string>{"click-part left robot1/tail\n", "no node called 'robot1/tail'"},
+                                        {"click-part left world\n", "'world' has no shape directly under it"}}) {
+    try {
+      runScript(app, context, parseScript(script, "bad.txt"), log);
+      FAIL() << "expected a ReplayError for " << script;
+    } catch (const ReplayError& e) {
+      EXPECT_TRUE(contains(e.what(), "bad.txt:1: ")) << e.what();
+      EXPECT_TRUE(contains(e.what(), message)) << e.what();
+    }
+  }
+}
+
 // ---------------------------------------------------------------- the picture
 
 class HeadlessColours : public ::testing::TestWithParam<const char*> {};

@@ -92,6 +92,16 @@ TEST(ScriptParse, ClickWithEachButton) {
   EXPECT_EQ(only("click right 1 2").button, ScriptButton::Right);
 }
 
+TEST(ScriptParse, ClickPartNamesAButtonAndANode) {
+  const ScriptEvent e = only("click-part right robot2/left-knee");
+  EXPECT_EQ(e.type, ScriptEventType::ClickPart);
+  EXPECT_EQ(e.button, ScriptButton::Right);
+  EXPECT_EQ(e.name, "robot2/left-knee");
+  EXPECT_THROW(only("click-part left"), ScriptError);
+  EXPECT_THROW(only("click-part up robot1"), ScriptError);
+  EXPECT_THROW(only("click-part left robot1 robot2"), ScriptError);
+}
+
 TEST(ScriptParse, DragDefaultsToEightSteps) {
   const ScriptEvent e = only("drag left 250 300 320 280");
   EXPECT_EQ(e.type, ScriptEventType::Drag);

@@ -231,7 +231,7 @@ TEST(IdView, TheDocumentedDemoShowsTheTitleItPromises) {
   const std::string title = t.app->title();
   ASSERT_GE(title.size(), promised.size());
   EXPECT_EQ(title.substr(title.size() - promised.size()), promised);
-  const PickResult ray = t.app->pick(PickMethod::Ray, 109, 206);  // where the script moves the mouse
+  const PickResult ray = t.app->pick(PickMethod::Ray, 206, 89);  // where the script moves the mouse
   EXPECT_NE(promised.find("ID " + std::to_string(ray.id) + " = "), std::string::npos) << promised;
 }
 
