@@ -19,7 +19,7 @@ const Cvec3 kArcballColor(0.85, 0.85, 0.85);
 App::App(const AppOptions& options, std::ostream& out)
     : options_(options),
       out_(out),
-      scene_(makeCrowdScene(options.robots)),
+      scene_(makeCrowdScene(options.robots, options.robotParts)),
       windowWidth_(options.width),
       windowHeight_(options.height),
       framebufferWidth_(options.width),

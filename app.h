@@ -27,6 +27,7 @@ struct AppOptions {
   std::string shaderDir;                         // empty: defaultShaderDir()
   PickMethod pickMethod = PickMethod::IdPass;
   int robots = 2;                                // the benchmarks' crowds use more
+  RobotParts robotParts = RobotParts::Complete;  // --course-robot: the course's given parts only
   std::string screenshotDir;                     // where `s` saves screenshot-NNNN.png; empty: the working directory
 };
 

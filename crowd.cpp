@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-Scene makeCrowdScene(int numRobots) {
+Scene makeCrowdScene(int numRobots, RobotParts parts) {
   if (numRobots < 1) throw std::invalid_argument("need at least one robot, got " + std::to_string(numRobots));
-  Scene scene = makeScene();
+  Scene scene = makeScene(parts);
   if (numRobots == 2) return scene;
   for (const auto& robot : scene.robots) scene.world->removeChild(robot);
   scene.robots.clear();
@@ -17,7 +17,7 @@ Scene makeCrowdScene(int numRobots) {
     const Cvec3 position(2.5 * (column - (columns - 1) / 2.0), 1.0, -2.5 * row);
     const Cvec3& color = (i % 2 == 0) ? kRobot1Color : kRobot2Color;
     scene.robots.push_back(
-        constructRobot(scene, scene.world, "robot" + std::to_string(i + 1), RigTForm(position), color));
+        constructRobot(scene, scene.world, "robot" + std::to_string(i + 1), RigTForm(position), color, parts));
   }
   return scene;
 }

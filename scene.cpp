@@ -28,9 +28,21 @@ struct ShapeDesc {
 
 // The robot's joints: x is the robot's right, y up. The course gives the right arm, held out along
 // +x: the shoulder at the torso's top corner, the elbow ARM_LEN further out.
-const std::vector<JointDesc> kJoints = {
+const std::vector<JointDesc> kCourseJoints = {
     {"right-shoulder", "", Cvec3(TORSO_WIDTH / 2, TORSO_LEN / 2, 0)},
     {"right-elbow", "right-shoulder", Cvec3(ARM_LEN, 0, 0)},
+};
+
+// The course gives the torso and the right upper and lower arm, each arm cube centred half an arm
+// out from its joint, ARM_LEN long.
+const std::vector<ShapeDesc> kCourseShapes = {
+    {"", Cvec3(0, 0, 0), Cvec3(TORSO_WIDTH, TORSO_LEN, TORSO_THICK), false},
+    {"right-shoulder", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+    {"right-elbow", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+};
+
+// The rest of the robot: joints whose parent is "" (the torso), a course joint or one above.
+const std::vector<JointDesc> kJoints = {
     // TASK 4 BEGIN: the complete robot's joints
     {"neck", "", Cvec3(0, TORSO_LEN / 2, 0)},
     {"left-shoulder", "", Cvec3(-TORSO_WIDTH / 2, TORSO_LEN / 2, 0)},
@@ -43,16 +55,12 @@ const std::vector<JointDesc> kJoints = {
 //|     // TODO(Task 4): "add more joints and shapes to model a complete robot with at least the
 //|     // following parts: head, left/right upper arm, left/right lower arm, left/right upper leg,
 //|     // left/right lower leg." One joint per movable part, each in its parent joint's frame, like
-//|     // the right arm's above.
+//|     // the right arm's in kCourseJoints.
     // TASK 4 END
 };
 
-// The shapes: the course gives the torso and the right upper and lower arm, each arm cube centred
-// half an arm out from its joint, ARM_LEN long.
+// The shapes of the rest of the robot, each on one of the joints above.
 const std::vector<ShapeDesc> kShapes = {
-    {"", Cvec3(0, 0, 0), Cvec3(TORSO_WIDTH, TORSO_LEN, TORSO_THICK), false},
-    {"right-shoulder", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
-    {"right-elbow", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
     // TASK 4 BEGIN: the complete robot's shapes
     {"neck", Cvec3(0, HEAD_RADIUS + 0.05, 0), Cvec3(HEAD_RADIUS, HEAD_RADIUS, HEAD_RADIUS), true},
     {"left-shoulder", Cvec3(-ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
@@ -70,7 +78,8 @@ const std::vector<ShapeDesc> kShapes = {
 }  // namespace
 
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
-                                          const std::string& name, const RigTForm& rbt, const Cvec3& color) {
+                                          const std::string& name, const RigTForm& rbt, const Cvec3& color,
+                                          RobotParts parts) {
   auto robot = std::make_shared<SgRbtNode>(name, rbt);
   std::map<std::string, std::shared_ptr<SgRbtNode>> joints{{"", robot}};
   const auto jointNamed = [&](const std::string& joint) {
@@ -78,21 +87,28 @@ std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_
     if (found == joints.end()) throw std::logic_error("constructRobot: no joint '" + joint + "' defined before its use");
     return found->second;
   };
-  for (const JointDesc& j : kJoints) {
-    auto joint = std::make_shared<SgRbtNode>(name + "/" + j.name, RigTForm(j.offset));
-    jointNamed(j.parent)->addChild(joint);
-    joints[j.name] = joint;
+  const bool complete = parts == RobotParts::Complete;
+  for (const auto* table : {&kCourseJoints, complete ? &kJoints : nullptr}) {
+    for (size_t i = 0; table && i < table->size(); ++i) {
+      const JointDesc& j = (*table)[i];
+      auto joint = std::make_shared<SgRbtNode>(name + "/" + j.name, RigTForm(j.offset));
+      jointNamed(j.parent)->addChild(joint);
+      joints[j.name] = joint;
+    }
   }
-  for (const ShapeDesc& s : kShapes) {
-    const Matrix4 affine = Matrix4::makeTranslation(s.center) * Matrix4::makeScale(s.scale);
-    auto shape = std::make_shared<MyShapeNode>(s.sphere ? scene.sphere : scene.cube, color, affine);
-    jointNamed(s.joint)->addChild(shape);
+  for (const auto* table : {&kCourseShapes, complete ? &kShapes : nullptr}) {
+    for (size_t i = 0; table && i < table->size(); ++i) {
+      const ShapeDesc& s = (*table)[i];
+      const Matrix4 affine = Matrix4::makeTranslation(s.center) * Matrix4::makeScale(s.scale);
+      auto shape = std::make_shared<MyShapeNode>(s.sphere ? scene.sphere : scene.cube, color, affine);
+      jointNamed(s.joint)->addChild(shape);
+    }
   }
   parent->addChild(robot);
   return robot;
 }
 
-Scene makeScene() {
+Scene makeScene(RobotParts parts) {
   Scene scene;
   scene.cube = std::make_shared<Geometry>(makeCubeMesh());
   scene.sphere = std::make_shared<Geometry>(makeSphereMesh(20, 10));
@@ -104,7 +120,7 @@ Scene makeScene() {
   scene.ground->addChild(std::make_shared<MyShapeNode>(scene.groundGeometry, kGroundColor, Matrix4()));
   scene.world->addChild(scene.sky);
   scene.world->addChild(scene.ground);
-  scene.robots.push_back(constructRobot(scene, scene.world, "robot1", RigTForm(Cvec3(-2, 1, 0)), kRobot1Color));
-  scene.robots.push_back(constructRobot(scene, scene.world, "robot2", RigTForm(Cvec3(2, 1, 0)), kRobot2Color));
+  scene.robots.push_back(constructRobot(scene, scene.world, "robot1", RigTForm(Cvec3(-2, 1, 0)), kRobot1Color, parts));
+  scene.robots.push_back(constructRobot(scene, scene.world, "robot2", RigTForm(Cvec3(2, 1, 0)), kRobot2Color, parts));
   return scene;
 }

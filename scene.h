@@ -25,13 +25,19 @@ const Cvec3 kGroundColor(0.1, 0.95, 0.1);
 const Cvec3 kRobot1Color(1.0, 0.0, 0.0), kRobot2Color(0.0, 0.0, 1.0);
 constexpr double kGroundY = -2.0, kGroundHalfSize = 10.0;
 
+// Which parts constructRobot builds: the complete robot (Task 4's rows too), or only the course's
+// torso and right arm (`--course-robot`: the checks of Tasks 1 to 3 run on it, so that their
+// verdicts do not depend on the robot a student designs in Task 4).
+enum class RobotParts { Complete, CourseOnly };
+
 // The assignment's initScene: world, sky camera, ground, the red robot1 at (-2,1,0) and the blue
 // robot2 at (2,1,0). (The benchmarks' crowds of robots: crowd.h.)
-Scene makeScene();
+Scene makeScene(RobotParts parts = RobotParts::Complete);
 
 // Adds a robot under parent: the robot node (named `name`, at rbt) with the torso shape directly
 // under it, the course's joints name/right-shoulder and name/right-elbow, and Task 4's joints (in
 // this reference name/neck, name/left-shoulder, name/left-elbow, name/left-hip, name/left-knee,
 // name/right-hip, name/right-knee).
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
-                                          const std::string& name, const RigTForm& rbt, const Cvec3& color);
+                                          const std::string& name, const RigTForm& rbt, const Cvec3& color,
+                                          RobotParts parts = RobotParts::Complete);

@@ -1,4 +1,5 @@
 // Shared command-line options (see options.h).
+#include <cstdint>
 #include "session/options.h"
 
 #include <CLI/CLI.hpp>
@@ -88,6 +89,9 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
          "id: colour-ID pass read back with glReadPixels (default); ray: CPU ray cast")
       ->check(CLI::IsMember({"id", "ray"}).description(""))
       ->type_name("id|ray");
+  cli.add_flag_function(
+      "--course-robot", [&options](std::int64_t) { options.app.robotParts = RobotParts::CourseOnly; },
+      "robots of the course's given parts only (torso, right arm): Task 4's rows left out");
   cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end")
       ->type_name("FILE.json");
   cli.add_option("--pose", options.pose, "start from the pose in this state file (written by --state-out)")

@@ -120,7 +120,12 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
   add_test(NAME grading_starter
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/starter-test)
-  set_tests_properties(grading_reference_and_mistakes grading_starter PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+  # Right answers written differently from the reference's grade 100 (tests/grading/right-answers/).
+  add_test(NAME grading_right_answers
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/right_answers_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/right-answers-test ${CMAKE_BINARY_DIR}/grading-test/cache)
+  set_tests_properties(grading_reference_and_mistakes grading_starter grading_right_answers
+                       PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
   # Submissions whose build reaches for the reference, a private check or /dev/zero do not compile.
   add_test(NAME grading_hostile_builds
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_build_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
