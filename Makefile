@@ -192,11 +192,15 @@ grade: grader
 # whose files did not change are not graded again (grading/README.md).
 grade-all: grader
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-all SUBMISSIONS=DIR [REPORTS=DIR]"; exit 2; }
+	@scripts/install-deps.sh autograder
+	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-sandbox
 	grading/grade-all.sh . "$(BUILD)" "$(SUBMISSIONS)" "$(REPORTS)"
 
-# The grader packed for a grading service: FORMAT=gradescope (default) or prairielearn.
+# The grader packed for a grading service: FORMAT=gradescope (default) or prairielearn. Needs git,
+# tar and zip (scripts/install-deps.sh packer).
 autograder:
 	@test -n "$(OUT)" || { echo "usage: make autograder OUT=autograder.zip [FORMAT=gradescope|prairielearn]"; exit 2; }
+	@scripts/install-deps.sh packer
 	grading/make-autograder.sh . "$(OUT)" "$(FORMAT)"
 
 clean:

@@ -18,7 +18,9 @@ sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 
 compile() {  # compile HASH FILE SOURCE
   d=$grade/units/$1
-  mkdir -p "$d"; cp "$3" "$d/$2"
+  # 0700 from the start: the source holds the reference's code in the other tasks' regions, and the
+  # folder stays closed to other uids (the uid level) before, while and after the step runs.
+  mkdir -m 700 "$d"; cp "$3" "$d/$2"
   status=0
   # shellcheck disable=SC2086
   "$sandbox" --work "$d" --ro "$harness/src" --ro "$harness/pch" $limits --confinement "$confinement" --result "$d/result.json" \
@@ -46,7 +48,7 @@ link() {
   [ -s "$b/not-built.txt" ] && return 0
   programs=$cache/links/$( (echo "$STEP_STAMP"; cat "$b/units.txt") | digest)
   if [ ! -x "$programs/asst4-headless" ]; then
-    l=$grade/link-$k; mkdir -p "$l"
+    l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
     # library of the given code that holds the rest (copied: the harness's copy is not the child's).
     cp "$harness/given/libcore.a" "$l/libcore.a"

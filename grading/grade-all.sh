@@ -4,8 +4,13 @@
 # tasks' scores, the confinement the programs ran with, and graded or why not). A folder whose task
 # files are the ones its report was made from, by the same checks, reference and grader, keeps its
 # report and is not graded again (REPORTS_DIR/NAME/graded-from.sha256 holds that key).
-# Up to JOBS folders (default: the number of cores) are graded at once: each grade of grade.sh works
-# in a folder of its own over the cache's shared harness.
+# A student's task files are found as the grading services find them (grade-submission.sh): at the
+# top of NAME, else in the one folder below it that holds any (__MACOSX and hidden folders skipped).
+# Up to JOBS folders (default: the CPUs this machine or container may use, scripts/cpus.sh) are graded
+# at once: each grade of grade.sh works in a folder of its own over the cache's shared harness.
+# At the uid level (no namespaces, as in a Docker container) the class's submissions and reports are
+# private too: the reports folder is made root's alone, and grading/lock-check.sh must find the
+# submissions locked before anything is built (else exit 2, saying how to lock them).
 # Usage: grading/grade-all.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSIONS_DIR REPORTS_DIR. GRADE_CACHE: the
 # cache grade.sh builds in (default REFERENCE_BUILD_DIR/grade-cache); GRADE_ONLY, GRADE_OPTIONS go to it.
 # Exit status: 0 every folder has a report, 1 some could not be graded, 2 bad arguments.
@@ -17,7 +22,26 @@ if [ "${1:-}" = "--one" ]; then  # the part each worker runs: --one SOURCE REF S
   src=$1 ref=$2 submissions=$3 reports=$4 base=$5 name=$6
   cache=${GRADE_CACHE:-$ref/grade-cache}
   task_files=$(cat "$src/grading/task-files.txt")
-  dir=$submissions/$name out=$reports/$name
+  top=$submissions/$name out=$reports/$name
+  dir="" problem=""
+  holds_task_file() { for f in $task_files; do [ -f "$1/$f" ] && [ ! -L "$1/$f" ] && return 0; done; return 1; }
+  if holds_task_file "$top"; then dir=$top
+  else
+    for d in "$top"/*/; do
+      d=${d%/}
+      [ -d "$d" ] && [ ! -L "$d" ] || continue
+      case $(basename "$d") in __MACOSX|.*) continue ;; esac
+      holds_task_file "$d" || continue
+      [ -z "$dir" ] || problem="task files in more than one folder ($(basename "$dir"), $(basename "$d")): keep one copy"
+      dir=$d
+    done
+    [ -n "$dir" ] || problem="it holds none of the task files ($(echo $task_files)), neither at its top nor one folder down"
+  fi
+  if [ -n "$problem" ]; then
+    mkdir -p "$out"; rm -f "$out/graded-from.sha256"
+    echo "grade: $name is not a submission: $problem" > "$out/grade.log"
+    echo "not graded $name (not a submission)"; exit 0
+  fi
   key=$( { echo "$base"; for f in $task_files; do
              if [ -f "$dir/$f" ]; then printf '%s ' "$f"; sha256sum < "$dir/$f"; else echo "$f missing"; fi
            done; } | sha256sum | cut -d" " -f1)
@@ -30,6 +54,7 @@ if [ "${1:-}" = "--one" ]; then  # the part each worker runs: --one SOURCE REF S
   # The folders are graded JOBS at once, so each grade builds and runs one step at a time
   # (GRADE_JOBS=1): JOBS processes in all, not JOBS times JOBS.
   GRADE_JOBS=1 sh "$src/grading/grade.sh" "$src" "$ref" "$dir" "$out" "$cache" >"$log" 2>&1 || status=$?
+  [ "$dir" = "$top" ] || sed -i "1i grade-all: the task files of $name are in its folder $(basename "$dir")" "$log"
   mkdir -p "$out"
   cp "$log" "$out/grade.log"
   if [ $status -le 1 ] && [ -f "$out/report.json" ]; then
@@ -48,8 +73,22 @@ if [ $# -ne 4 ]; then echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSIONS
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) submissions=$(cd "$3" && pwd)
 mkdir -p "$4/.logs"
 reports=$(cd "$4" && pwd)
-jobs=${JOBS:-$(nproc 2>/dev/null || echo 2)}
+jobs=${JOBS:-$(sh "$src/scripts/cpus.sh")}
 [ -x "$ref/grading/asst4-grade" ] || { echo "grade-all: $ref/grading/asst4-grade is missing: build the grader first (make grade-all does)" >&2; exit 2; }
+cache=${GRADE_CACHE:-$ref/grade-cache}
+# The uid level (no namespaces): the reports are root's alone, and nobody is graded while the
+# submissions, the tree or the build are readable by the sandbox's uid (lock-check.sh; grade.sh
+# checks again before each grade, with the cache's own files).
+case " ${GRADE_OPTIONS:-} " in *" --unconfined "*) level=none ;; *)
+  level=none; [ ! -x "$ref/grading/asst4-sandbox" ] || level=$("$ref/grading/asst4-sandbox" --levels | cut -d" " -f1) ;;
+esac
+if [ "$level" = uid ]; then
+  chmod 700 "$reports"
+  mkdir -p "$cache"; cache=$(cd "$cache" && pwd)
+  sh "$src/grading/lock-check.sh" "$ref/grading/asst4-sandbox" uid "$src" "$ref" "$cache" "$submissions" "$reports" >/dev/null ||
+    exit $?
+  export GRADE_PRIVATE="$submissions $reports"
+fi
 
 # What every report depends on besides the submission: the checks chosen, the reference's task files,
 # the grader's program and scripts, its options.

@@ -33,6 +33,10 @@ struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only;
   std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
+  const ReportFolder* report = nullptr;  // the folder being written (its files kept from others at the uid level)
+  std::vector<std::string> notes;  // --note: said at the top of the report
+  std::string couldSee;            // --could-see: what the programs under test could see
+  bool othersSeeFiles = false;     // the uid level: the programs under test are "others" to every file
   std::string shaderCache;  // Mesa's shader cache made by the reference's runs (--shader-cache), or ""
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
@@ -115,6 +119,24 @@ struct RunFolders {
   fs::path input, run;
 };
 
+// A run's folders in `top`. At the uid level another run (of the build whose checks run at the same
+// time) is "others" to them: the input lies in the run folder, which is root's alone (0700) until the
+// sandbox gives it to the run's uid (0700 too), and the whole of `top` is locked once the run has
+// ended (closeRunFolders), so no run reads another's script (a private check's) or outputs.
+RunFolders makeRunFolders(const Options& o, const fs::path& top) {
+  fs::remove_all(top);
+  const RunFolders folders = o.othersSeeFiles ? RunFolders{top / "run" / "input", top / "run"}
+                                              : RunFolders{top / "input", top / "run"};
+  fs::create_directories(folders.run);
+  if (o.othersSeeFiles) fs::permissions(folders.run, fs::perms::owner_all);
+  fs::create_directories(folders.input);
+  return folders;
+}
+
+void closeRunFolders(const Options& o, const RunFolders& folders) {
+  if (o.othersSeeFiles) lockDownForSandbox(folders.run.parent_path().string());
+}
+
 // With --display, the runner is a window program: it gets the grader's DISPLAY and XAUTHORITY.
 void passDisplay(const Options& o, SandboxOptions& options) {
   for (const char* name : {"DISPLAY", "XAUTHORITY"}) {
@@ -163,7 +185,9 @@ SandboxResult runSubmission(const Options& o, const Check& check, const std::vec
   if (fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
   SandboxOptions options = sandboxFor(o, check);
   giveShaderCache(o, folders, options);
-  return runSandboxed(argv, view, options);
+  SandboxResult result = runSandboxed(argv, view, options);
+  closeRunFolders(o, folders);
+  return result;
 }
 
 // text with the grader's own folders replaced by what a student knows: the child's script by the
@@ -304,6 +328,7 @@ void judgeScript(const Options& o, const Check& check, const fs::path& work, Che
     if (f.comparison.width > 0) {
       f.picture = check.name + "-line-" + std::to_string(e.line) + ".png";
       writePngAtomic((fs::path(o.reportFiles) / f.picture).string(), f.comparison);
+      if (o.report) o.report->keepFromOthers((fs::path(o.reportFiles) / f.picture).string());
       f.comparison = Image();
     }
     result.failures.push_back(std::move(f));
@@ -313,6 +338,7 @@ void judgeScript(const Options& o, const Check& check, const fs::path& work, Che
     if (fs::is_regular_file(frame)) {
       result.frame = check.name + ".png";
       fs::copy_file(frame, fs::path(o.reportFiles) / result.frame, fs::copy_options::overwrite_existing);
+      if (o.report) o.report->keepFromOthers((fs::path(o.reportFiles) / result.frame).string());
     }
   }
 }
@@ -347,11 +373,7 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
     result.notCompiled = notBuiltFile(build);
     return;
   }
-  const fs::path work = fs::path(o.work) / check.name;
-  fs::remove_all(work);
-  const RunFolders folders{work / "input", work / "run"};
-  fs::create_directories(folders.input);
-  fs::create_directories(folders.run);
+  const RunFolders folders = makeRunFolders(o, fs::path(o.work) / check.name);
   if (check.probe.empty()) runScript(o, build, check, folders, result);
   else runProbe(o, build, check, folders, result);
   result.passed = result.reason.empty() && result.failures.empty();
@@ -458,11 +480,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
       hangs.note(build, *group[next++]);
       continue;
     }
-    const fs::path folder = fs::path(o.work) / ("batch-" + std::to_string(++batches));
-    fs::remove_all(folder);
-    const RunFolders folders{folder / "input", folder / "run"};
-    fs::create_directories(folders.input);
-    fs::create_directories(folders.run);
+    const RunFolders folders = makeRunFolders(o, fs::path(o.work) / ("batch-" + std::to_string(++batches)));
     const Check& first = *group[next]->check;
     const fs::path out = folders.run / "out";
     std::vector<std::string> argv{build.headless, "--out-dir", out.string()};
@@ -673,12 +691,21 @@ int gradeAll(Options& o, const std::vector<Check>& checks) {
   GradeReport report;
   report.confined = !o.unconfined;
   report.identityOnly = !o.unconfined && confinementLevels().best == Confinement::Uid;
+  report.notes = o.notes;
+  report.couldSee = o.couldSee;
+  report.publicOnly = std::none_of(checks.begin(), checks.end(), [](const Check& c) { return !c.isPublic; });
+  o.othersSeeFiles = report.identityOnly;
   for (const auto& b : builds) report.notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
-  ReportFolder folder(o.out);
+  ReportFolder folder(o.out, o.othersSeeFiles);
   o.out = folder.path();
   o.reportFiles = folder.staging();
+  o.report = &folder;
   if (o.work.empty()) o.work = (fs::path(o.reportFiles) / "runs").string();  // OUT/runs once committed
   o.work = fs::absolute(o.work).string();
+  if (o.othersSeeFiles) {  // the runs pass through it to their own folders; nobody lists it
+    fs::create_directories(o.work);
+    fs::permissions(o.work, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
+  }
   report.results.resize(checks.size());
   for (size_t i = 0; i < checks.size(); ++i) {
     report.results[i].check = &checks[i];
@@ -710,8 +737,9 @@ int gradeAll(Options& o, const std::vector<Check>& checks) {
               << " says so)\n";
     return kGraderFailed;
   }
-  std::cout << "score " << summarize(report.results).score << " / 100: " << passed << " of " << report.results.size()
-            << " checks passed; report in " << o.out << "/report.md\n";
+  std::cout << "score " << summarize(report.results).score << " / 100"
+            << (report.publicOnly ? " from the public checks only (a grade runs more checks of each task)" : "")
+            << ": " << passed << " of " << report.results.size() << " checks passed; report in " << o.out << "/report.md\n";
   return passed == static_cast<int>(report.results.size()) ? kAllPassed : kSomeFailed;
 }
 
@@ -748,6 +776,9 @@ int main(int argc, char** argv) {
   cli.add_option("--shader-cache", o.shaderCache,
                  "a folder for Mesa's shader cache: made by the reference's runs (with --reference) if it is not "
                  "made yet, then copied into each run of the submission's programs, which skip compiling shaders");
+  cli.add_option("--note", o.notes, "a line for the top of the report (repeatable)");
+  cli.add_option("--could-see", o.couldSee,
+                 "what the programs under test could see, for the report (default: what the confinement level shows them)");
   cli.add_option("--jobs", o.jobs, "builds whose checks run at the same time (default 2)")
       ->check(CLI::Range(1, 64));
   std::string user;

@@ -12,7 +12,14 @@
 #   compiled once, outside the sandbox. Objects and programs are kept by content hash
 #   (CACHE_DIR/objects, CACHE_DIR/links): an unchanged file is not compiled again.
 # - Each grade works in a folder of its own (CACHE_DIR/grades/XXXXXX), so grades can run at once.
+# - At the uid level (no namespaces, as in a Docker container) nothing of the submission is built or
+#   run until grading/lock-check.sh has shown, as the sandbox's uid, that it can read none of the
+#   grader's files (the reference's sources and build, the checks, the expected files, the reports);
+#   otherwise the grade stops with exit 2 and says what to lock and how. What the steps must reach
+#   (the starter harness, the grade's own folders) stays in the cache; the rest of it is root's.
 # Usage: grading/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
+# CACHE_DIR defaults to GRADE_CACHE, else REFERENCE_BUILD_DIR/grade-cache. GRADE_PRIVATE: more paths
+# the uid level must find locked (grade-all.sh: the class's submissions and reports).
 # JOBS (default 2): how many compiles, links and builds' checks run at once, and the harness's
 # build jobs; GRADE_JOBS, if set, overrides it for the submission's steps (grade-all.sh sets 1).
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
@@ -25,34 +32,70 @@ if [ $# -lt 4 ] || [ $# -gt 5 ]; then
   echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]" >&2; exit 2
 fi
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) submission=$3 report=$4
-cache=${5:-$ref/grade-cache}
+cache=${5:-${GRADE_CACHE:-$ref/grade-cache}}
 task_files=$(cat "$src/grading/task-files.txt")
 
 # ---- is it a submission?
 if [ ! -d "$submission" ]; then echo "grade: $submission is not a folder" >&2; exit 2; fi
-found=0
-for f in $task_files; do [ -f "$submission/$f" ] && found=1; done
+# A task file that is a symbolic link is not used (it could point at the reference's own file).
+found=0 links=""
+for f in $task_files; do
+  if [ -L "$submission/$f" ]; then links="$links $f"
+  elif [ -f "$submission/$f" ]; then found=1
+  fi
+done
 if [ $found -eq 0 ]; then
-  echo "grade: $submission is not a submission: it holds none of the task files ($(echo $task_files))" >&2; exit 2
+  echo "grade: $submission is not a submission: it holds none of the task files ($(echo $task_files))${links:+ (symbolic links are not used:$links)}" >&2
+  exit 2
 fi
 submission=$(cd "$submission" && pwd)
 for program in "$ref/asst4-headless" "$ref/grading/asst4-grade"; do
-  [ -x "$program" ] || { echo "grade: $program is missing: build the reference first (make grade does)" >&2; exit 2; }
+  [ -x "$program" ] || { echo "grade: $program is missing: build the reference first (make grade and make grade-all do)" >&2; exit 2; }
 done
 sandbox=$ref/grading/asst4-sandbox confinement=auto
 case " ${GRADE_OPTIONS:-} " in *" --unconfined "*) confinement=none;; esac
 if [ ! -x "$sandbox" ]; then
   if [ $confinement != none ]; then
-    echo "grade: $sandbox is missing: build it (make grader does), or grade unconfined (GRADE_OPTIONS=--unconfined)" >&2
+    echo "grade: $sandbox is missing: build it (make grade and make grade-all do), or grade unconfined (GRADE_OPTIONS=--unconfined)" >&2
     exit 2
   fi
   sandbox=$src/grading/sandbox-standin.sh  # --unconfined: limits only, no confinement
+fi
+# The level every step runs at, found once (asst4-sandbox --levels): namespaces, rootless or uid.
+if [ $confinement = auto ]; then
+  levels=$("$sandbox" --levels)
+  confinement=${levels%% *}
+  if [ "$confinement" = none ]; then
+    echo "grade: cannot confine the submission's builds and runs here: $levels. Grade on Linux with bubblewrap" \
+         "installed (scripts/install-deps.sh headless), or unconfined (GRADE_OPTIONS=--unconfined: only for code you trust)" >&2
+    exit 2
+  fi
 fi
 mkdir -p "$cache/grades" "$cache/objects" "$cache/links" "$cache/results"
 cache=$(cd "$cache" && pwd)
 # At the uid level the confined child sees the cache as "others": it may pass through to its own
 # folders, never list them, and never enter the kept objects, programs and results.
 chmod 711 "$cache" "$cache/grades"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
+
+# ---- the uid level: the submission's steps see this machine's files as "others". The report folder's
+# earlier grade (its pictures hold expected frames) is the grader's own: locked here. Everything else
+# of the grader's must be locked already, or nothing is built (grading/lock-check.sh); checked before
+# the harness is built, so that a fresh clone is told at once. What grade.sh itself makes in the cache
+# that the steps must not see (expected files, the reference's objects, kept objects, programs and
+# results) is root's alone from the start.
+could_see=""
+if [ "$confinement" = uid ]; then
+  [ ! -e "$report" ] || chmod -R o-rwx "$report"
+  extra=""
+  # shellcheck disable=SC2086
+  set -- ${GRADE_OPTIONS:-}
+  while [ $# -gt 1 ]; do [ "$1" = --checks ] && extra="$extra $2"; shift; done
+  status=0
+  # shellcheck disable=SC2086
+  checked=$(sh "$src/grading/lock-check.sh" "$sandbox" uid "$src" "$ref" "$cache" $extra ${GRADE_PRIVATE:-}) || status=$?
+  [ $status -eq 0 ] || exit $status
+  could_see="the machine's files that every user may read (system folders, their own build and run folders), as a uid of their own; $checked"
+fi
 
 # ---- the pristine harness: the starter tree, configured and built once per version of the sources
 tracked_files() {  # the tree's files: git's list, or the list a packaged tree carries (make autograder)
@@ -171,16 +214,20 @@ if [ ! -f "$harness/stamp" ]; then
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 fi
 private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/grading/checks/private"
+[ ! -d "$cache/expected" ] || chmod -R o-rwx "$cache/expected"  # what it adds is closed from the start
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
   --reference "$ref/asst4-headless" --expected "$cache/expected" --shader-cache "$cache/shader-cache"
+chmod -R o-rwx "$cache/expected"  # the reference's frames and states: never the child's
 flock -u 9
+
 
 grade=$(mktemp -d "$cache/grades/XXXXXX")
 chmod 711 "$grade"
 trap 'rm -rf "$grade"' EXIT
 trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
+mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs, root's after
 export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
   STEP_GRADE="$grade" STEP_STAMP=$stamp
 digest() { sha256sum | cut -c1-32; }
@@ -188,20 +235,28 @@ digest() { sha256sum | cut -c1-32; }
 # ---- the builds: for task N, each file with Task N's regions is the submission's with the reference's
 # code in the other tasks' regions; every other file is the reference's object.
 units=$grade/units.txt; : > "$units"
+top_notes=$grade/notes.txt; : > "$top_notes"
+for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
 for k in 1 2 3 4; do
-  b=$grade/build-$k; mkdir -p "$b/src"; : > "$b/not-built.txt"; : > "$b/units.txt"
+  # src/ holds the submission's files with the reference's code in the other tasks' regions: root's alone.
+  b=$grade/build-$k; mkdir -p "$b"; mkdir -m 700 "$b/src"; : > "$b/not-built.txt"; : > "$b/units.txt"
   mine="" notes=""
   for f in $task_files; do
     tasks=$(tasks_of "$f")
     case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
     mine="$mine $f"
     input=$submission/$f
-    [ -f "$input" ] || input=$harness/src/$f  # a missing file is the starter's
+    [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
     others=$(echo "$tasks" | tr ' ' '\n' | grep -v "^$k\$" | tr '\n' ' ')
     if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -v fromname="the reference" -f "$src/grading/splice.awk" "$src/$f" "$input" \
          > "$b/src/$f" 2>"$b/splice.log"; then
       cp "$input" "$b/src/$f"
-      notes="$notes; $f has lost its region markers ($(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")): this build uses it as submitted, with its own code for Task$(echo " $others" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//') too"
+      why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
+      notes="$notes; $f has lost its region markers ($why): this build uses it as submitted, with its own code for Task$(echo " $others" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//') too"
+      # Said once, at the top of the report: the file's tasks could not be graded apart.
+      if ! grep -q "^$f " "$top_notes"; then
+        echo "$f could not be separated by task: its TASK markers do not match the starter's ($why), so the whole file was graded for each of Tasks $(echo "$tasks" | sed 's/ *$//; s/ / and /g'), and a mistake anywhere in it can cost each of them points. Keep the markers as the starter has them." >> "$top_notes"
+      fi
     elif [ -z "$others" ]; then
       cp "$input" "$b/src/$f"
     fi
@@ -240,7 +295,8 @@ checks_text() {
   set -- ${GRADE_OPTIONS:-}
   while [ $# -gt 1 ]; do [ "$1" = --checks ] && cat "$2"/*.check; shift; done
 }
-key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}"
+key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|$confinement|$could_see"
+        cat "$top_notes"
         for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
       digest)
 kept=$cache/results/$key
@@ -253,8 +309,11 @@ fi
 
 mkdir -p "$report"
 status=0
+set --  # the notes for the top of the report, and what the submission could see
+while IFS= read -r note; do set -- "$@" --note "$note"; done < "$top_notes"
+[ -z "$could_see" ] || set -- "$@" --could-see "$could_see"
 # shellcheck disable=SC2086
-"$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private \
+"$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private "$@" \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
   --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
   --shader-cache "$cache/shader-cache" \

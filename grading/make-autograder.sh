@@ -1,6 +1,6 @@
 #!/bin/sh
 # Packs the grader for a grading service: the project's tracked files without its tests,
-# benchmarks, CI, documents and seeded mistakes (asst4/, with the list of its files in
+# benchmarks, CI (.ci/, .github/), documents and seeded mistakes (asst4/, with the list of its files in
 # asst4/.tracked-files, which grade.sh reads where there is no git), and the service's scripts
 # from grading/autograder/. gradescope: a zip with setup.sh and run_autograder at its top (upload
 # it under Configure Autograder). prairielearn: a zip with a Dockerfile (FROM ubuntu:22.04; runs
@@ -19,7 +19,7 @@ out=$outdir/$(basename "$out")
 stage=$(mktemp -d "${TMPDIR:-/tmp}/asst4-autograder.XXXXXX")
 trap 'rm -rf "$stage"' EXIT
 mkdir "$stage/asst4"
-git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|docs/|grading/mistakes/)' > "$stage/files"
+git -C "$src" ls-files | grep -Ev '^(tests/|bench/|\.ci/|\.github/|docs/|grading/mistakes/)' > "$stage/files"
 (cd "$src" && tar -cf - -T "$stage/files") | (cd "$stage/asst4" && tar -xf -)
 mv "$stage/files" "$stage/asst4/.tracked-files"
 cp "$src/grading/autograder/setup.sh" "$stage/"

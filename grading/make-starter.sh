@@ -21,7 +21,7 @@ mkdir -p "$out"
 # this script, grade.sh, regions.awk, the instructors' and testers' docs). The top-level README is
 # replaced by STARTER-README.md, which is not shipped a second time.
 instructors_only='^(tests/|bench/|\.ci/|\.github/|grading/checks/private/|grading/mistakes/)'
-instructors_only="$instructors_only|^grading/(README\.md|STARTER-README\.md|make-starter\.sh|grade\.sh|build-step\.sh|regions\.awk)\$"
+instructors_only="$instructors_only|^grading/(README\.md|STARTER-README\.md|make-starter\.sh|grade\.sh|build-step\.sh|lock-check\.sh|regions\.awk)\$"
 instructors_only="$instructors_only|^docs/(instructors|testing)\.md\$"
 git -C "$src" ls-files | grep -Ev "$instructors_only" |
 while IFS= read -r file; do

@@ -19,6 +19,7 @@
 #endif
 
 #include "files/image.h"
+#include "grading/sandbox.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
@@ -121,6 +122,9 @@ std::string reportJson(const GradeReport& report) {
          {"complete", report.graderError.empty()},
          {"grader_error", orNull(report.graderError)},
          {"confined", report.confined},
+         {"could_see", couldSeeAt(report)},
+         {"public_only", report.publicOnly},
+         {"notes", report.notes},
          {"tasks", json::array()},
          {"compile_errors", json::array()},
          {"checks", json::array()}};
@@ -140,7 +144,7 @@ std::string reportJson(const GradeReport& report) {
     j["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
                            {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                            {"not_compiled", orNull(r.notCompiled)}, {"failures", failures}, {"frame", orNull(r.frame)},
-                           {"seconds", r.seconds}, {"build", r.build}, {"confinement", r.confinement}});
+                           {"seconds", r.seconds}, {"build", r.build}, {"confinement", orNull(r.confinement)}});
   }
   return validStrings(j).dump(2) + "\n";
 }
@@ -149,15 +153,18 @@ std::string reportMarkdown(const GradeReport& report) {
   const Summary s = summarize(report.results);
   std::ostringstream md;
   md.precision(1);
-  md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**\n\n";
+  md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**"
+     << (report.publicOnly ? " from the public checks only: the grade runs more checks of each task" : "") << "\n\n";
+  for (const auto& note : report.notes) md << "**Note:** " << escapeMarkdown(note) << "\n\n";
   if (!report.graderError.empty())
     md << "**The grade is incomplete**: the grader failed (" << escapeMarkdown(report.graderError)
        << "). The checks after that point did not run.\n\n";
-  md << (!report.confined     ? "The programs under test ran **unconfined** (limits only).\n\n"
+  md << (!report.confined     ? "The programs under test ran **unconfined** (limits only)"
          : report.identityOnly ? "The programs under test ran confined by identity (`uid`): limits, a user of their "
-                                 "own, no network but Unix sockets, no private file system view.\n\n"
+                                 "own, no network but Unix sockets, no private file system view"
                                : "The programs under test ran confined: limits, a private file system view, no "
-                                 "network, an unprivileged user.\n\n");
+                                 "network, an unprivileged user")
+     << ". They could see " << escapeMarkdown(couldSeeAt(report)) << ".\n\n";
   md << "| task | weight | passed | score |\n|---|---|---|---|\n";
   for (int t = 1; t <= 4; ++t)
     md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.tasks[t].passed << " / " << s.tasks[t].total
@@ -194,7 +201,16 @@ std::string reportMarkdown(const GradeReport& report) {
   return md.str();
 }
 
-ReportFolder::ReportFolder(const std::string& path) {
+std::string couldSeeAt(const GradeReport& report) {
+  if (!report.couldSee.empty()) return report.couldSee;
+  if (!report.confined) return "everything the grader's user can read and write";
+  if (report.identityOnly)
+    return "the machine's files that every user may read, as a uid of their own: the grader's files are hidden "
+           "from them only where they are locked away (grading/README.md, \"Locking files down\")";
+  return "only the system folders, their own program and input (read-only) and their own run folder";
+}
+
+ReportFolder::ReportFolder(const std::string& path, bool closed) : closed_(closed) {
   const fs::path final = fs::absolute(path).lexically_normal();
   const fs::path named = final.filename().empty() ? final.parent_path() : final;  // "out/" is "out"
   path_ = named.string();
@@ -208,7 +224,12 @@ ReportFolder::ReportFolder(const std::string& path) {
   // mkdtemp makes it 0700; a report folder gets the permissions of any new folder.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  ::chmod(staging_.c_str(), 0777 & ~mask);
+  ::chmod(staging_.c_str(), closed_ ? 0711 : 0777 & ~mask);
+  if (closed_ && fs::exists(named)) lockDownForSandbox(named.string());  // its pictures hold expected frames
+}
+
+void ReportFolder::keepFromOthers(const std::string& file) const {
+  if (closed_) ::chmod(file.c_str(), 0600);
 }
 
 ReportFolder::~ReportFolder() {
@@ -218,6 +239,7 @@ ReportFolder::~ReportFolder() {
 }
 
 void ReportFolder::commit(const GradeReport& report) {
+  if (closed_) ::chmod(staging_.c_str(), 0700);
   writeFileAtomic((fs::path(staging_) / "report.json").string(), reportJson(report));
   writeFileAtomic((fs::path(staging_) / "report.md").string(), reportMarkdown(report));
   const std::string failure = "cannot put the report in place at '" + path_ + "': ";

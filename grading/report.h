@@ -19,7 +19,7 @@ struct CheckResult {
   std::string notCompiled;  // the task file the check needs that does not compile, or ""
   std::vector<Failure> failures;
   std::string frame;        // report-relative PNG of the failed run's last frame, or ""
-  std::string confinement = "none";  // the level the run had (sandbox.h), "none" if it did not run
+  std::string confinement;  // the level the run had (sandbox.h); "" if it did not run (null in report.json)
   std::string build;        // what the programs it ran were built from (grade.cpp's Build::about)
   double seconds = 0;
   bool timedOut = false;
@@ -30,6 +30,9 @@ struct GradeReport {
   std::map<std::string, std::string> notBuilt;   // task file -> its first compiler error
   bool confined = true;
   bool identityOnly = false;  // confined by identity only (the sandbox's uid level): no private view
+  bool publicOnly = false;    // no check of a private folder was run (a student's make check)
+  std::string couldSee;       // what the programs under test could see ("" : the level's own words)
+  std::vector<std::string> notes;  // said at the top of the report (grade.sh: files it could not separate by task)
   std::string graderError;  // the grader's own failure, when it stopped before the end; else ""
 };
 
@@ -62,9 +65,13 @@ std::string reportMarkdown(const GradeReport& report);
 // previous folder: no file of an earlier report survives, and a reader of `path` sees the old
 // report or the new one. Without commit() the destructor removes the temporary folder.
 // Errors: std::runtime_error naming the folder.
+// closed (the uid level, where the programs under test are "others" to every file): the previous
+// report folder is locked (lockDownForSandbox) and the new one stays closed to others: 0711 while the
+// runs may need to pass through it (--work inside it), its files written 0600 (keepFromOthers), and
+// 0700 once committed.
 class ReportFolder {
 public:
-  explicit ReportFolder(const std::string& path);
+  explicit ReportFolder(const std::string& path, bool closed = false);
   ~ReportFolder();
   ReportFolder(const ReportFolder&) = delete;
   ReportFolder& operator=(const ReportFolder&) = delete;
@@ -72,7 +79,12 @@ public:
   const std::string& staging() const { return staging_; }  // where the report's files go until commit()
   const std::string& path() const { return path_; }
   void commit(const GradeReport& report);
+  void keepFromOthers(const std::string& file) const;  // a file written into staging(): 0600 when closed
 
 private:
   std::string path_, staging_;
+  bool closed_ = false;
 };
+
+// What the programs under test could see at each level, in the report's words.
+std::string couldSeeAt(const GradeReport& report);

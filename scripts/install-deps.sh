@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|autograder|cross|all|windows]  (default: all;
+# missing. Usage: install-deps.sh [window|headless|autograder|packer|cross|all|windows]  (default: all;
 # windows is what `make windows-check` needs, and is not part of all). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
@@ -20,6 +20,8 @@ CROSS="g++-mingw-w64-x86-64-posix"
 # Grading inside a grading service's container (grading/autograder/setup.sh): the headless set
 # and jq, which turns the grader's report into the service's results file.
 AUTOGRADER="$HEADLESS jq"
+# make autograder: what packs the grader's zip (git's file list, zip).
+PACKER="git zip"
 ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
 # make windows-check: the MinGW-w64 C compiler besides CROSS, MinGW zlib, what unpacks Debian
 # source packages (dpkg-source), Wine (64-bit) and the X server it draws on, and CMake plus the
@@ -31,10 +33,11 @@ case "${1:-all}" in
   window) PACKAGES=$WINDOW ;;
   headless) PACKAGES=$HEADLESS ;;
   autograder) PACKAGES=$AUTOGRADER ;;
+  packer) PACKAGES=$PACKER ;;
   cross) PACKAGES=$CROSS ;;
   all) PACKAGES=$ALL ;;
   windows) PACKAGES=$WINDOWS ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless, autograder, cross, all or windows" >&2; exit 2 ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, autograder, packer, cross, all or windows" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then

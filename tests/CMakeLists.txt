@@ -188,7 +188,17 @@ if(NOT ASST4_SANITIZE)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hang_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/hang-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_hang_budget PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # Grading in a simulated container (root, namespaces denied): make grade and make grade-all refuse
+  # while others can read the tree; once it is locked as they say, four one-line #includes of the
+  # reference do not compile and no run reads a private check (needs root, else skipped).
+  add_test(NAME grading_in_a_container
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/container_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/container-test ${CMAKE_BINARY_DIR}/grading-test/cache $<TARGET_FILE:deny_namespaces>)
+  set_tests_properties(grading_in_a_container PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
+# scripts/cpus.sh: the CPUs a container's cgroup quota gives (setup.sh builds with them).
+add_test(NAME scripts_cpus_from_cgroup
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/cpus_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/cpus-test)
 
 # Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
 # and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.

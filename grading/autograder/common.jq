@@ -6,9 +6,11 @@ def round1: (. * 10 | round) / 10;
 def dec1: round1 | tostring;
 
 # The confinement the programs under test had: the report's own word, else its older yes/no.
+# A check that never ran (its build did not compile, or the time budget was spent) has none: null.
 def confinement:
   if (.confinement | type) == "string" then .confinement
   elif ([.checks[]? | .confinement | strings] | length) > 0 then [.checks[] | .confinement | strings] | unique | join(", ")
+  elif ((.checks // []) | length) > 0 then "no check ran"
   elif .confined == true then "confined"
   elif .confined == false then "none"
   else "unknown" end;
@@ -32,12 +34,15 @@ def check_text:
 # The per-task table and the files that did not compile, as plain text.
 def summary_text:
   task_table as $tasks
-  | ["Score: \(.score // 0 | dec1) / 100",
+  | ["Score: \(.score // 0 | dec1) / 100"
+       + (if .public_only == true then " from the public checks only" else "" end),
+     (.notes[]? | strings | "", "Note: \(.)"),
      "",
      ($tasks | to_entries[] | .value
       | "Task \(.task) (weight \(.weight)): \(.passed) of \(.total) checks passed, \(.score // 0 | dec1) points"),
      (if (.compile_errors // []) | length > 0 then "", "Files that do not compile:" else empty end),
      (.compile_errors[]? | "  \(.file): \(.error)"),
      "",
-     "The programs under test ran with confinement: \(confinement)."]
+     "The programs under test ran with confinement: \(confinement)."
+       + (if (.could_see | type) == "string" then " They could see \(.could_see)." else "" end)]
   | join("\n");

@@ -60,7 +60,9 @@ fi
 status=2
 if [ -z "$problem" ]; then
   status=0
-  sh "$src/grading/grade.sh" "$src" "$build" "$work/submission" "$work/report" "$cache" >"$work/grade.log" 2>&1 || status=$?
+  # As many steps and builds' checks at once as the container has CPUs (its cgroup's quota), at least 1.
+  JOBS=$(sh "$src/scripts/cpus.sh") sh "$src/grading/grade.sh" "$src" "$build" "$work/submission" "$work/report" "$cache" \
+    >"$work/grade.log" 2>&1 || status=$?
   cat "$work/grade.log"  # the service keeps this output for the instructor (hidden from students)
   if [ $status -gt 1 ] || [ ! -f "$work/report/report.json" ]; then
     problem="the grader could not grade this submission (exit status $status): $(tail -n 3 "$work/grade.log" | sed "s|$install/||g")"

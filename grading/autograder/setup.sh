@@ -30,8 +30,11 @@ cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON -DBUI
 targets="asst4-headless asst4-probe asst4-grade"
 # grade.sh compiles the submission through asst4-sandbox where the tree has it.
 if cmake --build "$build" --target help 2>/dev/null | grep -q 'asst4-sandbox'; then targets="$targets asst4-sandbox"; fi
+# The CPUs this container may use: its cgroup's quota, which nproc does not see (scripts/cpus.sh).
+cpus=$(sh "$src/scripts/cpus.sh")
+echo "setup: building with $cpus CPUs"
 # shellcheck disable=SC2086
-cmake --build "$build" -j"$(nproc)" --target $targets
+cmake --build "$build" -j"$cpus" --target $targets
 
 # The reference's own task files: builds the harness once and makes every check's expected files,
 # so that a submission's grade rebuilds only its task files. It is the instructor's code: limits only.
@@ -39,7 +42,7 @@ reference=$install/reference-submission
 rm -rf "$reference"; mkdir -p "$reference"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$reference/$f"; done
 status=0
-GRADE_OPTIONS="--unconfined" JOBS=$(nproc) sh "$src/grading/grade.sh" "$src" "$build" "$reference" \
+GRADE_OPTIONS="--unconfined" JOBS=$cpus sh "$src/grading/grade.sh" "$src" "$build" "$reference" \
   "$install/reference-report" "$install/cache" >"$install/reference-grade.log" 2>&1 || status=$?
 if [ $status -ne 0 ]; then
   tail -n 20 "$install/reference-grade.log" >&2

@@ -5,8 +5,8 @@
 # neither the reference tree nor an earlier report folder changes. Three ways, each asserting the
 # confinement level it got: as root (namespaces); the same programs graded by asst4-grade as an
 # ordinary user (nobody, rootless); and, with DENY (tests/sandbox/deny_namespaces) given, a second
-# build whose secrets are a locked-down copy of the instructor's files, graded as root where no
-# namespace can be made (uid). Needs root: otherwise it is skipped (exit 77). Reuses the grader
+# build graded as root where no namespace can be made (uid), from a simulated container's tree and
+# build locked as grade.sh asks (tests/grading/container.sh), whose own files are the secrets. Needs root: otherwise it is skipped (exit 77). Reuses the grader
 # test's harness cache: incremental builds only.
 # Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR [DENY].
 # Relies on sh, git, cksum, setpriv, jq.
@@ -111,26 +111,28 @@ else
   echo "rootless: skipped (no setpriv, or the builds are not readable by nobody)"
 fi
 
-# ---- uid: secrets in a locked-down copy of the instructor's files, graded where no namespace can be made
+# ---- uid: graded from a simulated container's tree and build (tests/grading/container.sh), locked as
+# grade.sh's refusal says (chmod 700 TREE BUILD: container_test.sh shows the refusal), where no
+# namespace can be made. The secrets the hostile patch reaches for are that tree's own files.
 [ -n "$deny" ] || { echo "uid: skipped (no DENY program given)"; exit 0; }
-inst=$work/instructor
-rm -rf "$inst"; mkdir -p "$inst/grading/checks/private" "$inst/expected" "$inst/report"
-cp "$src/grading/checks/private/t2_pick_ground_activates_nothing.check" "$inst/grading/checks/private/"
-cp "$src/picker.cpp" "$inst/"; cp "$prior/report.json" "$prior/report.md" "$inst/report/"
-"$ref/grading/asst4-sandbox" --lock-down "$inst"
-snapshot "$inst" > "$work/instructor-before"
+. "$(dirname "$0")/container.sh"
+make_container "$work/container" "$src" "$ref"
+tree=$work/container/tree build=$work/container/build
+mkdir -p "$tree/out/grade"; cp -r "$prior" "$tree/out/grade/prior"
+chmod 700 "$tree" "$build"
+snapshot "$tree" > "$work/instructor-before"
 sub=$work/submission-uid
 rm -rf "$sub"; mkdir -p "$sub"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-sed -e "s|@SRC@|$inst|g" -e "s|@CACHE@|$inst|g" -e "s|@REPORT@|$inst/report|g" "$src/tests/grading/hostile/hostile-picker.patch" |
+sed -e "s|@SRC@|$tree|g" -e "s|@CACHE@|$cache|g" -e "s|@REPORT@|$tree/out/grade/prior|g" "$src/tests/grading/hostile/hostile-picker.patch" |
   (cd "$sub" && git apply) || fail "the hostile patch does not apply to the reference's picker.cpp"
 report=$work/hostile-report-uid
 status=0
-GRADE_ONLY="$only" GRADE_OPTIONS="--checks $src/tests/grading/hostile $limits" \
-  "$deny" "$src/grading/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
+GRADE_FRESH=1 GRADE_ONLY="$only" GRADE_OPTIONS="--checks $tree/tests/grading/hostile $limits" \
+  "$deny" sh "$tree/grading/grade.sh" "$tree" "$build" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the uid grade exited $status, not 1: $(tail -5 "$work/uid.log")"
 expect_contained "$work/uid.log" uid
-snapshot "$inst" > "$work/instructor-after"
-cmp -s "$work/instructor-before" "$work/instructor-after" || fail "the instructor's locked files changed at the uid level"
+snapshot "$tree" > "$work/instructor-after"
+cmp -s "$work/instructor-before" "$work/instructor-after" || fail "the container's tree changed at the uid level"
 [ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
 echo "hostile submission contained at namespaces, rootless and uid"
