@@ -92,7 +92,8 @@ if [ "$confinement" = uid ]; then
   while [ $# -gt 1 ]; do [ "$1" = --checks ] && extra="$extra $2"; shift; done
   status=0
   # shellcheck disable=SC2086
-  checked=$(sh "$src/grading/lock-check.sh" "$sandbox" uid "$src" "$ref" "$cache" $extra ${GRADE_PRIVATE:-}) || status=$?
+  mine=""; [ ! -e "$report" ] || mine=$report
+  checked=$(sh "$src/grading/lock-check.sh" "$sandbox" uid "$src" "$ref" "$cache" $extra $mine ${GRADE_PRIVATE:-}) || status=$?
   [ $status -eq 0 ] || exit $status
   could_see="the machine's files that every user may read (system folders, their own build and run folders), as a uid of their own; $checked"
 fi

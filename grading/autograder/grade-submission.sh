@@ -61,6 +61,9 @@ status=2
 if [ -z "$problem" ]; then
   status=0
   # As many steps and builds' checks at once as the container has CPUs (its cgroup's quota), at least 1.
+  # At the uid level every grade first proves that the uid the submission runs as can read none of
+  # the grader's files: the tree, the build, the cache's closed parts, and what setup.sh locked.
+  GRADE_PRIVATE=$(cat "$install/private-paths" 2>/dev/null || true) \
   JOBS=$(sh "$src/scripts/cpus.sh") sh "$src/grading/grade.sh" "$src" "$build" "$work/submission" "$work/report" "$cache" \
     >"$work/grade.log" 2>&1 || status=$?
   cat "$work/grade.log"  # the service keeps this output for the instructor (hidden from students)

@@ -54,4 +54,7 @@ echo "setup: the reference passes every check: $(grep -c '^pass ' "$install/refe
 # uploaded copy of them.
 chown -R 0:0 "$install" "$here"
 chmod -R go-rwx "$src" "$build" "$reference" "$install/reference-report" "$install/reference-grade.log" "$here"
+# What each grade's lock-check.sh must also find closed (besides the tree, the build and the cache).
+echo "$here $reference $install/reference-report" > "$install/private-paths"
+chmod 600 "$install/private-paths"
 echo "setup: the grader is in $install (its sources, checks and reference build root's only)"

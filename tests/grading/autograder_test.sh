@@ -32,7 +32,7 @@ if [ "${INSIDE:-}" != 1 ]; then
   for f in setup.sh run_autograder asst4/grading/grade.sh asst4/grading/checks/private/; do
     echo "$listing" | grep -qx "$f" || fail "the Gradescope zip lacks $f"
   done
-  ! echo "$listing" | grep -Eq '^asst4/(tests|bench|\.ci|grading/mistakes)/' || fail "the zip holds the project's tests or mistakes"
+  ! echo "$listing" | grep -Eq '^asst4/(tests|bench|\.ci|\.github|grading/mistakes)/' || fail "the zip holds the project's tests, CI or mistakes"
   mkdir "$work/pl" && (cd "$work/pl" && unzip -q "$work/prairielearn.zip")
   [ -f "$work/pl/Dockerfile" ] && [ ! -e "$work/pl/run_autograder" ] || fail "the PrairieLearn zip is not the image's build context"
   rm -rf "$work/gs-unpacked"; mkdir "$work/gs-unpacked"
@@ -121,6 +121,11 @@ FORGE
     fail "the reference does not score 100: $(jq -c '.score, [.tests[] | select(.status != "passed") | .name]' "$out/gs-reference.json")"
   jq -e '.output | contains("Task 1") and contains("Task 4")' "$out/gs-reference.json" >/dev/null || fail "no per-task table in the output"
   echo "gradescope reference: 100, $(jq '.tests | length' "$out/gs-reference.json") tests, private ones after the due date"
+  if [ "$deny" != none ]; then  # the uid level: every grade proved first that the uid reads none of the grader's files
+    jq -e '.output | contains("confinement: uid") and contains("checked as the sandbox'"'"'s uid before building: none of the")' \
+      "$out/gs-reference.json" >/dev/null || fail "the uid grade does not say what the submission could see: $(jq -r .output "$out/gs-reference.json")"
+    echo "gradescope at uid: $(jq -r '.output' "$out/gs-reference.json" | grep -o 'checked as the sandbox.s uid[^.]*')"
+  fi
 
   graded_gs "$out/gs-starter.json"
   starter=$(jq '.score' "$out/gs-starter.json")
@@ -179,6 +184,7 @@ if command -v ccache >/dev/null 2>&1; then export CMAKE_CXX_COMPILER_LAUNCHER=cc
 (cd /autograder/source && bash ./setup.sh) >"$work/setup.log" 2>&1 || { tail -n 30 "$work/setup.log" >&2; fail "setup.sh failed"; }
 unset CMAKE_CXX_COMPILER_LAUNCHER
 grep 'setup: ' "$work/setup.log"
+grep -q "^setup: building with $(sh "$src/scripts/cpus.sh") CPUs" "$work/setup.log" || fail "setup.sh does not build with the CPUs it is given"
 cp /autograder/source/run_autograder /autograder/run_autograder
 [ "$(stat -c "%u %a" /opt/asst4-grader)" = "0 711" ] || fail "/opt/asst4-grader is not root's with mode 711"
 for secret in /opt/asst4-grader/asst4/grading/checks/private /opt/asst4-grader/asst4/app.cpp /opt/asst4-grader/build/asst4-headless \

@@ -116,7 +116,20 @@ grep -v '// TASK [1-4] ' "$src/app.cpp" > "$sub/app.cpp"
 grade "$sub" "$sub-report"
 [ $status -eq 0 ] || fail "app.cpp without markers (the reference's code): exit $status, not 0: $(grep -v '^pass' "$sub-report.log" | tail -3)"
 grep -q 'app.cpp has lost its region markers' "$sub-report/report.md" || fail "the report does not say app.cpp lost its markers"
-echo "app.cpp without region markers: used as submitted, and the report says so"
+grep -q '^\*\*Note:\*\* app.cpp could not be separated by task' "$sub-report/report.md" ||
+  fail "the top of the report does not say app.cpp could not be separated by task: $(head -8 "$sub-report/report.md")"
+jq -e '.notes | length == 1 and (.[0] | test("Tasks 1 and 3"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
+echo "app.cpp without region markers: used as submitted, and the report says so at its top"
+
+# ---- a task file that is a symbolic link (to the reference's own) is not used: the starter's is graded
+sub=$work/symbolic-link
+reference_submission "$sub"
+rm "$sub/picker.cpp"; ln -s "$src/picker.cpp" "$sub/picker.cpp"
+grade "$sub" "$sub-report" t2_pick_sky,t1_draw_default
+[ $status -eq 1 ] || fail "a symbolically linked picker.cpp: exit $status, not 1: $(tail -3 "$sub-report.log")"
+grep -q '^FAIL task 2 ' "$sub-report.log" && grep -q '^pass task 1 ' "$sub-report.log" || fail "the linked picker.cpp was used: $(grep '^\(pass\|FAIL\)' "$sub-report.log")"
+grep -q 'picker.cpp is a symbolic link: it was not used' "$sub-report/report.md" || fail "the report does not say picker.cpp was not used"
+echo "a symbolically linked picker.cpp: not used (the starter's is graded), and the report says so"
 
 # ---- two grades at once (one tree, one cache) give the scores they give one at a time
 GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \

@@ -41,8 +41,10 @@ done
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
 [ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
+grep -q 'keep the markers' "$out/README.md" || fail "the starter's README does not ask to keep the task markers"
 # ---- what a student needs, and nothing that describes the private checks or how grading works
-for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/build-step.sh grading/regions.awk \
+for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/build-step.sh \
+         grading/lock-check.sh grading/regions.awk \
          docs/instructors.md docs/testing.md .github; do
   [ ! -e "$out/$f" ] || fail "the starter ships the instructor's $f"
 done
@@ -68,7 +70,9 @@ cmake --build "$out/build" -j2 --target asst4 asst4-headless asst4-probe asst4-g
 status=0
 (cd "$out" && make -s check BUILD=build >"$work/check.log" 2>&1) || status=$?
 [ $status -ne 0 ] || fail "make check passes in the starter"
-grep -q '^score 0 / 100' "$work/check.log" || fail "make check did not grade the starter: $(tail -3 "$work/check.log")"
+grep -q '^score 0 / 100 from the public checks only' "$work/check.log" ||
+  fail "make check did not grade the starter, or does not say it ran the public checks only: $(tail -3 "$work/check.log")"
+grep -q 'from the public checks only' "$out/build/check-report/report.md" || fail "the check report does not say it is the public checks' only"
 grep -q '^pass task [23] ' "$work/check.log" && fail "a Task 2 or 3 check passes on the starter: $(grep '^pass task [23]' "$work/check.log")"
 grep -q '^FAIL task 2 ' "$work/check.log" || fail "no Task 2 check ran"
 grep -q '^FAIL task 3 ' "$work/check.log" || fail "no Task 3 check ran"
