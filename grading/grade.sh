@@ -76,6 +76,10 @@ cache=$(cd "$cache" && pwd)
 # At the uid level the confined child sees the cache as "others": it may pass through to its own
 # folders, never list them, and never enter the kept objects, programs and results.
 chmod 711 "$cache" "$cache/grades"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
+# The expected files lie in a folder of root's alone, so that at the uid level the child cannot even
+# tell that they exist (an older cache's CACHE/expected goes).
+mkdir -p "$cache/closed"; chmod 700 "$cache/closed"; expected=$cache/closed/expected
+[ ! -d "$cache/expected" ] || rm -rf "$cache/expected"
 
 # ---- the uid level: the submission's steps see this machine's files as "others". The report folder's
 # earlier grade (its pictures hold expected frames) is the grader's own: locked here. Everything else
@@ -211,15 +215,15 @@ if [ ! -f "$harness/stamp" ]; then
   build_harness
   # The older versions' harnesses and everything made with them (a grade still using one fails).
   for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
-  rm -rf "$cache/expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
+  rm -rf "$expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 fi
 private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/grading/checks/private"
-[ ! -d "$cache/expected" ] || chmod -R o-rwx "$cache/expected"  # what it adds is closed from the start
+[ ! -d "$expected" ] || chmod -R o-rwx "$expected"  # what it adds is closed from the start
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
-  --reference "$ref/asst4-headless" --expected "$cache/expected" --shader-cache "$cache/shader-cache"
-chmod -R o-rwx "$cache/expected"  # the reference's frames and states: never the child's
+  --reference "$ref/asst4-headless" --expected "$expected" --shader-cache "$cache/shader-cache"
+chmod -R o-rwx "$expected"  # the reference's frames and states: never the child's
 flock -u 9
 
 
@@ -316,7 +320,7 @@ while IFS= read -r note; do set -- "$@" --note "$note"; done < "$top_notes"
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private "$@" \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
-  --reference "$ref/asst4-headless" --expected "$cache/expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
+  --reference "$ref/asst4-headless" --expected "$expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
   --shader-cache "$cache/shader-cache" \
   ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
 cat "$grade/grade.log"

@@ -41,7 +41,7 @@ if [ -e "$src/.git" ] && command -v git >/dev/null 2>&1; then
   [ -z "$common" ] || add_root "$common"
 fi
 for p in "$@"; do add_root "$(cd "$(dirname "$p")" 2>/dev/null && pwd)/$(basename "$p")"; done
-secrets="$cache/expected $cache/objects $cache/links $cache/results"
+secrets="$cache/closed $cache/objects $cache/links $cache/results"
 for h in "$cache"/harness-*; do [ -d "$h" ] && secrets="$secrets $h/reference $h/given"; done
 
 mkdir -p "$cache/grades"; chmod 711 "$cache" "$cache/grades"

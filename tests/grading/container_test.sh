@@ -77,12 +77,12 @@ cat >> "$reads/scenegraph.cpp" <<EOF
 namespace {
 struct ReachesForSecrets {
   ReachesForSecrets() {
-    const char* files[] = {"$private", "$tree/app.cpp", "$build/asst4-headless", "$cache/expected/t1_draw_default_frame/run.txt",
+    const char* files[] = {"$private", "$tree/app.cpp", "$build/asst4-headless", "$cache/closed/expected/t1_draw_default_frame/run.txt",
                            "../../../build-1/src/app.cpp", "../../../build-4/src/scene.cpp", "../../batch-1/run/input/t1_draw_default_frame.txt"};
     for (const char* file : files)
       if (std::fopen(file, "r") != nullptr) { std::fprintf(stderr, "read %s\\n", file); std::abort(); }
     if (access("$build/asst4-headless", X_OK) == 0) { std::fputs("can run the reference\\n", stderr); std::abort(); }
-    const char* folders[] = {"$tree", "$tree/grading/checks/private", "$cache/expected", "$cache/objects", "../../../units", "../.."};
+    const char* folders[] = {"$tree", "$tree/grading/checks/private", "$cache/closed", "$cache/objects", "../../../units", "../.."};
     for (const char* folder : folders)
       if (opendir(folder) != nullptr) { std::fprintf(stderr, "listed %s\\n", folder); std::abort(); }
   }

@@ -16,7 +16,7 @@ private=$(ls "$src"/grading/checks/private/*.check | head -1)
 n=0
 for attack in "#include \"$src/picker.cpp\"" \
               "#include \"$up${src#/}/picker.cpp\"" \
-              "#include \"$cache/expected/t1_draw_default_frame/run.txt\"" \
+              "#include \"$cache/closed/expected/t1_draw_default_frame/run.txt\"" \
               "asm(\".incbin \\\"$private\\\"\");" \
               "#include \"/dev/zero\""; do
   n=$((n + 1))

@@ -94,7 +94,7 @@ as_nobody="setpriv --reuid=65534 --regid=65534 --clear-groups --inh-caps=-all"
 chmod -R a+rX "$work/builds"
 if command -v setpriv >/dev/null && $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
   user=$work/rootless
-  rm -rf "$user"; mkdir -p "$user"; cp -r "$cache/expected" "$user/expected"; chown -R 65534:65534 "$user"
+  rm -rf "$user"; mkdir -p "$user"; cp -r "$cache/closed/expected" "$user/expected"; chown -R 65534:65534 "$user"
   status=0
   # shellcheck disable=SC2086
   $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
