@@ -72,7 +72,7 @@ esac
 readable=$(grep -c '' "$probe/readable.txt" || true)
 if [ "$readable" -eq 0 ]; then
   echo "checked as the sandbox's uid before building: none of the $files files of the reference's sources and build," \
-       "the checks, the expected files$([ $# -eq 0 ] || echo ", the class's submissions and reports") can be read or run"
+       "the checks, the expected files$([ $# -eq 0 ] || echo " and the other private folders given ($*)") can be read or run"
   exit 0
 fi
 {
