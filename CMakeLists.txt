@@ -83,7 +83,7 @@ add_library(asst4_core STATIC app.cpp crowd.cpp geometry.cpp glsupport.cpp histo
 target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
 
 # State files read back (session/statefile.h): needs no App, so that the grader reads them too.
-add_library(asst4_statefile STATIC session/statefile.cpp)
+add_library(asst4_statefile STATIC session/robotrule.cpp session/statefile.cpp)
 target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
 
 # The headless runner's event scripts, parsed (headless/script.h): text only, so that the grader

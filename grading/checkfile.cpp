@@ -54,7 +54,7 @@ Expectation parseExpectation(const std::string& line, const std::vector<std::str
   try {
     event = parseScriptLine(line, path, lineNumber).value();
   } catch (const ScriptError& error) {
-    const bool knownKind = w.size() > 1 && std::string(" picked eye mode state image ").find(" " + w[1] + " ") != std::string::npos;
+    const bool knownKind = w.size() > 1 && std::string(" picked eye mode state image robot ").find(" " + w[1] + " ") != std::string::npos;
     throw CheckError(std::string(error.what()) + (knownKind ? "" : " (or accum, in a probe check)"));
   }
   e.text = expectationText(event);
@@ -81,6 +81,10 @@ Expectation parseExpectation(const std::string& line, const std::vector<std::str
       e.kind = CheckExpectKind::Image;
       e.value = event.path;
       e.tolerance = event.maxFraction.value_or(-1);
+      break;
+    case ExpectKind::Robot:
+      e.kind = CheckExpectKind::Robot;
+      e.value = event.name;
       break;
   }
   // The reference's files are made in the check's own folder of expected files: a name, no path.

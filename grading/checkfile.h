@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-enum class CheckExpectKind { Picked, Eye, Mode, State, Image, Accum };
+enum class CheckExpectKind { Picked, Eye, Mode, State, Image, Accum, Robot };
 
 struct Expectation {
   CheckExpectKind kind = CheckExpectKind::Picked;

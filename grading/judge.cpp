@@ -3,6 +3,8 @@
 // products the harness computes itself.
 #include "grading/judge.h"
 
+#include "session/robotrule.h"
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -163,6 +165,16 @@ bool judgeScriptExpectation(const Expectation& e, const std::string& output, con
     case CheckExpectKind::Eye: f.seen = named(seen.hasEye, seen.eye, "(none)", "eye"); break;
     case CheckExpectKind::Mode: f.seen = named(seen.hasMode, seen.mode, "(none)", "mode"); break;
     case CheckExpectKind::State: return judgeState(e, seen, reference, f);
+    case CheckExpectKind::Robot: {
+      // The handout's rule on the submission's own scene, not the reference's robot.
+      const std::vector<std::string> problems = robotRuleProblems(seen, e.value);
+      f.expected = e.value + " complete: a head, left and right upper and lower arms and legs, each a joint of its own";
+      if (problems.empty()) return true;
+      f.seen = problems.front();
+      for (size_t i = 1; i < problems.size() && i < 4; ++i) f.seen += "; " + problems[i];
+      if (problems.size() > 4) f.seen += "; and " + std::to_string(problems.size() - 4) + " more";
+      return false;
+    }
     default: break;
   }
   f.expected = e.value;

@@ -2,6 +2,8 @@
 #include "graph/paths.h"
 #include "headless/expect.h"
 
+#include "session/robotrule.h"
+
 #include <cstdio>
 #include <ostream>
 
@@ -129,6 +131,13 @@ ExpectationResult checkExpectation(App& app, const ScriptEvent& e, const Expecte
       return checkState(app, e, files.states.at(e.path));
     case ExpectKind::Image:
       return checkImage(app, e, files.images.at(e.path), diffPath, log);
+    case ExpectKind::Robot: {
+      const std::vector<std::string> problems = robotRuleProblems(parseStateFile(stateToJson(app), "the state"), e.name);
+      r.expected = "robot " + e.name + " complete (the handout's parts)";
+      r.passed = problems.empty();
+      r.seen = r.passed ? r.expected : problems.front() + (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : "");
+      return r;
+    }
   }
   return r;
 }

@@ -42,7 +42,7 @@ const EventForm kForms[] = {
     {"resize", ScriptEventType::Resize, "resize W H", 3, 3},
     {"screenshot", ScriptEventType::Screenshot, "screenshot FILE", 2, 2},
     {"state", ScriptEventType::State, "state FILE", 2, 2},
-    {"expect", ScriptEventType::Expect, "expect picked|eye|mode|state|image ...", 2, 5},  // parseExpect checks
+    {"expect", ScriptEventType::Expect, "expect picked|eye|mode|state|image|robot ...", 2, 5},  // parseExpect checks
 };
 
 struct ExpectForm {
@@ -57,6 +57,7 @@ const ExpectForm kExpectForms[] = {
     {"mode", ExpectKind::Mode, "expect mode world-sky|sky-sky", 3, 3},
     {"state", ExpectKind::State, "expect state FILE [TRANSLATION_TOL [ANGLE_TOL_DEGREES]]", 3, 5},
     {"image", ExpectKind::Image, "expect image FILE [MAX_FRACTION]", 3, 4},
+    {"robot", ExpectKind::Robot, "expect robot NAME", 3, 3},
 };
 
 std::string lowercase(std::string s) {
@@ -155,7 +156,7 @@ void parseExpect(const LineParser& p, const std::vector<std::string>& words, Scr
   const ExpectForm* form = nullptr;
   for (const ExpectForm& f : kExpectForms)
     if (words[1] == f.name) form = &f;
-  if (!form) p.failWord(1, "what to expect: picked, eye, mode, state or image");
+  if (!form) p.failWord(1, "what to expect: picked, eye, mode, state, image or robot");
   const int count = static_cast<int>(words.size());
   if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
   e.expect = form->kind;
@@ -164,6 +165,7 @@ void parseExpect(const LineParser& p, const std::vector<std::string>& words, Scr
       e.name = words[2] == "none" ? "" : words[2];
       break;
     case ExpectKind::Eye:
+    case ExpectKind::Robot:
       e.name = words[2];
       break;
     case ExpectKind::Mode:
@@ -294,6 +296,7 @@ std::string expectationText(const ScriptEvent& e) {
   switch (e.expect) {
     case ExpectKind::Picked: return "expect picked " + (e.name.empty() ? std::string("none") : e.name);
     case ExpectKind::Eye: return "expect eye " + e.name;
+    case ExpectKind::Robot: return "expect robot " + e.name;
     case ExpectKind::Mode: return std::string("expect mode ") + (e.worldSky ? "world-sky" : "sky-sky");
     case ExpectKind::State: {
       std::string text = "expect state " + e.path;

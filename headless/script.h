@@ -24,6 +24,7 @@
 //   expect mode world-sky|sky-sky      the sky camera's frame
 //   expect state FILE [T [A]]          every node within T world units and A degrees of a state file
 //   expect image FILE [F]              at most a fraction F of the frame's pixels differ from a PNG
+//   expect robot NAME                  NAME is a complete robot by the handout's rule (session/robotrule.h)
 // K is one printable character (p, v, m, f, a, h, s, r, ...) or a name: Esc (esc, escape), space,
 // tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment), or
 // ctrl-a .. ctrl-z (the codes 1..26 GLUT reports for Ctrl+letter: ctrl-z undoes, ctrl-y redoes).
@@ -42,7 +43,7 @@ constexpr double kMaxAngleTolerance = 180;
 
 enum class ScriptEventType { Key, KeyDown, KeyUp, Click, ClickPart, Drag, Down, Move, Up, Resize, Screenshot, State, Expect };
 enum class ScriptButton { Left, Middle, Right };
-enum class ExpectKind { Picked, Eye, Mode, State, Image };
+enum class ExpectKind { Picked, Eye, Mode, State, Image, Robot };
 
 struct ScriptEvent {
   ScriptEventType type = ScriptEventType::Key;
@@ -56,7 +57,7 @@ struct ScriptEvent {
   int width = 0, height = 0;                    // Resize
   std::string path;                             // Screenshot, State; Expect State / Image: the file
   ExpectKind expect = ExpectKind::Picked;       // Expect
-  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye: a node's name
+  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye, Robot: a node's name
   bool worldSky = true;                         // Expect Mode
   std::optional<double> translationTolerance;   // Expect State: T, A (unset: the defaults)
   std::optional<double> angleTolerance;

@@ -99,6 +99,29 @@ SceneState parseStateFile(const std::string& text, const std::string& fileName) 
   readTopLevel(state, fileName, s);
   for (size_t i = 0; i < state["nodes"].size(); ++i)
     s.nodes.push_back(node(state["nodes"][i], fileName + ": nodes[" + std::to_string(i) + "]"));
+  if (state.contains("shapes")) {
+    if (!state["shapes"].is_array()) throw StateFileError(fileName + ": \"shapes\" is not an array");
+    for (size_t i = 0; i < state["shapes"].size(); ++i) {
+      const json& shape = state["shapes"][i];
+      const std::string where = fileName + ": shapes[" + std::to_string(i) + "]";
+      if (!shape.is_object() || !shape.contains("parent") || !shape["parent"].is_string())
+        throw StateFileError(where + ": no \"parent\" name");
+      const json& m = shape.contains("world_matrix") ? shape["world_matrix"] : json();
+      if (!m.is_array() || m.size() != 16)
+        throw StateFileError(where + ": \"world_matrix\" must be 16 numbers");
+      double v[16];
+      for (size_t k = 0; k < 16; ++k) {
+        if (!m[k].is_number() || !std::isfinite(m[k].get<double>()))
+          throw StateFileError(where + ": \"world_matrix\" must be 16 finite numbers");
+        v[k] = m[k].get<double>();
+      }
+      ShapeState out;
+      out.parent = shape["parent"].get<std::string>();
+      out.center = Cvec3(v[3], v[7], v[11]);
+      for (int a = 0; a < 3; ++a) out.axes[a] = Cvec3(v[a], v[4 + a], v[8 + a]);
+      s.shapes.push_back(out);
+    }
+  }
   return s;
 }
 

@@ -23,6 +23,12 @@ struct NodeState {
   RigTForm world;              // getPathAccumRbt(world, node); rotation normalised
 };
 
+struct ShapeState {
+  std::string parent;          // the transform node it hangs from
+  Cvec3 center;                // the world position of its local origin (the unit cube's or sphere's centre)
+  Cvec3 axes[3];               // the world images of its local unit x, y and z (half of each is the half-extent)
+};
+
 struct SceneState {
   bool hasWindow = false;
   int width = 0, height = 0;   // the window (0 x 0: minimised)
@@ -33,12 +39,14 @@ struct SceneState {
   bool hasMode = false;
   std::string mode;            // the sky camera's frame: "world-sky" or "sky-sky"
   std::vector<NodeState> nodes;  // in the file's order (depth first)
+  std::vector<ShapeState> shapes;  // "shapes", where the file has them (each needs a parent and a world_matrix)
 };
 
 // Parses and checks a state file's text: JSON with "format": 1 and a "nodes" array whose entries
 // each have a "name"; "parent", "rbt" and "world", where present, must be well formed (t: 3 finite
 // numbers, q: 4 finite numbers, not all zero). "eye" must be a string, "picked" a string or null,
-// "window" two integers. The shapes and geometries are not read. Throws StateFileError naming
+// "window" two integers. Shapes, where present, need a "parent" string and a 16-number
+// "world_matrix" (row-major); the geometries are not read. Throws StateFileError naming
 // fileName and the entry at fault.
 SceneState parseStateFile(const std::string& text, const std::string& fileName);
 

@@ -68,6 +68,9 @@ void checkExpectContract(const ScriptEvent& e) {
     case ExpectKind::Eye:
       if (!oneWord(e.name)) broken(e, "eye name is not one word");
       break;
+    case ExpectKind::Robot:
+      if (!oneWord(e.name)) broken(e, "robot name is not one word");
+      break;
     case ExpectKind::Mode:
       break;
     case ExpectKind::State:
