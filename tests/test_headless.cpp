@@ -462,6 +462,19 @@ TEST(Headless, CrowdNamesRobotsOneToN) {
   EXPECT_EQ(robots, (std::set<std::string>{"robot1", "robot2", "robot3", "robot4", "robot5", "robot6", "robot7"}));
 }
 
+// --course-robot: each robot is the course's given torso and right arm, nothing of Task 4's.
+TEST(Headless, CourseRobotHasTheCoursesThreePartsOnly) {
+  TempDir dir;
+  const RunResult run = runHeadless({"--course-robot", "--state-out", "s.json"}, dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json state = json::parse(readWholeFile(dir.file("s.json")));
+  std::multiset<std::string> shapesUnder;
+  for (const json& shape : state["shapes"]) shapesUnder.insert(shape["parent"].get<std::string>());
+  EXPECT_EQ(shapesUnder, (std::multiset<std::string>{"ground", "robot1", "robot1/right-shoulder", "robot1/right-elbow",
+                                                     "robot2", "robot2/right-shoulder", "robot2/right-elbow"}));
+  for (const json& node : state["nodes"]) EXPECT_EQ(node["name"].get<std::string>().find("neck"), std::string::npos);
+}
+
 TEST(Headless, FramesReportTheMeanFrameTime) {
   TempDir dir;
   const RunResult run = runHeadless({"--size", "320x240", "--frames", "3"}, dir.path());
