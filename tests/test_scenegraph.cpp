@@ -243,27 +243,31 @@ TEST(GetPathAccumRbt, InADagFollowsTheFirstPathDepthFirst) {
   EXPECT_TRUE(near(getPathAccumRbt(other, c.l), c.S * c.L));
 }
 
-// The course's given robot (its constructRobot): the torso, and the right arm held out along +x.
-TEST(DefaultScene, TheCoursesRightArmIsHeldOutAlongX) {
+// The course's given robot (its constructRobot): the torso, and the right arm held out along +x;
+// this reference's left arm (Task 4) mirrors it, as the course's solutions do.
+TEST(DefaultScene, BothArmsAreHeldOutAlongXAsTheCoursesRightArmIs) {
   const Scene scene = makeScene();
   for (const auto& robot : scene.robots) {
-    const std::string name = robot->getName();
-    auto shoulder = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "/right-shoulder"));
-    auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "/right-elbow"));
-    ASSERT_TRUE(shoulder && elbow) << name;
-    EXPECT_TRUE(near(shoulder->getRbt(), RigTForm(Cvec3(0.5, 0.75, 0)))) << name;  // (TORSO_WIDTH/2, TORSO_LEN/2, 0)
-    EXPECT_TRUE(near(elbow->getRbt(), RigTForm(Cvec3(0.7, 0, 0)))) << name;        // (ARM_LEN, 0, 0)
-    for (const auto& joint : {shoulder, elbow}) {
-      ASSERT_EQ(joint->getNumChildren(), joint == shoulder ? 2 : 1) << joint->getName();
-      const auto arm = std::dynamic_pointer_cast<SgShapeNode>(joint->getChild(joint == shoulder ? 1 : 0));
-      ASSERT_NE(arm, nullptr) << joint->getName();
-      // Centred half an arm out, ARM_LEN x ARM_THICK x ARM_THICK: the unit cube's corners land there.
-      const Matrix4 m = arm->getAffineMatrix();
-      const Cvec4 lo = m * Cvec4(-0.5, -0.5, -0.5, 1), hi = m * Cvec4(0.5, 0.5, 0.5, 1);
-      EXPECT_NEAR(lo[0], 0.0, 1e-12);
-      EXPECT_NEAR(hi[0], 0.7, 1e-12);
-      EXPECT_NEAR(hi[1] - lo[1], 0.25, 1e-12);
-      EXPECT_NEAR(hi[2] - lo[2], 0.25, 1e-12);
+    for (const auto& [side, sign] : {std::pair<std::string, double>{"right", 1.0}, {"left", -1.0}}) {
+      const std::string name = robot->getName() + "/" + side;
+      auto shoulder = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "-shoulder"));
+      auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "-elbow"));
+      ASSERT_TRUE(shoulder && elbow) << name;
+      EXPECT_TRUE(near(shoulder->getRbt(), RigTForm(Cvec3(sign * 0.5, 0.75, 0)))) << name;  // (±TORSO_WIDTH/2, TORSO_LEN/2, 0)
+      EXPECT_TRUE(near(elbow->getRbt(), RigTForm(Cvec3(sign * 0.7, 0, 0)))) << name;        // (±ARM_LEN, 0, 0)
+      for (const auto& joint : {shoulder, elbow}) {
+        std::shared_ptr<SgShapeNode> arm;
+        for (int i = 0; i < joint->getNumChildren() && !arm; ++i)
+          arm = std::dynamic_pointer_cast<SgShapeNode>(joint->getChild(i));
+        ASSERT_NE(arm, nullptr) << joint->getName();
+        // Centred half an arm out, ARM_LEN x ARM_THICK x ARM_THICK: where the unit cube's corners land.
+        const Matrix4 m = arm->getAffineMatrix();
+        const Cvec4 a = m * Cvec4(-0.5, -0.5, -0.5, 1), b = m * Cvec4(0.5, 0.5, 0.5, 1);
+        EXPECT_NEAR(std::min(a[0], b[0]), sign > 0 ? 0.0 : -0.7, 1e-12) << joint->getName();
+        EXPECT_NEAR(std::max(a[0], b[0]), sign > 0 ? 0.7 : 0.0, 1e-12) << joint->getName();
+        EXPECT_NEAR(b[1] - a[1], 0.25, 1e-12) << joint->getName();
+        EXPECT_NEAR(b[2] - a[2], 0.25, 1e-12) << joint->getName();
+      }
     }
   }
 }
