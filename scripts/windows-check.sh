@@ -149,14 +149,14 @@ app_pid=""
 cleanup() {
   [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
   [ -d "$WINEPREFIX" ] && "$wineserver" -k 2>/dev/null || true  # this prefix's Wine processes only
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
 }
 start_wine() {
   rm -rf "$work"; mkdir -p "$work"
-  trap cleanup EXIT
   # shellcheck source=../tests/window/xvfb.sh
   source "$root/tests/window/xvfb.sh"
-  start_xvfb 191 240 1024x768x24 "$work/xvfb.log"
+  trap cleanup EXIT
+  start_xvfb 1024x768x24 "$work/xvfb.log"
   # A Wine server left from a run that was killed would keep that run's display: end it.
   [ -d "$WINEPREFIX" ] && "$wineserver" -k 2>/dev/null || true
   if [ ! -f "$WINEPREFIX/.wineboot-done" ]; then

@@ -23,6 +23,10 @@ asst4_test(test_manipulation test_manipulation.cpp)
 asst4_test(test_keys test_keys.cpp)  # the key table: the help, the keys App answers, README.md and docs/course.md
 target_compile_definitions(test_keys PRIVATE ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The X servers the window tests start (window/xvfb.sh): four at once get four displays, and each
+# is stopped by its own pid.
+add_test(NAME window_xvfb_servers_are_private COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window/xvfb_test.sh)
+set_tests_properties(window_xvfb_servers_are_private PROPERTIES TIMEOUT 120)
 # The real window program under Xvfb, driven by X events (xdotool).
 add_test(NAME window_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(window_under_xvfb PROPERTIES TIMEOUT 120)
@@ -146,15 +150,19 @@ set_property(TARGET deny_namespaces PROPERTY LINK_OPTIONS "")
 target_compile_options(deny_namespaces PRIVATE ${ASST4_WARNINGS})
 add_dependencies(test_sandbox deny_namespaces)
 # The same tests at the other levels (ctest names sandbox_at_rootless, sandbox_at_uid; about 20 s
-# each): as an ordinary user, and as root where no namespace can be made. Need root, else skipped.
-foreach(level rootless uid)
+# each): as an ordinary user, and as root where no namespace can be made. Where the kernel refuses
+# an ordinary user a user namespace, sandbox_at_rootless tests instead that the sandbox refuses every
+# run and says why; sandbox_at_rootless_refused makes that happen (deny_namespaces), so the refusal
+# is tested on every machine. Need root, else skipped.
+foreach(level rootless rootless-refused uid)
   set(deny "")
-  if(level STREQUAL "uid")
+  if(NOT level STREQUAL "rootless")
     set(deny $<TARGET_FILE:deny_namespaces>)
   endif()
-  add_test(NAME sandbox_at_${level}
+  string(REPLACE "-" "_" name ${level})
+  add_test(NAME sandbox_at_${name}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/levels_test.sh ${level} ${deny} $<TARGET_FILE:test_sandbox>)
-  set_tests_properties(sandbox_at_${level} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(sandbox_at_${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 # Hostile builds (g++ through asst4-sandbox), at the strongest level and at uid (about 10 s each).
 add_test(NAME sandbox_hostile_builds

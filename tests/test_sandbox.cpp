@@ -78,6 +78,29 @@ TEST(SandboxLevels, ALevelThatCannotBeHadIsASetupFailureThatSaysWhy) {
   EXPECT_THROW(parseConfinement("strong"), std::invalid_argument);
 }
 
+// Where no level works (as an ordinary user where the kernel refuses user namespaces: ctest's
+// sandbox_at_rootless_refused, or sandbox_at_rootless in a chroot), nothing runs: the sandbox says
+// why each level failed, and a run, automatic or at a level asked for, is a setup failure that
+// names it, never a run with less confinement.
+TEST(SandboxLevels, WhereNoLevelWorksNothingRunsAndTheReasonIsGiven) {
+  if (level() != Confinement::None) GTEST_SKIP() << "a level works here: " << confinementLevels().describe();
+  EXPECT_EQ(problem().rfind("no confinement works here (", 0), 0u) << problem();
+  for (Confinement stronger : {Confinement::Namespaces, Confinement::Rootless, Confinement::Uid})
+    EXPECT_NE(problem().find(std::string(confinementName(stronger)) + ": "), std::string::npos) << problem();
+  TempDir dir;
+  const std::string ran = dir.file("ran");
+  SandboxOptions options;  // Auto: the strongest level that works
+  SandboxResult r = runSandboxed({"/usr/bin/touch", ran}, SandboxView{{}, dir.path()}, options);
+  EXPECT_EQ(r.end, SandboxResult::End::SetupFailed);
+  EXPECT_EQ(r.describe(), "sandbox failed: " + problem());
+  options.confinement = geteuid() == 0 ? Confinement::Namespaces : Confinement::Rootless;
+  r = runSandboxed({"/usr/bin/touch", ran}, SandboxView{{}, dir.path()}, options);
+  EXPECT_EQ(r.end, SandboxResult::End::SetupFailed);
+  EXPECT_EQ(r.confinement, options.confinement);
+  EXPECT_NE(r.describe().find("sandbox failed: "), std::string::npos) << r.describe();
+  EXPECT_FALSE(fs::exists(ran));
+}
+
 TEST(SandboxLimits, ParsedFromNameEqualsValue) {
   SandboxLimits limits;
   setSandboxLimit(limits, "memory=512M");

@@ -4,12 +4,14 @@
 # Each affected check fails with the right reason, real checks of the same grade still pass, and
 # neither the reference tree nor an earlier report folder changes. Three ways, each asserting the
 # confinement level it got: as root (namespaces); the same programs graded by asst4-grade as an
-# ordinary user (nobody, rootless); and, with DENY (tests/sandbox/deny_namespaces) given, a second
-# build whose secrets are a locked-down copy of the instructor's files, graded as root where no
-# namespace can be made (uid). Needs root: otherwise it is skipped (exit 77). Reuses the grader
-# test's harness cache: incremental builds only.
+# ordinary user (nobody, rootless; where the kernel refuses nobody a user namespace, it says so and
+# asserts instead that asst4-grade refuses to grade, "cannot confine the programs under test");
+# and, with DENY (tests/sandbox/deny_namespaces) given, a second build whose secrets are a
+# locked-down copy of the instructor's files, graded as root where no namespace can be made (uid),
+# and the rootless grade under DENY, which must be refused. Needs root: otherwise it is skipped
+# (exit 77). Reuses the grader test's harness cache: incremental builds only.
 # Usage: hostile_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR [DENY].
-# Relies on sh, git, cksum, setpriv, jq.
+# Relies on sh, git, cksum, setpriv, unshare, jq.
 set -eu
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4 deny=${5:-}
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -87,28 +89,59 @@ cmp -s "$work/report-before" "$work/report-after" || fail "the earlier report fo
 [ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
 echo "hostile submission contained: the reference tree and the earlier report are unchanged"
 
-# ---- rootless: the programs just built, graded by asst4-grade as nobody
+# ---- rootless: the programs just built, graded by asst4-grade as nobody. That level needs the
+# kernel to let nobody make a user namespace (tests/sandbox/userns.sh asks it first); where the
+# kernel refuses (a chroot, Ubuntu's AppArmor restriction, a container), the grade must instead be
+# refused before any check runs, with the grader's reason. With DENY given, that refusal is also
+# made to happen (DENY refuses every namespace), so it is tested on every machine.
 only="hostile_,t1_draw_default,t3_getPathAccumRbt_examples"
 limits="--limit wall=4 --limit memory=1G --limit file=16M"
 as_nobody="setpriv --reuid=65534 --regid=65534 --clear-groups --inh-caps=-all"
 chmod -R a+rX "$work/builds"
-if command -v setpriv >/dev/null && $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
-  user=$work/rootless
+# shellcheck source=../sandbox/userns.sh
+. "$src/tests/sandbox/userns.sh"
+grade_as_nobody() {  # grade_as_nobody NAME [WRAPPER...]: the grade as nobody (under WRAPPER) into $work/NAME; sets status
+  user=$work/$1; shift
   rm -rf "$user"; mkdir -p "$user"; cp -r "$cache/expected" "$user/expected"; chown -R 65534:65534 "$user"
   status=0
   # shellcheck disable=SC2086
-  $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
+  "$@" $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
     --checks "$src/grading/checks/private" --checks "$src/tests/grading/hostile" --only "$only" $limits \
     --build "1=$work/builds/build-1" --build "2=$work/builds/build-2" --build "3=$work/builds/build-3" \
     --build "4=$work/builds/build-4" \
-    --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$work/rootless.log" 2>&1 || status=$?
-  [ $status -eq 1 ] || fail "the rootless grade exited $status, not 1: $(tail -5 "$work/rootless.log")"
+    --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$user.log" 2>&1 || status=$?
+}
+expect_refused() {  # expect_refused NAME: the grade as nobody was refused before any check ran, saying why
+  [ $status -eq 2 ] || fail "$1: asst4-grade exited $status where it cannot confine, not 2: $(tail -5 "$user.log")"
+  grep -q '^asst4-grade: cannot confine the programs under test: no confinement works here (.*rootless: ' "$user.log" ||
+    fail "$1: asst4-grade did not say that it cannot confine the programs, nor why rootless failed: $(tail -5 "$user.log")"
+  ! grep -q '^asst4-grade: confinement: ' "$user.log" || fail "$1: asst4-grade announced a confinement level"
+  ! grep -qE '^(pass|FAIL) ' "$user.log" || fail "$1: checks ran: $(grep -m3 -E '^(pass|FAIL) ' "$user.log")"
+  [ ! -e "$user/report" ] && [ ! -e "$user/runs" ] || fail "$1: asst4-grade wrote a report or ran something"
+  echo "$1: asst4-grade refused to grade, as it must: $(grep -m1 'cannot confine' "$user.log")"
+}
+if ! command -v setpriv >/dev/null || ! command -v unshare >/dev/null ||
+   ! $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
+  echo "rootless: skipped (no setpriv or unshare, or the builds are not readable by nobody)"
+elif userns_refused $as_nobody; then
+  echo "rootless: skipped the rootless grade: $userns_refusal"
+  echo "rootless: testing instead that asst4-grade refuses to grade as nobody"
+  grade_as_nobody rootless
+  expect_refused rootless
+else
+  grade_as_nobody rootless
+  [ $status -eq 1 ] || fail "the rootless grade exited $status, not 1: $(tail -5 "$user.log")"
   report=$user/report
-  expect_contained "$work/rootless.log" rootless
+  expect_contained "$user.log" rootless
   snapshot "$src" > "$work/tree-after"
   cmp -s "$work/tree-before" "$work/tree-after" || fail "the reference tree changed in the rootless grade"
-else
-  echo "rootless: skipped (no setpriv, or the builds are not readable by nobody)"
+fi
+if [ -n "$deny" ] && command -v setpriv >/dev/null && command -v unshare >/dev/null &&
+   $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
+  userns_refused "$deny" $as_nobody || fail "user namespaces are not refused under $deny: the refusal cannot be tested"
+  echo "rootless-refused: under $deny, $userns_refusal"
+  grade_as_nobody rootless-refused "$deny"
+  expect_refused rootless-refused
 fi
 
 # ---- uid: secrets in a locked-down copy of the instructor's files, graded where no namespace can be made

@@ -78,9 +78,9 @@ grep -E '^(pass|FAIL)' "$work/check.log"
 # ---- without OSMesa (configured as where it is not installed): make check replays the checks in
 # the window (asst4 --script) on Xvfb, with the same verdicts as through asst4-headless.
 xvfb_pid=""
-trap '[ -z "$xvfb_pid" ] || kill "$xvfb_pid" 2>/dev/null || true' EXIT
 . "$src/tests/window/xvfb.sh"
-start_xvfb 191 240 1600x1200x24 "$work/xvfb.log"
+trap stop_xvfb EXIT
+start_xvfb 1600x1200x24 "$work/xvfb.log"
 status=0
 (cd "$out" && make -s check BUILD=build CHECK_HEADLESS=OFF >"$work/check-window.log" 2>&1) || status=$?
 [ $status -ne 0 ] || fail "make check without OSMesa passes in the starter"

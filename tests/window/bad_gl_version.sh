@@ -8,16 +8,16 @@ build=$(cd "$1" && pwd)
 for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "this test needs $tool (scripts/install-deps.sh installs it)"; exit 1; }
 done
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 work=$(mktemp -d)
 xvfb_pid=""
 cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-# shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
-start_xvfb 141 190 640x480x24 "$work/xvfb.log"
+start_xvfb 640x480x24 "$work/xvfb.log"
 cd "$work"
 
 status=0

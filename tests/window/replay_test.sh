@@ -8,17 +8,16 @@ set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
 command -v Xvfb >/dev/null || { echo "replay test needs Xvfb (scripts/install-deps.sh installs it)"; exit 1; }
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 work=$(mktemp -d)
 xvfb_pid=""
 cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-
-# shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
-start_xvfb 141 190 1600x1200x24 "$work/xvfb.log"
+start_xvfb 1600x1200x24 "$work/xvfb.log"
 
 grade() {  # grade NAME RUNNER_ARGS...: the public checks with that runner, into $work/NAME
   local name=$1

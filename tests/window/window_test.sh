@@ -9,19 +9,18 @@ build=$(cd "$1" && pwd)
 for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "window test needs $tool (scripts/install-deps.sh installs it)"; exit 1; }
 done
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 work=$(mktemp -d)
 xvfb_pid=""
 app_pid=""
 cleanup() {
   [ -n "$app_pid" ] && kill "$app_pid" 2>/dev/null || true
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-
-# shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
-start_xvfb 90 140 1024x768x24 "$work/xvfb.log"
+start_xvfb 1024x768x24 "$work/xvfb.log"
 
 cd "$work"
 "$build/asst4" --state-out "$work/state.json" >"$work/out.txt" 2>"$work/err.txt" &
