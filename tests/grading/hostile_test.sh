@@ -117,7 +117,7 @@ expect_refused() {  # expect_refused NAME: the grade as nobody was refused befor
     fail "$1: asst4-grade did not say that it cannot confine the programs, nor why rootless failed: $(tail -5 "$user.log")"
   ! grep -q '^asst4-grade: confinement: ' "$user.log" || fail "$1: asst4-grade announced a confinement level"
   ! grep -qE '^(pass|FAIL) ' "$user.log" || fail "$1: checks ran: $(grep -m3 -E '^(pass|FAIL) ' "$user.log")"
-  [ ! -e "$user/report" ] && [ ! -e "$user/runs" ] || fail "$1: asst4-grade wrote a report or ran something"
+  if [ -e "$user/report" ] || [ -e "$user/runs" ]; then fail "$1: asst4-grade wrote a report or ran something"; fi
   echo "$1: asst4-grade refused to grade, as it must: $(grep -m1 'cannot confine' "$user.log")"
 }
 if ! command -v setpriv >/dev/null || ! command -v unshare >/dev/null ||

@@ -1,3 +1,4 @@
+# shellcheck shell=sh
 # Sourced (by sh) by the tests of the sandbox's rootless level (levels_test.sh,
 # tests/grading/hostile_test.sh, chroot_test.sh). That level is bubblewrap in a user namespace made
 # by an ordinary user, which the kernel may refuse: in a chroot, under a container's seccomp

@@ -1,3 +1,4 @@
+# shellcheck shell=sh
 # The one way the suite and scripts/ start an X server (sourced by sh or bash: tests/window/*.sh,
 # tests/grading/starter_test.sh, scripts/windows-check.sh).
 #
