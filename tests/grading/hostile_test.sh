@@ -30,8 +30,17 @@ prior=$work/prior-report
 GRADE_ONLY=t1_draw_default "$src/grading/grade.sh" "$src" "$ref" "$src" "$prior" "$cache" >"$work/prior.log" 2>&1 ||
   fail "the reference's grade for the earlier report failed: $(tail -3 "$work/prior.log")"
 snapshot "$src" > "$work/tree-before"; snapshot "$prior" > "$work/report-before"
-pool_processes() { ps -e -o uid= | awk '$1 >= 65100 && $1 < 65164' | wc -l; }  # the sandbox's uids
-processes_before=$(pool_processes)
+# The processes of the sandbox's uids (65100-65163) that this test's grades started: their HOME
+# (the sandbox sets it to the run's work folder) is in WORK_DIR or CACHE_DIR. Other grades on the
+# same machine use the same uids, in folders of their own.
+pool_processes() {
+  for pid in $(ps -e -o pid=,uid= | awk '$2 >= 65100 && $2 < 65164 {print $1}'); do
+    home=$(tr '\0' '\n' 2>/dev/null <"/proc/$pid/environ" | sed -n 's/^HOME=//p') || true
+    case $home in "$work"/* | "$cache"/*) echo "$pid ($(tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" || true))" ;; esac
+  done
+}
+processes_before=$(pool_processes | wc -l)
+left_running() { [ "$(pool_processes | wc -l)" -gt "$processes_before" ]; }
 level_of() { sed -n 's/^asst4-grade: confinement: \([a-z]*\).*/\1/p' "$1" | head -1; }
 
 # ---- the hostile submission
@@ -86,7 +95,7 @@ grep -q 'SIGABRT: - PASS \\`forged\\` \\<b\\>x' "$report/report.md" || fail "the
 snapshot "$src" > "$work/tree-after"; snapshot "$prior" > "$work/report-after"
 cmp -s "$work/tree-before" "$work/tree-after" || fail "the reference tree changed: $(diff "$work/tree-before" "$work/tree-after" | head -5)"
 cmp -s "$work/report-before" "$work/report-after" || fail "the earlier report folder changed"
-[ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
+! left_running || fail "processes of the sandbox's uids are left running: $(pool_processes | tr '\n' ' ')"
 echo "hostile submission contained: the reference tree and the earlier report are unchanged"
 
 # ---- rootless: the programs just built, graded by asst4-grade as nobody. That level needs the
@@ -120,14 +129,17 @@ expect_refused() {  # expect_refused NAME: the grade as nobody was refused befor
   if [ -e "$user/report" ] || [ -e "$user/runs" ]; then fail "$1: asst4-grade wrote a report or ran something"; fi
   echo "$1: asst4-grade refused to grade, as it must: $(grep -m1 'cannot confine' "$user.log")"
 }
+rootless_level="rootless"  # what the summary says of it
 if ! command -v setpriv >/dev/null || ! command -v unshare >/dev/null ||
    ! $as_nobody test -x "$work/builds/build-2/asst4-headless"; then
   echo "rootless: skipped (no setpriv or unshare, or the builds are not readable by nobody)"
+  rootless_level="rootless skipped"
 elif userns_refused $as_nobody; then
   echo "rootless: skipped the rootless grade: $userns_refusal"
   echo "rootless: testing instead that asst4-grade refuses to grade as nobody"
   grade_as_nobody rootless
   expect_refused rootless
+  rootless_level="rootless refused by the kernel, and by asst4-grade"
 else
   grade_as_nobody rootless
   [ $status -eq 1 ] || fail "the rootless grade exited $status, not 1: $(tail -5 "$user.log")"
@@ -165,5 +177,5 @@ GRADE_ONLY="$only" GRADE_OPTIONS="--checks $src/tests/grading/hostile $limits" \
 expect_contained "$work/uid.log" uid
 snapshot "$inst" > "$work/instructor-after"
 cmp -s "$work/instructor-before" "$work/instructor-after" || fail "the instructor's locked files changed at the uid level"
-[ "$(pool_processes)" -le "$processes_before" ] || fail "processes of the sandbox's uids are left running"
-echo "hostile submission contained at namespaces, rootless and uid"
+! left_running || fail "processes of the sandbox's uids are left running: $(pool_processes | tr '\n' ' ')"
+echo "hostile submission contained at namespaces, $rootless_level, and uid"
