@@ -178,6 +178,7 @@ stderr_clean() {
 fail() {
   echo "windows-check: FAIL: $*" >&2
   for f in "$work"/out*.txt "$work"/err*.txt; do [ -f "$f" ] && { echo "--- $f"; cat "$f"; }; done >&2
+  xvfb_report >&2
   exit 1
 }
 expect_line() {  # expect_line FILE LINE: waits up to 30 s for an exact line in the program's stdout

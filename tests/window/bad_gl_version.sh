@@ -22,7 +22,7 @@ cd "$work"
 
 status=0
 MESA_GL_VERSION_OVERRIDE=3.1 timeout 30 "$build/asst4" --state-out s.json >out.txt 2>err.txt </dev/null || status=$?
-fail() { echo "FAIL: $*"; echo "--- stderr"; cat err.txt; exit 1; }
+fail() { echo "FAIL: $*"; echo "--- stderr"; cat err.txt; xvfb_report; exit 1; }
 [ "$status" -eq 1 ] || fail "expected exit status 1, got $status"
 grep -q "OpenGL 3.2 core profile" err.txt || fail "the message does not name OpenGL 3.2 core"
 grep -q -- "--shaders gl2" err.txt || fail "the message does not point to --shaders gl2"

@@ -30,7 +30,7 @@ grade() {  # grade NAME RUNNER_ARGS...: the public checks with that runner, into
 grade headless --headless "$build/asst4-headless"
 grade window --headless "$build/asst4" --display
 
-fail() { echo "FAIL: $*"; echo "--- headless"; cat "$work/headless.txt"; echo "--- window"; cat "$work/window.txt"; exit 1; }
+fail() { echo "FAIL: $*"; echo "--- headless"; cat "$work/headless.txt"; echo "--- window"; cat "$work/window.txt"; xvfb_report; exit 1; }
 [ -s "$work/headless.verdicts" ] || fail "the grader ran no check with asst4-headless"
 diff "$work/headless.verdicts" "$work/window.verdicts" || fail "the verdicts differ"
 

@@ -30,7 +30,7 @@ sleep 0.5
 
 # xdotool warns on every --window key without a window manager; keep its noise out of the log.
 xdo() { xdotool "$@" 2>/dev/null; }
-fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$work/out.txt"; echo "--- stderr"; cat "$work/err.txt"; exit 1; }
+fail() { echo "FAIL: $*"; echo "--- stdout"; cat "$work/out.txt"; echo "--- stderr"; cat "$work/err.txt"; xvfb_report; exit 1; }
 expect_line() {  # waits up to 10 s for an exact line on the app's stdout
   for _ in $(seq 100); do grep -qxF "$1" "$work/out.txt" && return 0; sleep 0.1; done
   fail "expected the line '$1'"

@@ -2,6 +2,10 @@
 # The suite's X servers are private (xvfb.sh): four start_xvfb at the same moment, as tests under
 # ctest -j4 do, get four different displays, each served by the server whose pid it was given;
 # stopping one ends that server only (its display stops answering, the other three still answer).
+# And a server keeps a program that connects while its last client leaves, as a test's second
+# program does when it starts as the first exits: the server is held (SIGSTOP) while its only
+# client exits and another connects, then let go; an X server that resets when its last client
+# leaves (the default, without -noreset) drops the new one about one time in five.
 # Usage: xvfb_test.sh. Relies on sh, Xvfb, xdotool.
 set -eu
 for tool in Xvfb xdotool; do
@@ -11,7 +15,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 pids=""
 cleanup() {  # the shells, then every server one of them reported (a shell killed cannot stop its own)
-  for pid in $pids; do kill "$pid" 2>/dev/null || true; done
+  for pid in $pids; do kill "$pid" 2>/dev/null || true; kill -CONT "$pid" 2>/dev/null || true; done
   for out in "$work"/[1-4].out; do
     [ -s "$out" ] && read -r _ pid <"$out" && kill "$pid" 2>/dev/null || true
   done
@@ -62,6 +66,24 @@ for n in 2 3 4; do
 done
 for n in 2 3 4; do touch "$work/$n.stop"; done
 wait
+
+# ---- a client that connects as the last one leaves
+. "$here/xvfb.sh"
+start_xvfb 320x240x24 "$work/reset.log"
+pids="$pids $xvfb_pid"
+for trial in $(seq 10); do
+  timeout 30 xdotool search --sync --name "no window $trial" >/dev/null 2>&1 &  # a client that stays connected
+  first=$!
+  sleep 0.3
+  kill -STOP "$xvfb_pid"
+  kill "$first"; wait "$first" 2>/dev/null || true
+  xdotool getmouselocation >"$work/second.out" 2>&1 &
+  second=$!
+  sleep 0.3
+  kill -CONT "$xvfb_pid"
+  wait "$second" || { xvfb_report; fail "trial $trial: a program that connected as the last client left was dropped: $(cat "$work/second.out")"; }
+done
+stop_xvfb
 list=""
 for n in 1 2 3 4; do read -r display pid <"$work/$n.out"; list="$list $display"; done
-echo "four servers started at once got four displays ($list ), each stopped by its own pid"
+echo "four servers started at once got four displays ($list ), each stopped by its own pid; a program connecting as the last client left was kept 10 times in 10"
