@@ -23,8 +23,8 @@ asst4_test(test_manipulation test_manipulation.cpp)
 asst4_test(test_keys test_keys.cpp)  # the key table: the help, the keys App answers, README.md and docs/course.md
 target_compile_definitions(test_keys PRIVATE ASST4_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The X servers the window tests start (window/xvfb.sh): four at once get four displays, and each
-# is stopped by its own pid.
+# The X servers the window tests start (window/xvfb.sh): four at once get four displays, each is
+# stopped by its own pid, and a program connecting as the last client leaves is kept (-noreset).
 add_test(NAME window_xvfb_servers_are_private COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window/xvfb_test.sh)
 set_tests_properties(window_xvfb_servers_are_private PROPERTIES TIMEOUT 120)
 # The real window program under Xvfb, driven by X events (xdotool).
@@ -149,8 +149,8 @@ set_property(TARGET deny_namespaces PROPERTY COMPILE_OPTIONS "")
 set_property(TARGET deny_namespaces PROPERTY LINK_OPTIONS "")
 target_compile_options(deny_namespaces PRIVATE ${ASST4_WARNINGS})
 add_dependencies(test_sandbox deny_namespaces)
-# The same tests at the other levels (ctest names sandbox_at_rootless, sandbox_at_uid; about 20 s
-# each): as an ordinary user, and as root where no namespace can be made. Where the kernel refuses
+# The same tests at the other levels (ctest names sandbox_at_rootless, sandbox_at_rootless_refused,
+# sandbox_at_uid; about 20 s each, the refused one about 6 s): as an ordinary user, and as root where no namespace can be made. Where the kernel refuses
 # an ordinary user a user namespace, sandbox_at_rootless tests instead that the sandbox refuses every
 # run and says why; sandbox_at_rootless_refused makes that happen (deny_namespaces), so the refusal
 # is tested on every machine. Need root, else skipped.
