@@ -3,13 +3,16 @@
 # bubblewrap cannot set up its namespaces: the sandbox must say why and fall back to the uid level,
 # and still run a program there; an ordinary user there gets no level at all, as the kernel
 # refuses a user namespace in a chroot (which unshare --user finds too, as tests/sandbox/userns.sh
-# asks). Usage: chroot_test.sh BUILD_DIR WORK_DIR. Needs root and unshare(1) (util-linux), else
+# asks). Usage: chroot_test.sh BUILD_DIR WORK_DIR. Needs root, unshare(1) (util-linux) and a mount
+# namespace (a container may refuse one), else
 # skipped (77). Relies on sh, mount, chroot, grep, setpriv.
 set -eu
 build=$(cd "$1" && pwd) root=$2
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || { echo "skipped: making a chroot needs root"; exit 77; }
 command -v unshare >/dev/null || { echo "skipped: no unshare"; exit 77; }
+# The chroot's mounts need a mount namespace of its own, which a container may refuse even to root.
+refusal=$(unshare -m true 2>&1) || { echo "skipped: the kernel refuses a mount namespace here: $refusal"; exit 77; }
 rm -rf --one-file-system "$root"; mkdir -p "$root"; root=$(cd "$root" && pwd)
 for d in usr etc dev proc tmp "$build"; do mkdir -p "$root/$d"; done
 for d in bin sbin lib lib32 lib64 libx32; do [ -L "/$d" ] && ln -s "$(readlink "/$d")" "$root/$d"; done
