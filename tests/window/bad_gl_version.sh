@@ -8,21 +8,21 @@ build=$(cd "$1" && pwd)
 for tool in Xvfb xdotool; do
   command -v "$tool" >/dev/null || { echo "this test needs $tool (scripts/install-deps.sh installs it)"; exit 1; }
 done
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 work=$(mktemp -d)
 xvfb_pid=""
 cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-# shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
-start_xvfb 141 190 640x480x24 "$work/xvfb.log"
+start_xvfb 640x480x24 "$work/xvfb.log"
 cd "$work"
 
 status=0
 MESA_GL_VERSION_OVERRIDE=3.1 timeout 30 "$build/asst4" --state-out s.json >out.txt 2>err.txt </dev/null || status=$?
-fail() { echo "FAIL: $*"; echo "--- stderr"; cat err.txt; exit 1; }
+fail() { echo "FAIL: $*"; echo "--- stderr"; cat err.txt; xvfb_report; exit 1; }
 [ "$status" -eq 1 ] || fail "expected exit status 1, got $status"
 grep -q "OpenGL 3.2 core profile" err.txt || fail "the message does not name OpenGL 3.2 core"
 grep -q -- "--shaders gl2" err.txt || fail "the message does not point to --shaders gl2"

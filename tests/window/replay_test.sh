@@ -8,17 +8,16 @@ set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 build=$(cd "$2" && pwd)
 command -v Xvfb >/dev/null || { echo "replay test needs Xvfb (scripts/install-deps.sh installs it)"; exit 1; }
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
 work=$(mktemp -d)
 xvfb_pid=""
 cleanup() {
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-
-# shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
-start_xvfb 141 190 1600x1200x24 "$work/xvfb.log"
+start_xvfb 1600x1200x24 "$work/xvfb.log"
 
 grade() {  # grade NAME RUNNER_ARGS...: the public checks with that runner, into $work/NAME
   local name=$1
@@ -31,7 +30,7 @@ grade() {  # grade NAME RUNNER_ARGS...: the public checks with that runner, into
 grade headless --headless "$build/asst4-headless"
 grade window --headless "$build/asst4" --display
 
-fail() { echo "FAIL: $*"; echo "--- headless"; cat "$work/headless.txt"; echo "--- window"; cat "$work/window.txt"; exit 1; }
+fail() { echo "FAIL: $*"; echo "--- headless"; cat "$work/headless.txt"; echo "--- window"; cat "$work/window.txt"; xvfb_report; exit 1; }
 [ -s "$work/headless.verdicts" ] || fail "the grader ran no check with asst4-headless"
 diff "$work/headless.verdicts" "$work/window.verdicts" || fail "the verdicts differ"
 
