@@ -17,16 +17,23 @@ option(ASST4_BENCH "Build the benchmarks (needs Google Benchmark and OSMesa)" OF
 option(ASST4_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ASST4_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only: CC=clang CXX=clang++; make fuzz)" OFF)
 
-find_package(OpenGL REQUIRED)
-find_package(GLUT REQUIRED)
-find_package(GLEW REQUIRED)
-find_package(PNG REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
+if(EMSCRIPTEN)
+  # The browser build (make web, docs/web.md): emscripten's WebGL2 and GLUT, and libpng, zlib and
+  # the header-only libraries from scripts/web-build.sh's prefix. The same libraries below, then
+  # web/CMakeLists.txt's page instead of the desktop programs.
+  include(web/web.cmake)
+else()
+  find_package(OpenGL REQUIRED)
+  find_package(GLUT REQUIRED)
+  find_package(GLEW REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+endif()
 
 # OSMesa is needed by the headless runner, the tests and the benchmarks only.
 find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
+if(PkgConfig_FOUND AND NOT EMSCRIPTEN)
   pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 endif()
 if(OSMESA_FOUND)
@@ -60,10 +67,12 @@ if(ASST4_FUZZ)  # everything instrumented for libFuzzer; tests/fuzz/CMakeLists.t
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# What differs between POSIX and Windows (files, the executable's path, stop signals): one header,
-# one implementation per system.
+# What differs between POSIX, Windows and the browser (files, the executable's path, stop signals):
+# one header, one implementation per system.
 if(WIN32)
   add_library(asst4_platform STATIC platform/windows.cpp)
+elseif(EMSCRIPTEN)
+  add_library(asst4_platform STATIC platform/web.cpp)
 else()
   add_library(asst4_platform STATIC platform/posix.cpp)
 endif()
@@ -123,6 +132,11 @@ add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 # headless runner and the window program's --script.
 add_library(asst4_replay STATIC headless/expect.cpp headless/replay.cpp headless/run.cpp)
 target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_script)
+
+if(EMSCRIPTEN)
+  add_subdirectory(web)  # asst4-web: the page, build-web/asst4.html with its .js, .wasm and .data
+  return()
+endif()
 
 # The window program.
 add_executable(asst4 asst4.cpp)

@@ -11,6 +11,7 @@ ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 WINDOW_ONLY_BUILD ?= build-window-only
 WINDOWS_BUILD ?= build-windows
+WEB_BUILD ?= build-web
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_script fuzz_pose
 SOAK_EVENTS ?= 1000000
@@ -30,7 +31,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade grade-all autograder windows-check
+  grader check starter grade grade-all autograder windows-check web
 
 deps:
 	@scripts/install-deps.sh all
@@ -105,6 +106,12 @@ window-only: deps-window
 windows-check:
 	@scripts/install-deps.sh windows
 	JOBS=$(JOBS) scripts/windows-check.sh "$(WINDOWS_BUILD)"
+
+# The reference as a WebGL2 page (docs/web.md): $(WEB_BUILD)/asst4.html with its .js, .wasm and
+# .data, built with Debian's emscripten from the same CMakeLists.txt (scripts/web-build.sh).
+web:
+	@scripts/install-deps.sh web
+	JOBS=$(JOBS) scripts/web-build.sh "$(WEB_BUILD)"
 
 bench: deps
 	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release -DASST4_BENCH=ON -DASST4_HEADLESS=ON

@@ -1,9 +1,11 @@
 // Mesh generation and VBO/IBO drawing (see geometry.h).
 #include "geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <utility>
 
 #include "glsupport.h"
 
@@ -74,6 +76,7 @@ Mesh makeGroundMesh(double halfSize, double y) {
 Geometry::~Geometry() {
   if (vbo_) glDeleteBuffers(1, &vbo_);
   if (ibo_) glDeleteBuffers(1, &ibo_);
+  if (edgeIbo_) glDeleteBuffers(1, &edgeIbo_);
 }
 
 void Geometry::bind() const {
@@ -102,8 +105,51 @@ void Geometry::draw(const ShaderState&) const {
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh_.indices.size()), GL_UNSIGNED_INT, nullptr);
 }
 
+#if defined(__EMSCRIPTEN__)
+// WebGL2 (OpenGL ES 3.0) has no glPolygonMode. What the desktop draws, the edges of the triangles
+// that face the eye (back faces are culled), is drawn as GL_LINES of every edge, hidden where the
+// mesh's own front faces cover them: a depth-only pass of the triangles, pushed a little away from
+// the eye, then the lines, depth-tested against it. The depth it leaves is the mesh's, as after
+// any other draw.
+void Geometry::drawWireframe(const ShaderState& ss) const {
+  bind();
+  if (!edgeIbo_) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (std::size_t i = 0; i + 2 < mesh_.indices.size(); i += 3)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = mesh_.indices[i + k], b = mesh_.indices[i + (k + 1) % 3];
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<std::uint32_t> lines;
+    for (const auto& [a, b] : edges) lines.insert(lines.end(), {a, b});
+    glGenBuffers(1, &edgeIbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(std::uint32_t)), lines.data(),
+                 GL_STATIC_DRAW);
+    edgeIndices_ = static_cast<GLsizei>(lines.size());
+  }
+  GLint depthFunc = GL_LESS;
+  glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
+  const GLfloat away = depthFunc == GL_GREATER || depthFunc == GL_GEQUAL ? -1.0f : 1.0f;  // larger depth is farther
+  GLboolean colorMask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  glGetBooleanv(GL_COLOR_WRITEMASK, colorMask);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(away, away);
+  draw(ss);
+  glPolygonOffset(0.0f, 0.0f);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glColorMask(colorMask[0], colorMask[1], colorMask[2], colorMask[3]);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edgeIbo_);
+  glDrawElements(GL_LINES, edgeIndices_, GL_UNSIGNED_INT, nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+}
+#else
 void Geometry::drawWireframe(const ShaderState& ss) const {
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   draw(ss);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }
+#endif

@@ -45,4 +45,6 @@ private:
   void bind() const;
   Mesh mesh_;
   mutable GLuint vbo_ = 0, ibo_ = 0;
+  mutable GLuint edgeIbo_ = 0;       // OpenGL ES (the browser) only: the edges as GL_LINES
+  mutable GLsizei edgeIndices_ = 0;
 };

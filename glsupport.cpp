@@ -9,7 +9,14 @@
 
 #include "platform/platform.h"
 
-const char* shaderSuffix(ShaderVariant v) { return v == ShaderVariant::Gl2 ? "gl2" : "gl3"; }
+const char* shaderSuffix(ShaderVariant v) {
+  switch (v) {
+    case ShaderVariant::Gl2: return "gl2";
+    case ShaderVariant::Es3: return "es3";
+    case ShaderVariant::Gl3: break;
+  }
+  return "gl3";
+}
 
 std::string readShaderFile(const std::string& path) {
   try {
@@ -160,8 +167,10 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
                        glVersionString() + "' (glewInit: " + glewStatusText(status) + ")");
   }
   if (!GLEW_VERSION_3_0) return 0;
+#if !defined(__EMSCRIPTEN__)  // in a browser the entry points are functions, always there
   if (!glGenVertexArrays || !glBindVertexArray)
     throw GlSetupError("OpenGL " + glVersionString() + " but GLEW did not load glGenVertexArrays/glBindVertexArray");
+#endif
   GLuint vao = 0;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
@@ -185,9 +194,13 @@ Image readFramebuffer(int width, int height) {
   GLint savedAlignment = 4;
   glGetIntegerv(GL_PACK_ALIGNMENT, &savedAlignment);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3*width bytes, no padding
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottomUp.data());
+  // GL_RGBA, which every GL reads (OpenGL ES and WebGL2 read GL_RGB only where the implementation
+  // chooses it), then the alpha dropped below.
+  std::vector<unsigned char> rgba(static_cast<std::size_t>(width) * 4 * static_cast<std::size_t>(height));
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   const GLenum error = glGetError();
   glPixelStorei(GL_PACK_ALIGNMENT, savedAlignment);
+  for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i) std::memcpy(bottomUp.data() + i * 3, rgba.data() + i * 4, 3);
   if (error != GL_NO_ERROR) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));

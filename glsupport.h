@@ -13,10 +13,11 @@
 #include "files/image.h"
 #include "matrix4.h"
 
-// The two shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
-// context and GLSL 1.50 for a 3.2+ core profile context.
-enum class ShaderVariant { Gl2, Gl3 };
-const char* shaderSuffix(ShaderVariant v);  // "gl2" / "gl3"
+// The shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
+// context, GLSL 1.50 for a 3.2+ core profile context, and GLSL ES 3.00 for WebGL2 (the browser
+// build, docs/web.md; a desktop context with ARB_ES3_compatibility compiles them too).
+enum class ShaderVariant { Gl2, Gl3, Es3 };
+const char* shaderSuffix(ShaderVariant v);  // "gl2" / "gl3" / "es3""
 
 // Attribute locations are bound before linking, so one vertex layout serves every program.
 constexpr GLuint kPositionAttrib = 0;
@@ -74,7 +75,7 @@ void keepFreedMemoryForMesa();
 
 // The frame drawn so far, as an Image (files/image.h).
 // Reads width x height pixels from the lower-left corner of the current read buffer
-// (GL_RGB, GL_UNSIGNED_BYTE) and flips them so the top row comes first.
+// (as GL_RGBA, GL_UNSIGNED_BYTE, which OpenGL ES reads too; alpha dropped) and flips them so the top row comes first.
 // GL_PACK_ALIGNMENT is set to 1 for the read and restored afterwards. Expects no
 // pixel-pack buffer bound and default pack row length/skips. In a double-buffered
 // window, call it before swapping buffers (the read buffer is GL_BACK).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian/Ubuntu packages one use of this project needs, and only those that are
-# missing. Usage: install-deps.sh [window|headless|autograder|cross|all|windows]  (default: all;
-# windows is what `make windows-check` needs, and is not part of all). Relies on dpkg-query and
+# missing. Usage: install-deps.sh [window|headless|autograder|cross|web|all|windows]  (default: all;
+# windows is what `make windows-check` needs, and is not part of all; all includes web). Relies on dpkg-query and
 # apt-get (and sudo when not root).
 set -euo pipefail
 
@@ -20,7 +20,13 @@ CROSS="g++-mingw-w64-x86-64-posix"
 # Grading inside a grading service's container (grading/autograder/setup.sh): the headless set
 # and jq, which turns the grader's report into the service's results file.
 AUTOGRADER="$HEADLESS jq"
-ALL="$HEADLESS $CROSS libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
+# The browser build (make web, docs/web.md): Debian's emscripten (3.1.6) with the acorn parser its
+# JS optimizer loads, and the browser test's Chromium (run headless; nothing downloads a browser).
+# The test's DevTools client (playwright-core) comes from the npm registry (tests/web/package.json),
+# through npm: Debian's npm package unless the machine's Node.js brings its own.
+WEB="emscripten node-acorn chromium"
+if ! command -v npm >/dev/null 2>&1; then WEB="$WEB npm"; fi
+ALL="$HEADLESS $CROSS $WEB libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
 # make windows-check: the MinGW-w64 C compiler besides CROSS, MinGW zlib, what unpacks Debian
 # source packages (dpkg-source), Wine (64-bit) and the X server it draws on, and CMake plus the
 # header-only libraries, whose headers the cross-build reuses.
@@ -32,9 +38,10 @@ case "${1:-all}" in
   headless) PACKAGES=$HEADLESS ;;
   autograder) PACKAGES=$AUTOGRADER ;;
   cross) PACKAGES=$CROSS ;;
+  web) PACKAGES=$WEB ;;
   all) PACKAGES=$ALL ;;
   windows) PACKAGES=$WINDOWS ;;
-  *) echo "install-deps: unknown set '$1'; use window, headless, autograder, cross, all or windows" >&2; exit 2 ;;
+  *) echo "install-deps: unknown set '$1'; use window, headless, autograder, cross, web, all or windows" >&2; exit 2 ;;
 esac
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
