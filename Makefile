@@ -73,11 +73,12 @@ run: build
 	mkdir -p "$(dir $(HEADLESS_SHOT))"; \
 	"$(BUILD)/asst4-headless" --screenshot "$(HEADLESS_SHOT)"
 
-# The one command that proves everything: the suite (with the valgrind run, the short soak and
-# the fuzz regressions), then the same suite built with ASan + UBSan.
+# The one command that proves everything: the suite (with the valgrind run, the short soak, the
+# fuzz regressions and the browser build in Chromium), then the same suite built with ASan + UBSan.
 test: deps
-	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG)
+	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG) -DASST4_WEB_BUILD="$(abspath $(WEB_BUILD))"
 	cmake --build "$(BUILD)" -j$(JOBS)
+	$(MAKE) --no-print-directory web
 	cd "$(BUILD)" && ctest --output-on-failure -j$(JOBS)
 	$(MAKE) --no-print-directory sanitize
 
@@ -207,4 +208,4 @@ autograder:
 	grading/make-autograder.sh . "$(OUT)" "$(FORMAT)"
 
 clean:
-	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)"
+	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)" "$(WEB_BUILD)"

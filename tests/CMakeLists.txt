@@ -35,6 +35,15 @@ if(NOT ASST4_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window/replay_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(window_replays_like_headless PROPERTIES TIMEOUT 300)
 endif()
+# The browser build (make web) in Debian's headless Chromium, driven through the DevTools protocol
+# (playwright-core), against asst4-headless for the same events (tests/web/web_test.mjs). Skipped
+# only where Chromium cannot start. Not in the sanitizer build: it tests the page, not this build.
+if(NOT ASST4_SANITIZE)
+  set(ASST4_WEB_BUILD "${PROJECT_SOURCE_DIR}/build-web" CACHE PATH "the browser build web_in_chromium opens (make web)")
+  add_test(NAME web_in_chromium
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web/web_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${ASST4_WEB_BUILD})
+  set_tests_properties(web_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 asst4_test(test_pose test_pose.cpp)
 asst4_test(test_history test_history.cpp)
 
