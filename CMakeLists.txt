@@ -116,8 +116,10 @@ target_link_libraries(asst4-compare PRIVATE asst4_compare)
 install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
 # The shaders are found next to the executables (build/shaders).
+# The -es3 ones are the browser's (make web); --shaders es3 runs them on a desktop context too.
 set(ASST4_SHADERS basic-gl2.vshader basic-gl3.vshader diffuse-gl2.fshader diffuse-gl3.fshader
-  solid-gl2.fshader solid-gl3.fshader pick-gl2.fshader pick-gl3.fshader)
+  solid-gl2.fshader solid-gl3.fshader pick-gl2.fshader pick-gl3.fshader
+  basic-es3.vshader diffuse-es3.fshader solid-es3.fshader pick-es3.fshader)
 set(ASST4_SHADER_COPIES)
 foreach(shader ${ASST4_SHADERS})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shaders/${shader}

@@ -62,7 +62,7 @@ const ratios = [];
 for (let round = 1; round <= rounds; ++round) {
   const page = (await load(`?crowd=${crowd}&frames=${frames}`, () => window.Module && Module.asst4Frames)).frames.meanMs;
   const run = spawnSync(args.headless, ['--crowd', String(crowd), '--frames', String(frames)], { encoding: 'utf8' });
-  const m = /mean ([0-9.]+) ms\/frame \(([^)]*)\)/.exec(run.stderr);
+  const m = /mean ([0-9.]+) ms\/frame \((.*)\)\s*$/m.exec(run.stderr);
   if (!m) throw new Error(`asst4-headless printed no frame time: ${run.stderr}`);
   const desktop = Number(m[1]);
   ratios.push(page / desktop);

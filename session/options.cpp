@@ -72,11 +72,14 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
   cli.add_option_function<std::string>(
          "--shaders",
          [&options](const std::string& name) {
-           options.app.shaders = name == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3;
+           options.app.shaders = name == "gl2"   ? ShaderVariant::Gl2
+                                 : name == "es3" ? ShaderVariant::Es3
+                                                 : ShaderVariant::Gl3;
          },
-         "gl2: GLSL 1.20 on a compatibility context; gl3: GLSL 1.50 on a 3.2 core context (default)")
-      ->check(CLI::IsMember({"gl2", "gl3"}).description(""))
-      ->type_name("gl2|gl3");
+         "gl2: GLSL 1.20 on a compatibility context; gl3: GLSL 1.50 on a 3.2 core context (default); es3: the "
+         "browser's GLSL ES 3.00, on a compatibility context with ARB_ES3_compatibility")
+      ->check(CLI::IsMember({"gl2", "gl3", "es3"}).description(""))
+      ->type_name("gl2|gl3|es3");
   cli.add_option("--shader-dir", options.app.shaderDir, "folder with the shaders (default: next to the program)")
       ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
       ->type_name("DIR");

@@ -3,6 +3,10 @@
 // differently; eye cycling; shader errors name the file.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 
 #include "scene.h"
 #include "support/test_files.h"
@@ -105,6 +109,29 @@ TEST_P(RenderTest, ScreenshotWritesThePngOfTheFrame) {
 
 INSTANTIATE_TEST_SUITE_P(BothShaderVariants, RenderTest, ::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
                          [](const auto& param) { return std::string(shaderSuffix(param.param)); });
+
+// The browser's GLSL ES 3.00 shaders (make web, docs/web.md) on a desktop context that compiles
+// them (ARB_ES3_compatibility, as llvmpipe's has): the GLSL 1.50 shaders' frames to the bit,
+// lit and solid, with the arcball and a picked part, and the same picks.
+TEST(Es3Shaders, DrawTheFramesAndPicksOfTheGl3Ones) {
+  auto run = [](ShaderVariant variant) {
+    TestApp t(variant);
+    std::vector<std::vector<unsigned char>> frames{t.frame().rgb};
+    const auto torso = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1"));
+    std::string picks = t.clickPick(torso.x, torso.y);
+    frames.push_back(t.frame().rgb);
+    t.app->keyboard('f');
+    frames.push_back(t.frame().rgb);
+    picks += t.clickPick(5, 5);
+    return std::make_pair(frames, picks);
+  };
+  const auto gl3 = run(ShaderVariant::Gl3);
+  const auto es3 = run(ShaderVariant::Es3);
+  EXPECT_EQ(es3.second, gl3.second);
+  EXPECT_EQ(es3.second, "picked: robot1\npicked: none (eye: sky)\n");
+  ASSERT_EQ(es3.first.size(), gl3.first.size());
+  for (size_t i = 0; i < gl3.first.size(); ++i) EXPECT_TRUE(es3.first[i] == gl3.first[i]) << "frame " << i;
+}
 
 TEST(ShaderErrors, MissingShaderFileNamesThePath) {
   OffscreenContext context(64, 64, GlProfile::Core);
