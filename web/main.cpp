@@ -288,6 +288,10 @@ EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
   if (!g_cursorInside) return EM_FALSE;
   handle([&] { g_app->passiveMotion(x, y); });  // only the ID view's title follows it
   jsSetPageTitle(g_app->title().c_str());
+  // With the ID view on, that motion ran a pick: an ID pass into the back buffer. A window never
+  // shows it (no swap), but a WebGL canvas shows whatever its buffer holds when the event's task
+  // ends, so the frame is drawn again before the browser presents it (the same frame as before).
+  if (g_app->idView() != IdView::Off) glutPostRedisplay();
   return EM_FALSE;
 }
 

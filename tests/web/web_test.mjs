@@ -13,7 +13,8 @@
 //  2. v cycles the eye as there (`eye:` lines);
 //  3. an elbow drag leaves the same state (asst4-compare's default tolerances) and undo/redo too;
 //  4. the canvas's screenshot, and the PNG that s downloads, match asst4-headless's frame
-//     (asst4-compare, with the tolerance below);
+//     (asst4-compare, with the tolerance below), and so does the ID view (c) after a passive
+//     motion, whose pick draws into the back buffer the canvas shows;
 //  5. on a HiDPI canvas (devicePixelRatio 2, a 1024x1024 framebuffer under 512x512 CSS pixels)
 //     the same clicks pick the same parts;
 //  6. a bad page parameter is a clear error on the page, not a crash.
@@ -296,6 +297,16 @@ try {
   await file.saveAs(out('page-download.png'));
   r = compare('image', out('headless.png'), out('page-download.png'), ['--max-fraction', IMAGE_MAX_FRACTION]);
   check(r.ok, `the PNG s downloads matches asst4-headless's frame`, r.text);
+
+  // The ID view (c) under a passive motion, which runs a pick into the back buffer: the canvas
+  // still shows the ID frame the runner draws for the same events.
+  await page.keyboard.press('c');
+  await page.mouse.move(box.x + points[elbow].x, box.y + points[elbow].y);
+  await nextFrame(page);
+  await page.locator('#canvas').screenshot({ path: out('page-idview.png') });
+  headless('idview', [...scriptLines, 'key c', `move ${points[elbow].x} ${points[elbow].y}`], ['--screenshot', out('headless-idview.png')]);
+  r = compare('image', out('headless-idview.png'), out('page-idview.png'), ['--max-fraction', IMAGE_MAX_FRACTION]);
+  check(r.ok, `the ID view (c) under a passive motion, whose pick draws into the back buffer, shows the runner's ID frame`, r.text);
 
   // ---- 5: HiDPI.
   const hi = await openPage('', 2);
