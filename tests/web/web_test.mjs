@@ -122,7 +122,7 @@ function deepestPoints(labels) {
 
 let prefix = null;
 let points = null;
-for (const zoom of [0, 150, 200, 250, 300]) {
+for (const zoom of [0, 150, 200, 250, 300, 400]) {
   const candidate = zoom ? [`drag middle 256 ${256 + zoom / 2} 256 ${256 - zoom / 2}`] : [];
   const best = deepestPoints(pickGrid(candidate));
   if (parts.every((p) => best[p] && best[p].depth >= 1) && best.none && best.none.depth >= 1) {
