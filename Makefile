@@ -11,6 +11,7 @@ ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
 WINDOW_ONLY_BUILD ?= build-window-only
 WINDOWS_BUILD ?= build-windows
+WEB_BUILD ?= build-web
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_script fuzz_pose
 SOAK_EVENTS ?= 1000000
@@ -30,7 +31,7 @@ SANITIZER_ENV_WINDOW := $(subst detect_leaks=1,detect_leaks=0,$(SANITIZER_ENV))
 
 .DEFAULT_GOAL := build
 .PHONY: deps deps-window deps-headless configure build run test sanitize window-only bench fuzz soak clean \
-  grader check starter grade grade-all autograder windows-check docs-pictures
+  grader check starter grade grade-all autograder windows-check docs-pictures web
 
 deps:
 	@scripts/install-deps.sh all
@@ -79,11 +80,12 @@ docs-pictures: configure
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-headless
 	scripts/docs-pictures.sh "$(BUILD)/asst4-headless" docs
 
-# The one command that proves everything: the suite (with the valgrind run, the short soak and
-# the fuzz regressions), then the same suite built with ASan + UBSan.
+# The one command that proves everything: the suite (with the valgrind run, the short soak, the
+# fuzz regressions and the browser build in Chromium), then the same suite built with ASan + UBSan.
 test: deps
-	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG)
+	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release $(TEST_CONFIG) -DASST4_WEB_BUILD="$(abspath $(WEB_BUILD))"
 	cmake --build "$(BUILD)" -j$(JOBS)
+	$(MAKE) --no-print-directory web
 	cd "$(BUILD)" && ctest --output-on-failure -j$(JOBS)
 	$(MAKE) --no-print-directory sanitize
 
@@ -112,6 +114,12 @@ window-only: deps-window
 windows-check:
 	@scripts/install-deps.sh windows
 	JOBS=$(JOBS) scripts/windows-check.sh "$(WINDOWS_BUILD)"
+
+# The reference as a WebGL2 page (docs/web.md): $(WEB_BUILD)/asst4.html with its .js, .wasm and
+# .data, built with Debian's emscripten from the same CMakeLists.txt (scripts/web-build.sh).
+web:
+	@scripts/install-deps.sh web
+	JOBS=$(JOBS) scripts/web-build.sh "$(WEB_BUILD)"
 
 bench: deps
 	cmake -S . -B "$(BUILD)" -DCMAKE_BUILD_TYPE=Release -DASST4_BENCH=ON -DASST4_HEADLESS=ON
@@ -211,4 +219,4 @@ autograder:
 	grading/make-autograder.sh . "$(OUT)" "$(FORMAT)"
 
 clean:
-	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)"
+	rm -rf "$(BUILD)" "$(ASAN_BUILD)" "$(FUZZ_BUILD)" "$(WINDOW_ONLY_BUILD)" "$(WINDOWS_BUILD)" "$(WEB_BUILD)"
