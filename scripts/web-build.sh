@@ -49,9 +49,10 @@ fetch_sources() {
   suite=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
   [ -n "$suite" ] || die "cannot tell the Debian release (VERSION_CODENAME in /etc/os-release)"
   archive=$({ awk '/^URIs:/ {uri=$2} /^Suites:/ {for (i = 2; i <= NF; i++) if ($i == s) print uri}' s="$suite" \
-                /etc/apt/sources.list.d/*.sources 2>/dev/null
+                /etc/apt/sources.list.d/*.sources 2>/dev/null || true
               awk '$1 == "deb" {for (i = 2; i < NF; i++) if ($i ~ /^[a-z]+:\/\//) { if ($(i + 1) == s) print $i; break }}' \
-                s="$suite" /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null; } | head -1)
+                s="$suite" /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null || true; } | head -1)
+  # (either list may be missing: a Debian 12 machine may have only deb822 .sources files)
   [ -n "$archive" ] || die "no Debian archive for $suite in apt's sources (/etc/apt/sources.list*)"
   echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $archive $suite main" >"$apt/sources.list"
   local options=(-o "Dir::Etc::SourceList=$apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
