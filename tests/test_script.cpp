@@ -361,8 +361,8 @@ TEST(ScriptExpect, LinesAreNumberedLikeEvents) {
 
 TEST(ScriptExpectErrors, UnknownKindAndMissingWords) {
   EXPECT_EQ(errorOf("expect color red"),
-            "s.txt:1: expected what to expect: picked, eye, mode, state or image, got 'color' in 'expect color red'");
-  EXPECT_EQ(errorOf("expect"), "s.txt:1: expected 'expect picked|eye|mode|state|image ...', got 'expect'");
+            "s.txt:1: expected what to expect: picked, eye, mode, state, image or robot, got 'color' in 'expect color red'");
+  EXPECT_EQ(errorOf("expect"), "s.txt:1: expected 'expect picked|eye|mode|state|image|robot ...', got 'expect'");
   EXPECT_EQ(errorOf("expect picked"), "s.txt:1: expected 'expect picked NAME|none', got 'expect picked'");
   EXPECT_EQ(errorOf("expect eye sky robot1"), "s.txt:1: expected 'expect eye NAME', got 'expect eye sky robot1'");
   EXPECT_EQ(errorOf("expect state"),

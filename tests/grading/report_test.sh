@@ -56,7 +56,7 @@ echo "Latin-1 compile error: valid report, error: $error"
 sub=$work/binary-task-file
 reference_submission "$sub"
 head -c 3000 "$ref/asst4-headless" > "$sub/scene.cpp"
-grade "$sub" "$sub-report" t1_draw_default_frame
+grade "$sub" "$sub-report" t4_robot1_follows_the_handouts_rule  # scene.cpp is Task 4's
 [ $status -eq 1 ] || fail "binary scene.cpp: exit $status, not 1: $(tail -3 "$sub-report.log")"
 valid_report "$sub-report" "binary task file"
 jq -e '.compile_errors | any(.file == "scene.cpp")' "$sub-report/report.json" >/dev/null ||
