@@ -2,6 +2,7 @@
 // (the ID pass with the student's Picker, or `--pick ray`, the ray-cast oracle), and the handout's
 // rule that a click not over a robot activates nothing (the eye).
 #include <algorithm>
+#include <stdexcept>
 
 #include "app.h"
 #include "oracle/raypick.h"
