@@ -93,8 +93,8 @@ public:
   const SgPath& pickedPath() const { return pickedPath_; }  // empty: nothing picked
   std::shared_ptr<SgRbtNode> pickedNode() const;
   std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
-  RigTForm eyeRbt() const;                                // C(eye) = getPathAccumRbt(world, eye)
-  RigTForm viewRbt() const;                               // inv(C(eye)), what the Drawer starts from
+  RigTForm eyeRbt() const;                                // C(eye), the eye's frame (Task 3)
+  RigTForm viewRbt() const;                               // the handout's invEyeRbt, what the Drawer starts from (Task 1)
   Matrix4 projection() const;
   double fovY() const;
   int windowWidth() const { return windowWidth_; }
@@ -108,9 +108,8 @@ public:
   IdView idView() const { return idView_; }                  // c
   bool triadsVisible() const { return showTriads_; }         // t
   const PickResult& underCursor() const { return underCursor_; }  // ID view: the pick at the cursor
-  // Task 3's frames for the next drag: l the manipulated node, s its parent, A the auxiliary frame
-  // its motion is applied about (with nothing picked: l is the eye, and A the world-sky orbit's
-  // linFact(C(e)) or the ego motion's C(e)).
+  // Task 3's frames for the next drag: l the manipulated node (with nothing picked, the eye), s its
+  // parent, A the auxiliary frame its motion is applied about (Task 3 computes them).
   struct ManipulationFrames {
     RigTForm l, s, a;
   };

@@ -19,7 +19,7 @@ public:
 
 class Drawer : public SgNodeVisitor {
 public:
-  // initialRbt is inv(C(eye)), as in the course. Beyond the course: with `highlight` (a path from
+  // initialRbt is the handout's invEyeRbt, as in the course. Beyond the course: with `highlight` (a path from
   // the traversal's root), only the shapes directly under its last node are drawn, with the
   // picked-part tint (the app draws the picked part again so, over the frame); the shapes culler
   // culls are not drawn. Null for either: as in the course.

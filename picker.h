@@ -39,7 +39,7 @@ class Picker : public SgNodeVisitor {
   int colorToId(const PackedPixel& p) const;
 
 public:
-  // initialRbt is inv(C(eye)), as for the Drawer. bits and culler are this project's additions: the
+  // initialRbt is invEyeRbt, as for the Drawer. bits and culler are this project's additions: the
   // framebuffer's colour bits, and shapes to leave undrawn because they cannot reach the pixel.
   Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits = ColorBits(),
          ShapeCuller* culler = nullptr);

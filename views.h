@@ -37,7 +37,7 @@ struct TriadLook {
 };
 const TriadLook kPartTriad{60, 6, 1};        // C(l): the manipulated node's frame, thick
 const TriadLook kParentTriad{40, 3, 1};      // C(s): its parent's frame, short and thin
-const TriadLook kAuxiliaryTriad{90, 3, 5};   // A = transFact(C(l)) linFact(C(e)): long, dashed
+const TriadLook kAuxiliaryTriad{90, 3, 5};   // A, the auxiliary frame: long, dashed
 const TriadLook kEyeTriad{40, 4, 1};         // C(e)'s axes, in the lower-left corner (below)
 constexpr double kEyeTriadInset = 56;        // pixels from the left and bottom edges to its origin
 
