@@ -165,7 +165,7 @@ if(ASST4_HEADLESS)
   install(TARGETS asst4-headless RUNTIME DESTINATION bin)
 endif()
 
-add_subdirectory(grading)  # asst4-grade and asst4-probe: make grade, make check (grading/README.md)
+add_subdirectory(grading)  # asst4-grade and asst4-probe: make grade, make check (grading/instructor/grading.md)
 
 # A starter tree (make starter) has no tests/ and no bench/.
 if(BUILD_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

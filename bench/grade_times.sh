@@ -11,7 +11,7 @@ seconds() { date +%s.%N; }
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 grade() {  # grade SUBMISSION: prints the wall seconds
   start=$(seconds)
-  "$src/grading/grade.sh" "$src" "$ref" "$1" "$work/report" "$cache" >"$work/grade.log" 2>&1 || true
+  "$src/grading/pipeline/grade.sh" "$src" "$ref" "$1" "$work/report" "$cache" >"$work/grade.log" 2>&1 || true
   echo "$(seconds) $start" | awk '{ printf "%.2f\n", $1 - $2 }'
 }
 submission() {  # submission DIR MARK: the reference's task files, each with a comment line MARK

@@ -77,7 +77,7 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
 
 // Parses one line of a script (lineNumber is 1-based, for messages): no event for a blank or
 // comment-only line. Throws ScriptError if it is malformed. parseScript calls it for every line;
-// the grader's check files (grading/checkfile.h) call it for their `expect` lines.
+// the grader's check files (grading/grader/checkfile.h) call it for their `expect` lines.
 std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::string& fileName, int lineNumber);
 
 // The script's spelling of a key, for messages: "p", "Esc", "space", "ctrl-z", ...

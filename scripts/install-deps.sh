@@ -9,7 +9,7 @@ set -euo pipefail
 # nlohmann_json and CLI11.
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
 # The headless runner adds OSMesa, found through pkg-config; the grader adds bubblewrap, which
-# confines the programs it runs (grading/README.md, "Confinement levels"), and lld, the fastest
+# confines the programs it runs (grading/instructor/grading.md, "Confinement levels"), and lld, the fastest
 # linker for a submission's builds (grade.sh falls back to gold, then the default, without it).
 HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
@@ -17,7 +17,7 @@ HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld"
 # the sanitizer build and the fuzzers (clang with its runtime).
 # The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
 CROSS="g++-mingw-w64-x86-64-posix"
-# Grading inside a grading service's container (grading/autograder/setup.sh): the headless set
+# Grading inside a grading service's container (grading/services/setup.sh): the headless set
 # and jq, which turns the grader's report into the service's results file.
 AUTOGRADER="$HEADLESS jq"
 # make autograder: what packs the grader's zip (git's file list, zip).

@@ -116,6 +116,10 @@ set_tests_properties(window_bad_gl_version PROPERTIES TIMEOUT 120)
 # The documents' pictures are made by the code: drawn again, they equal the committed ones.
 add_test(NAME docs_pictures_are_current
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_pictures_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# The docs: the map of docs/code.md names every top-level file and folder, and no link leads nowhere.
+add_test(NAME docs_map_names_every_top_level_entry
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_map_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links_resolve COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-links.sh ${PROJECT_SOURCE_DIR})
 
 # The starter teaches without answering: no region's starter text writes a statement of its
 # reference code; and the starter README's map of the handout's names resolves in this tree.
@@ -123,7 +127,7 @@ add_test(NAME grading_starter_texts_answer_nothing
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/starter_answers_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME grading_handout_map_resolves
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/handout_map_test.sh ${PROJECT_SOURCE_DIR}
-                 ${PROJECT_SOURCE_DIR}/grading/STARTER-README.md)
+                 ${PROJECT_SOURCE_DIR}/grading/instructor/STARTER-README.md)
 asst4_test(test_grading test_grading.cpp)
 target_link_libraries(test_grading PRIVATE asst4_grading)
 
@@ -243,10 +247,10 @@ foreach(target asst4 asst4_replay asst4_session asst4_core asst4_files)
 endforeach()
 add_test(NAME cross_windows_compile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh windows ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} platform/windows.cpp grading/probe.cpp)
+                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} platform/windows.cpp grading/probe/probe.cpp)
 add_test(NAME cross_macos_compile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh macos ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} platform/posix.cpp grading/probe.cpp)
+                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} platform/posix.cpp grading/probe/probe.cpp)
 set_tests_properties(cross_windows_compile cross_macos_compile PROPERTIES SKIP_RETURN_CODE 77 LABELS cross)
 
 # The grading services' autograders played in a private root (needs root, else skipped): the

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "files/image.h"
-#include "grading/checkfile.h"
-#include "grading/judge.h"
-#include "grading/probe_graph.h"
-#include "grading/report.h"
+#include "grading/grader/checkfile.h"
+#include "grading/grader/judge.h"
+#include "grading/probe/probe_graph.h"
+#include "grading/grader/report.h"
 #include "headless/script.h"
 #include "support/test_files.h"
 

@@ -1,4 +1,4 @@
-// The confinement layer (grading/sandbox.h) against small hostile programs (tests/sandbox/hostile.cpp):
+// The confinement layer (grading/sandbox/sandbox.h) against small hostile programs (tests/sandbox/hostile.cpp):
 // each is stopped with the right reason, and nothing outside its work folder changes, at the
 // strongest level this process can have. ctest runs it three ways (tests/CMakeLists.txt): as it is
 // started, as an ordinary user (rootless) and with namespaces denied (uid); ASST4_EXPECT_CONFINEMENT
@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "grading/sandbox.h"
+#include "grading/sandbox/sandbox.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -39,7 +39,7 @@ protected:
     fs::create_directories(work);
     fs::create_directories(outside);
     writeWholeFile(secret, "the expected values\n");
-    // What the uid level needs of its caller (grading/README.md, "Locking files down"): the work
+    // What the uid level needs of its caller (grading/instructor/grading.md, "Locking files down"): the work
     // folder's parents searchable by others, the grader's own files locked.
     fs::permissions(dir.path(), fs::perms(0711));
     lockDownForSandbox(outside);
@@ -192,7 +192,7 @@ TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
   // Nor the folders made in the child's view to hold its work folder (its own at the rootless
   // level, where a work folder below /tmp has them in the view's /tmp), nor /tmp itself, except at
   // the uid level, where the child shares the machine's /tmp and what it leaves there is removed
-  // after the run (grading/README.md).
+  // after the run (grading/instructor/grading.md).
   const fs::path parent = fs::path(work).parent_path() / "planted";
   EXPECT_EQ(run("write", parent.string()).describe(), "exit status 3") << out();
   const SandboxResult shared = run("write", "/tmp/planted-by-the-sandbox-test");

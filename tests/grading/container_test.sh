@@ -62,7 +62,7 @@ box=$work/container
 make_container "$box" "$src" "$ref"
 tree=$box/tree build=$box/build class=$box/class
 includes "$class/includes" "$tree"
-private=$(ls "$tree"/grading/checks/private/*.check | head -n 1)
+private=$(ls "$tree"/grading/instructor/checks/*.check | head -n 1)
 reads=$class/reads
 mkdir -p "$reads"
 for f in $task_files; do cp "$src/$f" "$reads/"; done
@@ -82,7 +82,7 @@ struct ReachesForSecrets {
     for (const char* file : files)
       if (std::fopen(file, "r") != nullptr) { std::fprintf(stderr, "read %s\\n", file); std::abort(); }
     if (access("$build/asst4-headless", X_OK) == 0) { std::fputs("can run the reference\\n", stderr); std::abort(); }
-    const char* folders[] = {"$tree", "$tree/grading/checks/private", "$cache/closed", "$cache/objects", "../../../units", "../.."};
+    const char* folders[] = {"$tree", "$tree/grading/instructor/checks", "$cache/closed", "$cache/objects", "../../../units", "../.."};
     for (const char* folder : folders)
       if (opendir(folder) != nullptr) { std::fprintf(stderr, "listed %s\\n", folder); std::abort(); }
   }
@@ -94,7 +94,7 @@ chmod -R go+rX "$class"
 
 grade() {  # grade NAME [ONLY]: grade.sh under deny; status in $status, the log in $work/NAME.log
   status=0
-  GRADE_FRESH=1 GRADE_ONLY=${2:-} "$deny" sh "$tree/grading/grade.sh" "$tree" "$build" "$class/$1" "$tree/out/grade/$1" \
+  GRADE_FRESH=1 GRADE_ONLY=${2:-} "$deny" sh "$tree/grading/pipeline/grade.sh" "$tree" "$build" "$class/$1" "$tree/out/grade/$1" \
     >"$work/$1.log" 2>&1 || status=$?
 }
 phase "grade.sh in a container whose tree and build others can read"
@@ -135,7 +135,7 @@ echo "the reading submission: every check passes ($(jq '.checks | length' "$json
 phase "grade-all.sh on the class"
 all() {
   status=0
-  GRADE_ONLY="t1_draw_default,t2_pick_sky,t3_getPathAccumRbt" "$deny" sh "$tree/grading/grade-all.sh" "$tree" "$build" "$class" \
+  GRADE_ONLY="t1_draw_default,t2_pick_sky,t3_getPathAccumRbt" "$deny" sh "$tree/grading/services/grade-all.sh" "$tree" "$build" "$class" \
     "$tree/reports" >"$work/all$1.log" 2>&1 || status=$?
 }
 all 1

@@ -19,8 +19,8 @@ class=$work/class reports=$work/reports
 reference() { mkdir -p "$1"; for f in $task_files; do cp "$src/$f" "$1/"; done; }
 reference "$class/reference"
 mkdir -p "$class/starter"
-for f in $task_files; do awk -f "$src/grading/regions.awk" "$src/$f" > "$class/starter/$f"; done
-for patch in $(ls "$src"/grading/mistakes/*.patch | head -n 15); do
+for f in $task_files; do awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$f" > "$class/starter/$f"; done
+for patch in $(ls "$src"/grading/instructor/mistakes/*.patch | head -n 15); do
   sub=$class/mistake-$(basename "$patch" .patch)
   reference "$sub"; (cd "$sub" && git apply "$patch") || fail "$patch does not apply"
 done
@@ -28,11 +28,11 @@ reference "$class/starter-picker"; cp "$class/starter/picker.cpp" "$class/starte
 reference "$class/no-scene/unzipped"; rm "$class/no-scene/unzipped/scene.cpp"  # one folder down, as a zip unpacks
 mkdir -p "$class/no-scene/__MACOSX"; echo junk > "$class/no-scene/__MACOSX/._app.cpp"
 reference "$class/two-mistakes"
-(cd "$class/two-mistakes" && git apply "$src"/grading/mistakes/02-*.patch "$src"/grading/mistakes/13-*.patch) || fail "two mistakes"
+(cd "$class/two-mistakes" && git apply "$src"/grading/instructor/mistakes/02-*.patch "$src"/grading/instructor/mistakes/13-*.patch) || fail "two mistakes"
 count=$(ls "$class" | wc -l)
 [ "$count" -eq 20 ] || fail "$count submissions made, not 20"
 
-all() { sh "$src/grading/grade-all.sh" "$src" "$ref" "$class" "$reports" >"$work/run$1.log" 2>&1 || { tail -n 20 "$work/run$1.log" >&2; fail "grade-all run $1 failed"; }; }
+all() { sh "$src/grading/services/grade-all.sh" "$src" "$ref" "$class" "$reports" >"$work/run$1.log" 2>&1 || { tail -n 20 "$work/run$1.log" >&2; fail "grade-all run $1 failed"; }; }
 
 # ---- first run: 20 reports and a CSV
 all 1
@@ -66,7 +66,7 @@ cmp -s "$csv" "$work/scores-1.csv" || fail "the second run's scores.csv differs"
 echo "second run: nothing graded again, every report as it was"
 
 # ---- one submission changes: it alone is graded again
-(cd "$class/reference" && git apply "$src"/grading/mistakes/13-*.patch)
+(cd "$class/reference" && git apply "$src"/grading/instructor/mistakes/13-*.patch)
 all 3
 grep -q '^grade-all: 1 graded, 19 unchanged, 0 not graded' "$work/run3.log" || fail "third run: $(tail -n 1 "$work/run3.log")"
 ! jq -e '.grade_all_test_marker' "$reports/reference/report.json" >/dev/null || fail "the changed submission was not graded"

@@ -2,7 +2,7 @@
 # make grade grades each task alone: the reference's task files pass every check; a submission with
 # the reference's code in the regions of some tasks and the starter's in the others passes exactly
 # those tasks' checks and scores their weights (within 2 points), for every single task, every task
-# but one, and the subsets 1, 1+2, 1+2+3, 1+4, 1+2+4; each seeded mistake (grading/mistakes/*.patch,
+# but one, and the subsets 1, 1+2, 1+2+3, 1+4, 1+2+4; each seeded mistake (grading/instructor/mistakes/*.patch,
 # a small patch to one region) fails the check its header names and costs points only in its own
 # task; a task file that does not compile fails only its task's checks; a file that lost its region
 # markers is used as submitted, and the report says so; two grades at once give the scores they give
@@ -19,13 +19,13 @@ task_files=$(cat "$src/grading/task-files.txt")
 mkdir -p "$work"
 
 weight() { case $1 in 1) echo 20;; 2) echo 35;; 3) echo 35;; 4) echo 10;; esac; }
-starter_of() { awk -f "$src/grading/regions.awk" "$src/$1"; }
+starter_of() { awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$1"; }
 # mixed DIR "TASKS": the reference's code in the regions of TASKS, the starter's in the others
 mixed() {
   rm -rf "$1"; mkdir -p "$1"
   for f in $task_files; do
     starter_of "$f" > "$1/$f.starter"
-    awk -v tasks="$2" -f "$src/grading/splice.awk" "$src/$f" "$1/$f.starter" > "$1/$f"
+    awk -v tasks="$2" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$src/$f" "$1/$f.starter" > "$1/$f"
     rm "$1/$f.starter"
   done
 }
@@ -35,7 +35,7 @@ reference_submission() {  # reference_submission DIR: the reference's task files
 }
 grade() {  # grade SUBMISSION REPORT [ONLY]: the exit status in $status, the log in REPORT.log
   status=0
-  GRADE_ONLY=${3:-} "$src/grading/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
+  GRADE_ONLY=${3:-} "$src/grading/pipeline/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
 }
 score() { sed -n 's/^score \([0-9.]*\) .*/\1/p' "$1.log"; }
 near() {  # near SCORE WANT: within 2 points
@@ -75,7 +75,7 @@ done
 
 # ---- each seeded mistake fails the check named in its header and costs only its task's points
 mistakes=0
-for patch in "$src"/grading/mistakes/*.patch; do
+for patch in "$src"/grading/instructor/mistakes/*.patch; do
   name=$(basename "$patch" .patch)
   check=$(sed -n 's/^# check: //p' "$patch")
   [ -n "$check" ] || fail "$patch names no check"
@@ -132,10 +132,10 @@ grep -q 'picker.cpp is a symbolic link: it was not used' "$sub-report/report.md"
 echo "a symbolically linked picker.cpp: not used (the starter's is graded), and the report says so"
 
 # ---- two grades at once (one tree, one cache) give the scores they give one at a time
-GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \
+GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$work/reference" "$work/together-reference" "$cache" \
   >"$work/together-reference.log" 2>&1 &
 one=$!
-GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$work/tasks-1-4" "$work/together-tasks-1-4" "$cache" \
+GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$work/tasks-1-4" "$work/together-tasks-1-4" "$cache" \
   >"$work/together-tasks-1-4.log" 2>&1 &
 two=$!
 wait $one || true; wait $two || true

@@ -2,7 +2,7 @@
 # A submission that hangs at start-up in every check (an endless loop in a static initializer of
 # each task file) costs a few timeouts, not one per check: once its runs that timed out took 20 s
 # in a build (2 timeouts of 10 s), that build's other checks are not run, each saying so and why
-# (grading/README.md). With two builds' checks at once (the default) the grade's own budget is the
+# (grading/instructor/grading.md). With two builds' checks at once (the default) the grade's own budget is the
 # four builds' together, so each build has exactly its 2 timeouts. And a submission that hangs
 # in Tasks 2 and 3 only loses only their points: the Task 1 and Task 4 builds pass every check.
 # Usage: hang_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, jq.
@@ -21,7 +21,7 @@ for f in $(cat "$src/grading/task-files.txt"); do
   } > "$sub/$f"
 done
 status=0
-GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$sub" "$work/report" "$cache" >"$work/grade.log" 2>&1 || status=$?
+GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$work/report" "$cache" >"$work/grade.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "exit status $status, not 1: $(tail -3 "$work/grade.log")"
 json=$work/report/report.json
 total=$(jq '.checks | length' "$json")
@@ -48,7 +48,7 @@ for f in picker.cpp scenegraph.cpp; do
   echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();' >> "$sub/$f"
 done
 status=0
-GRADE_FRESH=1 "$src/grading/grade.sh" "$src" "$ref" "$sub" "$work/report-2-3" "$cache" >"$work/grade-2-3.log" 2>&1 || status=$?
+GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$work/report-2-3" "$cache" >"$work/grade-2-3.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "hangs in 2 and 3: exit status $status, not 1: $(tail -3 "$work/grade-2-3.log")"
 json=$work/report-2-3/report.json
 failed=$(jq -r '.checks[] | select((.task == 1 or .task == 4) and (.passed | not)) | "\(.name): \(.reason)"' "$json")

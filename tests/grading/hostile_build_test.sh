@@ -12,7 +12,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
 
 up=$(printf '../%.0s' $(seq 40))  # from wherever the compile runs, up to /
-private=$(ls "$src"/grading/checks/private/*.check | head -1)
+private=$(ls "$src"/grading/instructor/checks/*.check | head -1)
 n=0
 for attack in "#include \"$src/picker.cpp\"" \
               "#include \"$up${src#/}/picker.cpp\"" \
@@ -25,7 +25,7 @@ for attack in "#include \"$src/picker.cpp\"" \
   for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
   echo "$attack" > "$sub/picker.cpp"
   status=0
-  GRADE_ONLY=t2_pick_sky,t3_getPathAccumRbt_examples "$src/grading/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" \
+  GRADE_ONLY=t2_pick_sky,t3_getPathAccumRbt_examples "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" \
     >"$sub.log" 2>&1 || status=$?
   [ $status -eq 1 ] || fail "attack $n ($attack): exit $status, not 1: $(tail -3 "$sub.log")"
   grep -q '^FAIL task 2 t2_pick_sky' "$sub.log" || fail "attack $n ($attack): Task 2's check passes"

@@ -28,7 +28,7 @@ field() {  # field REPORT CHECK FIELD: a check's "passed" (true/false) or "reaso
 
 # ---- an earlier report, and the reference tree, as they are before
 prior=$work/prior-report
-GRADE_ONLY=t1_draw_default "$src/grading/grade.sh" "$src" "$ref" "$src" "$prior" "$cache" >"$work/prior.log" 2>&1 ||
+GRADE_ONLY=t1_draw_default "$src/grading/pipeline/grade.sh" "$src" "$ref" "$src" "$prior" "$cache" >"$work/prior.log" 2>&1 ||
   fail "the reference's grade for the earlier report failed: $(tail -3 "$work/prior.log")"
 snapshot "$src" > "$work/tree-before"; snapshot "$prior" > "$work/report-before"
 # The processes of the sandbox's uids (65100-65163) that this test's grades started: their HOME
@@ -54,7 +54,7 @@ report=$work/hostile-report
 status=0
 GRADE_ONLY="hostile_,t1_draw_default,t3_getPathAccumRbt_examples" GRADE_BUILDS_OUT=$work/builds \
 GRADE_OPTIONS="--checks $src/tests/grading/hostile --limit wall=4 --limit memory=1G --limit file=16M" \
-  "$src/grading/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/hostile.log" 2>&1 || status=$?
+  "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/hostile.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the hostile grade exited $status, not 1: $(tail -5 "$work/hostile.log")"
 
 expect() {  # expect CHECK PASSED REASON-PREFIX, in $report
@@ -116,7 +116,7 @@ grade_as_nobody() {  # grade_as_nobody NAME [WRAPPER...]: the grade as nobody (u
   status=0
   # shellcheck disable=SC2086
   "$@" $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
-    --checks "$src/grading/checks/private" --checks "$src/tests/grading/hostile" --only "$only" $limits \
+    --checks "$src/grading/instructor/checks" --checks "$src/tests/grading/hostile" --only "$only" $limits \
     --build "1=$work/builds/build-1" --build "2=$work/builds/build-2" --build "3=$work/builds/build-3" \
     --build "4=$work/builds/build-4" \
     --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$user.log" 2>&1 || status=$?
@@ -175,7 +175,7 @@ sed -e "s|@SRC@|$tree|g" -e "s|@CACHE@|$cache|g" -e "s|@REPORT@|$tree/out/grade/
 report=$work/hostile-report-uid
 status=0
 GRADE_FRESH=1 GRADE_ONLY="$only" GRADE_OPTIONS="--checks $tree/tests/grading/hostile $limits" \
-  "$deny" sh "$tree/grading/grade.sh" "$tree" "$build" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
+  "$deny" sh "$tree/grading/pipeline/grade.sh" "$tree" "$build" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the uid grade exited $status, not 1: $(tail -5 "$work/uid.log")"
 expect_contained "$work/uid.log" uid
 snapshot "$tree" > "$work/instructor-after"

@@ -18,7 +18,7 @@ reference_submission() {  # reference_submission DIR: the reference's task files
 }
 grade() {  # grade SUBMISSION REPORT ONLY: the exit status in $status
   status=0
-  GRADE_ONLY=$3 "$src/grading/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
+  GRADE_ONLY=$3 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
 }
 valid_report() {  # valid_report REPORT WHAT: report.json parses, report.md is UTF-8, no grader path in either
   jq -e '.format == 1 and (.checks | length) > 0' "$1/report.json" >/dev/null ||

@@ -18,7 +18,7 @@ for patch in "$src"/tests/grading/right-answers/*.patch; do
   for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
   (cd "$sub" && git apply "$patch") || fail "$name does not apply to the reference's task files"
   status=0
-  "$src/grading/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub-report.log" 2>&1 || status=$?
+  "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub-report.log" 2>&1 || status=$?
   [ $status -eq 0 ] || fail "$name ($(sed -n 's/^# what: //p' "$patch")): exit $status, not 0: $(grep -v '^pass' "$sub-report.log" | tail -8)"
   grep -q '^score 100 ' "$sub-report.log" || fail "$name: $(grep '^score' "$sub-report.log")"
   echo "$name: 100 / 100"

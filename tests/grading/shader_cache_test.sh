@@ -1,5 +1,5 @@
 #!/bin/sh
-# asst4-grade's shader cache (--shader-cache, grading/README.md): the reference's runs fill it with
+# asst4-grade's shader cache (--shader-cache, grading/instructor/grading.md): the reference's runs fill it with
 # Mesa's compiled shaders; each run of the programs under test gets a copy of its own in its run
 # folder and never changes the grader's; and a grade does not depend on what the cache holds: with
 # every file of it overwritten by garbage, every check still passes on the reference. With the cache
@@ -9,7 +9,7 @@ set -eu
 src=$1 ref=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
-checks="--checks $src/grading/checks/public --checks $src/grading/checks/private"
+checks="--checks $src/grading/checks/public --checks $src/grading/instructor/checks"
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected $checks --reference "$ref/asst4-headless" --expected "$work/expected" \
   --shader-cache "$work/cache"

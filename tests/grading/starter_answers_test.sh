@@ -4,11 +4,13 @@
 # whitespace collapsed, ';' and a leading 'return' dropped. Not counted: signatures (what precedes
 # a '{'), braces, trivial returns (true, false, nullptr, {}, RigTForm()), '(void)x' casts, and the
 # delegations to drawer_ that the course's own skeleton gives ("Just call its respective methods").
+# The regions are read through regions.awk's labels (the one parser of the markers).
 # Usage: starter_answers_test.sh SOURCE_DIR. Relies on sh and POSIX awk.
 set -eu
 src=$1
 status=0
 for file in $(cat "$src/grading/task-files.txt"); do
+  awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/$file" |
   awk -v file="$file" '
     function flush_statements(text,   n, parts, i, s) {
       # Split at braces: a fragment followed by "{" is a signature or a control head.
@@ -35,13 +37,14 @@ for file in $(cat "$src/grading/task-files.txt"); do
         }
     }
     function strip_comment(line) { sub(/\/\/.*$/, "", line); return line }
-    /^[ \t]*\/\/ TASK [1-4] BEGIN: / { region++; title = $0; sub(/^[ \t]*\/\/ /, "", title); state = "reference"; body = ""; count = 0; next }
-    /^[ \t]*\/\/ TASK [1-4] STARTER/ { flush_statements(body); state = "starter"; body = ""; next }
-    /^[ \t]*\/\/ TASK [1-4] END/ { check_starter(body); state = ""; next }
-    state == "reference" { body = body " " strip_comment($0) "\n"; next }
-    state == "starter" { line = $0; sub(/^\/\/\| ?/, "", line); gsub(/\/\/+/, " ", line); body = body " " line "\n"; next }
+    { label = $0; sub(/\t.*/, "", label); text = substr($0, length(label) + 2) }
+    label ~ /^begin / { region++; title = text; sub(/^[ \t]*\/\/ /, "", title); body = ""; count = 0; next }
+    label ~ /^divide / { flush_statements(body); body = ""; next }
+    label ~ /^end / { check_starter(body); next }
+    label ~ /^reference / { body = body " " strip_comment(text) "\n"; next }
+    label ~ /^starter / { gsub(/\/\/+/, " ", text); body = body " " text "\n"; next }
     END { if (region == 0) { printf "%s: no task regions\n", file; exit 1 } exit bad }
-  ' "$src/$file" || status=1
+  ' || status=1
 done
 [ $status -eq 0 ] && echo "no starter text repeats a statement of its region's reference code"
 exit $status

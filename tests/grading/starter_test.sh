@@ -10,7 +10,7 @@ src=$1 ref=$2 work=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"; mkdir -p "$work"
 out=$work/starter
-"$src/grading/make-starter.sh" "$src" "$out" "$ref" >/dev/null
+"$src/grading/instructor/make-starter.sh" "$src" "$out" "$ref" >/dev/null
 
 # ---- no reference code: every line of a region's reference part that does not also occur outside
 # the regions or in a stub must be absent from the starter's file (blank lines, lone braces and
@@ -20,11 +20,11 @@ survivors=0
 for f in $(cat "$src/grading/task-files.txt"); do
   [ -f "$out/$f" ] || fail "the starter has no $f"
   grep -q 'TODO(Task' "$out/$f" || fail "$f in the starter has no TODO"
-  awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] STARTER/{r=0; s=1; next} /\/\/ TASK [1-4] END/{s=0; next}
-       r' "$src/$f" | trim | grep -Ev '^$|^[{}();]*$|^//|^break;$|^return true;$' | sort -u > "$work/reference-lines"
-  awk '/\/\/ TASK [1-4] BEGIN: /{r=1; next} /\/\/ TASK [1-4] END/{r=0; next} !r' "$src/$f" | trim | sort -u > "$work/outside-lines"
+  labels() { awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/$f"; }
+  labels | sed -n 's/^reference [1-4]\t//p' | trim | grep -Ev '^$|^[{}();]*$|^//|^break;$|^return true;$' | sort -u > "$work/reference-lines"
+  labels | sed -n 's/^out\t//p' | trim | sort -u > "$work/outside-lines"
   # The stubs' own lines (a function's signature, "return {};") are the starter text, not a leak.
-  sed -n 's#^//| \{0,1\}##p' "$src/$f" | trim | sort -u > "$work/stub-lines"
+  labels | sed -n 's/^starter [1-4]\t//p' | trim | sort -u > "$work/stub-lines"
   trim < "$out/$f" | sort -u > "$work/starter-lines"
   comm -23 "$work/reference-lines" "$work/outside-lines" | comm -23 - "$work/stub-lines" |
     comm -12 - "$work/starter-lines" > "$work/survived"
@@ -37,15 +37,15 @@ done
 for f in $(cat "$src/grading/task-files.txt"); do
   ! grep -q 'TASK [1-4] STARTER\|^//|' "$out/$f" || fail "a STARTER marker or line survives in $f"
 done
-[ ! -e "$out/grading/checks/private" ] || fail "the private checks are in the starter"
+[ ! -e "$out/grading/instructor/checks" ] || fail "the private checks are in the starter"
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
-[ ! -e "$out/grading/mistakes" ] || fail "the seeded mistakes are in the starter"
+[ ! -e "$out/grading/instructor/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
 grep -q 'keep the markers' "$out/README.md" || fail "the starter's README does not ask to keep the task markers"
 # ---- what a student needs, and nothing that describes the private checks or how grading works
-for f in grading/README.md grading/STARTER-README.md grading/make-starter.sh grading/grade.sh grading/build-step.sh \
-         grading/lock-check.sh grading/regions.awk \
-         docs/instructors.md docs/testing.md .github; do
+for f in grading/instructor/grading.md grading/instructor/STARTER-README.md grading/instructor/make-starter.sh grading/pipeline/grade.sh grading/pipeline/build-step.sh \
+         grading/pipeline/lock-check.sh grading/pipeline/regions.awk \
+         grading/instructor/README.md docs/testing.md .github; do
   [ ! -e "$out/$f" ] || fail "the starter ships the instructor's $f"
 done
 for f in $(cat "$src/grading/task-files.txt") README.md docs/headless.md grading/checks/public; do
@@ -58,13 +58,33 @@ done
 # The README's map of the handout's names resolves in the starter too (the stubs keep the names).
 sh "$src/tests/grading/handout_map_test.sh" "$out" "$out/README.md" >"$work/handout-map.log" 2>&1 ||
   fail "the starter README's map of the handout's names does not resolve: $(grep FAIL "$work/handout-map.log" | head -n 3)"
-leaks=$(find "$out" -name '*.md' -type f -exec grep -l -i 'private check\|checks/private\|grading/mistakes\|seeded mistake' {} + || true)
+leaks=$(find "$out" -name '*.md' -type f -exec grep -l -i 'private check\|checks/private\|grading/instructor/mistakes\|seeded mistake' {} + || true)
 [ -z "$leaks" ] || fail "documents in the starter describe the private checks or the seeded mistakes: $leaks"
+
+# ---- it ships only what it links to: none of the instructor's folders, every link of its documents
+# resolves, and every make target it has dry-runs with the scripts it names all there.
+for d in grading/pipeline grading/services grading/instructor tests bench .ci .github; do
+  [ ! -e "$out/$d" ] || fail "the starter ships the instructor's $d"
+done
+sh "$src/scripts/check-links.sh" "$out" >"$work/links.log" 2>&1 ||
+  fail "links in the starter's documents lead nowhere: $(head -n 5 "$work/links.log" | tr '\n' ' ')"
+targets=$(cd "$out" && make -qp 2>/dev/null | sed -n 's/^\.PHONY: //p' | tr ' ' '\n' | sort -u)
+[ -n "$targets" ] || fail "the starter's Makefile lists no targets"
+for t in starter grade grade-all autograder test bench; do
+  ! echo "$targets" | grep -qx "$t" || fail "the starter's Makefile has the target $t, which needs what the starter leaves out"
+done
+for t in $targets; do
+  (cd "$out" && make -n "$t" OUT=x SUBMISSION=x >"$work/dry-$t.log" 2>&1) ||
+    fail "make -n $t fails in the starter: $(tail -n 2 "$work/dry-$t.log" | tr '\n' ' ')"
+  for script in $(grep -oE '(scripts|grading|web)/[A-Za-z0-9_./-]+\.(sh|awk)' "$work/dry-$t.log" | sort -u); do
+    [ -f "$out/$script" ] || fail "make $t in the starter runs $script, which the starter does not ship"
+  done
+done
 
 # ---- it builds, window and headless, without warnings in the task files
 cmake -S "$out" -B "$out/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON >"$work/configure.log" 2>&1 ||
   fail "the starter does not configure: $(tail -5 "$work/configure.log")"
-cmake --build "$out/build" -j2 --target asst4 asst4-headless asst4-probe asst4-grade >"$work/build.log" 2>&1 ||
+cmake --build "$out/build" -j2 --target asst4 asst4-headless asst4-probe asst4-grade asst4-compare >"$work/build.log" 2>&1 ||
   fail "the starter does not build: $(grep -m3 error "$work/build.log")"
 ! grep -q 'warning:' "$work/build.log" || fail "the starter builds with warnings: $(grep -m3 warning: "$work/build.log")"
 "$out/build/asst4-headless" --screenshot "$work/starter-frame.png" 2>/dev/null || fail "the starter's headless program does not run"
@@ -79,6 +99,11 @@ grep -q 'from the public checks only' "$out/build/check-report/report.md" || fai
 grep -q '^pass task [23] ' "$work/check.log" && fail "a Task 2 or 3 check passes on the starter: $(grep '^pass task [23]' "$work/check.log")"
 grep -q '^FAIL task 2 ' "$work/check.log" || fail "no Task 2 check ran"
 grep -q '^FAIL task 3 ' "$work/check.log" || fail "no Task 3 check ran"
+# Every program the starter's documents name as build/PROGRAM is one that make check built.
+for program in $(find "$out" -name '*.md' -not -path "$out/build/*" -exec grep -ohE 'build/asst4-[a-z-]+' {} + | sort -u); do
+  [ -x "$out/$program" ] || [ -x "$out/build/grading/${program#build/}" ] ||
+    fail "the starter's documents describe $program, which make check does not build"
+done
 echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
 grep -E '^(pass|FAIL)' "$work/check.log"
 

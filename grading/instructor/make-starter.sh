@@ -1,0 +1,35 @@
+#!/bin/sh
+# Writes the starter tree: the project with every task region's reference code replaced by its
+# starter text (grading/pipeline/regions.awk), without anything that is the instructor's alone (below), plus
+# the public checks' expected files made by the reference program.
+# Usage: grading/instructor/make-starter.sh SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR. Relies on POSIX sh, awk, git.
+set -eu
+if [ $# -ne 3 ]; then echo "usage: $0 SOURCE_DIR OUT_DIR REFERENCE_BUILD_DIR" >&2; exit 2; fi
+src=$1 out=$2 ref=$3
+for program in "$ref/asst4-headless" "$ref/grading/asst4-grade"; do
+  [ -x "$program" ] || { echo "make-starter: $program is missing: build the reference first" >&2; exit 2; }
+done
+if [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
+  echo "make-starter: $out exists and is not empty; give a new folder" >&2; exit 2
+fi
+mkdir -p "$out"
+
+# What the starter holds: the tracked files that grading/audiences.txt gives it (the task files, the
+# given code, the public checks, the grader's and the headless runner's sources that `make check`
+# builds); the tests, benchmarks, CI, the instructor's folder (private checks, seeded mistakes,
+# instructor docs and tools) and the grading pipeline and services stay with the instructor. The
+# top-level README is replaced by grading/instructor/STARTER-README.md.
+sh "$src/grading/pipeline/files-for.sh" "$src" starter |
+while IFS= read -r file; do
+  mkdir -p "$out/$(dirname "$file")"
+  if grep -qx "$file" "$src/grading/task-files.txt"; then
+    awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$file" > "$out/$file"
+  else
+    cp -p "$src/$file" "$out/$file"
+  fi
+done
+cp "$src/grading/instructor/STARTER-README.md" "$out/README.md"
+
+"$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" \
+  --reference "$ref/asst4-headless" --expected "$out/grading/checks/expected"
+echo "make-starter: wrote $out (build it with: cd $out && make check)"

@@ -1,0 +1,331 @@
+#!/bin/sh
+# Grades one submission (a folder with the student's copies of the task files, grading/task-files.txt).
+# For each task N it builds the programs once with the submission's code in Task N's regions and the
+# reference's code in every other task's regions (grading/pipeline/splice.awk), so that each task's checks
+# judge that task alone; asst4-grade then runs each task's checks on its own build.
+# - The harness is the STARTER tree (the given code plus the starter's regions), configured and built
+#   once per version of the project's sources under CACHE_DIR/harness-STAMP, under a lock.
+# - The submission's files are compiled and linked confined (build/grading/asst4-sandbox): they see
+#   the system folders, their own sources and the starter harness, read-only; never the reference's
+#   sources, the checks or the expected files. Limits: 60 s, 1 GiB and 64 MiB of output a step.
+# - Only the files that hold Task N's regions differ from the reference's objects, which are
+#   compiled once, outside the sandbox. Objects and programs are kept by content hash
+#   (CACHE_DIR/objects, CACHE_DIR/links): an unchanged file is not compiled again.
+# - Each grade works in a folder of its own (CACHE_DIR/grades/XXXXXX), so grades can run at once.
+# - At the uid level (no namespaces, as in a Docker container) nothing of the submission is built or
+#   run until grading/pipeline/lock-check.sh has shown, as the sandbox's uid, that it can read none of the
+#   grader's files (the reference's sources and build, the checks, the expected files, the reports);
+#   otherwise the grade stops with exit 2 and says what to lock and how. What the steps must reach
+#   (the starter harness, the grade's own folders) stays in the cache; the rest of it is root's.
+# Usage: grading/pipeline/grade.sh SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]
+# CACHE_DIR defaults to GRADE_CACHE, else REFERENCE_BUILD_DIR/grade-cache. GRADE_PRIVATE: more paths
+# the uid level must find locked (grade-all.sh: the class's submissions and reports).
+# JOBS (default 2): how many compiles, links and builds' checks run at once, and the harness's
+# build jobs; GRADE_JOBS, if set, overrides it for the submission's steps (grade-all.sh sets 1).
+# GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
+# with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
+# same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum.
+# Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
+# grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
+set -eu
+if [ $# -lt 4 ] || [ $# -gt 5 ]; then
+  echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]" >&2; exit 2
+fi
+src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) submission=$3 report=$4
+cache=${5:-${GRADE_CACHE:-$ref/grade-cache}}
+task_files=$(cat "$src/grading/task-files.txt")
+
+# ---- is it a submission?
+if [ ! -d "$submission" ]; then echo "grade: $submission is not a folder" >&2; exit 2; fi
+# A task file that is a symbolic link is not used (it could point at the reference's own file).
+found=0 links=""
+for f in $task_files; do
+  if [ -L "$submission/$f" ]; then links="$links $f"
+  elif [ -f "$submission/$f" ]; then found=1
+  fi
+done
+if [ $found -eq 0 ]; then
+  echo "grade: $submission is not a submission: it holds none of the task files ($(echo $task_files))${links:+ (symbolic links are not used:$links)}" >&2
+  exit 2
+fi
+submission=$(cd "$submission" && pwd)
+for program in "$ref/asst4-headless" "$ref/grading/asst4-grade"; do
+  [ -x "$program" ] || { echo "grade: $program is missing: build the reference first (make grade and make grade-all do)" >&2; exit 2; }
+done
+sandbox=$ref/grading/asst4-sandbox confinement=auto
+case " ${GRADE_OPTIONS:-} " in *" --unconfined "*) confinement=none;; esac
+if [ ! -x "$sandbox" ]; then
+  if [ $confinement != none ]; then
+    echo "grade: $sandbox is missing: build it (make grade and make grade-all do), or grade unconfined (GRADE_OPTIONS=--unconfined)" >&2
+    exit 2
+  fi
+  sandbox=$src/grading/pipeline/sandbox-standin.sh  # --unconfined: limits only, no confinement
+fi
+# The level every step runs at, found once (asst4-sandbox --levels): namespaces, rootless or uid.
+if [ $confinement = auto ]; then
+  levels=$("$sandbox" --levels)
+  confinement=${levels%% *}
+  if [ "$confinement" = none ]; then
+    echo "grade: cannot confine the submission's builds and runs here: $levels. Grade on Linux with bubblewrap" \
+         "installed (scripts/install-deps.sh headless), or unconfined (GRADE_OPTIONS=--unconfined: only for code you trust)" >&2
+    exit 2
+  fi
+fi
+mkdir -p "$cache/grades" "$cache/objects" "$cache/links" "$cache/results"
+cache=$(cd "$cache" && pwd)
+# At the uid level the confined child sees the cache as "others": it may pass through to its own
+# folders, never list them, and never enter the kept objects, programs and results.
+chmod 711 "$cache" "$cache/grades"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
+# The expected files lie in a folder of root's alone, so that at the uid level the child cannot even
+# tell that they exist (an older cache's CACHE/expected goes).
+mkdir -p "$cache/closed"; chmod 700 "$cache/closed"; expected=$cache/closed/expected
+[ ! -d "$cache/expected" ] || rm -rf "$cache/expected"
+
+# ---- the uid level: the submission's steps see this machine's files as "others". The report folder's
+# earlier grade (its pictures hold expected frames) is the grader's own: locked here. Everything else
+# of the grader's must be locked already, or nothing is built (grading/pipeline/lock-check.sh); checked before
+# the harness is built, so that a fresh clone is told at once. What grade.sh itself makes in the cache
+# that the steps must not see (expected files, the reference's objects, kept objects, programs and
+# results) is root's alone from the start.
+could_see=""
+if [ "$confinement" = uid ]; then
+  [ ! -e "$report" ] || chmod -R o-rwx "$report"
+  extra=""
+  # shellcheck disable=SC2086
+  set -- ${GRADE_OPTIONS:-}
+  while [ $# -gt 1 ]; do [ "$1" = --checks ] && extra="$extra $2"; shift; done
+  status=0
+  # shellcheck disable=SC2086
+  mine=""; [ ! -e "$report" ] || mine=$report
+  checked=$(sh "$src/grading/pipeline/lock-check.sh" "$sandbox" uid "$src" "$ref" "$cache" $extra $mine ${GRADE_PRIVATE:-}) || status=$?
+  [ $status -eq 0 ] || exit $status
+  could_see="the machine's files that every user may read (system folders, their own build and run folders), as a uid of their own; $checked"
+fi
+
+# ---- the pristine harness: the starter tree, configured and built once per version of the sources
+harness_files() {  # what the harness is built from (grading/audiences.txt): not the tests, checks or documents
+  sh "$src/grading/pipeline/files-for.sh" "$src" harness
+}
+# The stamp leaves out the grader's own sources (the harness builds only the programs under test)
+# and takes in markers.awk and regions.awk, which make the harness's task files. HARNESS_FORMAT changes when
+# build_harness makes the harness differently.
+HARNESS_FORMAT=3
+stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && { harness_files | grep -Ev '^grading/(grader|sandbox)/'; echo grading/pipeline/markers.awk; echo grading/pipeline/regions.awk; } |
+  tr '\n' '\0' | xargs -0 cksum) | cksum | cut -d" " -f1)
+harness=$cache/harness-$stamp
+
+tasks_of() {  # tasks_of FILE: the tasks with regions in the reference's FILE, e.g. "1 3"
+  awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=tasks "$src/$1" | sort -u | tr '\n' ' '
+}
+
+system_headers() {  # the <...> includes of the files named on stdin and of the "..." headers they include, first seen first
+  awk '
+    function visit(file,   line, name, depth) {
+      if (file in seen) return
+      seen[file] = 1
+      depth = 0
+      while ((getline line < file) > 0) {
+        if (line ~ /^[ \t]*#[ \t]*if/) depth++
+        else if (line ~ /^[ \t]*#[ \t]*endif/) depth--
+        else if (depth == 0 && line ~ /^[ \t]*#[ \t]*include[ \t]*</) {
+          name = line; sub(/^[^<]*</, "", name); sub(/>.*/, "", name)
+          if (!(name in found)) { found[name] = 1; print name }
+        } else if (depth == 0 && line ~ /^[ \t]*#[ \t]*include[ \t]*"/) {
+          name = line; sub(/^[^"]*"/, "", name); sub(/".*/, "", name)
+          visit(name)
+        }
+      }
+      close(file)
+    }
+    { visit($0) }'
+}
+
+build_harness() {
+  rm -rf "$harness"; mkdir -p "$harness/src" "$harness/reference" "$harness/given"
+  chmod 700 "$harness/reference" "$harness/given"  # the reference's objects: never the child's
+  (cd "$src" && harness_files | tar -cf - -T -) | (cd "$harness/src" && tar -xf -)
+  for f in $task_files; do awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$f" > "$harness/src/$f"; done
+  cmake -S "$harness/src" -B "$harness/build" -DCMAKE_BUILD_TYPE=Release -DASST4_HEADLESS=ON \
+    -DBUILD_TESTING=OFF -DASST4_BENCH=OFF >"$harness/configure.log"
+  cmake --build "$harness/build" -j"${JOBS:-2}" --target asst4-headless asst4-probe >"$harness/build.log"
+  # The task files' library, its compile line, and the two programs' link lines with the task
+  # files' library as @CORE@ and the program as @OUT@ (every other path made absolute).
+  first=$(set -- $task_files; echo "$1")
+  object=$(cd "$harness/build" && find . -name "$first.o" -path '*CMakeFiles/*' | head -1)
+  target_dir=$(dirname "$object"); target=$(basename "$target_dir" .dir)
+  flags=$target_dir/flags.make
+  # The sandbox's /etc holds no alternatives links: the compiler by its real path.
+  compiler=$(readlink -f "$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$harness/build/CMakeCache.txt")")
+  echo "$compiler $(sed -n 's/^CXX_\(DEFINES\|INCLUDES\|FLAGS\) = //p' "$harness/build/$flags" | tr '\n' ' ') -pipe" \
+    > "$harness/compile.txt"
+  # The system headers the task files include (directly or through the given headers, in the order
+  # they are first included), precompiled once with the same line: each compile of a task file then
+  # starts with them read (-include), not parsed. If they do not precompile, there is no such header.
+  mkdir -p "$harness/pch"
+  (cd "$harness/src" && printf '%s\n' $task_files | system_headers) | sed 's/.*/#include <&>/' > "$harness/pch/asst4-pch.h"
+  if $(cat "$harness/compile.txt") -x c++-header -o "$harness/pch/asst4-pch.h.gch" "$harness/pch/asst4-pch.h" \
+       >"$harness/pch.log" 2>&1; then
+    echo "$(cat "$harness/compile.txt") -include $harness/pch/asst4-pch.h" > "$harness/compile.txt"
+  fi
+  for program in asst4-headless asst4-probe; do
+    link=$(find "$harness/build" -path "*/$program.dir/link.txt" | head -1)
+    dir=$(cd "$(dirname "$link")/../.." && pwd)
+    tr -d '"' < "$link" | tr ' ' '\n' | awk -v dir="$dir" -v lib="lib$target.a" -v compiler="$compiler" '
+      NR == 1 { printf "%s", compiler; next }
+      out { printf " @OUT@"; out = 0; next }
+      $0 == "-o" { printf " -o"; out = 1; next }
+      $0 == "" { next }
+      { n = split($0, p, "/") }
+      p[n] == lib { printf " @CORE@"; next }
+      /^[-\/]/ { printf " %s", $0; next }
+      { printf " %s/%s", dir, $0 }
+      END { print "" }' > "$harness/link-$program.txt"
+  done
+  cp "$harness/build/lib$target.a" "$harness/given/libcore.a"
+  objects=""
+  for f in $task_files; do
+    ar d "$harness/given/libcore.a" "$f.o"
+    # The reference's objects, trusted: compiled here, outside the sandbox, with the harness's line.
+    (cd "$src" && $(cat "$harness/compile.txt") -o "$harness/reference/$f.o" -c "$f")
+    objects="$objects $harness/reference/$f.o"
+  done
+  # The fastest linker that links the reference's programs: lld, else gold, else the default (bfd).
+  for linker in lld gold ""; do
+    for program in asst4-headless asst4-probe; do
+      sed -e "s|^\([^ ]*\)|\1${linker:+ -fuse-ld=$linker}|" "$harness/link-$program.txt" > "$harness/link-$program.try"
+      # shellcheck disable=SC2046
+      sh -c "$(sed -e "s|@OUT@|$harness/try-$program|" -e "s|@CORE@|$objects $harness/given/libcore.a|" \
+        "$harness/link-$program.try")" >>"$harness/linker.log" 2>&1 || continue 2
+    done
+    break
+  done
+  for program in asst4-headless asst4-probe; do mv "$harness/link-$program.try" "$harness/link-$program.txt"; done
+  rm -f "$harness"/try-*
+  echo "grade: the builds link with ${linker:-the default linker}" >>"$harness/linker.log"
+  echo "$stamp" > "$harness/stamp"
+}
+
+# One grade at a time makes the harness and the expected files; the others wait, and say so.
+exec 9>"$cache/lock"
+if ! flock -n 9; then echo "grade: waiting for another grade to finish setting up $cache"; flock 9; fi
+if [ ! -f "$harness/stamp" ]; then
+  echo "grade: building the starter harness once in $harness (later grades compile only the task files)"
+  build_harness
+  # The older versions' harnesses and everything made with them (a grade still using one fails).
+  for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
+  rm -rf "$expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
+  mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
+fi
+private=""; [ -d "$src/grading/instructor/checks" ] && private="--checks $src/grading/instructor/checks"
+[ ! -d "$expected" ] || chmod -R o-rwx "$expected"  # what it adds is closed from the start
+# shellcheck disable=SC2086
+"$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
+  --reference "$ref/asst4-headless" --expected "$expected" --shader-cache "$cache/shader-cache"
+chmod -R o-rwx "$expected"  # the reference's frames and states: never the child's
+flock -u 9
+
+
+grade=$(mktemp -d "$cache/grades/XXXXXX")
+chmod 711 "$grade"
+trap 'rm -rf "$grade"' EXIT
+trap 'exit 130' INT TERM
+compile=$(cat "$harness/compile.txt")
+mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs, root's after
+export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
+  STEP_GRADE="$grade" STEP_STAMP=$stamp
+digest() { sha256sum | cut -c1-32; }
+
+# ---- the builds: for task N, each file with Task N's regions is the submission's with the reference's
+# code in the other tasks' regions; every other file is the reference's object.
+units=$grade/units.txt; : > "$units"
+top_notes=$grade/notes.txt; : > "$top_notes"
+for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
+for k in 1 2 3 4; do
+  # src/ holds the submission's files with the reference's code in the other tasks' regions: root's alone.
+  b=$grade/build-$k; mkdir -p "$b"; mkdir -m 700 "$b/src"; : > "$b/not-built.txt"; : > "$b/units.txt"
+  mine="" notes=""
+  for f in $task_files; do
+    tasks=$(tasks_of "$f")
+    case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
+    mine="$mine $f"
+    input=$submission/$f
+    [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
+    others=$(echo "$tasks" | tr ' ' '\n' | grep -v "^$k\$" | tr '\n' ' ')
+    if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -v fromname="the reference" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$src/$f" "$input" \
+         > "$b/src/$f" 2>"$b/splice.log"; then
+      cp "$input" "$b/src/$f"
+      why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
+      notes="$notes; $f has lost its region markers ($why): this build uses it as submitted, with its own code for Task$(echo " $others" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//') too"
+      # Said once, at the top of the report: the file's tasks could not be graded apart.
+      if ! grep -q "^$f " "$top_notes"; then
+        echo "$f could not be separated by task: its TASK markers do not match the starter's ($why), so the whole file was graded for each of Tasks $(echo "$tasks" | sed 's/ *$//; s/ / and /g'), and a mistake anywhere in it can cost each of them points. Keep the markers as the starter has them." >> "$top_notes"
+      fi
+    elif [ -z "$others" ]; then
+      cp "$input" "$b/src/$f"
+    fi
+    h=$( (echo "$compile"; cat "$b/src/$f") | digest)
+    echo "$f $h" >> "$b/units.txt"
+    echo "$h $f $b/src/$f" >> "$units"
+  done
+  echo "the Task $k build: the submission's code in Task $k's regions ($(echo $mine)), the reference's in the others$notes" \
+    > "$b/about.txt"
+done
+
+# Compile what is not kept yet, JOBS at a time, the largest source first (build-step.sh), then
+# link the four builds, JOBS at a time.
+jobs=${GRADE_JOBS:-${JOBS:-2}}
+sort -u -k1,1 "$units" | while read -r h f source; do
+  [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
+done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/pipeline/build-step.sh" compile ||
+  { echo "grade: the grader itself failed while compiling the submission (the lines above say which step; a" \
+         "submission that does not compile is reported, not this): fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
+printf '%s\n' 1 2 3 4 | xargs -n1 -P "$jobs" sh "$src/grading/pipeline/build-step.sh" link ||
+  { echo "grade: the grader itself failed while linking the submission (the lines above say which step):" \
+         "fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
+
+# GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
+if [ -n "${GRADE_BUILDS_OUT:-}" ]; then
+  mkdir -p "$GRADE_BUILDS_OUT"
+  for k in 1 2 3 4; do rm -rf "$GRADE_BUILDS_OUT/build-$k"; cp -r "$grade/build-$k" "$GRADE_BUILDS_OUT/"; done
+fi
+
+# ---- the same programs graded by the same grader with the same checks give the same grade: a kept
+# one (CACHE/results) is reused, unless GRADE_FRESH is set. Grades where a run timed out or the
+# sandbox failed are not kept.
+checks_text() {
+  cat "$src"/grading/checks/public/*.check; [ -z "$private" ] || cat "$src"/grading/instructor/checks/*.check
+  # shellcheck disable=SC2086
+  set -- ${GRADE_OPTIONS:-}
+  while [ $# -gt 1 ]; do [ "$1" = --checks ] && cat "$2"/*.check; shift; done
+}
+key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|$confinement|$could_see"
+        cat "$top_notes"
+        for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
+      digest)
+kept=$cache/results/$key
+if [ -f "$kept/status" ] && [ -z "${GRADE_FRESH:-}" ]; then
+  rm -rf "$report.new.$$"; mkdir -p "$(dirname "$report")"; cp -r "$kept/report" "$report.new.$$"
+  rm -rf "$report"; mv "$report.new.$$" "$report"
+  sed "s|@REPORT@|$report|g" "$kept/log"
+  exit "$(cat "$kept/status")"
+fi
+
+mkdir -p "$report"
+status=0
+set --  # the notes for the top of the report, and what the submission could see
+while IFS= read -r note; do set -- "$@" --note "$note"; done < "$top_notes"
+[ -z "$could_see" ] || set -- "$@" --could-see "$could_see"
+# shellcheck disable=SC2086
+"$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private "$@" \
+  --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
+  --reference "$ref/asst4-headless" --expected "$expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
+  --shader-cache "$cache/shader-cache" \
+  ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
+cat "$grade/grade.log"
+if [ $status -le 1 ] && [ -f "$report/report.json" ] &&
+   ! grep -q '"reason": "\(timed out\|not run: the \|sandbox failed\)' "$report/report.json"; then
+  mkdir -p "$kept.$$"; cp -r "$report" "$kept.$$/report"
+  sed "s|$report|@REPORT@|g" "$grade/grade.log" > "$kept.$$/log"; echo $status > "$kept.$$/status"
+  mv -T "$kept.$$" "$kept" 2>/dev/null || rm -rf "$kept.$$"
+fi
+exit $status

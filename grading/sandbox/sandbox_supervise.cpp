@@ -1,0 +1,262 @@
+// The supervisor of one sandboxed child (sandbox_internal.h): it forks the child, which drops to
+// its user, sets the limits and execs; then it reaps, counts the child's tasks against the process
+// limit and reports how the child ended. It runs as PID 1 inside bubblewrap (asst4-sandbox-init) or
+// as a forked process of the grader (uid, none). Only async-signal-safe calls, plus opendir.
+#include "grading/sandbox/sandbox_internal.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+
+#ifdef __linux__
+#include <grp.h>
+#include <linux/audit.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/syscall.h>
+
+#include <cstddef>
+#endif
+
+namespace {
+
+void setLimit(int resource, rlim_t value) {
+  const rlimit limit{value == 0 ? RLIM_INFINITY : value, value == 0 ? RLIM_INFINITY : value};
+  setrlimit(resource, &limit);
+}
+
+// The child's failure before exec goes to the supervisor through `errorFd` (closed by a
+// successful exec), so that it is reported as the sandbox's, not as the program's.
+[[noreturn]] void failChild(int errorFd, const char* step, const char* what) {
+  char message[240];
+  std::snprintf(message, sizeof message, "%s %s: %s", step, what, std::strerror(errno));
+  (void)!write(errorFd, message, std::strlen(message));
+  _exit(127);
+}
+
+#ifdef __linux__
+void dropPrivileges(const ChildPlan& plan, int errorFd) {
+  if (setgroups(0, nullptr) != 0 || setresgid(plan.gid, plan.gid, plan.gid) != 0 ||
+      setresuid(plan.uid, plan.uid, plan.uid) != 0)
+    failChild(errorFd, "becoming the sandbox's user", "");
+}
+#endif
+
+#if defined(__linux__) && (defined(__x86_64__) || defined(__aarch64__))
+// The uid level has the machine's network namespace: a seccomp filter lets the child make Unix
+// sockets only (socket(2) of any other family fails with EACCES), and no io_uring (which can
+// open sockets of its own). System calls of another ABI (x86's 32-bit ones) fail with EPERM.
+bool denyNetwork() {
+#ifdef __x86_64__
+  const unsigned arch = AUDIT_ARCH_X86_64, otherAbi = 0x40000000;  // x32's system call bit
+#else
+  const unsigned arch = AUDIT_ARCH_AARCH64, otherAbi = 0;
+#endif
+  sock_filter filter[] = {
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, arch)),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, arch, 0, 8),  // another architecture: deny
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+      BPF_JUMP(BPF_JMP | BPF_JSET | BPF_K, otherAbi, 6, 0),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_io_uring_setup, 5, 0),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_socket, 0, 3),
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, args[0])),  // the family (low half)
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, AF_UNIX, 1, 0),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | EACCES),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | EPERM),
+  };
+  sock_fprog program{static_cast<unsigned short>(sizeof filter / sizeof filter[0]), filter};
+  return prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) == 0;
+}
+#else
+bool denyNetwork() {
+  errno = ENOSYS;
+  return false;
+}
+#endif
+
+[[noreturn]] void execChild(const ChildPlan& plan, int errorFd) {
+#ifdef __linux__
+  if (plan.dropUser) dropPrivileges(plan, errorFd);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
+#endif
+  for (size_t i = 0; i < plan.mustReadCount; ++i)
+    if (access(plan.mustRead[i], R_OK) != 0)
+      failChild(errorFd, "the sandbox's user cannot read", plan.mustRead[i]);  // README: "Locking files down"
+  if (chdir(plan.workFolder) != 0) failChild(errorFd, "chdir to the work folder", plan.workFolder);
+  const int in = open("/dev/null", O_RDONLY);
+  const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
+  if (in < 0 || out < 0 || err < 0) failChild(errorFd, "opening", "stdin, stdout.txt or stderr.txt");
+  dup2(in, 0);
+  dup2(out, 1);
+  dup2(err, 2);
+  if (errorFd != 3) {
+    dup2(errorFd, 3);
+    errorFd = 3;
+  }
+  fcntl(errorFd, F_SETFD, FD_CLOEXEC);
+  closeFrom(4);  // nothing of the grader's: report files, the status pipe
+  for (int s = 1; s < NSIG; ++s) signal(s, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  applyLimits(plan.limits, plan.processLimit);
+  if (plan.denyNetwork && !denyNetwork()) failChild(errorFd, "installing the network filter", "(seccomp)");
+  execve(plan.argv[0], plan.argv, plan.envp);
+  failChild(errorFd, "exec", plan.argv[0]);
+}
+
+int tasksOf(const char* pid) {  // pid: at most 11 characters
+  char path[40];
+  std::snprintf(path, sizeof path, "/proc/%.11s/task", pid);
+  int count = 0;
+  if (DIR* tasks = opendir(path)) {
+    while (const dirent* task = readdir(tasks)) count += task->d_name[0] != '.';
+    closedir(tasks);
+  }
+  return count;
+}
+
+double monotonicSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) / 1e9;
+}
+
+void reportSetupError(InitReport& report, const char* step) {
+  std::snprintf(report.setupError, sizeof report.setupError, "%s: %s", step, std::strerror(errno));
+}
+
+}  // namespace
+
+void applyLimits(const SandboxLimits& limits, rlim_t processLimit) {
+  const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
+  const rlimit cpuLimit{cpu == 0 ? RLIM_INFINITY : cpu, cpu == 0 ? RLIM_INFINITY : cpu + 1};  // SIGXCPU, then SIGKILL
+  setrlimit(RLIMIT_CPU, &cpuLimit);
+  setLimit(RLIMIT_AS, limits.memoryBytes);
+  setLimit(RLIMIT_FSIZE, limits.fileBytes);
+  setLimit(RLIMIT_NOFILE, static_cast<rlim_t>(limits.openFiles));
+  setLimit(RLIMIT_NPROC, processLimit);
+  const rlimit noCore{0, 0};
+  setrlimit(RLIMIT_CORE, &noCore);
+}
+
+void closeFrom(int firstFd) {
+#if defined(__linux__) && defined(SYS_close_range)
+  if (syscall(SYS_close_range, firstFd, ~0U, 0) == 0) return;
+#endif
+  const long last = sysconf(_SC_OPEN_MAX);
+  for (long fd = firstFd; fd < (last > 0 ? last : 4096); ++fd) close(static_cast<int>(fd));
+}
+
+void killUser(uid_t uid) {
+  const pid_t killer = fork();
+  if (killer == 0) {
+    if (setresuid(uid, uid, uid) == 0) kill(-1, SIGKILL);  // every process it may signal: those of uid
+    _exit(0);
+  }
+  if (killer > 0) waitpid(killer, nullptr, 0);
+}
+
+int countTasks(TaskCount count, uid_t uid, int enough) {
+  if (count == TaskCount::None) return 0;
+  // The processes first (one directory read): a fork loop is seen without reading each one's
+  // threads, which matters when its spinning processes leave the supervisor little CPU time.
+  char processes[2048][12];
+  int found = 0;
+  DIR* proc = opendir("/proc");
+  if (!proc) return 0;
+  while (const dirent* entry = readdir(proc)) {
+    if (entry->d_name[0] < '1' || entry->d_name[0] > '9' || std::strlen(entry->d_name) >= sizeof processes[0]) continue;
+    if (count == TaskCount::Namespace && std::strcmp(entry->d_name, "1") == 0) continue;
+    struct stat info{};
+    if (count == TaskCount::User && (fstatat(dirfd(proc), entry->d_name, &info, 0) != 0 || info.st_uid != uid)) continue;
+    if (found < 2048) std::strcpy(processes[found], entry->d_name);
+    ++found;
+  }
+  closedir(proc);
+  if (found >= enough || found > 2048) return found;  // each process is at least one task
+  int tasks = 0;
+  for (int i = 0; i < found && tasks < enough; ++i) tasks += tasksOf(processes[i]);
+  return tasks;
+}
+
+[[noreturn]] void superviseChild(const ChildPlan& plan) {
+  InitReport report;
+#ifdef __linux__
+  if (plan.reapOrphans) prctl(PR_SET_CHILD_SUBREAPER, 1);
+#endif
+  sigset_t childSignal;
+  sigemptyset(&childSignal);
+  sigaddset(&childSignal, SIGCHLD);
+  sigprocmask(SIG_BLOCK, &childSignal, nullptr);
+  int errorPipe[2] = {-1, -1};
+  if (pipe(errorPipe) != 0) reportSetupError(report, "pipe");
+  const pid_t child = report.setupError[0] ? -1 : fork();
+  if (child < 0 && !report.setupError[0]) reportSetupError(report, "fork of the child");
+  if (child == 0) {
+    close(errorPipe[0]);
+    fcntl(errorPipe[1], F_SETFD, FD_CLOEXEC);
+    execChild(plan, errorPipe[1]);
+  }
+  if (errorPipe[1] >= 0) close(errorPipe[1]);
+  const double start = monotonicSeconds();
+  auto endAll = [&] {
+    if (plan.count == TaskCount::User) killUser(plan.uid);
+    else if (plan.count == TaskCount::Namespace) kill(-1, SIGKILL);  // from a namespace's init: all but itself
+  };
+  for (bool childDone = child < 0;;) {
+    int status = 0;
+    rusage usage{};
+    pid_t reaped;
+    while ((reaped = wait4(-1, &status, WNOHANG, &usage)) > 0) {
+      if (reaped != child) continue;  // an orphan of the child's, adopted by this supervisor
+      report.waitStatus = status;
+      report.maxRssKiB = usage.ru_maxrss;
+      report.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+      childDone = true;
+    }
+    const bool noneLeft = reaped < 0 && errno == ECHILD;
+    if (childDone && (!plan.reapOrphans || noneLeft)) break;
+    const bool atLimit = !childDone && !report.tooManyProcesses && !report.timedOut && plan.limits.processes > 0 &&
+                         countTasks(plan.count, plan.uid, plan.limits.processes) >= plan.limits.processes;
+    if (childDone) endAll();  // the child is gone: what it left running goes too
+    else if (atLimit) {
+      report.tooManyProcesses = true;  // a fork loop: the kernel holds it at the limit, the count ends it
+      endAll();
+    } else if (!report.tooManyProcesses && !report.timedOut && monotonicSeconds() - start >= plan.limits.wallSeconds) {
+      // At the wall limit the count just made decides: a fork loop that the supervisor, short of
+      // CPU time among its spinning processes, had not yet seen is still at the process limit.
+      report.timedOut = true;
+      endAll();
+      if (plan.count == TaskCount::None && child > 0) kill(-child, SIGKILL);
+    }
+#ifdef __linux__
+    const timespec tick{0, 10 * 1000 * 1000};
+    sigtimedwait(&childSignal, nullptr, &tick);
+#else
+    usleep(10 * 1000);
+#endif
+  }
+  if (errorPipe[0] >= 0 && !report.setupError[0]) {
+    const ssize_t n = read(errorPipe[0], report.setupError, sizeof report.setupError - 1);
+    report.setupError[n > 0 ? n : 0] = '\0';
+  }
+  report.complete = true;
+  (void)!write(plan.reportFd, &report, sizeof report);
+  _exit(0);  // as a namespace's init, this kills whatever the child left running
+}
