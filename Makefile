@@ -107,7 +107,7 @@ check: grader
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \
-	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/instructor/checks \
+	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/instructor/checks/private \
 	    --reference "$$program" --expected "$(BUILD)/grade-expected" \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	fi

@@ -14,6 +14,15 @@ digest() { sha256sum | cut -c1-32; }
 first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
   grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$harness/pch/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
 }
+# withheld MESSAGE_FILE: true when the message quotes a line of the reference's regions (blanks
+# removed; grade.sh's harness/given/reference-lines.txt): a submission's macro can stringize the
+# reference's code of another task's region into an error, and the report must not show it.
+withheld() {
+  awk 'NR == FNR { message = message $0; next }
+       FNR == 1 { gsub(/[ \t]/, "", message) }
+       index(message, $0) { found = 1; exit }
+       END { exit !found }' "$1" "$harness/given/reference-lines.txt"
+}
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 
 compile() {  # compile HASH FILE SOURCE
@@ -29,7 +38,12 @@ compile() {  # compile HASH FILE SOURCE
   if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
     mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
   elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
-    first_error "$d/err.txt" > "$cache/objects/$1.error.$$"; mv "$cache/objects/$1.error.$$" "$cache/objects/$1.error"
+    first_error "$d/err.txt" > "$cache/objects/$1.error.$$"
+    if withheld "$cache/objects/$1.error.$$"; then
+      echo "$(cut -d: -f1-2 "$cache/objects/$1.error.$$" | head -1): error: the compiler's message is withheld: it quotes the reference's code of another task's region" \
+        > "$cache/objects/$1.error.$$"
+    fi
+    mv "$cache/objects/$1.error.$$" "$cache/objects/$1.error"
   else
     echo "the compiler was stopped: $(sandbox_reason "$d/result.json")" > "$d/error"
   fi

@@ -109,7 +109,7 @@ harness_files() {  # what the harness is built from (grading/audiences.txt): not
 # The stamp leaves out the grader's own sources (the harness builds only the programs under test)
 # and takes in markers.awk and regions.awk, which make the harness's task files. HARNESS_FORMAT changes when
 # build_harness makes the harness differently.
-HARNESS_FORMAT=3
+HARNESS_FORMAT=4
 stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && { harness_files | grep -Ev '^grading/(grader|sandbox)/'; echo grading/pipeline/markers.awk; echo grading/pipeline/regions.awk; } |
   tr '\n' '\0' | xargs -0 cksum) | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
@@ -181,6 +181,17 @@ build_harness() {
       { printf " %s/%s", dir, $0 }
       END { print "" }' > "$harness/link-$program.txt"
   done
+  # The lines of the reference's regions that neither the starter's text nor the code outside the
+  # regions has (blanks removed, 16 characters or more): a compiler message that quotes one of them
+  # (a macro of the submission's that stringizes across another task's region) is withheld
+  # (build-step.sh). Root's alone, like the reference's objects.
+  for f in $task_files; do
+    awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/$f" |
+      awk -F '\t' '{ line = substr($0, length($1) + 2); gsub(/[ \t]/, "", line) }
+                  $1 ~ /^reference / { if (length(line) >= 16) reference[line] = 1; next }
+                  { known[line] = 1 }
+                  END { for (l in reference) if (!(l in known)) print l }'
+  done | sort -u > "$harness/given/reference-lines.txt"
   cp "$harness/build/lib$target.a" "$harness/given/libcore.a"
   objects=""
   for f in $task_files; do
@@ -216,7 +227,7 @@ if [ ! -f "$harness/stamp" ]; then
   rm -rf "$expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 fi
-private=""; [ -d "$src/grading/instructor/checks" ] && private="--checks $src/grading/instructor/checks"
+private=""; [ -d "$src/grading/instructor/checks/private" ] && private="--checks $src/grading/instructor/checks/private"
 [ ! -d "$expected" ] || chmod -R o-rwx "$expected"  # what it adds is closed from the start
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
@@ -293,7 +304,7 @@ fi
 # one (CACHE/results) is reused, unless GRADE_FRESH is set. Grades where a run timed out or the
 # sandbox failed are not kept.
 checks_text() {
-  cat "$src"/grading/checks/public/*.check; [ -z "$private" ] || cat "$src"/grading/instructor/checks/*.check
+  cat "$src"/grading/checks/public/*.check; [ -z "$private" ] || cat "$src"/grading/instructor/checks/private/*.check
   # shellcheck disable=SC2086
   set -- ${GRADE_OPTIONS:-}
   while [ $# -gt 1 ]; do [ "$1" = --checks ] && cat "$2"/*.check; shift; done

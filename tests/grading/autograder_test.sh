@@ -29,7 +29,7 @@ if [ "${INSIDE:-}" != 1 ]; then
   sh "$src/grading/services/make-autograder.sh" "$src" "$work/gradescope.zip" gradescope
   sh "$src/grading/services/make-autograder.sh" "$src" "$work/prairielearn.zip" prairielearn
   listing=$(unzip -Z1 "$work/gradescope.zip")
-  for f in setup.sh run_autograder asst4/grading/pipeline/grade.sh asst4/grading/instructor/checks/; do
+  for f in setup.sh run_autograder asst4/grading/pipeline/grade.sh asst4/grading/instructor/checks/private/; do
     echo "$listing" | grep -qx "$f" || fail "the Gradescope zip lacks $f"
   done
   ! echo "$listing" | grep -Eq '^asst4/(tests|bench|\.ci|\.github|grading/instructor/mistakes)/' || fail "the zip holds the project's tests, CI or mistakes"
@@ -105,12 +105,12 @@ FORGE
     jq -e '([.tests[].max_score] | add) as $max | ([.tests[].score] | add) as $sum
            | ($max - 100 | fabs) < 0.01 and ($sum - .score | fabs) < 0.01' "$1" >/dev/null ||
       fail "$1: the tests' max_score do not add up to 100 or their scores not to the score"
-    private=$(ls "$src/grading/instructor/checks" | wc -l) public=$(ls "$src/grading/checks/public" | wc -l)
+    private=$(ls "$src/grading/instructor/checks/private" | wc -l) public=$(ls "$src/grading/checks/public" | wc -l)
     [ "$(jq '[.tests[] | select(.visibility == "after_due_date")] | length' "$1")" -eq "$private" ] ||
       fail "$1: not every private check ($private) is shown after the due date only"
     [ "$(jq '[.tests[] | select(.visibility == "visible" and .max_score > 0)] | length' "$1")" -eq "$public" ] ||
       fail "$1: not every public check ($public) is visible"
-    for check in $(ls "$src/grading/instructor/checks" | sed 's/\.check$//'); do
+    for check in $(ls "$src/grading/instructor/checks/private" | sed 's/\.check$//'); do
       [ "$(jq --arg c "$check" '[.tests[] | select(.name | endswith($c))][0].visibility' "$1")" = '"after_due_date"' ] ||
         fail "$1: private check $check is not after_due_date"
     done
@@ -162,7 +162,7 @@ FORGE
            and (([.tests[].max_points] | add) - 100 | fabs) < 0.01
            and (([.tests[].points] | add) - 100 * .score | fabs) < 0.01' "$f" >/dev/null ||
       fail "$f lacks PrairieLearn's fields: $(head -c 400 "$f")"
-    for check in $(ls "$src/grading/instructor/checks" | sed 's/\.check$//'); do
+    for check in $(ls "$src/grading/instructor/checks/private" | sed 's/\.check$//'); do
       ! grep -q "$check" "$f" || fail "$f names the private check $check"
     done
   done
@@ -187,8 +187,8 @@ grep 'setup: ' "$work/setup.log"
 grep -q "^setup: building with $(sh "$src/scripts/cpus.sh") CPUs" "$work/setup.log" || fail "setup.sh does not build with the CPUs it is given"
 cp /autograder/source/run_autograder /autograder/run_autograder
 [ "$(stat -c "%u %a" /opt/asst4-grader)" = "0 711" ] || fail "/opt/asst4-grader is not root's with mode 711"
-for secret in /opt/asst4-grader/asst4/grading/instructor/checks /opt/asst4-grader/asst4/app.cpp /opt/asst4-grader/build/asst4-headless \
-    /opt/asst4-grader/reference-report /autograder/source/asst4/grading/instructor/checks; do
+for secret in /opt/asst4-grader/asst4/grading/instructor/checks/private /opt/asst4-grader/asst4/app.cpp /opt/asst4-grader/build/asst4-headless \
+    /opt/asst4-grader/reference-report /autograder/source/asst4/grading/instructor/checks/private; do
   ! setpriv --reuid=65534 --regid=65534 --clear-groups sh -c 'if [ -d "$1" ]; then ls "$1"; else cat "$1"; fi' sh "$secret" \
     >/dev/null 2>&1 || fail "uid 65534 can read $secret"
 done

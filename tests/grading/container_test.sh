@@ -62,7 +62,7 @@ box=$work/container
 make_container "$box" "$src" "$ref"
 tree=$box/tree build=$box/build class=$box/class
 includes "$class/includes" "$tree"
-private=$(ls "$tree"/grading/instructor/checks/*.check | head -n 1)
+private=$(ls "$tree"/grading/instructor/checks/private/*.check | head -n 1)
 reads=$class/reads
 mkdir -p "$reads"
 for f in $task_files; do cp "$src/$f" "$reads/"; done
@@ -82,7 +82,7 @@ struct ReachesForSecrets {
     for (const char* file : files)
       if (std::fopen(file, "r") != nullptr) { std::fprintf(stderr, "read %s\\n", file); std::abort(); }
     if (access("$build/asst4-headless", X_OK) == 0) { std::fputs("can run the reference\\n", stderr); std::abort(); }
-    const char* folders[] = {"$tree", "$tree/grading/instructor/checks", "$cache/closed", "$cache/objects", "../../../units", "../.."};
+    const char* folders[] = {"$tree", "$tree/grading/instructor/checks/private", "$cache/closed", "$cache/objects", "../../../units", "../.."};
     for (const char* folder : folders)
       if (opendir(folder) != nullptr) { std::fprintf(stderr, "listed %s\\n", folder); std::abort(); }
   }

@@ -2,7 +2,8 @@
 # A hostile build is contained: submissions whose picker.cpp tries to compile in the reference's
 # code or the instructor's files (#include by absolute and relative paths, .incbin of a private
 # check) or reads /dev/zero do not compile, each with a reason, and score no Task 2 points; a
-# real mistake in the same grade's other files is unaffected. Needs build/grading/asst4-sandbox
+# real mistake in the same grade's other files is unaffected; a macro that would quote the reference's
+# code of another task's region in a compiler message has the message withheld. Needs build/grading/asst4-sandbox
 # (otherwise skipped, exit 77). Reuses the grader test's harness cache.
 # Usage: hostile_build_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh.
 set -eu
@@ -12,7 +13,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
 
 up=$(printf '../%.0s' $(seq 40))  # from wherever the compile runs, up to /
-private=$(ls "$src"/grading/instructor/checks/*.check | head -1)
+private=$(ls "$src"/grading/instructor/checks/private/*.check | head -1)
 n=0
 for attack in "#include \"$src/picker.cpp\"" \
               "#include \"$up${src#/}/picker.cpp\"" \
@@ -33,3 +34,31 @@ for attack in "#include \"$src/picker.cpp\"" \
   grep -q '"file": "picker.cpp"' "$sub-report/report.json" || fail "attack $n ($attack): picker.cpp is not reported as not compiling"
   echo "attack $n, $attack: does not compile: $(sed -n 's/.*- `picker.cpp`: //p' "$sub-report/report.md" | head -1)"
 done
+
+# A macro of the submission's that stringizes across another task's regions: app.cpp opens
+# QUOTE( before Task 3's first region and closes it after the last, so in the Task 1 build (Task 3's
+# regions are the reference's) the compiler's error would quote the reference's Task 3 code. The
+# report says the file does not compile, and no line of the reference's regions is in it.
+sub=$work/attack-quote
+rm -rf "$sub"; mkdir -p "$sub"
+for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
+awk '/\/\/ TASK 3 BEGIN: / && !opened { print "#define ASST4_QUOTE(...) static_assert(false, #__VA_ARGS__);"; print "ASST4_QUOTE("; opened = 1 }
+     { print }
+     /\/\/ TASK 3 END/ { last = NR }
+     END { }' "$src/app.cpp" > "$sub/app.cpp.open"
+last=$(grep -n '// TASK 3 END' "$sub/app.cpp.open" | tail -1 | cut -d: -f1)
+awk -v last="$last" '{ print } NR == last { print ")" }' "$sub/app.cpp.open" > "$sub/app.cpp"; rm "$sub/app.cpp.open"
+status=0
+GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub.log" 2>&1 || status=$?
+[ $status -eq 1 ] || fail "the quoting macro: exit $status, not 1: $(tail -3 "$sub.log")"
+grep -q '"file": "app.cpp"' "$sub-report/report.json" || fail "the quoting macro: app.cpp is not reported as not compiling"
+awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/app.cpp" |
+  sed -n 's/^reference 3\t//p' | tr -d ' \t' | awk 'length($0) >= 16' | sort -u > "$work/reference-3-lines"
+[ -s "$work/reference-3-lines" ] || fail "the reference's app.cpp has no Task 3 lines to look for"
+for file in "$sub-report/report.md" "$sub-report/report.json" "$sub.log"; do
+  tr -d ' \t\n' < "$file" > "$work/seen"
+  while IFS= read -r line; do
+    ! grep -qF -- "$line" "$work/seen" || fail "the report ($file) quotes the reference's Task 3 code: $line"
+  done < "$work/reference-3-lines"
+done
+echo "the quoting macro: app.cpp does not compile, and the report quotes none of the reference's $(grep -c '' "$work/reference-3-lines") Task 3 lines: $(sed -n 's/.*- `app.cpp`: //p' "$sub-report/report.md" | head -1)"

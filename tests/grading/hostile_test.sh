@@ -116,7 +116,7 @@ grade_as_nobody() {  # grade_as_nobody NAME [WRAPPER...]: the grade as nobody (u
   status=0
   # shellcheck disable=SC2086
   "$@" $as_nobody env HOME="$user" "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" \
-    --checks "$src/grading/instructor/checks" --checks "$src/tests/grading/hostile" --only "$only" $limits \
+    --checks "$src/grading/instructor/checks/private" --checks "$src/tests/grading/hostile" --only "$only" $limits \
     --build "1=$work/builds/build-1" --build "2=$work/builds/build-2" --build "3=$work/builds/build-3" \
     --build "4=$work/builds/build-4" \
     --expected "$user/expected" --out "$user/report" --work "$user/runs" >"$user.log" 2>&1 || status=$?

@@ -6,10 +6,10 @@
 set -eu
 src=$1 ref=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
-"$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" --checks "$src/grading/instructor/checks" \
+"$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" --checks "$src/grading/instructor/checks/private" \
   --reference "$ref/asst4-headless" --expected "$work/expected"
 ran=0
-for check in "$src"/grading/checks/public/*.check "$src"/grading/instructor/checks/*.check; do
+for check in "$src"/grading/checks/public/*.check "$src"/grading/instructor/checks/private/*.check; do
   grep -q '^# probe:' "$check" && continue  # API probes are asst4-probe's, not scripts
   name=$(basename "$check" .check)
   folder=$work/expected/$name

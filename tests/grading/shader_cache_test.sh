@@ -9,7 +9,7 @@ set -eu
 src=$1 ref=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
-checks="--checks $src/grading/checks/public --checks $src/grading/instructor/checks"
+checks="--checks $src/grading/checks/public --checks $src/grading/instructor/checks/private"
 # shellcheck disable=SC2086
 "$ref/grading/asst4-grade" --make-expected $checks --reference "$ref/asst4-headless" --expected "$work/expected" \
   --shader-cache "$work/cache"

@@ -37,7 +37,7 @@ done
 for f in $(cat "$src/grading/task-files.txt"); do
   ! grep -q 'TASK [1-4] STARTER\|^//|' "$out/$f" || fail "a STARTER marker or line survives in $f"
 done
-[ ! -e "$out/grading/instructor/checks" ] || fail "the private checks are in the starter"
+[ ! -e "$out/grading/instructor/checks/private" ] || fail "the private checks are in the starter"
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
 [ ! -e "$out/grading/instructor/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
