@@ -14,6 +14,11 @@ digest() { sha256sum | cut -c1-32; }
 first_error() {  # first_error LOG: the compiler's first error line, without the grader's folders
   grep -a -m1 -E '(error|Error)' "$1" | LC_ALL=C sed -e "s|$harness/src/||g" -e "s|$harness/pch/||g" -e "s|$grade/[a-z0-9/-]*/||g" | cut -c1-400
 }
+# GRADE_CLOCK=FILE (grade.sh's): append "STEP SECONDS" lines for each confined run.
+stamp_now() { date +%s.%N; }
+clock() {  # clock NAME START
+  [ -z "${GRADE_CLOCK:-}" ] || echo "$1 $(stamp_now) $2" | awk '{ printf "%s %.3f\n", $1, $2 - $3 }' >> "$GRADE_CLOCK"
+}
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 
 compile() {  # compile HASH FILE SOURCE
@@ -21,11 +26,12 @@ compile() {  # compile HASH FILE SOURCE
   # 0700 from the start: the source holds the reference's code in the other tasks' regions, and the
   # folder stays closed to other uids (the uid level) before, while and after the step runs.
   mkdir -m 700 "$d"; cp "$3" "$d/$2"
-  status=0
+  status=0 start=$(stamp_now)
   # shellcheck disable=SC2086
   "$sandbox" --work "$d" --ro "$harness/src" --ro "$harness/pch" $limits --confinement "$confinement" --result "$d/result.json" \
     --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" $(cat "$harness/compile.txt") -o "$2.o" -c "$2" ||
     status=$?
+  clock "compile:$2" "$start"
   if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
     mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
   elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
@@ -63,11 +69,12 @@ link() {
         sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
       done
     } > "$l/link.sh"
-    status=0
+    status=0 start=$(stamp_now)
     # shellcheck disable=SC2086
     "$sandbox" --work "$l" --ro "$harness/build" $limits --confinement "$confinement" \
       --result "$l/result.json" --stdout "$l/out.txt" --stderr "$l/err.txt" -- /usr/bin/env TMPDIR="$l" /bin/sh link.sh ||
       status=$?
+    clock "link:$k" "$start"
     if [ $status -ne 0 ] || [ ! -x "$l/asst4-probe" ]; then
       reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
       for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do

@@ -164,15 +164,39 @@ SandboxOptions sandboxFor(const Options& o, const Check& check) {
 // shaders (most of a short run's time with llvmpipe). The reference's runs make it; a submission's
 // run gets a copy of its own in its run folder, which it may change without reaching any other run.
 // Whatever is in it, Mesa compiles what it does not find, so a grade never depends on it.
+// Mesa keeps it in one file (MESA_DISK_CACHE_SINGLE_FILE: a database and its index, in three
+// folders) rather than a file and a folder per shader, so a copy is a few files: on a disk where
+// making and removing folders is slow (bench/README.md, "Grading") the copies cost little. The copy
+// leaves out Mesa's `index` (the cache's size, a sparse file of 1.3 MB that a copy would write out
+// whole): Mesa makes a new one.
 constexpr const char* kShaderCacheMade = "made-by-asst4-grade";
+constexpr const char* kShaderCacheMadeText = "Mesa's shader cache, made by the reference's runs (single file)\n";
 constexpr const char* kShaderCacheCopy = "mesa-shader-cache";
+constexpr const char* kShaderCacheIndex = "index";
+constexpr const char* kShaderCacheSingleFile = "MESA_DISK_CACHE_SINGLE_FILE=1";
+
+bool shaderCacheMade(const Options& o) {
+  return outputOf(fs::path(o.shaderCache) / kShaderCacheMade) == kShaderCacheMadeText;
+}
+
+void copyShaderCache(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& entry : fs::directory_iterator(from)) {
+    const fs::path target = to / entry.path().filename();
+    if (entry.is_directory()) copyShaderCache(entry.path(), target);
+    else if (entry.is_regular_file() && entry.path().filename() != kShaderCacheIndex) fs::copy_file(entry.path(), target);
+  }
+}
 
 void giveShaderCache(const Options& o, const RunFolders& folders, SandboxOptions& options) {
-  if (o.shaderCache.empty() || !fs::exists(fs::path(o.shaderCache) / kShaderCacheMade)) return;
+  if (o.shaderCache.empty() || !shaderCacheMade(o)) return;
   const fs::path copy = folders.run / kShaderCacheCopy;
-  std::error_code error;
-  fs::copy(o.shaderCache, copy, fs::copy_options::recursive | fs::copy_options::overwrite_existing, error);
-  if (error) return;  // no cache: Mesa compiles the shaders
+  try {
+    copyShaderCache(o.shaderCache, copy);
+  } catch (const fs::filesystem_error&) {
+    return;  // no cache (or part of one): Mesa compiles what it does not find
+  }
+  options.environment.push_back(kShaderCacheSingleFile);
   options.environment.push_back("MESA_SHADER_CACHE_DIR=" + copy.string());
 }
 
@@ -184,7 +208,7 @@ SandboxResult runSubmission(const Options& o, const Check& check, const std::vec
   const fs::path shaders = fs::path(argv[0]).parent_path() / "shaders";
   if (fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
   SandboxOptions options = sandboxFor(o, check);
-  giveShaderCache(o, folders, options);
+  if (check.probe.empty()) giveShaderCache(o, folders, options);  // the probe draws nothing
   SandboxResult result = runSandboxed(argv, view, options);
   closeRunFolders(o, folders);
   return result;
@@ -264,7 +288,7 @@ void ensureExpected(const Options& o, const Check& check) {
 // check once, one --batch per set of options, with Mesa's cache in a new folder, which then takes
 // the cache's place.
 void makeShaderCache(const Options& o, const std::vector<Check>& checks) {
-  if (o.shaderCache.empty() || o.reference.empty() || fs::exists(fs::path(o.shaderCache) / kShaderCacheMade)) return;
+  if (o.shaderCache.empty() || o.reference.empty() || shaderCacheMade(o)) return;
   const fs::path fresh = o.shaderCache + ".new";
   fs::remove_all(fresh);
   fs::create_directories(fresh / "cache");
@@ -284,12 +308,13 @@ void makeShaderCache(const Options& o, const std::vector<Check>& checks) {
       argv.push_back(script.string());
     }
     SandboxOptions reference = referenceRun(o);
+    reference.environment.push_back(kShaderCacheSingleFile);
     reference.environment.push_back("MESA_SHADER_CACHE_DIR=" + (fresh / "cache").string());
     // A batch whose checks fail still leaves the shaders it compiled: only the cache is kept.
     runSandboxed(argv, SandboxView{{}, run.string()}, reference);
     fs::remove_all(run);
   }
-  writeFile(fresh / "cache" / kShaderCacheMade, "Mesa's shader cache, made by the reference's runs\n");
+  writeFile(fresh / "cache" / kShaderCacheMade, kShaderCacheMadeText);
   const fs::path old = o.shaderCache + ".old";
   fs::remove_all(old);
   if (fs::exists(o.shaderCache)) fs::rename(o.shaderCache, old);

@@ -28,6 +28,12 @@
 # Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
 # grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
 set -eu
+# GRADE_CLOCK=FILE: append "STEP SECONDS" lines, the wall time of each step (bench/grade_times.sh).
+clock_last=$(date +%s.%N)
+clock() {
+  [ -n "${GRADE_CLOCK:-}" ] || return 0
+  now=$(date +%s.%N); echo "$1 $now $clock_last" | awk '{ printf "%s %.3f\n", $1, $2 - $3 }' >> "$GRADE_CLOCK"; clock_last=$now
+}
 if [ $# -lt 4 ] || [ $# -gt 5 ]; then
   echo "usage: $0 SOURCE_DIR REFERENCE_BUILD_DIR SUBMISSION_DIR REPORT_DIR [CACHE_DIR]" >&2; exit 2
 fi
@@ -71,6 +77,7 @@ if [ $confinement = auto ]; then
     exit 2
   fi
 fi
+clock levels
 mkdir -p "$cache/grades" "$cache/objects" "$cache/links" "$cache/results"
 cache=$(cd "$cache" && pwd)
 # At the uid level the confined child sees the cache as "others": it may pass through to its own
@@ -115,9 +122,12 @@ HARNESS_FORMAT=3
 stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && harness_files | grep -Ev '^grading/(grade|judge|checkfile|report|sandbox|splice)|\.sh$' |
   tr '\n' '\0' | xargs -0 cksum) | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
+clock stamp
 
-tasks_of() {  # tasks_of FILE: the tasks with regions in the reference's FILE, e.g. "1 3"
-  sed -n 's/^[ \t]*\/\/ TASK \([1-4]\) BEGIN: .*/\1/p' "$src/$1" | sort -u | tr '\n' ' '
+tasks_of() {  # tasks_of FILE...: a line "FILE TASKS" for each, the tasks with regions in it, e.g. "app.cpp 1 3"
+  awk 'FNR == 1 { files[++n] = FILENAME }
+       /^[ \t]*\/\/ TASK [1-4] BEGIN: / { t = $0; sub(/^[ \t]*\/\/ TASK /, "", t); has[FILENAME, substr(t, 1, 1)] = 1 }
+       END { for (i = 1; i <= n; i++) { line = files[i]; for (t = 1; t <= 4; t++) if ((files[i], t) in has) line = line " " t; print line } }' "$@"
 }
 
 system_headers() {  # the <...> includes of the files named on stdin and of the "..." headers they include, first seen first
@@ -225,11 +235,12 @@ private=""; [ -d "$src/grading/checks/private" ] && private="--checks $src/gradi
   --reference "$ref/asst4-headless" --expected "$expected" --shader-cache "$cache/shader-cache"
 chmod -R o-rwx "$expected"  # the reference's frames and states: never the child's
 flock -u 9
+clock expected
 
 
 grade=$(mktemp -d "$cache/grades/XXXXXX")
 chmod 711 "$grade"
-trap 'rm -rf "$grade"' EXIT
+trap 'rm -rf "$grade"; clock cleanup' EXIT
 trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
 mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs, root's after
@@ -242,17 +253,25 @@ digest() { sha256sum | cut -c1-32; }
 units=$grade/units.txt; : > "$units"
 top_notes=$grade/notes.txt; : > "$top_notes"
 for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
+# Each file's tasks, found once ("app.cpp 1 3" lines), and what each unit's hash starts with: the compile line.
+file_tasks=$(cd "$src" && tasks_of $task_files)
+printf '%s\n' "$compile" > "$grade/compile.txt"
+# src/ holds the submission's files with the reference's code in the other tasks' regions: root's alone.
+mkdir -p -m 700 "$grade/build-1/src" "$grade/build-2/src" "$grade/build-3/src" "$grade/build-4/src"
 for k in 1 2 3 4; do
-  # src/ holds the submission's files with the reference's code in the other tasks' regions: root's alone.
-  b=$grade/build-$k; mkdir -p "$b"; mkdir -m 700 "$b/src"; : > "$b/not-built.txt"; : > "$b/units.txt"
+  b=$grade/build-$k; : > "$b/not-built.txt"; : > "$b/units.txt"
   mine="" notes=""
   for f in $task_files; do
-    tasks=$(tasks_of "$f")
+    tasks=""
+    while read -r name list; do [ "$name" != "$f" ] || tasks=$list; done <<TASKS
+$file_tasks
+TASKS
     case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
     mine="$mine $f"
     input=$submission/$f
     [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
-    others=$(echo "$tasks" | tr ' ' '\n' | grep -v "^$k\$" | tr '\n' ' ')
+    others=""
+    for t in $tasks; do [ "$t" = "$k" ] || others="$others$t "; done
     if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -v fromname="the reference" -f "$src/grading/splice.awk" "$src/$f" "$input" \
          > "$b/src/$f" 2>"$b/splice.log"; then
       cp "$input" "$b/src/$f"
@@ -265,13 +284,15 @@ for k in 1 2 3 4; do
     elif [ -z "$others" ]; then
       cp "$input" "$b/src/$f"
     fi
-    h=$( (echo "$compile"; cat "$b/src/$f") | digest)
+    h=$(cat "$grade/compile.txt" "$b/src/$f" | sha256sum)
+    h=${h%"${h#????????????????????????????????}"}  # its first 32 characters (as digest)
     echo "$f $h" >> "$b/units.txt"
     echo "$h $f $b/src/$f" >> "$units"
   done
-  echo "the Task $k build: the submission's code in Task $k's regions ($(echo $mine)), the reference's in the others$notes" \
+  echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the reference's in the others$notes" \
     > "$b/about.txt"
 done
+clock splice
 
 # Compile what is not kept yet, JOBS at a time, the largest source first (build-step.sh), then
 # link the four builds, JOBS at a time.
@@ -281,9 +302,11 @@ sort -u -k1,1 "$units" | while read -r h f source; do
 done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/build-step.sh" compile ||
   { echo "grade: the grader itself failed while compiling the submission (the lines above say which step; a" \
          "submission that does not compile is reported, not this): fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
+clock compiles
 printf '%s\n' 1 2 3 4 | xargs -n1 -P "$jobs" sh "$src/grading/build-step.sh" link ||
   { echo "grade: the grader itself failed while linking the submission (the lines above say which step):" \
          "fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
+clock links
 
 # GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
 if [ -n "${GRADE_BUILDS_OUT:-}" ]; then
@@ -305,10 +328,12 @@ key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo 
         for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
       digest)
 kept=$cache/results/$key
+clock key
 if [ -f "$kept/status" ] && [ -z "${GRADE_FRESH:-}" ]; then
   rm -rf "$report.new.$$"; mkdir -p "$(dirname "$report")"; cp -r "$kept/report" "$report.new.$$"
   rm -rf "$report"; mv "$report.new.$$" "$report"
   sed "s|@REPORT@|$report|g" "$kept/log"
+  clock kept-report
   exit "$(cat "$kept/status")"
 fi
 
@@ -323,6 +348,7 @@ while IFS= read -r note; do set -- "$@" --note "$note"; done < "$top_notes"
   --reference "$ref/asst4-headless" --expected "$expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
   --shader-cache "$cache/shader-cache" \
   ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
+clock checks
 cat "$grade/grade.log"
 if [ $status -le 1 ] && [ -f "$report/report.json" ] &&
    ! grep -q '"reason": "\(timed out\|not run: the \|sandbox failed\)' "$report/report.json"; then
@@ -330,4 +356,5 @@ if [ $status -le 1 ] && [ -f "$report/report.json" ] &&
   sed "s|$report|@REPORT@|g" "$grade/grade.log" > "$kept.$$/log"; echo $status > "$kept.$$/status"
   mv -T "$kept.$$" "$kept" 2>/dev/null || rm -rf "$kept.$$"
 fi
+clock keep
 exit $status
