@@ -57,12 +57,14 @@ link() {
     l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
     # library of the given code that holds the rest (copied: the harness's copy is not the child's).
-    cp "$harness/given/libcore.a" "$l/libcore.a"
-    objects=""
+    # One cp for the library and the reference's objects (each process costs, on a loaded machine).
+    objects="" given="$harness/given/libcore.a"
     while read -r f h; do
-      if [ "$h" = reference ]; then cp "$harness/reference/$f.o" "$l/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
+      if [ "$h" = reference ]; then given="$given $harness/reference/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
       objects="$objects $l/$f.o"
     done < "$b/units.txt"
+    # shellcheck disable=SC2086
+    cp $given "$l/"
     {
       echo "set -e"
       for program in asst4-headless asst4-probe; do
