@@ -23,6 +23,11 @@ withheld() {
        index(message, $0) { found = 1; exit }
        END { exit !found }' "$1" "$harness/given/reference-lines.txt"
 }
+# GRADE_CLOCK=FILE (grade.sh's): append "STEP SECONDS" lines for each confined run.
+stamp_now() { date +%s.%N; }
+clock() {  # clock NAME START
+  [ -z "${GRADE_CLOCK:-}" ] || echo "$1 $(stamp_now) $2" | awk '{ printf "%s %.3f\n", $1, $2 - $3 }' >> "$GRADE_CLOCK"
+}
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 
 compile() {  # compile HASH FILE SOURCE
@@ -30,11 +35,12 @@ compile() {  # compile HASH FILE SOURCE
   # 0700 from the start: the source holds the reference's code in the other tasks' regions, and the
   # folder stays closed to other uids (the uid level) before, while and after the step runs.
   mkdir -m 700 "$d"; cp "$3" "$d/$2"
-  status=0
+  status=0 start=$(stamp_now)
   # shellcheck disable=SC2086
   "$sandbox" --work "$d" --ro "$harness/src" --ro "$harness/pch" $limits --confinement "$confinement" --result "$d/result.json" \
     --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" $(cat "$harness/compile.txt") -o "$2.o" -c "$2" ||
     status=$?
+  clock "compile:$2" "$start"
   if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
     mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
   elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
@@ -65,23 +71,26 @@ link() {
     l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
     # library of the given code that holds the rest (copied: the harness's copy is not the child's).
-    cp "$harness/given/libcore.a" "$l/libcore.a"
-    objects=""
+    # One cp for the library and the reference's objects (each process costs, on a loaded machine).
+    objects="" given="$harness/given/libcore.a"
     while read -r f h; do
-      if [ "$h" = reference ]; then cp "$harness/reference/$f.o" "$l/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
+      if [ "$h" = reference ]; then given="$given $harness/reference/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
       objects="$objects $l/$f.o"
     done < "$b/units.txt"
+    # shellcheck disable=SC2086
+    cp $given "$l/"
     {
       echo "set -e"
       for program in asst4-headless asst4-probe; do
         sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
       done
     } > "$l/link.sh"
-    status=0
+    status=0 start=$(stamp_now)
     # shellcheck disable=SC2086
     "$sandbox" --work "$l" --ro "$harness/build" $limits --confinement "$confinement" \
       --result "$l/result.json" --stdout "$l/out.txt" --stderr "$l/err.txt" -- /usr/bin/env TMPDIR="$l" /bin/sh link.sh ||
       status=$?
+    clock "link:$k" "$start"
     if [ $status -ne 0 ] || [ ! -x "$l/asst4-probe" ]; then
       reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
       for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do
