@@ -81,24 +81,29 @@ target_compile_options(asst4_platform PUBLIC ${ASST4_WARNINGS})
 
 # Files on disk: PNG images, whole-file reads, atomic replacement. No OpenGL. Used by the app
 # (screenshots), asst4-compare and the grader.
-add_library(asst4_files STATIC files/image.cpp)
+add_library(asst4_files STATIC files/fileio.cpp files/image.cpp)
 target_link_libraries(asst4_files PUBLIC asst4_platform PNG::PNG)
+
+# The keys: one table of codes, names, help lines and commands (keys.h), which the app, the help and
+# the event scripts' parser all read. Text only, so that the grader's script parser has it too.
+add_library(asst4_keys STATIC keys.cpp)
+target_link_libraries(asst4_keys PUBLIC asst4_platform)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
 # (glsupport: shaders, frame read-back). Makes no GL context.
-add_library(asst4_core STATIC app.cpp crowd.cpp geometry.cpp glsupport.cpp history.cpp keys.cpp picker.cpp scene.cpp
+add_library(asst4_core STATIC app.cpp crowd.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp scene.cpp
             scenegraph.cpp views.cpp graph/paths.cpp oracle/pathproduct.cpp oracle/raypick.cpp pick/apppick.cpp
             pick/idcolor.cpp pick/idpass.cpp pick/pickcull.cpp)
-target_link_libraries(asst4_core PUBLIC asst4_files GLEW::GLEW)
+target_link_libraries(asst4_core PUBLIC asst4_files asst4_keys GLEW::GLEW)
 
-# State files read back (session/statefile.h): needs no App, so that the grader reads them too.
-add_library(asst4_statefile STATIC session/robotrule.cpp session/statefile.cpp)
+# State files read back (statefile/statefile.h): needs no App, so that the grader reads them too.
+add_library(asst4_statefile STATIC statefile/robotrule.cpp statefile/statefile.cpp)
 target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
 
-# The headless runner's event scripts, parsed (headless/script.h): text only, so that the grader
+# The headless runner's event scripts, parsed (replay/script.h): text only, so that the grader
 # reads its check files' expectations with the same parser.
-add_library(asst4_script STATIC headless/script.cpp)
-target_link_libraries(asst4_script PUBLIC asst4_files)
+add_library(asst4_script STATIC replay/script.cpp)
+target_link_libraries(asst4_script PUBLIC asst4_files asst4_keys)
 
 # What a session reads and writes: the command line, the state file and pose files.
 add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp
@@ -133,8 +138,13 @@ add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
 # Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
 # headless runner and the window program's --script.
-add_library(asst4_replay STATIC headless/expect.cpp headless/partpixel.cpp headless/replay.cpp headless/run.cpp)
+add_library(asst4_replay STATIC replay/expect.cpp replay/partpixel.cpp replay/replay.cpp replay/run.cpp)
 target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_script)
+
+# The batch summary's JSON lines and its status words (headless/batchsummary.h): what the batch
+# writes and the grader reads, with no GL and no App, so that the grader links it without OSMesa.
+add_library(asst4_batchsummary STATIC headless/batchsummary.cpp)
+target_link_libraries(asst4_batchsummary PUBLIC asst4_platform nlohmann_json::nlohmann_json)
 
 if(EMSCRIPTEN)
   add_subdirectory(web)  # asst4-web: the page, build-web/asst4.html with its .js, .wasm and .data
@@ -153,7 +163,7 @@ if(ASST4_HEADLESS)
   # GL library on every executable's link line, ahead of the libGL that GLEW pulls in
   # (docs/platform.md); asst4_link_headless(target) does that.
   add_library(asst4_headless STATIC headless/batch.cpp headless/offscreen.cpp)
-  target_link_libraries(asst4_headless PUBLIC asst4_replay PkgConfig::OSMESA)
+  target_link_libraries(asst4_headless PUBLIC asst4_replay asst4_batchsummary PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
                                             asst4_headless)

@@ -334,53 +334,55 @@ Cvec2 App::toFramebuffer(int x, int y) const {
   return Cvec2(fx, framebufferHeight_ - 1 - fyTop);  // y_gl = height - y - 1
 }
 
-// The course's keys; the keys this app adds are addedKey's (views.cpp).
+// The course's keys; the keys this app adds are addedKey's (views.cpp). Which key gives which
+// command, and the help's line for it: keys.h's table.
 KeyAction App::keyboard(unsigned char key) {
+  const KeyCommand command = keyCommand(key);
   KeyAction action = KeyAction::None;
-  switch (key) {
-    case 27:
+  switch (command) {
+    case KeyCommand::Quit:
       return KeyAction::Quit;
-    case 'h':
+    case KeyCommand::Help:
       out_ << helpText();
       break;
-    case 's': {
+    case KeyCommand::Screenshot: {
       const std::string path = saveScreenshot();  // first: a failure prints no half line
       out_ << "screenshot: " << path << '\n';
       break;
     }
-    case 'f':
+    case KeyCommand::ToggleShader:
       activeShader_ = 1 - activeShader_;
       out_ << "fragment shader: " << (activeShader_ == 0 ? "diffuse" : "solid") << '\n';
       break;
-    case 'v':
+    case KeyCommand::CycleEye:
       cycleEye();
       retakeDragScale();
       out_ << "eye: " << eyeNode()->getName() << '\n';
       break;
-    case 'm':
+    case KeyCommand::ToggleSkyFrame:
       if (eyeNode() == scene_.sky && manipulatedNode() == scene_.sky) {
         worldSky_ = !worldSky_;
         retakeDragScale();
         out_ << "sky camera frame: " << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)")
              << '\n';
       } else {
-        out_ << "m: only while the sky camera is the eye and is being manipulated (press p and click the "
-                "background)\n";
+        out_ << keyName(key) << ": only while the sky camera is the eye and is being manipulated (press "
+             << keyName(keyFor(KeyCommand::Pick)) << " and click the background)\n";
       }
       break;
-    case 'p':
+    case KeyCommand::Pick:
       pickingMode_ = true;
       out_ << "picking: left-click a part\n";
       break;
-    case 'a':
+    case KeyCommand::ToggleArcball:
       showArcball_ = !showArcball_;
       out_ << "arcball: " << (showArcball_ ? "shown" : "hidden") << '\n';
       break;
-    case ' ':
+    case KeyCommand::MiddleButton:
       spaceDown_ = true;
       break;
     default:
-      action = addedKey(key);
+      action = addedKey(command);
       break;
   }
   updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
@@ -389,7 +391,7 @@ KeyAction App::keyboard(unsigned char key) {
 }
 
 void App::keyboardUp(unsigned char key) {
-  if (key == ' ') spaceDown_ = false;
+  if (keyCommand(key) == KeyCommand::MiddleButton) spaceDown_ = false;
 }
 
 void App::mouse(MouseButton button, bool pressed, int x, int y) {

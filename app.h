@@ -125,8 +125,8 @@ private:
   bool translatingZ() const;       // the buttons (and space) down ask for a z translation
   double translateScale() const;   // eye units per pixel at the depth of what moves, now
   void retakeDragScale();          // the eye, its mode or the window changed during a drag
-  KeyAction addedKey(unsigned char key);  // the keys beyond the course's (views.cpp)
-  KeyAction poseKey(unsigned char key);  // r, Ctrl-Z, Ctrl-Y; Ctrl-S and Ctrl-O are the program's
+  KeyAction addedKey(KeyCommand command);  // the keys beyond the course's (views.cpp)
+  KeyAction poseKey(KeyCommand command);  // r, Ctrl-Z, Ctrl-Y; Ctrl-S and Ctrl-O are the program's
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;

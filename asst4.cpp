@@ -16,9 +16,9 @@
 #include <memory>
 
 #include "app.h"
-#include "files/image.h"
-#include "headless/run.h"
-#include "headless/surface.h"
+#include "files/fileio.h"
+#include "replay/run.h"
+#include "replay/surface.h"
 #include "session/options.h"
 #include "session/posefile.h"
 #include "platform/platform.h"
@@ -33,19 +33,24 @@ int g_exitStatus = 0;
 SavedPoses g_savedPoses;  // Ctrl-S, Ctrl-O
 constexpr unsigned kStopSignalPollMs = 50;
 
+// Writes --state-out, if given; false, with the error on stderr, if it cannot.
+bool writeStateOut() {
+  if (g_options.stateOut.empty()) return true;
+  try {
+    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "asst4: " << e.what() << '\n';
+    return false;
+  }
+}
+
 // Writes --state-out and frees the app's GL objects while the window's context is still current.
 // Runs on Esc and when the window is closed: freeglut destroys the window and its context before
 // glutMainLoop returns, so afterwards would be too late for the GL objects.
 void shutDown() {
   if (!g_app) return;
-  if (!g_options.stateOut.empty()) {
-    try {
-      writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
-    } catch (const std::exception& e) {
-      std::cerr << "asst4: " << e.what() << '\n';
-      g_exitStatus = 1;
-    }
-  }
+  if (!writeStateOut()) g_exitStatus = 1;
   g_app.reset();
   if (g_vao) glDeleteVertexArrays(1, &g_vao);
   g_vao = 0;
@@ -66,12 +71,8 @@ void leaveMainLoop() {
 // state is written on the way out; the app is let go rather than destroyed, as no GL context may
 // be current by then.
 void writeStateAtExit() {
-  if (!g_app || g_options.stateOut.empty()) return;
-  try {
-    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
-  } catch (const std::exception& e) {
-    std::cerr << "asst4: " << e.what() << '\n';
-  }
+  if (!g_app) return;
+  writeStateOut();
   static_cast<void>(g_app.release());
 }
 #endif
@@ -122,7 +123,11 @@ void replayInWindow() {
   leaveMainLoop();
 }
 
-void reportErrors(void (*action)()) {
+// How every callback below that calls the App reports an error: one line on stderr, and the
+// window goes on (e.g. a screenshot that cannot be written, or the ID view's pick on a framebuffer
+// with too few IDs).
+template <typename Action>
+void reportErrors(const Action& action) {
   try {
     action();
   } catch (const std::exception& e) {
@@ -143,7 +148,7 @@ void display() {
 
 void reshape(int w, int h) {
   if (!g_app) return;
-  g_app->reshape(w, h);  // X11 freeglut: window and framebuffer pixels agree
+  reportErrors([&] { g_app->reshape(w, h); });  // X11 freeglut: window and framebuffer pixels agree
   refresh();
 }
 
@@ -155,53 +160,41 @@ MouseButton toButton(int button) {
 void mouse(int button, int state, int x, int y) {
   if (!g_app) return;
   if (button != GLUT_LEFT_BUTTON && button != GLUT_MIDDLE_BUTTON && button != GLUT_RIGHT_BUTTON) return;  // wheel
-  try {
-    g_app->mouse(toButton(button), state == GLUT_DOWN, x, y);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-  }
+  reportErrors([&] { g_app->mouse(toButton(button), state == GLUT_DOWN, x, y); });
   refresh();
 }
 
 void motion(int x, int y) {
   if (!g_app) return;
-  try {
-    g_app->motion(x, y);
-  } catch (const std::exception& e) {  // e.g. the ID view's pick on a framebuffer with too few IDs
-    std::cerr << "error: " << e.what() << '\n';
-  }
+  reportErrors([&] { g_app->motion(x, y); });
   refresh();
 }
 
 // No button down: nothing moves and the frame stays; only the ID view's title follows the mouse.
 void passiveMotion(int x, int y) {
   if (!g_app) return;
-  try {
-    g_app->passiveMotion(x, y);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-  }
+  reportErrors([&] { g_app->passiveMotion(x, y); });
   glutSetWindowTitle(g_app->title().c_str());
 }
 
 void keyboard(unsigned char key, int, int) {
   if (!g_app) return;
-  try {
+  bool quit = false;
+  reportErrors([&] {
     const KeyAction action = g_app->keyboard(key);
-    if (action == KeyAction::Quit) {
-      shutDown();
-      leaveMainLoop();
-      return;
-    }
-    g_savedPoses.run(action, *g_app, std::cout);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
+    quit = action == KeyAction::Quit;
+    if (!quit) g_savedPoses.run(action, *g_app, std::cout);
+  });
+  if (quit) {
+    shutDown();
+    leaveMainLoop();
+    return;
   }
   refresh();
 }
 
 void keyboardUp(unsigned char key, int, int) {
-  if (g_app) g_app->keyboardUp(key);
+  if (g_app) reportErrors([&] { g_app->keyboardUp(key); });
 }
 
 // The signal handler only records the signal (platform/platform.h); this timer, in the main loop,

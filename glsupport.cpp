@@ -7,6 +7,7 @@
 #include <system_error>
 #include <vector>
 
+#include "files/fileio.h"
 #include "platform/platform.h"
 
 const char* shaderSuffix(ShaderVariant v) {

@@ -90,21 +90,21 @@ void PoseHistory::clear() {
   changes_ = 0;
 }
 
-KeyAction App::poseKey(unsigned char key) {
-  switch (key) {
-    case kKeyReset:
+KeyAction App::poseKey(KeyCommand command) {
+  switch (command) {
+    case KeyCommand::Reset:
       if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
       else out_ << "reset: every robot is already as in the starting scene\n";
       break;
-    case kKeyUndo:
+    case KeyCommand::Undo:
       printStep("undo", undo());
       break;
-    case kKeyRedo:
+    case KeyCommand::Redo:
       printStep("redo", redo());
       break;
-    case kKeySavePose:
+    case KeyCommand::SavePose:
       return KeyAction::SavePose;
-    case kKeyLoadPose:
+    case KeyCommand::LoadPose:
       return KeyAction::LoadPose;
     default:
       break;

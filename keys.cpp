@@ -1,11 +1,28 @@
-// The help text made from the key and mouse tables of keys.h.
+// The key table's look-ups and the help text made from the key and mouse tables of keys.h.
 #include "keys.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <string>
 
 namespace {
+
+bool sameIgnoringCase(const std::string& a, const char* b) {
+  if (!b || a.size() != std::strlen(b)) return false;
+  return std::equal(a.begin(), a.end(), b, [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+  });
+}
+
+const KeyBinding* bindingOf(unsigned char code) {
+  for (const KeyBinding& key : kKeyBindings)
+    if (key.code == code) return &key;
+  return nullptr;
+}
+
+constexpr char kCtrlPrefix[] = "Ctrl-";  // Ctrl-A .. Ctrl-Z: the codes 1..26
+constexpr size_t kCtrlPrefixLength = sizeof kCtrlPrefix - 1;
 
 // Appends "  NAME  DOES" with NAME padded to nameWidth, wrapping DOES at word breaks so that no line
 // is longer than kWidth; continuation lines start under DOES.
@@ -33,11 +50,43 @@ void appendRow(std::string& text, const char* name, const char* does, size_t nam
 
 }  // namespace
 
+KeyCommand keyCommand(unsigned char code) {
+  const KeyBinding* key = bindingOf(code);
+  return key ? key->command : KeyCommand::None;
+}
+
+std::optional<unsigned char> keyNamed(const std::string& name) {
+  if (name.size() == 1 && name[0] > ' ' && name[0] < 127) return static_cast<unsigned char>(name[0]);
+  for (const KeyBinding& key : kKeyBindings)
+    if (sameIgnoringCase(name, key.name) || sameIgnoringCase(name, key.alias)) return key.code;
+  const unsigned char letter = name.size() == kCtrlPrefixLength + 1 ? static_cast<unsigned char>(name.back()) : 0;
+  if (std::isalpha(letter) && sameIgnoringCase(name.substr(0, kCtrlPrefixLength), kCtrlPrefix))
+    return static_cast<unsigned char>(std::tolower(letter) - 'a' + 1);
+  return std::nullopt;
+}
+
+std::string keyName(unsigned char code) {
+  if (const KeyBinding* key = bindingOf(code)) return key->name;
+  if (code >= 1 && code <= 26) return kCtrlPrefix + std::string(1, static_cast<char>('A' + code - 1));
+  return std::string(1, static_cast<char>(code));
+}
+
+std::string keyNamesText() {
+  std::string names;
+  for (const KeyBinding& key : kKeyBindings) {
+    if (key.name[1] == '\0' || std::strncmp(key.name, kCtrlPrefix, kCtrlPrefixLength) == 0) continue;  // 'h', Ctrl-Z
+    names += std::string(names.empty() ? "" : ", ") + key.name;
+  }
+  return "one printable character or a key name (" + names + ", " + kCtrlPrefix + "A .. " + kCtrlPrefix + "Z)";
+}
+
 std::string bindingsHelpText() {
   std::string text = "Keys:\n";
   size_t keyWidth = 0;
-  for (const KeyBinding& key : kKeyBindings) keyWidth = std::max(keyWidth, std::strlen(key.name));
-  for (const KeyBinding& key : kKeyBindings) appendRow(text, key.name, key.does, keyWidth + 1);
+  for (const KeyBinding& key : kKeyBindings)
+    if (key.does) keyWidth = std::max(keyWidth, std::strlen(key.name));
+  for (const KeyBinding& key : kKeyBindings)
+    if (key.does) appendRow(text, key.name, key.does, keyWidth + 1);
   text += "Mouse (moves the picked part, or the eye when nothing is picked):\n";
   size_t mouseWidth = 0;
   for (const MouseBinding& gesture : kMouseBindings) mouseWidth = std::max(mouseWidth, std::strlen(gesture.name));

@@ -131,17 +131,18 @@ std::string screenshotPattern(const std::string& dir) {
 }  // namespace
 
 // The keys this app adds to the course's: c and t here, the pose's keys in history.cpp.
-KeyAction App::addedKey(unsigned char key) {
-  switch (key) {
-    case 'c':
+KeyAction App::addedKey(KeyCommand command) {
+  switch (command) {
+    case KeyCommand::IdView:
       cycleIdView();
       return KeyAction::None;
-    case 't':
+    case KeyCommand::Triads:
       showTriads_ = !showTriads_;
-      out_ << "triads: " << (showTriads_ ? "shown (h tells which is which)" : "hidden") << '\n';
+      if (showTriads_) out_ << "triads: shown (" << keyName(keyFor(KeyCommand::Help)) << " tells which is which)\n";
+      else out_ << "triads: hidden\n";
       return KeyAction::None;
     default:
-      return poseKey(key);
+      return poseKey(command);
   }
 }
 

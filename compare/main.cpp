@@ -14,7 +14,7 @@
 #include "compare/imagecompare.h"
 #include "compare/statecompare.h"
 #include "session/options.h"
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 namespace {
 

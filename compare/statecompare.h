@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "compare/rbtdifference.h"
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 // Defaults that ignore floating-point rounding (a 1-step and a 100-step drag differ by ~1e-15) and
 // catch any pose a frame could show: at the sky camera's distance a 512x512 pixel is ~0.01 units.

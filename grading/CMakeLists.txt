@@ -29,7 +29,7 @@ target_compile_options(asst4_grading PUBLIC ${ASST4_WARNINGS})
 # asst4-grade runs the checks of two builds at once (--jobs), a thread each.
 find_package(Threads REQUIRED)
 add_executable(asst4-grade grade.cpp)
-target_link_libraries(asst4-grade PRIVATE asst4_grading CLI11::CLI11 Threads::Threads)
+target_link_libraries(asst4-grade PRIVATE asst4_grading asst4_batchsummary CLI11::CLI11 Threads::Threads)
 
 add_executable(asst4-probe probe.cpp)
 target_link_libraries(asst4-probe PRIVATE asst4_core OpenGL::GL)

@@ -13,11 +13,13 @@
 #include <sstream>
 #include <thread>
 
+#include "files/fileio.h"
 #include "files/image.h"
 #include "grading/checkfile.h"
 #include "grading/judge.h"
 #include "grading/report.h"
 #include "grading/sandbox.h"
+#include "headless/batchsummary.h"
 
 namespace fs = std::filesystem;
 
@@ -427,35 +429,20 @@ struct Hangs {
   }
 };
 
-// One finished script's line of a batch's summary (docs/headless.md): "NAME  WORD  T ms  ...".
-struct BatchLine {
-  std::string word;
-  double seconds = 0;
-};
-
-std::map<std::string, BatchLine> readBatchSummary(const std::string& path) {
-  std::map<std::string, BatchLine> lines;
-  std::istringstream in(outputOf(path));
-  for (std::string line; std::getline(in, line);) {
-    const size_t a = line.find("  ");
-    if (a == std::string::npos) continue;
-    const size_t b = line.find("  ", a + 2);
-    BatchLine l;
-    l.word = line.substr(a + 2, b == std::string::npos ? std::string::npos : b - a - 2);
-    if (b != std::string::npos) l.seconds = std::atof(line.c_str() + b + 2) / 1000;
-    lines.emplace(line.substr(0, a), l);
-  }
+// The finished scripts' lines of a batch's summary (headless/batchsummary.h), by script.
+std::map<std::string, BatchScriptLine> readBatchSummary(const std::string& path) {
+  std::map<std::string, BatchScriptLine> lines;
+  for (BatchScriptLine& line : readBatchScriptLines(outputOf(path))) lines.emplace(line.script, std::move(line));
   return lines;
 }
 
 // A finished script's reason for failing, as its run alone would give it, without the grader's folders.
 std::string batchFailure(const Options& o, const Check& check, const RunFolders& folders, const std::string& program,
-                         const BatchLine& line, const fs::path& outputs) {
-  static const std::map<std::string, int> statuses{{"error", 1}, {"bad-input", 2}, {"failed", 3}};
-  if (line.word == "passed") return "";
-  const auto found = statuses.find(line.word);
-  const std::string what = found == statuses.end() ? "stopped (" + line.word + ")"
-                                                   : "exit status " + std::to_string(found->second);
+                         const BatchScriptLine& line, const fs::path& outputs) {
+  if (line.status == BatchStatus::Passed) return "";
+  const int exitStatus = batchExitStatus(line.status);
+  const std::string what = exitStatus < 0 ? std::string("stopped (") + batchStatusWord(line.status) + ")"
+                                          : "exit status " + std::to_string(exitStatus);
   const std::string err = lastLine(outputOf(outputs / "stderr.txt"));
   return withoutGraderPaths(err.empty() ? what : what + ": " + err, o, check, folders, program);
 }
@@ -497,7 +484,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
       CheckResult& result = *group[next];
       const auto line = summary.find(result.check->name);
       if (line == summary.end()) break;
-      if (line->second.word != "passed" && line->second.word != "failed") {
+      if (line->second.status != BatchStatus::Passed && line->second.status != BatchStatus::Failed) {
         // It stopped with an error inside the batch's process (an exception, say std::bad_alloc at
         // the memory limit), which the batch survives: alone, it gets the reason of its own run.
         runCheck(o, build, result);
@@ -505,7 +492,7 @@ void runBatches(const Options& o, const Build& build, const std::vector<CheckRes
         continue;
       }
       const fs::path outputs = out / result.check->name;
-      result.seconds = line->second.seconds;
+      result.seconds = line->second.milliseconds / 1000;
       result.confinement = confinementName(r.confinement);
       result.reason = batchFailure(o, *result.check, folders, build.headless, line->second, outputs);
       judgeScript(o, *result.check, outputs, result);

@@ -1,9 +1,9 @@
-// Judging outputs (see judge.h): states (read by session/statefile.h) by node name within
+// Judging outputs (see judge.h): states (read by statefile/statefile.h) by node name within
 // tolerances, images by the fraction of pixels that differ, getPathAccumRbt results against
 // products the harness computes itself.
 #include "grading/judge.h"
 
-#include "session/robotrule.h"
+#include "statefile/robotrule.h"
 
 #include <cmath>
 #include <filesystem>
@@ -12,13 +12,14 @@
 
 #include "compare/imagecompare.h"
 #include "compare/rbtdifference.h"
+#include "files/fileio.h"
 #include "files/image.h"
 #include "grading/probe_graph.h"
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 namespace {
 
-// The state file at path, parsed (session/statefile.h); false and `problem` if there is none or it
+// The state file at path, parsed (statefile/statefile.h); false and `problem` if there is none or it
 // is not a state file.
 bool readState(const std::string& path, SceneState& state, std::string& problem) {
   std::string text;

@@ -18,7 +18,7 @@
 #include <fcntl.h>  // AT_FDCWD; renameat2 and RENAME_EXCHANGE come with <cstdio> (glibc 2.28 and later)
 #endif
 
-#include "files/image.h"
+#include "files/fileio.h"
 #include "grading/sandbox.h"
 
 namespace fs = std::filesystem;

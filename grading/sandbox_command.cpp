@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "files/image.h"
+#include "files/fileio.h"
 #include "grading/sandbox.h"
 
 namespace fs = std::filesystem;

@@ -2,13 +2,13 @@
 #include "headless/batch.h"
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <ostream>
 #include <sstream>
 
-#include "files/image.h"
+#include "files/fileio.h"
+#include "headless/batchsummary.h"
 #include "headless/offscreen_run.h"
 #include "platform/platform.h"
 
@@ -16,49 +16,43 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* statusWord(int status) {
-  switch (status) {
-    case kExitOk: return "passed";
-    case kExitExpectationFailed: return "failed";
-    case kExitBadInput: return "bad-input";
-    default: return status > 128 ? "stopped" : "error";
-  }
-}
-
-std::string milliseconds(double ms) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f ms", ms);
-  return text;
-}
-
-// One script of the batch: its run, then its logs in its folder. Returns the summary line.
-std::string runOne(const BatchOptions& options, const std::string& script, const std::string& name, RunGl& gl,
-                   RunResult& result) {
-  RunOptions run = options.each;
-  run.script = script;
-  run.outDir = (fs::path(options.outDir) / name).string();
-  run.reservedNames = {kBatchStdoutName, kBatchStderrName};
-  std::ostringstream out, err;
+// One script of the batch: its run, then its logs in its folder. Returns its summary line.
+BatchScriptLine runOne(const BatchOptions& options, const std::string& script, const std::string& name, RunGl& gl) {
+  BatchScriptLine line;
+  line.script = name;
   const auto start = std::chrono::steady_clock::now();
-  result = runHeadless(run, gl, out, err);
-  const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
-  std::error_code ignored;
-  fs::create_directories(run.outDir, ignored);  // a bad script made none; writeFileAtomic names the problem
-  writeFileAtomic((fs::path(run.outDir) / kBatchStdoutName).string(), out.str(), FileSync::NoWait);
-  writeFileAtomic((fs::path(run.outDir) / kBatchStderrName).string(), err.str(), FileSync::NoWait);
-  std::string line = name + "  " + statusWord(result.status) + "  " + milliseconds(elapsed.count());
-  if (!result.problem.empty()) line += "  " + result.problem.substr(0, result.problem.find('\n'));  // one line
-  if (result.failures > 1) line += " (and " + std::to_string(result.failures - 1) + " more)";
+  try {
+    RunOptions run = options.each;
+    run.script = script;
+    run.outDir = (fs::path(options.outDir) / name).string();
+    run.reservedNames = {kBatchStdoutName, kBatchStderrName};
+    std::ostringstream out, err;
+    const RunResult result = runHeadless(run, gl, out, err);
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    line.status = batchStatusOfExit(result.status);
+    line.milliseconds = elapsed.count();
+    line.problem = result.problem.substr(0, result.problem.find('\n'));  // one line
+    line.failures = result.failures;
+    std::error_code ignored;
+    fs::create_directories(run.outDir, ignored);  // a bad script made none; writeFileAtomic names the problem
+    writeFileAtomic((fs::path(run.outDir) / kBatchStdoutName).string(), out.str(), FileSync::NoWait);
+    writeFileAtomic((fs::path(run.outDir) / kBatchStderrName).string(), err.str(), FileSync::NoWait);
+  } catch (const std::exception& e) {  // the run itself threw, or the logs could not be written
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    line.status = BatchStatus::Error;
+    line.milliseconds = elapsed.count();
+    line.problem = e.what();
+  }
   return line;
 }
 
 // How many scripts ended with each exit status.
 struct StatusCounts {
   int passed = 0, failed = 0, runtimeErrors = 0, badInput = 0;
-  void add(int status) {
-    if (status == kExitOk) ++passed;
-    else if (status == kExitExpectationFailed) ++failed;
-    else if (status == kExitBadInput) ++badInput;
+  void add(BatchStatus status) {
+    if (status == BatchStatus::Passed) ++passed;
+    else if (status == BatchStatus::Failed) ++failed;
+    else if (status == BatchStatus::BadInput) ++badInput;
     else ++runtimeErrors;
   }
   int batchStatus() const {
@@ -102,28 +96,26 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
   }
   OffscreenRunGl gl;
   StatusCounts counts;
+  BatchTotalLine total;
+  total.scripts = static_cast<int>(options.scripts.size());
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < options.scripts.size(); ++i) {
-    RunResult result;
-    std::string line;
-    try {
-      line = runOne(options, options.scripts[i], names[i], gl, result);
-    } catch (const std::exception& e) {  // the logs could not be written
-      result.status = kExitRuntimeError;
-      line = names[i] + "  error  " + e.what();
-    }
-    counts.add(result.status);
-    summary << line << '\n' << std::flush;
+    const BatchScriptLine line = runOne(options, options.scripts[i], names[i], gl);
+    counts.add(line.status);
+    summary << batchLineText(line) << '\n' << std::flush;
     if (platform::stopRequested()) {  // the script it stopped wrote its state; the others do not run
-      summary << "batch: stopped by " << platform::stopSignalName(platform::stopSignal()) << " after " << i + 1
-              << " of " << options.scripts.size() << " scripts\n";
+      total.stopped = true;
+      total.signal = platform::stopSignalName(platform::stopSignal());
+      total.after = static_cast<int>(i + 1);
+      summary << batchLineText(total) << '\n';
       return 128 + platform::stopSignal();
     }
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  char total[32];
-  std::snprintf(total, sizeof total, "%.2f s", elapsed.count());
-  summary << "batch: " << options.scripts.size() << " scripts, " << counts.passed << " passed, " << counts.failed
-          << " failed, " << counts.runtimeErrors + counts.badInput << " with errors, " << total << '\n';
+  total.passed = counts.passed;
+  total.failed = counts.failed;
+  total.errors = counts.runtimeErrors + counts.badInput;
+  total.seconds = elapsed.count();
+  summary << batchLineText(total) << '\n';
   return counts.batchStatus();
 }

@@ -1,12 +1,13 @@
 // Batch runs: many scripts in one asst4-headless process, each with a fresh App on one shared GL
-// context (offscreen_run.h's OffscreenRunGl), each into a folder of its own, with one summary line per script.
+// context (offscreen_run.h's OffscreenRunGl), each into a folder of its own, with one summary line per
+// script (batchsummary.h).
 #pragma once
 
 #include <iosfwd>
 #include <string>
 #include <vector>
 
-#include "headless/run.h"
+#include "replay/run.h"
 
 // The logs a batch keeps in each script's folder: what the script's run printed on stdout and on
 // stderr, byte for byte what the same run alone would print.
@@ -24,9 +25,8 @@ struct BatchOptions {
 std::vector<std::string> batchFolderNames(const std::vector<std::string>& scripts, std::string& problem);
 
 // Runs every script, in order, as runHeadless(options.each with script S and outDir/NAME) would,
-// whatever earlier scripts did. Prints to summary one line per script as it finishes,
-//   NAME  passed|failed|error|bad-input|stopped  TIME ms  [the first failure or the error]
-// then "batch: N scripts, P passed, F failed, E with errors, T s". Errors of the batch itself (a
+// whatever earlier scripts did. Prints to summary one JSON line per script as it finishes, then one
+// for the batch (batchsummary.h). Errors of the batch itself (a
 // bad list, no --out-dir folder) go to err. Returns 0 if every script passed, else 2 if any had
 // bad input, else 1 if any had a runtime error, else 3 (expectations failed). A stop signal ends
 // the script it comes in as a run alone ends (its state written) and the batch after it: 128 + N.

@@ -7,7 +7,7 @@
 
 #include "headless/batch.h"
 #include "headless/offscreen_run.h"
-#include "headless/run.h"
+#include "replay/run.h"
 #include "session/options.h"
 #include "platform/platform.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "headless/surface.h"
+#include "replay/surface.h"
 
 // Which kind of context to ask for.
 //   Compatibility: legacy + modern GL (2.1 or later), runs the GLSL 1.20 shaders.

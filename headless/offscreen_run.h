@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "headless/offscreen.h"
-#include "headless/run.h"
+#include "replay/run.h"
 
 class OffscreenRunGl final : public RunGl {
 public:

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app.h"
-#include "files/image.h"
+#include "files/fileio.h"
 #include "session/statejson.h"
 
 namespace {
@@ -102,7 +102,7 @@ void SavedPoses::run(KeyAction action, App& app, std::ostream& out) {
   } else if (action == KeyAction::LoadPose) {
     const std::string path = latest();
     if (path.empty()) {
-      out << "pose: no pose-NNNN.json to load here (Ctrl-S saves one)\n";
+      out << "pose: no pose-NNNN.json to load here (" << keyName(keyFor(KeyCommand::SavePose)) << " saves one)\n";
     } else {
       loadPoseFile(app, path);
       out << "pose loaded: " << path << '\n';

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "app.h"
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 // A bad pose file is a bad state file, or one that does not fit the app's scene.
 using PoseError = StateFileError;

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 class App;
 

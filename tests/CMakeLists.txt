@@ -237,7 +237,7 @@ add_test(NAME scripts_cpus_from_cgroup
 # Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
 # and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.
 set(window_sources)
-foreach(target asst4 asst4_replay asst4_session asst4_core asst4_files)
+foreach(target asst4 asst4_replay asst4_session asst4_core asst4_keys asst4_files)
   get_target_property(sources ${target} SOURCES)
   list(APPEND window_sources ${sources})
 endforeach()

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "files/fileio.h"
 #include "files/image.h"
 #include "support/test_files.h"
 #include "support/test_process.h"

@@ -1,11 +1,13 @@
 // Batch runs (asst4-headless --batch), through the real program as a child process: each script's
 // outputs and logs are byte for byte those of the same script run alone, in any order; one
-// script's keys (v, m, f, a, c, t, a pick) do not reach the next; one summary line per script; the exit
-// status says whether any failed; bad batch command lines exit 2. Relies on ASST4_HEADLESS from
+// script's keys (v, m, f, a, c, t, a pick) do not reach the next; one summary line per script, a
+// JSON object, which the grader's reader reads back; the exit status says whether any failed; bad
+// batch command lines exit 2. Relies on ASST4_HEADLESS from
 // tests/CMakeLists.txt.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -14,13 +16,18 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app.h"
+#include "headless/batchsummary.h"
+#include "replay/exitstatus.h"
 #include "session/statejson.h"
 #include "support/window_pixel.h"
 #include "support/test_files.h"
 #include "support/test_process.h"
 
 namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;  // keys in the order the summary writes them
 
 namespace {
 
@@ -78,12 +85,30 @@ struct BatchSession {
   }
 };
 
-// The summary's line for a script, or "" if there is none.
-std::string summaryLine(const std::string& summary, const std::string& name) {
+// Every line of a summary, each a JSON object (a failure for any other line).
+std::vector<json> summaryObjects(const std::string& summary) {
+  std::vector<json> objects;
   std::istringstream in(summary);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(name + "  ", 0) == 0) return line;
-  return "";
+  for (std::string line; std::getline(in, line);) {
+    json j = json::parse(line, nullptr, false);
+    EXPECT_TRUE(j.is_object()) << "not a JSON object: " << line;
+    if (j.is_object()) objects.push_back(std::move(j));
+  }
+  return objects;
+}
+
+// The summary's object for a script, or null if there is none.
+json summaryLine(const std::string& summary, const std::string& name) {
+  for (const json& j : summaryObjects(summary))
+    if (j.value("script", "") == name) return j;
+  return nullptr;
+}
+
+// The keys of a JSON object, in order.
+std::vector<std::string> keysOf(const json& j) {
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); j.is_object() && it != j.end(); ++it) keys.push_back(it.key());
+  return keys;
 }
 
 }  // namespace
@@ -142,7 +167,7 @@ TEST(Batch, AScriptsKeysDoNotReachTheNext) {
   });
   const ProcessResult r = s.batch(names, "out");
   EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_EQ(summaryLine(r.out, "2-checks").rfind("2-checks  passed  ", 0), 0u) << r.out;
+  EXPECT_EQ(summaryLine(r.out, "2-checks").value("status", ""), "passed") << r.out;
   std::ostringstream ignored;
   const App fresh(AppOptions(), ignored);
   EXPECT_EQ(readWholeFile(s.dir.file("out/2-checks/fresh.json")), stateToJson(fresh));
@@ -154,30 +179,61 @@ TEST(Batch, AScriptsKeysDoNotReachTheNext) {
 
 TEST(Batch, OneSummaryLinePerScriptAndTheWorstStatus) {
   BatchSession s;
-  const auto names = s.write({
+  const auto files = s.write({
       {"a-passes", "key v\nexpect eye robot1\n"},
       {"b-fails", "expect eye robot1\nexpect eye robot2\n"},
       {"c-malformed", "drag left 1 2\n"},
       {"d-runtime", "screenshot no-folder/x.png\n"},
       {"e-after", "expect eye sky\n"},
   });
-  const ProcessResult r = s.batch(names, "out");
+  const ProcessResult r = s.batch(files, "out");
   EXPECT_EQ(r.status, 2) << r.out;  // bad input outranks a runtime error, which outranks a failure
-  const std::regex passed(R"(a-passes  passed  [0-9]+\.[0-9] ms)");
-  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "a-passes"), passed)) << r.out;
-  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "b-fails"),
-                               std::regex(R"(b-fails  failed  [0-9.]+ ms  b-fails\.txt:1: failed: expected eye robot1, )"
-                                          R"(saw eye sky \(and 1 more\))")))
-      << r.out;
-  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "c-malformed"),
-                               std::regex(R"(c-malformed  bad-input  [0-9.]+ ms  c-malformed\.txt:1: expected 'drag .*)")))
-      << r.out;
-  EXPECT_TRUE(std::regex_match(summaryLine(r.out, "d-runtime"),
-                               std::regex(R"(d-runtime  error  [0-9.]+ ms  d-runtime\.txt:1: cannot write .*)")))
-      << r.out;
-  EXPECT_EQ(summaryLine(r.out, "e-after").rfind("e-after  passed  ", 0), 0u) << r.out;  // the batch went on
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\nbatch: 5 scripts, 2 passed, 1 failed, 2 with errors, [0-9.]+ s\n$)")))
-      << r.out;
+  const std::vector<json> objects = summaryObjects(r.out);
+  ASSERT_EQ(objects.size(), 6u) << r.out;  // one per script, in order, then the batch's
+  const std::vector<std::string> names{"a-passes", "b-fails", "c-malformed", "d-runtime", "e-after"};
+  for (size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(objects[i].value("script", ""), names[i]) << r.out;
+    ASSERT_TRUE(objects[i].contains("ms") && objects[i]["ms"].is_number()) << objects[i];
+    const double ms = objects[i]["ms"].get<double>();
+    EXPECT_GE(ms, 0);
+    EXPECT_NEAR(ms * 10, std::round(ms * 10), 1e-6) << "to 0.1 ms: " << ms;
+  }
+  const json& a = objects[0];
+  EXPECT_EQ(keysOf(a), (std::vector<std::string>{"script", "status", "ms"})) << a;
+  EXPECT_EQ(a["status"], "passed");
+  const json& b = objects[1];
+  EXPECT_EQ(keysOf(b), (std::vector<std::string>{"script", "status", "ms", "problem", "failures"})) << b;
+  EXPECT_EQ(b["status"], "failed");
+  EXPECT_EQ(b["problem"], "b-fails.txt:1: failed: expected eye robot1, saw eye sky");
+  EXPECT_EQ(b["failures"], 2);
+  EXPECT_EQ(objects[2]["status"], "bad-input");
+  EXPECT_TRUE(std::regex_match(objects[2].value("problem", ""), std::regex(R"(c-malformed\.txt:1: expected 'drag .*)")))
+      << objects[2];
+  EXPECT_EQ(objects[3]["status"], "error");
+  EXPECT_EQ(objects[3].value("problem", "").rfind("d-runtime.txt:1: cannot write ", 0), 0u) << objects[3];
+  EXPECT_EQ(objects[4]["status"], "passed");  // the batch went on
+  const json& total = objects[5];
+  EXPECT_EQ(keysOf(total), (std::vector<std::string>{"batch", "scripts", "passed", "failed", "errors", "seconds"}))
+      << total;
+  EXPECT_EQ(total["batch"], "done");
+  EXPECT_EQ(total["scripts"], 5);
+  EXPECT_EQ(total["passed"], 2);
+  EXPECT_EQ(total["failed"], 1);
+  EXPECT_EQ(total["errors"], 2);
+  EXPECT_TRUE(total["seconds"].is_number()) << total;
+
+  // The grader's reader (grading/grade.cpp) reads the same lines back.
+  const std::vector<BatchScriptLine> read = readBatchScriptLines(r.out);
+  ASSERT_EQ(read.size(), 5u) << r.out;
+  const BatchStatus statuses[] = {BatchStatus::Passed, BatchStatus::Failed, BatchStatus::BadInput, BatchStatus::Error,
+                                  BatchStatus::Passed};
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].script, names[i]);
+    EXPECT_EQ(read[i].status, statuses[i]) << names[i];
+    EXPECT_EQ(read[i].milliseconds, objects[i]["ms"].get<double>()) << names[i];
+    EXPECT_EQ(read[i].problem, objects[i].value("problem", "")) << names[i];
+  }
+  EXPECT_EQ(read[1].failures, 2);
 
   EXPECT_EQ(s.batch({"a-passes.txt", "e-after.txt"}, "ok").status, 0);
   EXPECT_EQ(s.batch({"a-passes.txt", "b-fails.txt"}, "fails").status, 3);
@@ -210,5 +266,90 @@ TEST(Batch, AScriptMayNotWriteOverItsLogs) {
   writeWholeFile(s.dir.file("a.txt"), "state stdout.txt\n");
   const ProcessResult r = s.batch({"a.txt"}, "out");
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(contains(summaryLine(r.out, "a"), "'stdout.txt' is where --batch keeps the script's stdout.txt")) << r.out;
+  EXPECT_TRUE(contains(summaryLine(r.out, "a").value("problem", ""),
+                       "'stdout.txt' is where --batch keeps the script's stdout.txt"))
+      << r.out;
+}
+
+// ---------------------------------------------------------------- the summary's format
+
+// Each status word stands for the exit status the script had alone, and back.
+TEST(BatchSummary, TheStatusWordsAndTheExitStatusesAgree) {
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(kExitOk)), "passed");
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(kExitExpectationFailed)), "failed");
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(kExitBadInput)), "bad-input");
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(kExitRuntimeError)), "error");
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(143)), "stopped");
+  EXPECT_STREQ(batchStatusWord(batchStatusOfExit(7)), "error");
+  for (const BatchStatus status : {BatchStatus::Passed, BatchStatus::Failed, BatchStatus::Error, BatchStatus::BadInput})
+    EXPECT_EQ(batchStatusOfExit(batchExitStatus(status)), status) << batchStatusWord(status);
+  EXPECT_EQ(batchExitStatus(BatchStatus::Stopped), -1);
+}
+
+// What the batch writes, the reader reads back, whatever the script's name and problem hold.
+TEST(BatchSummary, LinesRoundTripThroughTheReader) {
+  std::string summary;
+  std::vector<BatchScriptLine> written;
+  for (const BatchStatus status :
+       {BatchStatus::Passed, BatchStatus::Failed, BatchStatus::Error, BatchStatus::BadInput, BatchStatus::Stopped}) {
+    BatchScriptLine line;
+    line.script = std::string("s \"quoted\"  two spaces ") + batchStatusWord(status);
+    line.status = status;
+    line.milliseconds = 12.3;
+    if (status != BatchStatus::Passed) {
+      line.problem = "s.txt:2: expected 'x', got \"{\"script\": 1}\"\ttab";
+      line.failures = 3;
+    }
+    const std::string text = batchLineText(line);
+    EXPECT_EQ(text.find('\n'), std::string::npos) << text;
+    summary += text + "\n";
+    written.push_back(line);
+  }
+  BatchTotalLine total;
+  total.scripts = 5;
+  summary += batchLineText(total) + "\n";
+  const std::vector<BatchScriptLine> read = readBatchScriptLines(summary);
+  ASSERT_EQ(read.size(), written.size()) << summary;
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].script, written[i].script);
+    EXPECT_EQ(read[i].status, written[i].status);
+    EXPECT_EQ(read[i].milliseconds, 12.3);
+    EXPECT_EQ(read[i].problem, written[i].problem);
+    EXPECT_EQ(read[i].failures, written[i].failures);
+  }
+}
+
+// A script's own stray output shares the batch's stdout: the reader finds the objects among it, and
+// passes over what holds none (text, a line cut off, an unknown status, the batch's own object).
+TEST(BatchSummary, TheReaderPassesOverWhatIsNoScriptsObject) {
+  BatchScriptLine line;
+  line.script = "a";
+  line.status = BatchStatus::Failed;
+  line.milliseconds = 1.5;
+  line.problem = "a.txt:1: failed";
+  line.failures = 1;
+  const std::string object = batchLineText(line);
+  const std::string summary = "debug print\nno newline before it" + object + "\n" +
+                              R"({"script":"b","status":"exploded","ms":1})" + "\n" +
+                              R"({"script":"c","status":"passed"})" + "\n" +
+                              R"({"batch":"done","scripts":3,"passed":0,"failed":1,"errors":0,"seconds":0.0})" + "\n" +
+                              object.substr(0, object.size() / 2);
+  const std::vector<BatchScriptLine> read = readBatchScriptLines(summary);
+  ASSERT_EQ(read.size(), 1u) << summary;
+  EXPECT_EQ(read[0].script, "a");
+  EXPECT_EQ(read[0].status, BatchStatus::Failed);
+  EXPECT_EQ(read[0].problem, "a.txt:1: failed");
+}
+
+// A problem quoting bytes that are not UTF-8 still makes one valid JSON line.
+TEST(BatchSummary, BytesThatAreNotUtf8AreReplaced) {
+  BatchScriptLine line;
+  line.script = "bad\xff";
+  line.status = BatchStatus::BadInput;
+  line.problem = "s.txt:1: expected K, got '\xfe\xff'";
+  const std::string text = batchLineText(line);
+  const json j = json::parse(text, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << text;
+  EXPECT_EQ(j["script"], "bad\xEF\xBF\xBD");
+  ASSERT_EQ(readBatchScriptLines(text).size(), 1u);
 }

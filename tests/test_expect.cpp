@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app.h"
+#include "files/fileio.h"
 #include "files/image.h"
 #include "support/window_pixel.h"
 #include "support/test_files.h"

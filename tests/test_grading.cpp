@@ -6,12 +6,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "files/fileio.h"
 #include "files/image.h"
 #include "grading/checkfile.h"
 #include "grading/judge.h"
 #include "grading/probe_graph.h"
 #include "grading/report.h"
-#include "headless/script.h"
+#include "replay/script.h"
 #include "support/test_files.h"
 
 namespace {

@@ -3,10 +3,11 @@
 // Pixels to click are found by projecting a part's centre with the App's own eye and projection,
 // never hard-coded. Relies on ASST4_HEADLESS and ASST4_TEST_SCRIPTS from tests/CMakeLists.txt.
 #include "app.h"
+#include "files/fileio.h"
 #include "files/image.h"
 #include "headless/offscreen.h"
-#include "headless/replay.h"
-#include "headless/script.h"
+#include "replay/replay.h"
+#include "replay/script.h"
 #include "session/statejson.h"
 #include "support/test_files.h"
 #include "support/test_process.h"
@@ -524,7 +525,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{"bad-button.txt", "2: expected BUTTON to be left, middle or right, got 'lft' in 'down lft 1 2'"},
         BadScript{"bad-key.txt",
                   "2: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
-                  "delete, hash, ctrl-a .. ctrl-z), got 'ctrl' in 'key ctrl'"},
+                  "delete, hash, Ctrl-A .. Ctrl-Z), got 'ctrl' in 'key ctrl'"},
         BadScript{"bad-steps.txt", "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
         BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"},
         BadScript{"bad-screenshot-not-png.txt",

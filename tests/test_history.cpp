@@ -112,21 +112,21 @@ TEST(Undo, ADragIsOneStepAndUndoAndRedoPutTheRbtsBackExactly) {
   ASSERT_FALSE(identicalRbts(p1, p2));
   EXPECT_EQ(app.history().undoCount(), 2u);
 
-  app.keyboard(kKeyUndo);
+  app.keyboard(keyFor(KeyCommand::Undo));
   EXPECT_EQ(s.lastLine(), "undo: robot1/right-elbow");
   EXPECT_TRUE(identicalRbts(allRbts(app), p1));
-  app.keyboard(kKeyUndo);
+  app.keyboard(keyFor(KeyCommand::Undo));
   EXPECT_TRUE(identicalRbts(allRbts(app), p0));
-  app.keyboard(kKeyUndo);
+  app.keyboard(keyFor(KeyCommand::Undo));
   EXPECT_EQ(s.lastLine(), "undo: nothing to undo");
   EXPECT_TRUE(identicalRbts(allRbts(app), p0));
 
-  app.keyboard(kKeyRedo);
+  app.keyboard(keyFor(KeyCommand::Redo));
   EXPECT_EQ(s.lastLine(), "redo: robot1/right-elbow");
   EXPECT_TRUE(identicalRbts(allRbts(app), p1));
-  app.keyboard(kKeyRedo);
+  app.keyboard(keyFor(KeyCommand::Redo));
   EXPECT_TRUE(identicalRbts(allRbts(app), p2));
-  app.keyboard(kKeyRedo);
+  app.keyboard(keyFor(KeyCommand::Redo));
   EXPECT_EQ(s.lastLine(), "redo: nothing to redo");
   EXPECT_TRUE(identicalRbts(allRbts(app), p2));
   EXPECT_EQ(app.pickedNode()->getName(), "robot1/right-elbow") << "undo changes the pose, not the pick";
@@ -218,13 +218,13 @@ TEST(Undo, AnUndoDuringADragEndsTheDrag) {
   app.motion(290, 240);
   const auto partial = allRbts(app);
   ASSERT_FALSE(identicalRbts(p0, partial));
-  app.keyboard(kKeyUndo);
+  app.keyboard(keyFor(KeyCommand::Undo));
   EXPECT_TRUE(identicalRbts(allRbts(app), p0));
   app.motion(320, 200);
   app.mouse(MouseButton::Left, false, 320, 200);
   EXPECT_TRUE(identicalRbts(allRbts(app), p0)) << "the drag went on after the undo";
   EXPECT_EQ(app.history().undoCount(), 0u);
-  app.keyboard(kKeyRedo);
+  app.keyboard(keyFor(KeyCommand::Redo));
   EXPECT_TRUE(identicalRbts(allRbts(app), partial));
   drag(app, MouseButton::Left, {250, 250}, {260, 260});  // the next drag works again
   EXPECT_EQ(app.history().undoCount(), 2u);
@@ -312,7 +312,7 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
   const RigTForm sky = app.scene().sky->getRbt();
   const size_t steps = app.history().undoCount();
 
-  app.keyboard(kKeyReset);
+  app.keyboard(keyFor(KeyCommand::Reset));
   EXPECT_EQ(s.lastLine(), "reset: every robot as in the starting scene");
   for (const auto& visit : listPaths(fresh.scene().world)) {
     if (visit.shape) continue;
@@ -324,10 +324,10 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
   EXPECT_TRUE(app.scene().sky->getRbt().getTranslation() == sky.getTranslation()) << "the view stays";
   EXPECT_EQ(app.history().undoCount(), steps + 1);
 
-  app.keyboard(kKeyReset);
+  app.keyboard(keyFor(KeyCommand::Reset));
   EXPECT_EQ(s.lastLine(), "reset: every robot is already as in the starting scene");
   EXPECT_EQ(app.history().undoCount(), steps + 1);
-  app.keyboard(kKeyUndo);
+  app.keyboard(keyFor(KeyCommand::Undo));
   EXPECT_EQ(s.lastLine(), "undo: 2 nodes");  // robot1 and robot2/left-elbow
   EXPECT_TRUE(identicalRbts(allRbts(app), moved));
 }
@@ -338,7 +338,7 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
 // for keyframes (space u n d i w y + - > <); those do nothing here.
 TEST(Keys, TheNewKeysLeaveTheCoursesAndTheNextAssignmentsKeysFree) {
   const std::string taken = std::string("\x1bhsfvmpa ") + "undiwy+-><";
-  for (const unsigned char key : {kKeyUndo, kKeyRedo, kKeySavePose, kKeyLoadPose, kKeyReset})
+  for (const unsigned char key : {keyFor(KeyCommand::Undo), keyFor(KeyCommand::Redo), keyFor(KeyCommand::SavePose), keyFor(KeyCommand::LoadPose), keyFor(KeyCommand::Reset)})
     EXPECT_EQ(taken.find(static_cast<char>(key)), std::string::npos) << static_cast<int>(key);
   Session s;
   App& app = s.app;
@@ -351,8 +351,8 @@ TEST(Keys, TheNewKeysLeaveTheCoursesAndTheNextAssignmentsKeysFree) {
   EXPECT_EQ(s.out.str(), "");
   EXPECT_TRUE(identicalRbts(allRbts(app), p));
   EXPECT_EQ(app.history().undoCount(), 1u);
-  EXPECT_EQ(app.keyboard(kKeySavePose), KeyAction::SavePose);
-  EXPECT_EQ(app.keyboard(kKeyLoadPose), KeyAction::LoadPose);
+  EXPECT_EQ(app.keyboard(keyFor(KeyCommand::SavePose)), KeyAction::SavePose);
+  EXPECT_EQ(app.keyboard(keyFor(KeyCommand::LoadPose)), KeyAction::LoadPose);
 }
 
 TEST(Keys, HelpListsTheNewKeysAndSaysWhereARobotLooksAndHowFarTheBallTurns) {
@@ -384,10 +384,10 @@ TEST_F(InTempFolder, CtrlSSavesNumberedStateFilesAndNeverOverwritesOne) {
   Session s;
   writeWholeFile("pose-0000.json", "an older file");
   SavedPoses poses;
-  poses.run(s.app.keyboard(kKeySavePose), s.app, s.out);
+  poses.run(s.app.keyboard(keyFor(KeyCommand::SavePose)), s.app, s.out);
   EXPECT_EQ(s.lastLine(), "pose saved: pose-0001.json");
   drag(s.app, MouseButton::Left, {250, 250}, {290, 230});
-  poses.run(s.app.keyboard(kKeySavePose), s.app, s.out);
+  poses.run(s.app.keyboard(keyFor(KeyCommand::SavePose)), s.app, s.out);
   EXPECT_EQ(s.lastLine(), "pose saved: pose-0002.json");
   EXPECT_EQ(readWholeFile("pose-0000.json"), "an older file");
   EXPECT_EQ(readWholeFile("pose-0002.json"), stateToJson(s.app)) << "the whole state, as --state-out writes it";
@@ -405,12 +405,12 @@ TEST_F(InTempFolder, CtrlOLoadsTheLastSavedPoseAsOneUndoableStep) {
   drag(app, MouseButton::Left, {120, 200}, {160, 230});
   const auto saved = allRbts(app);
   poses.run(KeyAction::SavePose, app, s.out);
-  app.keyboard(kKeyReset);
+  app.keyboard(keyFor(KeyCommand::Reset));
   drag(app, MouseButton::Left, {250, 250}, {200, 250});
   const auto before = allRbts(app);
   const size_t steps = app.history().undoCount();
 
-  poses.run(app.keyboard(kKeyLoadPose), app, s.out);
+  poses.run(app.keyboard(keyFor(KeyCommand::LoadPose)), app, s.out);
   EXPECT_EQ(s.lastLine(), "pose loaded: pose-0000.json");
   EXPECT_TRUE(identicalRbts(allRbts(app), saved));
   EXPECT_EQ(app.history().undoCount(), steps + 1);

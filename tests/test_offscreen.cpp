@@ -1,6 +1,7 @@
 // Tests of the platform layer: OSMesa contexts (both profiles, both colour formats),
 // framebuffer readback, and the PNG / atomic-file helpers. Relies on GoogleTest,
 // offscreen.cpp and image.cpp; needs no display.
+#include "files/fileio.h"
 #include "files/image.h"
 #include "glsupport.h"
 #include "headless/offscreen.h"

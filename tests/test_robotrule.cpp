@@ -1,4 +1,4 @@
-// Task 4's rule (session/robotrule.h) on real scenes: the reference's robots pass, robots of other
+// Task 4's rule (statefile/robotrule.h) on real scenes: the reference's robots pass, robots of other
 // proportions pass, and a robot missing a part, with a lower limb on the wrong joint, or with a
 // left part on its right side fails, naming what is wrong.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include "app.h"
 #include "graph/paths.h"
-#include "session/robotrule.h"
+#include "statefile/robotrule.h"
 #include "session/statejson.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the event-script parser (script.h): every event kind, the defaults, comments and blank
 // lines, and each malformed form with the exact "FILE:LINE: expected ..." message. No GL needed.
-#include "headless/script.h"
+#include "replay/script.h"
 
 #include <gtest/gtest.h>
 
@@ -283,7 +283,7 @@ TEST(ScriptErrors, BadButton) {
 TEST(ScriptErrors, BadKey) {
   EXPECT_EQ(errorOf("key ctrl"),
             "s.txt:1: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
-            "delete, hash, ctrl-a .. ctrl-z), got 'ctrl' in 'key ctrl'");
+            "delete, hash, Ctrl-A .. Ctrl-Z), got 'ctrl' in 'key ctrl'");
   EXPECT_EQ(errorOf("keydown pp").rfind("s.txt:1: expected K to be", 0), 0u);
   EXPECT_EQ(errorOf("keyup \x01").rfind("s.txt:1: expected K to be", 0), 0u);  // not printable
 }
@@ -302,7 +302,8 @@ TEST(ScriptKeyName, NamesReadBack) {
   for (unsigned char key = 1; key <= 26; ++key) EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
   EXPECT_EQ(keyName(27), "Esc");
   EXPECT_EQ(keyName('s'), "s");
-  EXPECT_EQ(keyName(26), "ctrl-z");
+  EXPECT_EQ(keyName(26), "Ctrl-Z");
+  EXPECT_EQ(keyName(1), "Ctrl-A");  // unbound: named by the rule
   EXPECT_EQ(keyName(8), "backspace");  // Ctrl-H is the same code: the key's own name wins
 }
 

@@ -136,8 +136,8 @@ TEST(StopSignals, ABatchStopsAfterTheScriptTheSignalCameIn) {
   child.signal(SIGTERM);
   const ProcessResult run = child.wait();
   EXPECT_EQ(run.status, 143) << run.err;
-  EXPECT_TRUE(contains(run.out, "long  stopped  ")) << run.out;
-  EXPECT_TRUE(contains(run.out, "batch: stopped by SIGTERM after 1 of 2 scripts\n")) << run.out;
+  EXPECT_EQ(run.out.rfind("{\"script\":\"long\",\"status\":\"stopped\",", 0), 0u) << run.out;
+  EXPECT_TRUE(contains(run.out, "\n{\"batch\":\"stopped\",\"signal\":\"SIGTERM\",\"after\":1,\"scripts\":2}\n")) << run.out;
   EXPECT_FALSE(fs::exists(dir.file("out/next"))) << "the script after the signal ran";
   EXPECT_EQ(json::parse(readWholeFile(dir.file("out/long/state.json")))["eye"], "robot1");
 }

@@ -14,9 +14,10 @@
 
 #include "graph/paths.h"
 #include "arcball.h"
+#include "files/fileio.h"
 #include "files/image.h"
-#include "headless/replay.h"
-#include "headless/script.h"
+#include "replay/replay.h"
+#include "replay/script.h"
 #include "picker.h"
 #include "scene.h"
 #include "support/test_support.h"

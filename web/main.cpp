@@ -150,7 +150,7 @@ void handle(Handler&& handler) {
   }
 }
 
-// --frames: the desktop runner's measure (headless/run.cpp runFrames), each frame finished.
+// --frames: the desktop runner's measure (replay/run.cpp runFrames), each frame finished.
 void runFrames(int frames) {
   glFinish();
   const double start = emscripten_get_now();
@@ -193,20 +193,20 @@ int keyCode(const EmscriptenKeyboardEvent& e) {
   if (e.altKey || e.metaKey) return -1;
   const std::string key = e.key;
   int code = -1;
-  if (key == "Escape") code = 27;
-  else if (key == " ") code = ' ';
-  else if (key.size() == 1 && static_cast<unsigned char>(key[0]) >= 32 && static_cast<unsigned char>(key[0]) < 127) {
+  if (key.size() == 1 && static_cast<unsigned char>(key[0]) >= 32 && static_cast<unsigned char>(key[0]) < 127) {
     const char c = key[0];
     if (e.ctrlKey) {
       if (!std::isalpha(static_cast<unsigned char>(c))) return -1;
       code = std::tolower(static_cast<unsigned char>(c)) - 'a' + 1;  // Ctrl-A = 1 ... Ctrl-Z = 26
     } else {
-      code = c;
+      code = c;  // the space bar's key is " "
     }
+  } else if (const std::optional<unsigned char> named = keyNamed(key)) {
+    code = *named;  // the page's names that the table has too: "Escape", "Enter", "Tab", ...
   }
-  for (const KeyBinding& binding : kKeyBindings)
-    if (binding.code == code) return code;
-  return -1;  // not the app's: the browser keeps it (F5, Ctrl-R, ...)
+  if (code < 0 || keyCommand(static_cast<unsigned char>(code)) == KeyCommand::None)
+    return -1;  // not the app's: the browser keeps it (F5, Ctrl-R, ...)
+  return code;
 }
 
 EM_BOOL onKeyDown(int, const EmscriptenKeyboardEvent* e, void*) {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "files/image.h"
-#include "headless/script.h"
+#include "replay/script.h"
 
 namespace {
 

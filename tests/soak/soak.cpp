@@ -32,8 +32,8 @@
 #include "headless/offscreen.h"
 #include "session/options.h"
 #include "session/posefile.h"
-#include "headless/replay.h"
-#include "headless/script.h"
+#include "replay/replay.h"
+#include "replay/script.h"
 #include "session/statejson.h"
 #include "support/memory_probe.h"
 #include "support/window_pixel.h"
@@ -113,26 +113,33 @@ private:
     return uniform(-margin, size + margin);
   }
 
+  // The window's keys: keys.h's table's bound keys less Esc (it would quit), space held and
+  // released, and keys the window ignores. Undo and redo come twice as often as the others.
+  static std::vector<unsigned char> soakKeys() {
+    std::vector<unsigned char> keys = {'x', 'q', '1', keyFor(KeyCommand::Undo), keyFor(KeyCommand::Redo)};
+    for (const KeyBinding& binding : kKeyBindings)
+      if (binding.command != KeyCommand::None && binding.command != KeyCommand::Quit) keys.push_back(binding.code);
+    return keys;
+  }
+
   void key(std::vector<ScriptEvent>& out) {
-    // The window's keys (Esc would quit, so it is not among them), space held and released,
-    // and keys the window ignores. Undo and redo come twice as often as the others.
-    static const unsigned char kKeys[] = {'p', 'v', 'm', 'f', 'a', 'h', 's', 'c', 't', ' ', 'x', 'q', '1',
-                                          kKeyUndo, kKeyUndo, kKeyRedo, kKeyRedo, kKeyReset, kKeySavePose,
-                                          kKeyLoadPose};
-    const unsigned char k = kKeys[uniform(0, sizeof kKeys - 1)];
+    static const std::vector<unsigned char> kKeys = soakKeys();
+    const unsigned char k = kKeys[uniform(0, static_cast<int>(kKeys.size()) - 1)];
+    const KeyCommand command = keyCommand(k);
     // Screenshots and pose files are slow and fill the folder: fewer of them.
-    if ((k == 's' || k == kKeySavePose) && !chance(0.05)) return key(out);
-    if (k == ' ') {
-      single(out, chance(0.5) ? ScriptEventType::KeyDown : ScriptEventType::KeyUp).key = ' ';
+    if ((command == KeyCommand::Screenshot || command == KeyCommand::SavePose) && !chance(0.05)) return key(out);
+    if (command == KeyCommand::MiddleButton) {
+      single(out, chance(0.5) ? ScriptEventType::KeyDown : ScriptEventType::KeyUp).key = k;
     } else {
       single(out, ScriptEventType::Key).key = k;
     }
-    if (k == kKeyUndo && chance(0.25)) single(out, ScriptEventType::Key).key = kKeyRedo;  // a round trip
-    if (k == 's') ++figures_.screenshots;
-    figures_.undos += k == kKeyUndo;
-    figures_.redos += k == kKeyRedo;
-    figures_.resets += k == kKeyReset;
-    figures_.poseFiles += k == kKeySavePose || k == kKeyLoadPose;
+    if (command == KeyCommand::Undo && chance(0.25))
+      single(out, ScriptEventType::Key).key = keyFor(KeyCommand::Redo);  // a round trip
+    figures_.screenshots += command == KeyCommand::Screenshot;
+    figures_.undos += command == KeyCommand::Undo;
+    figures_.redos += command == KeyCommand::Redo;
+    figures_.resets += command == KeyCommand::Reset;
+    figures_.poseFiles += command == KeyCommand::SavePose || command == KeyCommand::LoadPose;
     ++figures_.keys;
   }
 
@@ -334,7 +341,7 @@ struct RunResult {
 // pose before them.
 void replayChecked(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log,
                    Figures& figures) {
-  const bool roundTrip = events.size() == 2 && events[0].key == kKeyUndo && events[1].key == kKeyRedo &&
+  const bool roundTrip = events.size() == 2 && events[0].key == keyFor(KeyCommand::Undo) && events[1].key == keyFor(KeyCommand::Redo) &&
                          app.history().undoCount() > 0;
   const std::string before = roundTrip ? stateToJson(app) : "";
   replay(app, context, events, log, figures);

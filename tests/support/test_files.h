@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "files/image.h"
+#include "files/fileio.h"
 
 class TempDir {
 public:

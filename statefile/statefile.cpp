@@ -1,12 +1,12 @@
 // State files read back (see statefile.h), with nlohmann-json.
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "files/image.h"
+#include "files/fileio.h"
 
 using json = nlohmann::json;
 

@@ -11,14 +11,9 @@
 #include <vector>
 
 #include "app.h"
-#include "headless/surface.h"
+#include "replay/exitstatus.h"
+#include "replay/surface.h"
 #include "session/options.h"
-
-// Exit statuses of asst4-headless (docs/headless.md).
-constexpr int kExitOk = 0;
-constexpr int kExitRuntimeError = 1;       // GL, shaders, a file that cannot be written: at the first one
-constexpr int kExitBadInput = 2;           // command line, script, pose or expected file: before anything runs
-constexpr int kExitExpectationFailed = 3;  // the run went to its end, and an expectation (or --strict) failed
 
 struct RunOptions {
   CommonOptions common;        // the app's options (size, shaders, pick, crowd), --state-out, --pose

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "files/image.h"
-#include "headless/script.h"
-#include "session/statefile.h"
+#include "replay/script.h"
+#include "statefile/statefile.h"
 
 class App;
 

@@ -1,7 +1,7 @@
 // Event-script parser (see script.h): splits each line into words, checks the word count against
 // the event's form and every number strictly (std::from_chars: no signs but '-', no trailing junk,
 // no overflow, then the range).
-#include "headless/script.h"
+#include "replay/script.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,16 +12,6 @@
 #include "files/image.h"
 
 namespace {
-
-struct KeyNameEntry {
-  const char* name;
-  unsigned char key;
-};
-// The key names a script may use; single printable characters stand for themselves.
-const KeyNameEntry kKeyNames[] = {
-    {"esc", 27}, {"escape", 27}, {"space", ' '},   {"tab", '\t'},     {"enter", '\r'},
-    {"return", '\r'}, {"backspace", 8}, {"delete", 127}, {"hash", '#'},
-};
 
 struct EventForm {
   const char* name;
@@ -59,11 +49,6 @@ const ExpectForm kExpectForms[] = {
     {"image", ExpectKind::Image, "expect image FILE [MAX_FRACTION]", 3, 4},
     {"robot", ExpectKind::Robot, "expect robot NAME", 3, 3},
 };
-
-std::string lowercase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // One line being parsed: its words and how to complain about it.
 class LineParser {
@@ -116,17 +101,10 @@ public:
     failWord(index, "BUTTON to be left, middle or right");
   }
 
+  // K: a key's name from keys.h's table (keyNamed), in any case.
   unsigned char key(size_t index) const {
-    const std::string& word = words_[index];
-    if (word.size() == 1 && word[0] > ' ' && word[0] < 127) return static_cast<unsigned char>(word[0]);
-    const std::string lower = lowercase(word);
-    for (const KeyNameEntry& entry : kKeyNames)
-      if (lower == entry.name) return entry.key;
-    // ctrl-a .. ctrl-z: the control codes 1..26 GLUT reports for Ctrl+letter.
-    if (lower.size() == 6 && lower.compare(0, 5, "ctrl-") == 0 && lower[5] >= 'a' && lower[5] <= 'z')
-      return static_cast<unsigned char>(lower[5] - 'a' + 1);
-    failWord(index, "K to be one printable character or a key name (Esc, space, tab, enter, backspace, delete, hash, "
-                    "ctrl-a .. ctrl-z)");
+    if (const std::optional<unsigned char> code = keyNamed(words_[index])) return *code;
+    failWord(index, "K to be " + keyNamesText());
   }
 
   const std::string& word(size_t index) const { return words_[index]; }
@@ -266,21 +244,6 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
   for (std::string raw; std::getline(in, raw);)
     if (auto e = parseScriptLine(raw, fileName, ++lineNumber)) events.push_back(std::move(*e));
   return events;
-}
-
-std::string keyName(unsigned char key) {
-  if (key >= 1 && key <= 26 && key != 8 && key != '\t' && key != '\r')
-    return std::string("ctrl-") + static_cast<char>('a' + key - 1);
-  switch (key) {
-    case 27: return "Esc";
-    case ' ': return "space";
-    case '\t': return "tab";
-    case '\r': return "enter";
-    case 8: return "backspace";
-    case 127: return "delete";
-    case '#': return "hash";
-    default: return std::string(1, static_cast<char>(key));
-  }
 }
 
 namespace {

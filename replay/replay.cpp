@@ -1,12 +1,13 @@
 // Replaying a script on the App (see replay.h): events, expectations and --strict's checks.
-#include "headless/replay.h"
+#include "replay/replay.h"
 
 #include <cmath>
 #include <ostream>
 
 #include "app.h"
+#include "files/fileio.h"
 #include "files/image.h"
-#include "headless/partpixel.h"
+#include "replay/partpixel.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
 

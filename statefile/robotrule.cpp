@@ -1,5 +1,5 @@
 // Task 4's rule (see robotrule.h).
-#include "session/robotrule.h"
+#include "statefile/robotrule.h"
 
 #include <algorithm>
 #include <cmath>

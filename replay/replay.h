@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "headless/expect.h"
-#include "headless/script.h"
-#include "headless/surface.h"
+#include "replay/expect.h"
+#include "replay/script.h"
+#include "replay/surface.h"
 
 class App;
 

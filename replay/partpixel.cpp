@@ -1,5 +1,5 @@
 // Where click-part clicks (see partpixel.h).
-#include "headless/partpixel.h"
+#include "replay/partpixel.h"
 
 #include <cmath>
 #include <stdexcept>

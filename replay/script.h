@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "keys.h"
+
 // Grammar (coordinates are window pixels, origin top-left, as GLUT reports them):
 //   key K                              press and release key K
 //   keydown K / keyup K                press / release only (e.g. keydown space ... keyup space)
 //   click BUTTON X Y                   press and release at (X, Y)
 //   click-part BUTTON NODE             press and release where the centre of NODE's first shape is
-//                                      drawn (headless/partpixel.h), e.g. click-part left robot1/neck
+//                                      drawn (replay/partpixel.h), e.g. click-part left robot1/neck
 //   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
 //   down BUTTON X Y / move X Y / up BUTTON X Y   (move with no button down: a passive motion)
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)
@@ -24,16 +26,16 @@
 //   expect mode world-sky|sky-sky      the sky camera's frame
 //   expect state FILE [T [A]]          every node within T world units and A degrees of a state file
 //   expect image FILE [F]              at most a fraction F of the frame's pixels differ from a PNG
-//   expect robot NAME                  NAME is a complete robot by the handout's rule (session/robotrule.h)
-// K is one printable character (p, v, m, f, a, h, s, r, ...) or a name: Esc (esc, escape), space,
-// tab, enter (return), backspace, delete, hash (the '#' key: '#' itself starts a comment), or
-// ctrl-a .. ctrl-z (the codes 1..26 GLUT reports for Ctrl+letter: ctrl-z undoes, ctrl-y redoes).
+//   expect robot NAME                  NAME is a complete robot by the handout's rule (statefile/robotrule.h)
+// K is a key as keys.h's table names it, in any case: one printable character (p, v, m, f, a, h,
+// s, r, ...), a name (Esc, space, Ctrl-Z, tab, enter, hash: the '#' key, as '#' starts a comment,
+// ...) or Ctrl-A .. Ctrl-Z (the codes 1..26 GLUT reports for Ctrl+letter); keyName writes it back.
 // BUTTON is left, middle or right. Numbers are decimal integers (optional '-'), nothing else;
 // coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). T, A and F are decimal
 // numbers (1e-6, 0.5, 2): T in 0..1e6, A in 0..180, F in 0..1; left out, the comparison's defaults
 // apply (compare/). '#' starts a comment; blank lines are ignored; a UTF-8 byte-order mark at the
 // start of the text is skipped. What an expectation means, and when its files are read, is
-// headless/expect.h's; the parser only checks its form.
+// replay/expect.h's; the parser only checks its form.
 constexpr int kMaxScriptCoordinate = 100000;
 constexpr int kMaxScriptWindowSize = 16384;
 constexpr int kMaxDragSteps = 10000;
@@ -79,9 +81,6 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
 // comment-only line. Throws ScriptError if it is malformed. parseScript calls it for every line;
 // the grader's check files (grading/checkfile.h) call it for their `expect` lines.
 std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::string& fileName, int lineNumber);
-
-// The script's spelling of a key, for messages: "p", "Esc", "space", "ctrl-z", ...
-std::string keyName(unsigned char key);
 
 // An expectation's line as the script would write it ("expect picked none", "expect state a.json
 // 0.001"), for messages. Precondition: e.type == Expect.

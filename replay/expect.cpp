@@ -1,8 +1,8 @@
 // Scripts' expectations (see expect.h).
 #include "graph/paths.h"
-#include "headless/expect.h"
+#include "replay/expect.h"
 
-#include "session/robotrule.h"
+#include "statefile/robotrule.h"
 
 #include <cstdio>
 #include <ostream>

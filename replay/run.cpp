@@ -1,5 +1,5 @@
 // One run of a script with its outputs, for asst4-headless and asst4 --script (see run.h).
-#include "headless/run.h"
+#include "replay/run.h"
 
 #include <GL/glew.h>
 
@@ -10,10 +10,11 @@
 #include <ostream>
 #include <sstream>
 
+#include "files/fileio.h"
 #include "files/image.h"
-#include "headless/expect.h"
-#include "headless/replay.h"
-#include "headless/script.h"
+#include "replay/expect.h"
+#include "replay/replay.h"
+#include "replay/script.h"
 #include "session/posefile.h"
 #include "platform/platform.h"
 #include "session/statejson.h"

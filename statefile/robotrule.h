@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "session/statefile.h"
+#include "statefile/statefile.h"
 
 // The joints the rule looks for, each below ROBOT (robot1, ...) as ROBOT/NAME.
 struct RobotPart {
