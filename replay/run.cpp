@@ -61,7 +61,7 @@ void checkOutputPaths(const RunOptions& options, const std::vector<ScriptEvent>&
       checkOutputPath(options, e.path, e.where());
 }
 
-// The final outputs' folders exist and take new files (files/image.h), so that the end of a run is
+// The final outputs' folders exist and take new files (files/fileio.h), so that the end of a run is
 // not lost. An --out-dir the run is still to make is checked when it is made.
 void checkWritableOutputs(const RunOptions& options) {
   if (!options.outDir.empty() && !fs::is_directory(options.outDir)) return;

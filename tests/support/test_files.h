@@ -1,5 +1,5 @@
 // File helpers shared by the tests: a temporary directory removed with its contents at the end,
-// and whole-file writes (reads: readWholeFile in files/image.h).
+// and whole-file writes (reads: readWholeFile in files/fileio.h).
 #pragma once
 
 #include <cstdlib>
