@@ -92,8 +92,8 @@ fi
 
 # What every report depends on besides the submission: the checks chosen, the reference's task files,
 # the grader's program and scripts, its options.
-base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/pipeline/grade.sh grading/pipeline/build-step.sh; do sha256sum "$f"; done
-          find grading/checks -type f -name '*.check' | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
+base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/pipeline/grade.sh grading/pipeline/build-step.sh grading/pipeline/markers.awk grading/pipeline/splice.awk grading/pipeline/regions.awk; do sha256sum "$f"; done
+          find grading/checks $([ ! -d grading/instructor/checks ] || echo grading/instructor/checks) -type f -name '*.check' | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
           sha256sum < "$ref/grading/asst4-grade"; } | sha256sum | cut -d" " -f1)
 
 list=$reports/.logs/folders

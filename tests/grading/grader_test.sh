@@ -79,7 +79,7 @@ for patch in "$src"/grading/instructor/mistakes/*.patch; do
   name=$(basename "$patch" .patch)
   check=$(sed -n 's/^# check: //p' "$patch")
   [ -n "$check" ] || fail "$patch names no check"
-  task=$(sed -n 's/^# task: //p' "$src"/grading/checks/*/"$check.check")
+  task=$(cat "$src/grading/checks/public/$check.check" "$src/grading/instructor/checks/private/$check.check" 2>/dev/null | sed -n 's/^# task: //p')
   [ -n "$task" ] || fail "$name: no check $check"
   sub=$work/mistake-$name
   reference_submission "$sub"
