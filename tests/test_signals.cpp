@@ -84,11 +84,17 @@ TEST(StopSignals, TheStateWrittenOnASignalKeepsTheStartingPose) {
 TEST(StopSignals, ASignalAfterTheReplayWritesTheStateTheScriptLeft) {
   TempDir dir;
   const double startZ = shoulderZ(startingState(dir));
-  writeWholeFile(dir.file("move.txt"), kMoveTheShoulder);
+  // The script ends with a state event: once its file is there, the drag before it has been
+  // replayed (the pick's line on stdout comes before the drag, so waiting for it races the drag).
+  writeWholeFile(dir.file("move.txt"), std::string(kMoveTheShoulder) + "state replayed.json\n");
   ChildProcess child(kHeadless, {"--script", "move.txt", "--frames", "1000000", "--state-out", "state.json"},
                      dir.path());
   child.closeStdin();
   ASSERT_TRUE(child.waitForOutput("picked: robot1/right-shoulder\n"));
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(dir.file("replayed.json")) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(dir.file("replayed.json"))) << "the script did not reach its end";
   child.signal(SIGINT);
   const ProcessResult run = child.wait();
   EXPECT_EQ(run.status, 130) << run.err;
