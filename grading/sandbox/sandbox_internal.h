@@ -59,7 +59,7 @@ private:
   std::deque<std::vector<char*>> lists_;
 };
 
-// ---- sandbox_supervise.cpp: the child's side (async-signal-safe calls, plus opendir)
+// ---- sandbox_supervise.cpp: the child's side (async-signal-safe calls only)
 void applyLimits(const SandboxLimits& limits, rlim_t processLimit);
 void closeFrom(int firstFd);
 // Ends every process of `uid` (a helper becomes uid and sends SIGKILL to all it may signal).

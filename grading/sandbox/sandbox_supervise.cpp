@@ -1,7 +1,10 @@
 // The supervisor of one sandboxed child (sandbox_internal.h): it forks the child, which drops to
 // its user, sets the limits and execs; then it reaps, counts the child's tasks against the process
 // limit and reports how the child ended. It runs as PID 1 inside bubblewrap (asst4-sandbox-init) or
-// as a forked process of the grader (uid, none). Only async-signal-safe calls, plus opendir.
+// as a forked process of the grader (uid, none). Only async-signal-safe calls: the grader that forks
+// it may have other threads (asst4-grade --jobs), and a lock one of them held at the fork (malloc's,
+// or AddressSanitizer's allocator's) is held forever in the fork, so /proc is read with getdents64
+// into the stack, not with opendir.
 #include "grading/sandbox/sandbox_internal.h"
 
 #include <dirent.h>
@@ -119,14 +122,48 @@ bool denyNetwork() {
   failChild(errorFd, "exec", plan.argv[0]);
 }
 
+// A folder's entries without malloc: getdents64 into a buffer on the stack (Linux), else readdir.
+// forEachEntry(path, f) calls f(name) for each entry but "." and ".."; false where it cannot open.
+template <typename F>
+bool forEachEntry(const char* path, F&& f) {
+#if defined(__linux__) && defined(SYS_getdents64)
+  const int fd = open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return false;
+  alignas(8) char buffer[8192];
+  for (;;) {
+    const long n = syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    for (long at = 0; at < n;) {
+      // struct linux_dirent64: inode (8 bytes), offset (8), record length (2), type (1), name
+      unsigned short length = 0;
+      std::memcpy(&length, buffer + at + 16, sizeof length);
+      const char* name = buffer + at + 19;
+      if (length == 0) {
+        close(fd);
+        return true;
+      }
+      at += length;
+      if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+      f(name);
+    }
+  }
+  close(fd);
+  return true;
+#else
+  DIR* folder = opendir(path);
+  if (!folder) return false;
+  while (const dirent* entry = readdir(folder))
+    if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0) f(entry->d_name);
+  closedir(folder);
+  return true;
+#endif
+}
+
 int tasksOf(const char* pid) {  // pid: at most 11 characters
   char path[40];
   std::snprintf(path, sizeof path, "/proc/%.11s/task", pid);
   int count = 0;
-  if (DIR* tasks = opendir(path)) {
-    while (const dirent* task = readdir(tasks)) count += task->d_name[0] != '.';
-    closedir(tasks);
-  }
+  forEachEntry(path, [&](const char*) { ++count; });
   return count;
 }
 
@@ -177,17 +214,17 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
   // threads, which matters when its spinning processes leave the supervisor little CPU time.
   char processes[2048][12];
   int found = 0;
-  DIR* proc = opendir("/proc");
-  if (!proc) return 0;
-  while (const dirent* entry = readdir(proc)) {
-    if (entry->d_name[0] < '1' || entry->d_name[0] > '9' || std::strlen(entry->d_name) >= sizeof processes[0]) continue;
-    if (count == TaskCount::Namespace && std::strcmp(entry->d_name, "1") == 0) continue;
+  const int proc = open("/proc", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (proc < 0) return 0;
+  forEachEntry("/proc", [&](const char* name) {
+    if (name[0] < '1' || name[0] > '9' || std::strlen(name) >= sizeof processes[0]) return;
+    if (count == TaskCount::Namespace && std::strcmp(name, "1") == 0) return;
     struct stat info{};
-    if (count == TaskCount::User && (fstatat(dirfd(proc), entry->d_name, &info, 0) != 0 || info.st_uid != uid)) continue;
-    if (found < 2048) std::strcpy(processes[found], entry->d_name);
+    if (count == TaskCount::User && (fstatat(proc, name, &info, 0) != 0 || info.st_uid != uid)) return;
+    if (found < 2048) std::strcpy(processes[found], name);
     ++found;
-  }
-  closedir(proc);
+  });
+  close(proc);
   if (found >= enough || found > 2048) return found;  // each process is at least one task
   int tasks = 0;
   for (int i = 0; i < found && tasks < enough; ++i) tasks += tasksOf(processes[i]);
