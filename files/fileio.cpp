@@ -3,6 +3,7 @@
 // links) and std::filesystem.
 #include "files/fileio.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include "platform/platform.h"
 
 namespace {
+
+std::atomic<bool> g_waitForDisk{true};  // setOutputsWaitForDisk
 
 std::string osError(int err) { return std::strerror(err); }
 
@@ -61,7 +64,7 @@ public:
     }
     // Without fsync a crash shortly after the rename could leave an empty file under the final
     // name on some filesystems; the point of the exercise is to avoid that.
-    if (sync == FileSync::ToDisk && platform::syncToDisk(fd_) != 0)
+    if (sync == FileSync::ToDisk && g_waitForDisk && platform::syncToDisk(fd_) != 0)
       throw std::runtime_error(failure + ": " + osError(errno));
     const int fd = fd_;
     fd_ = -1;  // close() releases the descriptor even when it reports an error
@@ -153,6 +156,8 @@ NumberPattern parsePattern(const std::string& pattern) {
 }
 
 }  // namespace
+
+bool setOutputsWaitForDisk(bool wait) { return g_waitForDisk.exchange(wait); }
 
 void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size,
                       const std::string& failure, FileSync sync) {

@@ -21,6 +21,13 @@
 enum class FileSync { ToDisk, NoWait };
 void writeFileAtomic(const std::string& path, const std::string& contents, FileSync sync = FileSync::ToDisk);
 
+// Whether this process's FileSync::ToDisk writes wait for the disk (true unless set otherwise). A
+// batch (headless/batch.h) sets false while it runs: its outputs are a run's, which a rerun makes
+// again and the grader reads at once, and their fsyncs (144 in a grade's checks, 0.77 s of waiting
+// on machine A, bench/README.md) cost more than its scripts. Every write is still whole or absent.
+// Returns the setting before.
+bool setOutputsWaitForDisk(bool wait);
+
 // The whole of the file at `path` ("-": standard input), as bytes. Message on failure:
 // "cannot read <what> 'path': <OS error>", or "...: it is a directory". A read that a signal
 // interrupts is retried, unless `stop` says otherwise (then "...: Interrupted system call").

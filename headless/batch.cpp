@@ -94,6 +94,11 @@ int runBatch(const BatchOptions& options, std::ostream& summary, std::ostream& e
     err << "asst4-headless: cannot make --out-dir '" << options.outDir << "': " << error.message() << '\n';
     return kExitRuntimeError;
   }
+  // The scripts' outputs do not wait for the disk (fileio.h); the setting before comes back after.
+  struct NoWait {
+    bool before = setOutputsWaitForDisk(false);
+    ~NoWait() { setOutputsWaitForDisk(before); }
+  } noWait;
   OffscreenRunGl gl;
   StatusCounts counts;
   BatchTotalLine total;

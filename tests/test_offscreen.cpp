@@ -596,6 +596,22 @@ TEST(AtomicFile, WritesAndReplaces) {
   EXPECT_EQ(dir.entries(), std::set<std::string>{"state.json"});
 }
 
+// A batch's writes do not wait for the disk (fileio.h): still whole, still no temporary left, and
+// the setting comes back as it was.
+TEST(AtomicFile, WritesThatDoNotWaitForTheDiskAreStillWhole) {
+  TempDir dir;
+  EXPECT_TRUE(setOutputsWaitForDisk(false));  // the default: wait
+  const std::string path = dir.file("state.json");
+  const std::string big(1 << 20, 'x');
+  writeFileAtomic(path, big);
+  EXPECT_EQ(readWholeFile(path), big);
+  writePngAtomic(dir.file("shot.png"), testPattern(3, 2));
+  EXPECT_EQ(readPng(dir.file("shot.png")).width, 3);
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"shot.png", "state.json"}));
+  EXPECT_FALSE(setOutputsWaitForDisk(true));
+  EXPECT_TRUE(setOutputsWaitForDisk(true));
+}
+
 TEST(AtomicFile, MissingDirectoryThrowsNamingThePath) {
   TempDir dir;
   const std::string path = dir.file("nope/state.json");

@@ -5,7 +5,7 @@
 #                                           keeps the compiler's first error in CACHE/objects/HASH.error
 #   build-step.sh link N                    links Task N's build (GRADE/build-N) from its objects
 # grade.sh sets the context in the environment: STEP_SANDBOX, STEP_CONFINEMENT, STEP_HARNESS,
-# STEP_CACHE, STEP_GRADE, STEP_STAMP. Relies on POSIX sh, sed, grep, sha256sum.
+# STEP_CACHE, STEP_GRADE, STEP_STAMP, STEP_PROBE_TASKS (the tasks whose builds link asst4-probe). Relies on POSIX sh, sed, grep, sha256sum.
 set -eu
 sandbox=$STEP_SANDBOX confinement=$STEP_CONFINEMENT harness=$STEP_HARNESS cache=$STEP_CACHE grade=$STEP_GRADE
 limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 --limit files=256"
@@ -66,7 +66,10 @@ link() {
     fi
   done < "$b/units.txt"
   [ -s "$b/not-built.txt" ] && return 0
-  programs=$cache/links/$( (echo "$STEP_STAMP"; cat "$b/units.txt") | digest)
+  # asst4-probe only where a probe check will run it (each link costs a confined run).
+  wanted=asst4-headless
+  case " ${STEP_PROBE_TASKS:-} " in *" $k "*) wanted="asst4-headless asst4-probe";; esac
+  programs=$cache/links/$( (echo "$STEP_STAMP"; echo "$wanted"; cat "$b/units.txt") | digest)
   if [ ! -x "$programs/asst4-headless" ]; then
     l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
@@ -81,7 +84,7 @@ link() {
     cp $given "$l/"
     {
       echo "set -e"
-      for program in asst4-headless asst4-probe; do
+      for program in $wanted; do
         sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
       done
     } > "$l/link.sh"
@@ -91,17 +94,19 @@ link() {
       --result "$l/result.json" --stdout "$l/out.txt" --stderr "$l/err.txt" -- /usr/bin/env TMPDIR="$l" /bin/sh link.sh ||
       status=$?
     clock "link:$k" "$start"
-    if [ $status -ne 0 ] || [ ! -x "$l/asst4-probe" ]; then
+    linked=yes
+    for program in $wanted; do [ -x "$l/$program" ] || linked=no; done
+    if [ $status -ne 0 ] || [ $linked = no ]; then
       reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
       for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do
         printf '%s\t%s\n' "$f" "does not link with the harness: $reason" >> "$b/not-built.txt"
       done
       return 0
     fi
-    mkdir -p "$l/keep"; mv "$l/asst4-headless" "$l/asst4-probe" "$l/keep/"; cp -r "$harness/build/shaders" "$l/keep/"
+    mkdir -p "$l/keep"; for program in $wanted; do mv "$l/$program" "$l/keep/"; done; cp -r "$harness/build/shaders" "$l/keep/"
     mv "$l/keep" "$programs.$$" && { mv -T "$programs.$$" "$programs" 2>/dev/null || rm -rf "$programs.$$"; }
   fi
-  cp -l "$programs/asst4-headless" "$programs/asst4-probe" "$b/"
+  for program in $wanted; do cp -l "$programs/$program" "$b/"; done
   cp -rl "$programs/shaders" "$b/"
 }
 

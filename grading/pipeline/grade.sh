@@ -232,7 +232,7 @@ if [ ! -f "$harness/stamp" ]; then
   build_harness
   # The older versions' harnesses and everything made with them (a grade still using one fails).
   for old in "$cache"/harness-*; do [ "$old" = "$harness" ] || rm -rf "$old"; done
-  rm -rf "$expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results"
+  rm -rf "$expected" "$cache/shader-cache" "$cache/objects" "$cache/links" "$cache/results" "$cache/submissions"
   mkdir -p "$cache/objects" "$cache/links" "$cache/results"; chmod 700 "$cache/objects" "$cache/links" "$cache/results"
 fi
 private=""; [ -d "$src/grading/instructor/checks/private" ] && private="--checks $src/grading/instructor/checks/private"
@@ -244,6 +244,52 @@ chmod -R o-rwx "$expected"  # the reference's frames and states: never the child
 flock -u 9
 clock expected
 
+# The folders of the checks this grade runs: the public ones, the private ones (unless public only),
+# and those of GRADE_OPTIONS' --checks DIR.
+check_dirs() {
+  echo "$src/grading/checks/public"; [ -z "$private" ] || echo "$src/grading/instructor/checks/private"
+  # shellcheck disable=SC2086
+  set -- ${GRADE_OPTIONS:-}
+  while [ $# -gt 1 ]; do [ "$1" = --checks ] && echo "$2"; shift; done
+}
+checks_text() { check_dirs | while read -r d; do cat "$d"/*.check; done; }
+# The tasks that have a probe check (a "# probe:" header): only their builds link asst4-probe.
+probe_tasks=$(check_dirs | while read -r d; do
+  awk 'function flush() { if (probe && task != "") print task; task = ""; probe = 0 }
+       FNR == 1 { flush() }
+       /^# task:/ { task = $3 }
+       /^# probe:/ { probe = 1 }
+       END { flush() }' "$d"/*.check; done | sort -u | tr '\n' ' ')
+digest() { sha256sum | cut -c1-32; }
+# What the verdicts depend on besides the builds: the grader, the reference, the checks, the options
+# and the level. Hashed once, for both keys below.
+grader_key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text
+               echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|$confinement|$could_see") | digest)
+
+# ---- a submission graded before (the same task files, with the same harness, pipeline and grader_key) gets
+# its kept report at once, without splicing, hashing or linking its builds again (CACHE/submissions:
+# the key of its kept result).
+kept_report() {  # kept_report DIR: the kept report in DIR (CACHE/results/KEY) becomes this grade's; exits
+  rm -rf "$report.new.$$"; mkdir -p "$(dirname "$report")"; cp -r "$1/report" "$report.new.$$"
+  rm -rf "$report"; mv "$report.new.$$" "$report"
+  sed "s|@REPORT@|$report|g" "$1/log"
+  clock kept-report
+  exit "$(cat "$1/status")"
+}
+submission_key=$( (echo "$stamp $grader_key"
+                   cat "$src/grading/pipeline/grade.sh" "$src/grading/pipeline/build-step.sh" "$src/grading/pipeline/splice.awk"
+                   cd "$submission"
+                   for f in $task_files; do
+                     if [ -L "$f" ]; then echo "$f link"; elif [ -f "$f" ]; then echo "$f file"; else echo "$f none"; fi
+                   done
+                   set --; for f in $task_files; do [ -L "$f" ] || [ ! -f "$f" ] || set -- "$@" "$f"; done
+                   [ $# -eq 0 ] || sha256sum -- "$@") | digest)
+mkdir -p "$cache/submissions"; chmod 700 "$cache/submissions"
+if [ -z "${GRADE_FRESH:-}" ] && [ -z "${GRADE_BUILDS_OUT:-}" ] && [ -f "$cache/submissions/$submission_key" ]; then
+  kept=$cache/results/$(cat "$cache/submissions/$submission_key")
+  [ ! -f "$kept/status" ] || kept_report "$kept"
+fi
+
 
 grade=$(mktemp -d "$cache/grades/XXXXXX")
 chmod 711 "$grade"
@@ -252,8 +298,7 @@ trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
 mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs, root's after
 export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
-  STEP_GRADE="$grade" STEP_STAMP=$stamp
-digest() { sha256sum | cut -c1-32; }
+  STEP_GRADE="$grade" STEP_STAMP=$stamp STEP_PROBE_TASKS="$probe_tasks"
 
 # ---- the builds: for task N, each file with Task N's regions is the submission's with the reference's
 # code in the other tasks' regions; every other file is the reference's object.
@@ -324,24 +369,14 @@ fi
 # ---- the same programs graded by the same grader with the same checks give the same grade: a kept
 # one (CACHE/results) is reused, unless GRADE_FRESH is set. Grades where a run timed out or the
 # sandbox failed are not kept.
-checks_text() {
-  cat "$src"/grading/checks/public/*.check; [ -z "$private" ] || cat "$src"/grading/instructor/checks/private/*.check
-  # shellcheck disable=SC2086
-  set -- ${GRADE_OPTIONS:-}
-  while [ $# -gt 1 ]; do [ "$1" = --checks ] && cat "$2"/*.check; shift; done
-}
-key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|$confinement|$could_see"
-        cat "$top_notes"
+key=$( (echo "$grader_key"; cat "$top_notes"
         for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
       digest)
 kept=$cache/results/$key
 clock key
 if [ -f "$kept/status" ] && [ -z "${GRADE_FRESH:-}" ]; then
-  rm -rf "$report.new.$$"; mkdir -p "$(dirname "$report")"; cp -r "$kept/report" "$report.new.$$"
-  rm -rf "$report"; mv "$report.new.$$" "$report"
-  sed "s|@REPORT@|$report|g" "$kept/log"
-  clock kept-report
-  exit "$(cat "$kept/status")"
+  echo "$key" > "$cache/submissions/$submission_key"
+  kept_report "$kept"
 fi
 
 mkdir -p "$report"
@@ -362,6 +397,7 @@ if [ $status -le 1 ] && [ -f "$report/report.json" ] &&
   mkdir -p "$kept.$$"; cp -r "$report" "$kept.$$/report"
   sed "s|$report|@REPORT@|g" "$grade/grade.log" > "$kept.$$/log"; echo $status > "$kept.$$/status"
   mv -T "$kept.$$" "$kept" 2>/dev/null || rm -rf "$kept.$$"
+  echo "$key" > "$cache/submissions/$submission_key.$$"; mv "$cache/submissions/$submission_key.$$" "$cache/submissions/$submission_key"
 fi
 clock keep
 exit $status

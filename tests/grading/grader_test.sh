@@ -53,6 +53,36 @@ checks=$(grep -c '^pass ' "$work/reference-report.log")
 echo "reference: all $checks checks pass"
 grep -q 'Ran on the Task 2 build' "$work/reference-report/report.md" || fail "the report does not say which build the checks ran on"
 
+# ---- graded again unchanged: the kept report at once (no compile, link or check); changed in the
+# same folder (Task 2 the starter's), a new grade; as a link to the reference's file, the starter's
+regrade() {  # regrade SUBMISSION REPORT: grade with the steps' clock in REPORT.clock
+  : > "$2.clock"
+  status=0
+  GRADE_CLOCK=$2.clock "$src/grading/pipeline/grade.sh" "$src" "$ref" "$1" "$2" "$cache" >"$2.log" 2>&1 || status=$?
+}
+regrade "$work/reference" "$work/again-report"
+[ $status -eq 0 ] || fail "the reference graded again exits $status"
+grep -q '^kept-report ' "$work/again-report.clock" || fail "the unchanged reference was graded again: $(tr '\n' ' ' < "$work/again-report.clock")"
+! grep -qE '^(splice|compiles|links|checks) ' "$work/again-report.clock" ||
+  fail "the unchanged reference was spliced, built or checked again: $(tr '\n' ' ' < "$work/again-report.clock")"
+jq -S 'del(.checks[].seconds)' "$work/reference-report/report.json" > "$work/first.json"
+jq -S 'del(.checks[].seconds)' "$work/again-report/report.json" > "$work/again.json"
+cmp -s "$work/first.json" "$work/again.json" || fail "the kept report differs from the first grade's"
+rm -rf "$work/changing"; cp -r "$work/reference" "$work/changing"
+regrade "$work/changing" "$work/changing-report"
+grep -q '^kept-report ' "$work/changing-report.clock" || fail "the same files in another folder were graded again"
+starter_of picker.cpp > "$work/changing/picker.cpp"
+regrade "$work/changing" "$work/changing-report"
+near "$(score "$work/changing-report")" $((100 - $(weight 2))) ||
+  fail "Task 2 made the starter's in the same folder scores $(score "$work/changing-report"), not $((100 - $(weight 2))): a stale kept report?"
+grep -q '^checks ' "$work/changing-report.clock" || fail "the changed submission's checks did not run"
+rm "$work/changing/picker.cpp"; ln -s "$src/picker.cpp" "$work/changing/picker.cpp"
+regrade "$work/changing" "$work/linked-report"
+near "$(score "$work/linked-report")" $((100 - $(weight 2))) ||
+  fail "picker.cpp as a link to the reference's scores $(score "$work/linked-report"), not the starter's $((100 - $(weight 2)))"
+grep -q 'picker.cpp is a symbolic link' "$work/linked-report/report.md" || fail "the report of the linked picker.cpp does not say it was a link"
+echo "graded again: the kept report when nothing changed; a new grade when a file changed, or became a link"
+
 # ---- some tasks the reference's, the others the starter's: exactly those tasks' checks pass
 for tasks in 1 2 3 4 "1 2" "1 2 3" "1 4" "1 2 4" "2 3 4" "1 3 4"; do
   name=tasks-$(echo "$tasks" | tr ' ' '-')

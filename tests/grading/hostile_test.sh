@@ -56,6 +56,12 @@ GRADE_ONLY="hostile_,t1_draw_default,t3_getPathAccumRbt_examples" GRADE_BUILDS_O
 GRADE_OPTIONS="--checks $src/tests/grading/hostile --limit wall=4 --limit memory=1G --limit file=16M" \
   "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$report" "$cache" >"$work/hostile.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the hostile grade exited $status, not 1: $(tail -5 "$work/hostile.log")"
+# Only the build of a task with a probe check (Task 3's getPathAccumRbt checks) links asst4-probe.
+[ -x "$work/builds/build-3/asst4-probe" ] || fail "the Task 3 build has no asst4-probe, though Task 3 has probe checks"
+for k in 1 2 4; do
+  [ -x "$work/builds/build-$k/asst4-headless" ] || fail "the Task $k build has no asst4-headless"
+  [ ! -e "$work/builds/build-$k/asst4-probe" ] || fail "the Task $k build linked asst4-probe, which none of its checks runs"
+done
 
 expect() {  # expect CHECK PASSED REASON-PREFIX, in $report
   passed=$(field "$report" "$1" passed) reason=$(field "$report" "$1" reason)
