@@ -10,8 +10,10 @@ set -euo pipefail
 WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-dev nlohmann-json3-dev libcli11-dev"
 # The headless runner adds OSMesa, found through pkg-config; the grader adds bubblewrap, which
 # confines the programs it runs (grading/instructor/grading.md, "Confinement levels"), and lld, the fastest
-# linker for a submission's builds (grade.sh falls back to gold, then the default, without it).
-HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld"
+# linker for a submission's builds (grade.sh falls back to gold, then the default, without it), and
+# git, whose list of the tracked files says what the starter, the autograder and the harness get
+# (grading/pipeline/files-for.sh) and which applies the tests' patches.
+HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld git"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
 # report.json), the benchmarks,
 # the sanitizer build and the fuzzers (clang with its runtime).

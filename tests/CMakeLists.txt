@@ -143,7 +143,7 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/right_answers_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/right-answers-test ${CMAKE_BINARY_DIR}/grading-test/cache)
   set_tests_properties(grading_reference_and_mistakes grading_starter grading_right_answers
-                       PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+                       PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
   # Submissions whose build reaches for the reference, a private check or /dev/zero do not compile.
   add_test(NAME grading_hostile_builds
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hostile_build_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
@@ -159,7 +159,7 @@ if(NOT ASST4_SANITIZE)  # full builds of their own; the sanitizer build runs the
   add_test(NAME grading_shader_cache
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/shader_cache_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/shader-cache-test)
-  set_tests_properties(grading_shader_cache PROPERTIES TIMEOUT 300)
+  set_tests_properties(grading_shader_cache PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # The grader's confinement layer against small hostile programs. The hostile program is built
@@ -220,12 +220,12 @@ if(NOT ASST4_SANITIZE)
   add_test(NAME grading_report_always_arrives
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/report_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/report-test ${CMAKE_BINARY_DIR}/grading-test/cache)
-  set_tests_properties(grading_report_always_arrives PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(grading_report_always_arrives PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
   # A submission that hangs in every check costs the grade's timeout budget, not a timeout a check.
   add_test(NAME grading_hang_budget
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/grading/hang_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/hang-test ${CMAKE_BINARY_DIR}/grading-test/cache)
-  set_tests_properties(grading_hang_budget PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(grading_hang_budget PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
   # Grading in a simulated container (root, namespaces denied): make grade and make grade-all refuse
   # while others can read the tree; once it is locked as they say, four one-line #includes of the
   # reference do not compile and no run reads a private check (needs root, else skipped).

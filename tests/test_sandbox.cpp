@@ -30,12 +30,27 @@ const std::string& problem() {
 }
 
 Confinement level() { return confinementLevels().best; }
+
+// Whether a user of no group of the folders' can pass through every folder above `path` (others'
+// x bit): at the uid level the child is such a user, so a build below a closed folder (root's
+// home, /root, is 0700) is out of its reach, and the confined tests skip there, saying why.
+bool othersCanReach(const fs::path& path) {
+  for (fs::path folder = path.parent_path(); !folder.empty(); folder = folder.parent_path()) {
+    struct stat info{};
+    if (stat(folder.c_str(), &info) != 0 || (info.st_mode & S_IXOTH) == 0) return false;
+    if (folder == folder.root_path()) break;
+  }
+  return true;
+}
 bool inNamespaces() { return level() == Confinement::Namespaces || level() == Confinement::Rootless; }
 
 class Sandbox : public ::testing::Test {
 protected:
   void SetUp() override {
     if (!problem().empty()) GTEST_SKIP() << problem();
+    if (level() == Confinement::Uid && !othersCanReach(ASST4_HOSTILE))
+      GTEST_SKIP() << "at the uid level the child must pass through every folder above " << ASST4_HOSTILE
+                   << ", and one of them is closed to other users (as /root is): build where others may pass";
     fs::create_directories(work);
     fs::create_directories(outside);
     writeWholeFile(secret, "the expected values\n");

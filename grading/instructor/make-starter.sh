@@ -19,7 +19,8 @@ mkdir -p "$out"
 # builds); the tests, benchmarks, CI, the instructor's folder (private checks, seeded mistakes,
 # instructor docs and tools) and the grading pipeline and services stay with the instructor. The
 # top-level README is replaced by grading/instructor/STARTER-README.md.
-sh "$src/grading/pipeline/files-for.sh" "$src" starter |
+files=$(sh "$src/grading/pipeline/files-for.sh" "$src" starter) || exit 2
+printf '%s\n' "$files" |
 while IFS= read -r file; do
   mkdir -p "$out/$(dirname "$file")"
   if grep -qx "$file" "$src/grading/task-files.txt"; then

@@ -10,7 +10,15 @@ case $audience in starter) column=2 ;; autograder) column=3 ;; harness) column=4
   *) echo "files-for: unknown audience '$audience': starter, autograder or harness" >&2; exit 2 ;; esac
 rules=$src/grading/audiences.txt
 [ -f "$rules" ] || { echo "files-for: $rules is missing" >&2; exit 2; }
-if [ -f "$src/.tracked-files" ]; then cat "$src/.tracked-files"; else git -C "$src" ls-files; fi |
+if [ -f "$src/.tracked-files" ]; then tracked=$(cat "$src/.tracked-files")
+elif ! command -v git >/dev/null 2>&1; then
+  echo "files-for: git is needed to list the tracked files of $src, and it is not installed (scripts/install-deps.sh headless installs it)" >&2
+  exit 2
+elif ! tracked=$(git -C "$src" ls-files) || [ -z "$tracked" ]; then
+  echo "files-for: $src is not a git checkout with tracked files (git ls-files listed none), nor a packaged tree with .tracked-files" >&2
+  exit 2
+fi
+printf '%s\n' "$tracked" |
 awk -v column="$column" -v rules="$rules" '
   BEGIN {
     while ((getline line < rules) > 0) {

@@ -110,9 +110,10 @@ if [ "$confinement" = uid ]; then
 fi
 
 # ---- the pristine harness: the starter tree, configured and built once per version of the sources
-harness_files() {  # what the harness is built from (grading/audiences.txt): not the tests, checks or documents
-  sh "$src/grading/pipeline/files-for.sh" "$src" harness
-}
+# What the harness is built from (grading/audiences.txt): not the tests, checks or documents. Listed
+# once: files-for.sh's failure (no git, not a checkout) stops the grade here, with its message.
+harness_list=$(sh "$src/grading/pipeline/files-for.sh" "$src" harness) || exit 2
+harness_files() { printf '%s\n' "$harness_list"; }
 # The stamp leaves out the grader's own sources (the harness builds only the programs under test)
 # and takes in markers.awk and regions.awk, which make the harness's task files. HARNESS_FORMAT changes when
 # build_harness makes the harness differently.

@@ -27,6 +27,9 @@ level=$("$deny" "$ref/grading/asst4-sandbox" --levels | cut -d' ' -f1)
 [ "$level" = uid ] || fail "under $deny the sandbox's level is $level, not uid"
 . "$here/container.sh"
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox" "$deny")"
 export GRADE_CACHE="$cache"
 task_files=$(cat "$src/grading/task-files.txt")
 includes() {  # includes DIR TREE: the four task files, each one line that includes TREE's own

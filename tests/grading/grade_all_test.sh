@@ -14,6 +14,9 @@ task_files=$(cat "$src/grading/task-files.txt")
 export GRADE_ONLY=t1_draw_default_frame,t2_pick_sky_activates_nothing,t3_getPathAccumRbt_examples,t4_complete_robot_head_arms_legs
 start=$(date +%s)
 rm -rf "$work"; mkdir -p "$work/class"
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 class=$work/class reports=$work/reports
 
 reference() { mkdir -p "$1"; for f in $task_files; do cp "$src/$f" "$1/"; done; }

@@ -17,6 +17,22 @@ task_files=$(cat "$src/grading/task-files.txt")
 # Confinement needs root; elsewhere these grades run with limits only (the hostile test needs it).
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 mkdir -p "$work"
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+# Where the uid level cannot reach the work folder (below /root, say), the grade must refuse and say
+# what to open: proved here before the rest skips.
+if [ -x "$ref/grading/asst4-sandbox" ] && [ "$(sandbox_level "$ref/grading/asst4-sandbox")" = uid ] &&
+   ! (skip_unless_reachable "$work" uid >/dev/null); then
+  rm -rf "$work/unreachable"; mkdir -p "$work/unreachable"; cp "$src/picker.cpp" "$work/unreachable/"
+  status=0
+  "$src/grading/pipeline/grade.sh" "$src" "$ref" "$work/unreachable" "$work/unreachable-report" "$cache" \
+    >"$work/unreachable.log" 2>&1 || status=$?
+  [ $status -eq 2 ] || fail "a grade at the uid level with an unreachable cache exited $status, not 2: $(tail -3 "$work/unreachable.log")"
+  grep -q 'cannot reach the grade cache .*chmod o+x' "$work/unreachable.log" ||
+    fail "the refusal does not say what to open: $(tail -3 "$work/unreachable.log")"
+  echo "the uid level cannot reach $work: grade.sh refuses, saying what to open"
+fi
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 weight() { case $1 in 1) echo 20;; 2) echo 35;; 3) echo 35;; 4) echo 10;; esac; }
 starter_of() { awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$1"; }

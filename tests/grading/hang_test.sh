@@ -12,6 +12,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 export GRADE_JOBS=2  # two builds at once, whatever JOBS the caller has (make test JOBS=1)
 rm -rf "$work"; mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd)
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 sub=$work/hangs
 mkdir -p "$sub"

@@ -11,6 +11,9 @@ src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ -x "$ref/grading/asst4-sandbox" ] || { echo "skipped: no $ref/grading/asst4-sandbox"; exit 77; }
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 up=$(printf '../%.0s' $(seq 40))  # from wherever the compile runs, up to /
 private=$(ls "$src"/grading/instructor/checks/private/*.check | head -1)

@@ -18,6 +18,9 @@ src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4 deny=${5:-}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 if [ "$(id -u)" != 0 ]; then echo "skipped: confinement needs root"; exit 77; fi
 mkdir -p "$work"; work=$(cd "$work" && pwd); mkdir -p "$cache"; cache=$(cd "$cache" && pwd)
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox" "$deny")"
 
 snapshot() {  # snapshot FOLDER: one checksum line per file, and the file list
   (cd "$1" && find . -type f ! -path './build*' ! -path './.git/*' -print | LC_ALL=C sort | xargs cksum)

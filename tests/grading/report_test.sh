@@ -11,6 +11,9 @@ src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3 cache=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 rm -rf "$work"; mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 reference_submission() {  # reference_submission DIR: the reference's task files
   rm -rf "$1"; mkdir -p "$1"

@@ -8,6 +8,9 @@
 set -eu
 src=$1 ref=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 checks="--checks $src/grading/checks/public --checks $src/grading/instructor/checks/private"
 # shellcheck disable=SC2086

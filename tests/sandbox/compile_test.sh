@@ -13,6 +13,9 @@ case $levels in none*) echo "skipped: no confinement here: $levels"; exit 77;; e
 echo "confinement: $levels"
 
 rm -rf "$work"; mkdir -p "$work"; work=$(cd "$work" && pwd)
+# shellcheck source=../support/reach.sh
+. "$(dirname "$0")/../support/reach.sh"
+skip_unless_reachable "$work" "${levels%% *}"
 chmod 711 "$work"  # the uid level's child may pass through, not list
 mkdir -p "$work/private" "$work/harness/src" "$work/build"
 echo 'int leaked = 42; // the private check' > "$work/private/secret.h"
