@@ -10,6 +10,9 @@ cache=${4:-$work/cache}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 mkdir -p "$work"
+# shellcheck source=../support/reach.sh
+. "$src/tests/support/reach.sh"
+[ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 count=0
 for patch in "$src"/tests/grading/right-answers/*.patch; do
   name=$(basename "$patch" .patch)
