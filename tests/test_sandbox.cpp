@@ -9,11 +9,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <future>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -163,6 +166,30 @@ TEST_F(Sandbox, ForkLoopsAtOnceEachMeetTheirOwnProcessLimit) {  // counted per r
   const SandboxResult first = run("fork");
   EXPECT_EQ(first.describe(), "too many processes (limit 24)");
   EXPECT_EQ(second.get().describe(), "too many processes (limit 24)");
+}
+
+// The supervisor of the uid and none levels is a fork of the grader, which may have other threads
+// (asst4-grade --jobs): a lock one of them holds at the fork (malloc's, AddressSanitizer's) stays
+// held in the fork, so the supervisor must call nothing that takes one. Here two threads run fork
+// loops, five each, at the same time: each run must meet its process limit, as its supervisor
+// counts; a supervisor stuck on such a lock lets the run reach the wall limit instead. With opendir
+// in the supervisor, under ASan at the uid level, this test failed in 2 of 4 runs after the test
+// above (and that one in 2 of 5); with getdents64, 0 of 8.
+TEST_F(Sandbox, FiveForkLoopsOnEachOfTwoThreadsAreEachSupervised) {
+  options.limits.processes = 16;
+  options.limits.wallSeconds = 10;
+  TempDir other;
+  fs::permissions(other.path(), fs::perms(0711));
+  auto second = std::async(std::launch::async, [&] {
+    std::vector<std::string> ends;
+    for (int i = 0; i < 5; ++i)
+      ends.push_back(runSandboxed({ASST4_HOSTILE, "fork"}, SandboxView{{ASST4_HOSTILE}, other.path()}, options).describe());
+    return ends;
+  });
+  std::vector<std::string> ends;
+  for (int i = 0; i < 5; ++i) ends.push_back(run("fork").describe());
+  for (const std::string& end : second.get()) ends.push_back(end);
+  for (size_t i = 0; i < ends.size(); ++i) EXPECT_EQ(ends[i], "too many processes (limit 16)") << "run " << i;
 }
 
 TEST_F(Sandbox, TheResultNamesTheLevel) {
