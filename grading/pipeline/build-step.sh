@@ -5,7 +5,8 @@
 #                                           keeps the compiler's first error in CACHE/objects/HASH.error
 #   build-step.sh link N                    links Task N's build (GRADE/build-N) from its objects
 # grade.sh sets the context in the environment: STEP_SANDBOX, STEP_CONFINEMENT, STEP_HARNESS,
-# STEP_CACHE, STEP_GRADE, STEP_STAMP, STEP_PROBE_TASKS (the tasks whose builds link asst4-probe). Relies on POSIX sh, sed, grep, sha256sum.
+# STEP_CACHE, STEP_GRADE, STEP_STAMP, STEP_PROBE_TASKS (the tasks whose builds link asst4-probe).
+# Relies on POSIX sh, sed, grep, sha256sum.
 set -eu
 sandbox=$STEP_SANDBOX confinement=$STEP_CONFINEMENT harness=$STEP_HARNESS cache=$STEP_CACHE grade=$STEP_GRADE
 limits="--limit wall=60 --limit memory=1G --limit file=64M --limit processes=32 --limit files=256"

@@ -254,12 +254,13 @@ check_dirs() {
   while [ $# -gt 1 ]; do [ "$1" = --checks ] && echo "$2"; shift; done
 }
 checks_text() { check_dirs | while read -r d; do cat "$d"/*.check; done; }
-# The tasks that have a probe check (a "# probe:" header): only their builds link asst4-probe.
+# The tasks that have a probe check (a "# probe:" header): only their builds link asst4-probe. The
+# headers are read as asst4-grade reads them (checkfile.cpp): the words "#", "KEY:", VALUE.
 probe_tasks=$(check_dirs | while read -r d; do
   awk 'function flush() { if (probe && task != "") print task; task = ""; probe = 0 }
        FNR == 1 { flush() }
-       /^# task:/ { task = $3 }
-       /^# probe:/ { probe = 1 }
+       $1 == "#" && $2 == "task:" { task = $3 }
+       $1 == "#" && $2 == "probe:" { probe = 1 }
        END { flush() }' "$d"/*.check; done | sort -u | tr '\n' ' ')
 digest() { sha256sum | cut -c1-32; }
 # What the verdicts depend on besides the builds: the grader, the reference, the checks, the options

@@ -123,7 +123,8 @@ bool denyNetwork() {
 }
 
 // A folder's entries without malloc: getdents64 into a buffer on the stack (Linux), else readdir.
-// forEachEntry(path, f) calls f(name) for each entry but "." and ".."; false where it cannot open.
+// forEachEntry(path, f) calls f(folderFd, name) for each entry but "." and ".." (folderFd: the open
+// folder, for fstatat); false where it cannot open.
 template <typename F>
 bool forEachEntry(const char* path, F&& f) {
 #if defined(__linux__) && defined(SYS_getdents64)
@@ -144,7 +145,7 @@ bool forEachEntry(const char* path, F&& f) {
       }
       at += length;
       if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
-      f(name);
+      f(fd, name);
     }
   }
   close(fd);
@@ -153,7 +154,7 @@ bool forEachEntry(const char* path, F&& f) {
   DIR* folder = opendir(path);
   if (!folder) return false;
   while (const dirent* entry = readdir(folder))
-    if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0) f(entry->d_name);
+    if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0) f(dirfd(folder), entry->d_name);
   closedir(folder);
   return true;
 #endif
@@ -163,7 +164,7 @@ int tasksOf(const char* pid) {  // pid: at most 11 characters
   char path[40];
   std::snprintf(path, sizeof path, "/proc/%.11s/task", pid);
   int count = 0;
-  forEachEntry(path, [&](const char*) { ++count; });
+  forEachEntry(path, [&](int, const char*) { ++count; });
   return count;
 }
 
@@ -214,9 +215,7 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
   // threads, which matters when its spinning processes leave the supervisor little CPU time.
   char processes[2048][12];
   int found = 0;
-  const int proc = open("/proc", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (proc < 0) return 0;
-  forEachEntry("/proc", [&](const char* name) {
+  const bool opened = forEachEntry("/proc", [&](int proc, const char* name) {
     if (name[0] < '1' || name[0] > '9' || std::strlen(name) >= sizeof processes[0]) return;
     if (count == TaskCount::Namespace && std::strcmp(name, "1") == 0) return;
     struct stat info{};
@@ -224,7 +223,7 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
     if (found < 2048) std::strcpy(processes[found], name);
     ++found;
   });
-  close(proc);
+  if (!opened) return 0;
   if (found >= enough || found > 2048) return found;  // each process is at least one task
   int tasks = 0;
   for (int i = 0; i < found && tasks < enough; ++i) tasks += tasksOf(processes[i]);
