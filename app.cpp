@@ -1,83 +1,16 @@
-// The app's course code (see app.h): the handout's asst4.cpp as one object. Drawing through the
-// Drawer (Task 1), the eye and the manipulation of any node relative to it (Task 3), the keys and
-// the mouse. What this app adds around them is given code elsewhere: the ID view, triads and
-// screenshots (views.cpp), undo and reset (history.cpp), the pick pass's GL state (pick/).
+// The app's course code of Tasks 1 and 3 (see app.h), from the handout's asst4.cpp: drawing
+// through the Drawer (Task 1), the eye and the manipulation of any node relative to it (Task 3).
+// The rest of App is given code in other files, so that this one holds the assignment: the
+// construction, the keys, the mouse and the click that picks (events.cpp), the frame and its
+// shaders (views.cpp, with the ID view, triads and screenshots), undo and reset (history.cpp), the
+// pick pass's GL state (pick/).
 #include "app.h"
 
-#include <algorithm>
-#include <ostream>
-#include <stdexcept>
-
 #include "arcball.h"
-#include "crowd.h"
 
 namespace {
 const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
-const Cvec3 kArcballColor(0.85, 0.85, 0.85);
 }  // namespace
-
-App::App(const AppOptions& options, std::ostream& out)
-    : options_(options),
-      out_(out),
-      scene_(makeCrowdScene(options.robots, options.robotParts)),
-      windowWidth_(options.width),
-      windowHeight_(options.height),
-      framebufferWidth_(options.width),
-      framebufferHeight_(options.height),
-      startingRobots_(collectRbts(scene_.robots)) {
-  if (options.width < 1 || options.height < 1)
-    throw std::invalid_argument("window size must be at least 1x1, got " + sizeText(options.width, options.height));
-  eyes_.push_back(scene_.sky);
-  for (const auto& robot : scene_.robots) eyes_.push_back(robot);
-}
-
-App::~App() = default;
-
-std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options) {
-  const std::string dir = options.shaderDir.empty() ? defaultShaderDir() : options.shaderDir;
-  const std::string suffix = shaderSuffix(options.shaders);
-  const std::string vertex = dir + "/basic-" + suffix + ".vshader";
-  auto shaders = std::make_shared<AppShaders>();
-  shaders->diffuse = std::make_unique<ShaderState>(vertex, dir + "/diffuse-" + suffix + ".fshader");
-  shaders->solid = std::make_unique<ShaderState>(vertex, dir + "/solid-" + suffix + ".fshader");
-  shaders->pick = std::make_unique<ShaderState>(vertex, dir + "/pick-" + suffix + ".fshader");
-  return shaders;
-}
-
-void App::initGL(std::shared_ptr<const AppShaders> shaders) {
-  shaders_ = shaders ? std::move(shaders) : loadAppShaders(options_);
-
-  glEnable(GL_DEPTH_TEST);
-  // The depth test keeps the fragment nearest the eye: find which end of NDC z the near plane
-  // maps to under our projection instead of assuming it.
-  const Cvec4 nearClip = projection() * Cvec4(0, 0, kNearZ, 1);
-  nearIsMinusOne_ = nearClip[2] / nearClip[3] < 0;
-  glClearDepth(nearIsMinusOne_ ? 1.0 : 0.0);
-  glDepthFunc(nearIsMinusOne_ ? GL_LESS : GL_GREATER);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  checkGlErrors("initGL");
-}
-
-// ---------------------------------------------------------------- state
-
-std::shared_ptr<SgRbtNode> App::pickedNode() const {
-  return pickedPath_.empty() ? nullptr : std::dynamic_pointer_cast<SgRbtNode>(pickedPath_.back());
-}
-
-std::shared_ptr<SgRbtNode> App::manipulatedNode() const {
-  auto picked = pickedNode();
-  return picked ? picked : eyeNode();
-}
-
-double App::fovY() const { return frustumFovY(std::max(1, framebufferWidth_), std::max(1, framebufferHeight_)); }
-
-Matrix4 App::projection() const {
-  const double aspect = static_cast<double>(std::max(1, framebufferWidth_)) / std::max(1, framebufferHeight_);
-  return Matrix4::makeProjection(fovY(), aspect, kNearZ, kFarZ);
-}
-
-std::string App::helpText() { return bindingsHelpText(); }
 
 // ---------------------------------------------------------------- drawing (Task 1)
 
@@ -111,39 +44,6 @@ void App::drawScene(const ShaderState& ss) {
   // TASK 1 END
 }
 
-void App::drawArcball(const ShaderState& ss) {
-  const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
-  if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
-  // Sized in world units so that it keeps its screen radius at the centre's depth, except during a
-  // z translation: then it keeps the size it had at the press and moves away or nearer with what
-  // it is centred on, as the course's arcball does.
-  const double screenRadius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
-  const double scale = dragScale_ && translatingZ() ? *dragScale_ : translateScale();
-  const double radius = scale * screenRadius;
-  const Matrix4 mvm = Matrix4::makeTranslation(center) * Matrix4::makeScale(Cvec3(radius, radius, radius));
-  sendModelViewNormalMatrix(ss, mvm, normalMatrix(mvm));
-  sendColor(ss, kArcballColor);
-  glUniform1f(ss.h_uHighlight, 0.0f);
-  scene_.sphere->drawWireframe(ss);
-}
-
-void App::display() {
-  if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !shaders_) return;  // minimised, or no GL yet
-  if (idView_ != IdView::Off) {
-    drawIdView();  // the ID frame instead of the scene; the pass clears and sets the viewport itself
-    return;
-  }
-  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
-  glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
-               static_cast<float>(kClearColor[2]), 0.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const ShaderState& ss = activeShader_ == 0 ? *shaders_->diffuse : *shaders_->solid;
-  drawScene(ss);
-  drawPickedTint(ss);
-  if (showArcball_ && arcballInUse()) drawArcball(ss);
-  if (showTriads_) drawTriads();
-}
-
 // ---------------------------------------------------------------- viewing from any node (Task 3)
 
 RigTForm App::eyeRbt() const {
@@ -166,22 +66,6 @@ void App::cycleEye() {
 //|   // g_robot2Node as the eye frame." eyes_ holds them in that order and eyeIndex_ says which one
 //|   // is the eye (eyeNode()).
   // TASK 3 END
-}
-
-bool App::canBeEye(const std::string& name) const {
-  for (const auto& eye : eyes_)
-    if (eye->getName() == name) return true;
-  return false;
-}
-
-void App::setEye(const std::string& name) {
-  for (size_t i = 0; i < eyes_.size(); ++i) {
-    if (eyes_[i]->getName() != name) continue;
-    eyeIndex_ = i;
-    retakeDragScale();
-    return;
-  }
-  throw std::invalid_argument("setEye: '" + name + "' is not the sky or a robot");
 }
 
 // ---------------------------------------------------------------- manipulating any node (Task 3)
@@ -232,10 +116,6 @@ double App::translateScale() const {
   const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
   if (manipulationFrame() == Frame::Ego || center[2] > -kEpsilon) return kEgoTranslateScale;
   return getScreenToEyeScale(center[2], fovY(), framebufferHeight_);
-}
-
-void App::retakeDragScale() {
-  if (dragScale_ && framebufferHeight_ > 0) dragScale_ = translateScale();
 }
 
 Cvec3 App::arcballCenterWorld() const {
@@ -290,143 +170,4 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
 //|   // inverse motion, so that the scene follows the mouse and dragging right turns the head right.
 //|   (void)m;
   // TASK 3 END
-}
-
-// ---------------------------------------------------------------- picking (the handout's picker())
-
-PickResult App::pickAt(int x, int y) {
-  const Cvec2 p = toFramebuffer(x, y);
-  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_) return {};  // ignored
-  const PickResult result = pick(options_.pickMethod, x, y);
-  setPicked(result);
-  return result;
-}
-
-// "If the mouse click was not over any robot, then the eye's transform node is activated."
-void App::setPicked(const PickResult& result) {
-  pickedPath_ = result.path;
-  pickingMode_ = false;
-  if (result) out_ << "picked: " << result.node->getName() << '\n';
-  else out_ << "picked: none (eye: " << eyeNode()->getName() << ")\n";
-  out_.flush();
-}
-
-// ---------------------------------------------------------------- events
-
-void App::reshape(int windowWidth, int windowHeight, int framebufferWidth, int framebufferHeight) {
-  windowWidth_ = std::max(0, windowWidth);
-  windowHeight_ = std::max(0, windowHeight);
-  framebufferWidth_ = framebufferWidth < 0 ? windowWidth_ : framebufferWidth;
-  framebufferHeight_ = framebufferHeight < 0 ? windowHeight_ : framebufferHeight;
-  updateUnderCursor();
-  retakeDragScale();
-}
-
-Cvec2 App::toFramebuffer(int x, int y) const {
-  if (windowWidth_ < 1 || windowHeight_ < 1) return Cvec2(-1, -1);
-  // Clamp far-off coordinates (a drag that left the window) so one event cannot fling a node away.
-  const long cx = std::clamp<long>(x, -4L * windowWidth_, 5L * windowWidth_);
-  const long cy = std::clamp<long>(y, -4L * windowHeight_, 5L * windowHeight_);
-  const double sx = static_cast<double>(framebufferWidth_) / windowWidth_;
-  const double sy = static_cast<double>(framebufferHeight_) / windowHeight_;
-  const double fx = std::floor((static_cast<double>(cx) + 0.5) * sx);
-  const double fyTop = std::floor((static_cast<double>(cy) + 0.5) * sy);
-  return Cvec2(fx, framebufferHeight_ - 1 - fyTop);  // y_gl = height - y - 1
-}
-
-// The course's keys; the keys this app adds are addedKey's (views.cpp). Which key gives which
-// command, and the help's line for it: keys.h's table.
-KeyAction App::keyboard(unsigned char key) {
-  const KeyCommand command = keyCommand(key);
-  KeyAction action = KeyAction::None;
-  switch (command) {
-    case KeyCommand::Quit:
-      return KeyAction::Quit;
-    case KeyCommand::Help:
-      out_ << helpText();
-      break;
-    case KeyCommand::Screenshot: {
-      const std::string path = saveScreenshot();  // first: a failure prints no half line
-      out_ << "screenshot: " << path << '\n';
-      break;
-    }
-    case KeyCommand::ToggleShader:
-      activeShader_ = 1 - activeShader_;
-      out_ << "fragment shader: " << (activeShader_ == 0 ? "diffuse" : "solid") << '\n';
-      break;
-    case KeyCommand::CycleEye:
-      cycleEye();
-      retakeDragScale();
-      out_ << "eye: " << eyeNode()->getName() << '\n';
-      break;
-    case KeyCommand::ToggleSkyFrame:
-      if (eyeNode() == scene_.sky && manipulatedNode() == scene_.sky) {
-        worldSky_ = !worldSky_;
-        retakeDragScale();
-        out_ << "sky camera frame: " << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)")
-             << '\n';
-      } else {
-        out_ << keyName(key) << ": only while the sky camera is the eye and is being manipulated (press "
-             << keyName(keyFor(KeyCommand::Pick)) << " and click the background)\n";
-      }
-      break;
-    case KeyCommand::Pick:
-      pickingMode_ = true;
-      out_ << "picking: left-click a part\n";
-      break;
-    case KeyCommand::ToggleArcball:
-      showArcball_ = !showArcball_;
-      out_ << "arcball: " << (showArcball_ ? "shown" : "hidden") << '\n';
-      break;
-    case KeyCommand::MiddleButton:
-      spaceDown_ = true;
-      break;
-    default:
-      action = addedKey(command);
-      break;
-  }
-  updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
-  out_.flush();
-  return action;
-}
-
-void App::keyboardUp(unsigned char key) {
-  if (keyCommand(key) == KeyCommand::MiddleButton) spaceDown_ = false;
-}
-
-void App::mouse(MouseButton button, bool pressed, int x, int y) {
-  // An empty (minimised) window has no pixel to press on: such a press starts no drag, which would
-  // otherwise begin at a made-up point and jump when the window comes back. Releases still count.
-  if (pressed && (framebufferWidth_ < 1 || framebufferHeight_ < 1)) return;
-  const Cvec2 p = toFramebuffer(x, y);
-  const bool inside = p[0] >= 0 && p[1] >= 0 && p[0] < framebufferWidth_ && p[1] < framebufferHeight_;
-  if (pressed && button == MouseButton::Left && pickingMode_) {
-    if (!inside) return;  // a click outside the window picks nothing and keeps picking mode
-    pickAt(x, y);
-    dragIgnored_ = true;  // this click only picks; the next drag manipulates what it picked
-  }
-  switch (button) {
-    case MouseButton::Left: leftDown_ = pressed; break;
-    case MouseButton::Middle: middleDown_ = pressed; break;
-    case MouseButton::Right: rightDown_ = pressed; break;
-  }
-  const int down = leftDown_ + middleDown_ + rightDown_;
-  if (pressed && down == 1) dragScale_ = translateScale();  // the drag starts
-  if (down == 0) {  // the drag ends: what it moved is one step
-    dragIgnored_ = false;
-    dragScale_.reset();
-    history_.commit();
-  }
-  lastMouse_ = p;
-  setCursor(x, y);
-  updateUnderCursor();
-}
-
-void App::motion(int x, int y) {
-  const Cvec2 p = toFramebuffer(x, y);
-  if (windowWidth_ < 1 || windowHeight_ < 1 || framebufferWidth_ < 1 || framebufferHeight_ < 1) return;
-  if ((leftDown_ || middleDown_ || rightDown_) && !dragIgnored_) applyMotion(lastMouse_, p);
-  lastMouse_ = p;
-  setCursor(x, y);
-  updateUnderCursor();
 }

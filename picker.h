@@ -43,6 +43,7 @@ public:
   // framebuffer's colour bits, and shapes to leave undrawn because they cannot reach the pixel.
   Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits = ColorBits(),
          ShapeCuller* culler = nullptr);
+  ~Picker() override;  // with the constructor and the utilities, in pick/pickerutil.cpp
 
   bool visit(SgTransformNode& node) override;
   bool postVisit(SgTransformNode& node) override;

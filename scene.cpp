@@ -1,9 +1,8 @@
-// constructRobot and initScene from the assignment (see scene.h): the course's given robot, the
-// torso and the right arm, and Task 4's region, where the rest of the robot goes.
+// constructRobot from the assignment (see scene.h): the course's given robot, the torso and the
+// right arm, and Task 4's region, where the rest of the robot goes. initScene (makeScene) is given
+// code, in sceneinit.cpp.
 #include "scene.h"
 
-#include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,19 +11,6 @@ namespace {
 // The course's robot proportions (its constructRobot), and the head and legs of this reference.
 const double ARM_LEN = 0.7, ARM_THICK = 0.25, TORSO_LEN = 1.5, TORSO_THICK = 0.25, TORSO_WIDTH = 1;
 const double LEG_LEN = 0.9, LEG_THICK = 0.3, HEAD_RADIUS = 0.3;
-
-struct JointDesc {
-  const char* name;    // appended to the robot's name: "robot1/right-elbow"
-  const char* parent;  // an earlier joint's name; "" = the robot node itself (the torso's frame)
-  Cvec3 offset;        // the joint's origin in its parent's frame
-};
-
-struct ShapeDesc {
-  const char* joint;   // the joint it hangs from; "" = the robot node (the torso)
-  Cvec3 center;        // in the joint's frame
-  Cvec3 scale;         // of the unit cube / unit sphere
-  bool sphere;
-};
 
 // The robot's joints: x is the robot's right, y up. The course gives the right arm, held out along
 // +x: the shoulder at the torso's top corner, the elbow ARM_LEN further out.
@@ -77,50 +63,14 @@ const std::vector<ShapeDesc> kShapes = {
 
 }  // namespace
 
+// The course's constructRobot: the tables above, the course's first, become the robot's joints
+// (an SgRbtNode each, in table order, under its parent) and its shapes (a MyShapeNode each, under
+// its joint), all under the robot node; scene.h's JointDesc and ShapeDesc say what a row holds.
+// Given code builds them (robotFromTables, sceneinit.cpp).
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
                                           const std::string& name, const RigTForm& rbt, const Cvec3& color,
                                           RobotParts parts) {
-  auto robot = std::make_shared<SgRbtNode>(name, rbt);
-  std::map<std::string, std::shared_ptr<SgRbtNode>> joints{{"", robot}};
-  const auto jointNamed = [&](const std::string& joint) {
-    const auto found = joints.find(joint);
-    if (found == joints.end()) throw std::logic_error("constructRobot: no joint '" + joint + "' defined before its use");
-    return found->second;
-  };
   const bool complete = parts == RobotParts::Complete;
-  for (const auto* table : {&kCourseJoints, complete ? &kJoints : nullptr}) {
-    for (size_t i = 0; table && i < table->size(); ++i) {
-      const JointDesc& j = (*table)[i];
-      auto joint = std::make_shared<SgRbtNode>(name + "/" + j.name, RigTForm(j.offset));
-      jointNamed(j.parent)->addChild(joint);
-      joints[j.name] = joint;
-    }
-  }
-  for (const auto* table : {&kCourseShapes, complete ? &kShapes : nullptr}) {
-    for (size_t i = 0; table && i < table->size(); ++i) {
-      const ShapeDesc& s = (*table)[i];
-      const Matrix4 affine = Matrix4::makeTranslation(s.center) * Matrix4::makeScale(s.scale);
-      auto shape = std::make_shared<MyShapeNode>(s.sphere ? scene.sphere : scene.cube, color, affine);
-      jointNamed(s.joint)->addChild(shape);
-    }
-  }
-  parent->addChild(robot);
-  return robot;
-}
-
-Scene makeScene(RobotParts parts) {
-  Scene scene;
-  scene.cube = std::make_shared<Geometry>(makeCubeMesh());
-  scene.sphere = std::make_shared<Geometry>(makeSphereMesh(20, 10));
-  scene.groundGeometry = std::make_shared<Geometry>(makeGroundMesh(kGroundHalfSize, kGroundY));
-
-  scene.world = std::make_shared<SgRootNode>("world");
-  scene.sky = std::make_shared<SgRbtNode>("sky", RigTForm(kSkyStart));
-  scene.ground = std::make_shared<SgRbtNode>("ground");
-  scene.ground->addChild(std::make_shared<MyShapeNode>(scene.groundGeometry, kGroundColor, Matrix4()));
-  scene.world->addChild(scene.sky);
-  scene.world->addChild(scene.ground);
-  scene.robots.push_back(constructRobot(scene, scene.world, "robot1", RigTForm(Cvec3(-2, 1, 0)), kRobot1Color, parts));
-  scene.robots.push_back(constructRobot(scene, scene.world, "robot2", RigTForm(Cvec3(2, 1, 0)), kRobot2Color, parts));
-  return scene;
+  return robotFromTables(scene, parent, name, rbt, color, {&kCourseJoints, complete ? &kJoints : nullptr},
+                         {&kCourseShapes, complete ? &kShapes : nullptr});
 }

@@ -2,7 +2,9 @@
 // course's constants. Builds the graph only; no GL is needed until it is drawn.
 #pragma once
 
+#include <initializer_list>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "geometry.h"
@@ -34,6 +36,20 @@ enum class RobotParts { Complete, CourseOnly };
 // robot2 at (2,1,0). (The benchmarks' crowds of robots: crowd.h.)
 Scene makeScene(RobotParts parts = RobotParts::Complete);
 
+// A row of constructRobot's tables (scene.cpp): a joint, or a shape on a joint.
+struct JointDesc {
+  const char* name;    // appended to the robot's name: "robot1/right-elbow"
+  const char* parent;  // an earlier joint's name; "" = the robot node itself (the torso's frame)
+  Cvec3 offset;        // the joint's origin in its parent's frame
+};
+
+struct ShapeDesc {
+  const char* joint;   // the joint it hangs from; "" = the robot node (the torso)
+  Cvec3 center;        // in the joint's frame
+  Cvec3 scale;         // of the unit cube / unit sphere
+  bool sphere;
+};
+
 // Adds a robot under parent: the robot node (named `name`, at rbt) with the torso shape directly
 // under it, the course's joints name/right-shoulder and name/right-elbow, and Task 4's joints (in
 // this reference name/neck, name/left-shoulder, name/left-elbow, name/left-hip, name/left-knee,
@@ -41,3 +57,13 @@ Scene makeScene(RobotParts parts = RobotParts::Complete);
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
                                           const std::string& name, const RigTForm& rbt, const Cvec3& color,
                                           RobotParts parts = RobotParts::Complete);
+
+// Given code: the robot node under parent, then the rows of each joint table in order (an
+// SgRbtNode each, named `name`/row name, under its parent row's joint), then the rows of each shape
+// table (a MyShapeNode of the unit cube or sphere, translated to center and scaled, under its
+// joint). A null table is skipped. Throws std::logic_error for a parent or joint not defined by an
+// earlier row. constructRobot calls it with its tables.
+std::shared_ptr<SgRbtNode> robotFromTables(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
+                                           const std::string& name, const RigTForm& rbt, const Cvec3& color,
+                                           std::initializer_list<const std::vector<JointDesc>*> jointTables,
+                                           std::initializer_list<const std::vector<ShapeDesc>*> shapeTables);

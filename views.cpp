@@ -14,6 +14,7 @@
 #include "files/image.h"
 
 namespace {
+const Cvec3 kArcballColor(0.85, 0.85, 0.85);
 const Cvec3 kOutlineColor(0.08, 0.08, 0.08);
 const double kOutlinePixels = 1.5;  // how far the outline reaches beyond an axis, on every side
 
@@ -267,3 +268,70 @@ void App::passiveMotion(int x, int y) {
   updateUnderCursor();
 }
 
+// ---------------------------------------------------------------- the frame (the handout's display)
+
+double App::fovY() const { return frustumFovY(std::max(1, framebufferWidth_), std::max(1, framebufferHeight_)); }
+
+Matrix4 App::projection() const {
+  const double aspect = static_cast<double>(std::max(1, framebufferWidth_)) / std::max(1, framebufferHeight_);
+  return Matrix4::makeProjection(fovY(), aspect, kNearZ, kFarZ);
+}
+
+std::shared_ptr<const AppShaders> loadAppShaders(const AppOptions& options) {
+  const std::string dir = options.shaderDir.empty() ? defaultShaderDir() : options.shaderDir;
+  const std::string suffix = shaderSuffix(options.shaders);
+  const std::string vertex = dir + "/basic-" + suffix + ".vshader";
+  auto shaders = std::make_shared<AppShaders>();
+  shaders->diffuse = std::make_unique<ShaderState>(vertex, dir + "/diffuse-" + suffix + ".fshader");
+  shaders->solid = std::make_unique<ShaderState>(vertex, dir + "/solid-" + suffix + ".fshader");
+  shaders->pick = std::make_unique<ShaderState>(vertex, dir + "/pick-" + suffix + ".fshader");
+  return shaders;
+}
+
+void App::initGL(std::shared_ptr<const AppShaders> shaders) {
+  shaders_ = shaders ? std::move(shaders) : loadAppShaders(options_);
+
+  glEnable(GL_DEPTH_TEST);
+  // The depth test keeps the fragment nearest the eye: find which end of NDC z the near plane
+  // maps to under our projection instead of assuming it.
+  const Cvec4 nearClip = projection() * Cvec4(0, 0, kNearZ, 1);
+  nearIsMinusOne_ = nearClip[2] / nearClip[3] < 0;
+  glClearDepth(nearIsMinusOne_ ? 1.0 : 0.0);
+  glDepthFunc(nearIsMinusOne_ ? GL_LESS : GL_GREATER);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  checkGlErrors("initGL");
+}
+
+void App::display() {
+  if (framebufferWidth_ < 1 || framebufferHeight_ < 1 || !shaders_) return;  // minimised, or no GL yet
+  if (idView_ != IdView::Off) {
+    drawIdView();  // the ID frame instead of the scene; the pass clears and sets the viewport itself
+    return;
+  }
+  glViewport(0, 0, framebufferWidth_, framebufferHeight_);
+  glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
+               static_cast<float>(kClearColor[2]), 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const ShaderState& ss = activeShader_ == 0 ? *shaders_->diffuse : *shaders_->solid;
+  drawScene(ss);
+  drawPickedTint(ss);
+  if (showArcball_ && arcballInUse()) drawArcball(ss);
+  if (showTriads_) drawTriads();
+}
+
+void App::drawArcball(const ShaderState& ss) {
+  const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
+  // Sized in world units so that it keeps its screen radius at the centre's depth, except during a
+  // z translation: then it keeps the size it had at the press and moves away or nearer with what
+  // it is centred on, as the course's arcball does.
+  const double screenRadius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
+  const double scale = dragScale_ && translatingZ() ? *dragScale_ : translateScale();
+  const double radius = scale * screenRadius;
+  const Matrix4 mvm = Matrix4::makeTranslation(center) * Matrix4::makeScale(Cvec3(radius, radius, radius));
+  sendModelViewNormalMatrix(ss, mvm, normalMatrix(mvm));
+  sendColor(ss, kArcballColor);
+  glUniform1f(ss.h_uHighlight, 0.0f);
+  scene_.sphere->drawWireframe(ss);
+}

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,16 +45,19 @@ std::vector<unsigned char> encodePng(const Image& img, const std::string& failur
   const png_int_32 stride = img.width * 3;
   // One encode, into a buffer of libpng's upper bound (the raw size plus chunk overhead):
   // png_image_write_get_memory_size is a whole encode of its own, and doubled a screenshot's cost.
+  // The buffer is not zeroed first (new[] of unsigned char leaves it as it is): the PNG is a
+  // tenth of the bound or less, and zeroing the rest cost more than the encode.
   png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
-  std::vector<unsigned char> bytes(size);
-  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), stride, nullptr)) {
-    if (size <= bytes.size()) throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
-    bytes.resize(size);  // the bound overflowed (32-bit sizes): libpng has said what it needs
-    if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, img.rgb.data(), stride, nullptr))
+  png_alloc_size_t capacity = size;
+  std::unique_ptr<unsigned char[]> buffer(new unsigned char[capacity]);
+  if (!png_image_write_to_memory(&png, buffer.get(), &size, 0, img.rgb.data(), stride, nullptr)) {
+    if (size <= capacity) throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
+    capacity = size;  // the bound overflowed (32-bit sizes): libpng has said what it needs
+    buffer.reset(new unsigned char[capacity]);
+    if (!png_image_write_to_memory(&png, buffer.get(), &size, 0, img.rgb.data(), stride, nullptr))
       throw std::runtime_error(failure + ": PNG encoding failed: " + png.message);
   }
-  bytes.resize(size);
-  return bytes;
+  return std::vector<unsigned char>(buffer.get(), buffer.get() + size);
 }
 
 // Decodes a PNG file's bytes into 8-bit RGB. Read as RGBA and the alpha dropped here: asking libpng

@@ -61,7 +61,9 @@ inline const char* stopSignalName(int signalNumber) {
 
 // Mesa's llvmpipe allocates and frees blocks of ~64 KB on every draw. With glibc's default trim
 // threshold, a free at the top of the heap hands the memory back to the kernel and the next draw
-// faults it in again. Raises glibc's threshold to `bytes` (mallopt); elsewhere nothing to do.
+// faults it in again. Raises glibc's trim threshold to `bytes` and its mmap threshold to `bytes` or
+// 32 MB, whichever is less (mallopt), so that freed blocks up to that size are reused, not unmapped
+// and faulted in again; elsewhere nothing to do.
 void keepFreedMemory(std::size_t bytes);
 
 }  // namespace platform

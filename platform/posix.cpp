@@ -119,6 +119,11 @@ bool stopRequested() { return g_stopSignal != 0; }
 void keepFreedMemory(std::size_t bytes) {
 #if defined(__GLIBC__)
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(bytes));
+  // Setting the trim threshold turns off glibc's own raising of the mmap threshold, which then
+  // stays at 128 KB: every frame-sized buffer (a screenshot's pixels, its PNG) would be a fresh
+  // mapping, zeroed and faulted in page by page, and unmapped when freed. Up to 32 MB (glibc's
+  // largest) they come from the heap and its kept pages instead.
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(std::min<std::size_t>(bytes, 32u * 1024 * 1024)));
 #else
   (void)bytes;  // macOS's allocator keeps freed blocks by itself
 #endif

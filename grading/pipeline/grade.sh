@@ -24,7 +24,7 @@
 # build jobs; GRADE_JOBS, if set, overrides it for the submission's steps (grade-all.sh sets 1).
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
 # with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
-# same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum.
+# same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum, make.
 # Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
 # grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
 set -eu
@@ -348,19 +348,38 @@ TASKS
 done
 clock splice
 
-# Compile what is not kept yet, JOBS at a time, the largest source first (build-step.sh), then
-# link the four builds, JOBS at a time.
+# Compile what is not kept yet and link the four builds (build-step.sh), JOBS steps at once, by a
+# make file of this grade's steps: the largest source first, and each build's link as soon as its
+# own objects are there (while the others still compile). The make file names each step by the
+# object's hash or the build's number; the paths are only in its recipes, with "$" doubled.
 jobs=${GRADE_JOBS:-${JOBS:-2}}
-sort -u -k1,1 "$units" | while read -r h f source; do
-  [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
-done | sort -rn | cut -d' ' -f2- | xargs -r -n3 -P "$jobs" sh "$src/grading/pipeline/build-step.sh" compile ||
-  { echo "grade: the grader itself failed while compiling the submission (the lines above say which step; a" \
-         "submission that does not compile is reported, not this): fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
-clock compiles
-printf '%s\n' 1 2 3 4 | xargs -n1 -P "$jobs" sh "$src/grading/pipeline/build-step.sh" link ||
-  { echo "grade: the grader itself failed while linking the submission (the lines above say which step):" \
-         "fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
-clock links
+step="sh $src/grading/pipeline/build-step.sh"
+{
+  echo ".PHONY: all"
+  compiles=$(sort -u -k1,1 "$units" | while read -r h f source; do
+    [ -f "$cache/objects/$h.o" ] || [ -f "$cache/objects/$h.error" ] || echo "$(wc -c < "$source") $h $f $source"
+  done | sort -rn | cut -d' ' -f2-)
+  printf 'all:'; printf '%s\n' "$compiles" | while read -r h f source; do [ -z "$h" ] || printf ' compile-%s' "$h"; done
+  echo " link-1 link-2 link-3 link-4"
+  printf '%s\n' "$compiles" | while read -r h f source; do
+    [ -n "$h" ] || continue
+    printf 'compile-%s:\n\t%s\n' "$h" "$(printf '%s compile %s %s %s' "$step" "$h" "$f" "$source" | sed 's/\$/$$/g')"
+  done
+  for k in 1 2 3 4; do
+    printf 'link-%s:' "$k"
+    while read -r f h; do
+      case "
+$compiles" in *"
+$h "*) printf ' compile-%s' "$h";; esac
+    done < "$grade/build-$k/units.txt"
+    printf '\n\t%s\n' "$(printf '%s link %s' "$step" "$k" | sed 's/\$/$$/g')"
+  done
+} > "$grade/steps.mk"
+# A make of its own: not a part of any make that runs this script (its job slots and flags).
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL -u MAKEFILES make -s -r -R --no-print-directory -f "$grade/steps.mk" -j"$jobs" all ||
+  { echo "grade: the grader itself failed while building the submission (the lines above say which step; a" \
+         "submission that does not compile or link is reported, not this): fix the grading machine (disk space, the cache) and grade again" >&2; exit 3; }
+clock builds
 
 # GRADE_BUILDS_OUT=DIR keeps a copy of the four builds (DIR/build-N), e.g. to run asst4-grade on them.
 if [ -n "${GRADE_BUILDS_OUT:-}" ]; then
