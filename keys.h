@@ -10,7 +10,7 @@
 // Keys beyond the course's are left free by it and by its next assignment (keyframes). GLUT reports
 // Ctrl+letter as the ASCII control code: Ctrl-A = 1 ... Ctrl-Z = 26.
 
-// What a bound key does. App::keyboard switches on it: the course's keys in app.cpp, c and t in
+// What a bound key does. App::keyboard switches on it: the course's keys in events.cpp, c and t in
 // views.cpp (App::addedKey), the pose's keys in history.cpp (App::poseKey).
 enum class KeyCommand {
   None,  // a key the app does not bind: a script may still press it, by its name
