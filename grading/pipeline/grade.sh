@@ -55,6 +55,8 @@ if [ $found -eq 0 ]; then
   exit 2
 fi
 submission=$(cd "$submission" && pwd)
+command -v make >/dev/null 2>&1 ||
+  { echo "grade: make is missing: it runs the builds' steps (install it: scripts/install-deps.sh headless, or apt-get install make)" >&2; exit 2; }
 for program in "$ref/asst4-headless" "$ref/grading/asst4-grade"; do
   [ -x "$program" ] || { echo "grade: $program is missing: build the reference first (make grade and make grade-all do)" >&2; exit 2; }
 done

@@ -6,8 +6,9 @@
 # a small patch to one region) fails the check its header names and costs points only in its own
 # task; a task file that does not compile fails only its task's checks; a file that lost its region
 # markers is used as submitted, and the report says so; two grades at once give the scores they give
-# one at a time; a folder that is not a submission exits 2. All grades share one harness and one
-# object cache (WORK_DIR/cache), so each compiles only the files it changed.
+# one at a time; a folder that is not a submission exits 2, and so does a machine without make. All
+# grades share one harness and one object cache (WORK_DIR/cache), so each compiles only the files
+# it changed.
 # Usage: grader_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, git (git apply), jq.
 set -eu
 src=$(cd "$1" && pwd) ref=$(cd "$2" && pwd) work=$3
@@ -201,3 +202,15 @@ grade "$work/empty" "$work/empty-report"
 grade "$work/no-such-folder" "$work/none-report"
 [ $status -eq 2 ] || fail "a missing folder: exit $status, not 2"
 echo "not a submission: exit 2"
+
+# ---- no make: the builds' steps run through a make file, so grade.sh says make is missing (exit 2)
+# before it builds anything. PATH holds only what grade.sh runs before that check (date, cat).
+mkdir -p "$work/no-make-bin"
+for tool in date cat; do ln -sf "$(command -v $tool)" "$work/no-make-bin/$tool"; done
+status=0
+PATH=$work/no-make-bin "$src/grading/pipeline/grade.sh" "$src" "$ref" "$work/changing" "$work/no-make-report" "$cache" \
+  >"$work/no-make.log" 2>&1 || status=$?
+[ $status -eq 2 ] || fail "a grade without make exited $status, not 2: $(tail -3 "$work/no-make.log")"
+grep -q 'make is missing' "$work/no-make.log" || fail "a grade without make does not say make is missing: $(tail -3 "$work/no-make.log")"
+[ ! -e "$work/no-make-report" ] || fail "a grade without make wrote a report"
+echo "no make: exit 2, saying so"
