@@ -18,6 +18,9 @@ task_files=$(cat "$src/grading/task-files.txt")
 # Confinement needs root; elsewhere these grades run with limits only (the hostile test needs it).
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
 mkdir -p "$work"
+# The kept results of an earlier run of this test would answer its grades before they are made (the
+# harness and the objects stay: they only save time).
+rm -rf "$cache/results" "$cache/submissions"
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
 # Where the uid level cannot reach the work folder (below /root, say), the grade must refuse and say
