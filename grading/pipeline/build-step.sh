@@ -1,6 +1,7 @@
 #!/bin/sh
 # One step of grade.sh's builds of a submission, run confined through asst4-sandbox; grade.sh runs
-# JOBS steps at once (xargs -P), the compiles first, largest file first, then the links.
+# JOBS steps at once through a make file of the grade's steps (GRADE/steps.mk): the compiles,
+# largest file first, and each build's link once its own objects are there.
 #   build-step.sh compile HASH FILE SOURCE  compiles SOURCE (as FILE) into CACHE/objects/HASH.o, or
 #                                           keeps the compiler's first error in CACHE/objects/HASH.error
 #   build-step.sh link N                    links Task N's build (GRADE/build-N) from its objects
