@@ -1,7 +1,9 @@
 // The app: all mutable state (scene, eye, picked node, modes, mouse) in one object, with the event
 // handlers that the GLUT window (asst4.cpp), the headless runner and the tests all call. Mouse
 // coordinates are window pixels with the origin top-left, as GLUT reports them. Drawing needs a
-// current GL context (initGL first); everything else works without one.
+// current GL context (initGL first); everything else works without one. Its members are defined
+// by topic: the code of Tasks 1 and 3 in app.cpp (a task file), the rest given, in events.cpp,
+// views.cpp, history.cpp and pick/apppick.cpp.
 #pragma once
 
 #include <iosfwd>

@@ -1,7 +1,8 @@
 // The teaching views (see views.h): the brightened ID frame through a texture and a framebuffer
 // blit, and triads as thin boxes of the unit cube drawn with the solid shader (core profiles have
 // no wide lines). Then the App's side of them, given code beyond the course: the keys c and t, the
-// title, the picked part's tint, and the screenshot (s).
+// title, the picked part's tint, and the screenshot (s). Last, the frame itself (given code of the
+// course's asst4.cpp): the projection, the shaders, initGL, display and the arcball.
 #include "views.h"
 
 #include <algorithm>

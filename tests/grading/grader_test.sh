@@ -83,7 +83,7 @@ regrade() {  # regrade SUBMISSION REPORT: grade with the steps' clock in REPORT.
 regrade "$work/reference" "$work/again-report"
 [ $status -eq 0 ] || fail "the reference graded again exits $status"
 grep -q '^kept-report ' "$work/again-report.clock" || fail "the unchanged reference was graded again: $(tr '\n' ' ' < "$work/again-report.clock")"
-! grep -qE '^(splice|compiles|links|checks) ' "$work/again-report.clock" ||
+! grep -qE '^(splice|builds|compile:[^ ]*|link:[0-9]|checks) ' "$work/again-report.clock" ||
   fail "the unchanged reference was spliced, built or checked again: $(tr '\n' ' ' < "$work/again-report.clock")"
 jq -S 'del(.checks[].seconds)' "$work/reference-report/report.json" > "$work/first.json"
 jq -S 'del(.checks[].seconds)' "$work/again-report/report.json" > "$work/again.json"
