@@ -97,6 +97,8 @@ void parseHeader(Check& check, const std::string& key, const std::vector<std::st
                  const std::string& rest, const std::string& where) {
   if (key == "task" && value.size() == 1 && value[0].size() == 1 && value[0][0] >= '1' && value[0][0] <= '4') {
     check.task = value[0][0] - '0';
+  } else if (key == "part" && value.size() == 1) {
+    check.part = value[0];
   } else if (key == "what") {
     check.what = rest;
   } else if (key == "needs") {
@@ -122,7 +124,7 @@ void parseHeader(Check& check, const std::string& key, const std::vector<std::st
     }
     check.limits = value;
   } else {
-    throw CheckError(where + ": unknown header '" + key + ":' (task, what, needs, options, probe, timeout, limits)");
+    throw CheckError(where + ": unknown header '" + key + ":' (task, part, what, needs, options, probe, timeout, limits)");
   }
 }
 

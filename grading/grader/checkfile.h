@@ -24,6 +24,7 @@ struct Check {
   std::string name;                // the file name without .check
   std::string path;
   int task = 0;                    // 1..4
+  std::string part;                // the rubric's part it counts for (`# part:`; rubric.h fills it in if absent)
   bool isPublic = false;           // from the folder it was found in
   std::string what;                // one line for the report
   std::vector<int> needs;          // the tasks whose code its run goes through, its own among them

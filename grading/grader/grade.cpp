@@ -33,7 +33,7 @@ constexpr int kGraderFailed = 3;   // the grader itself failed while grading; th
 
 struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
-  std::string headless, probe, reference, expected, out, work, notBuilt, only;
+  std::string headless, probe, reference, expected, out, work, notBuilt, only, rubric;
   std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
   const ReportFolder* report = nullptr;  // the folder being written (its files kept from others at the uid level)
   std::vector<std::string> notes;  // --note: said at the top of the report
@@ -602,7 +602,18 @@ std::vector<Check> loadAllChecks(const Options& o) {
   return checks;
 }
 
-// Runs every check, writes the reports; 0 if all passed, else 1.
+// The rubric of --rubric, else rubric.txt beside the first folder of checks, else the built-in one.
+Rubric rubricFor(const Options& o) {
+  if (!o.rubric.empty()) return loadRubric(o.rubric);
+  if (!o.checkFolders.empty()) {
+    fs::path folder = fs::absolute(o.checkFolders.front()).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();  // "public/" is "public"
+    const fs::path beside = folder.parent_path() / "rubric.txt";
+    if (fs::is_regular_file(beside)) return loadRubric(beside.string());
+  }
+  return builtInRubric();
+}
+
 // The builds the checks run on: --build N=DIR for Task N's checks, else the programs of --headless
 // and --probe.
 std::vector<Build> loadBuilds(Options& o) {
@@ -695,12 +706,13 @@ void runAll(const Options& o, const std::vector<Build>& builds, std::vector<Chec
 // Runs every check and writes the report: kAllPassed, kSomeFailed, or kGraderFailed when the
 // grader failed on the way (the report then holds the checks run before, and the error). Throws
 // (bad input) only before the first check runs.
-int gradeAll(Options& o, const std::vector<Check>& checks) {
+int gradeAll(Options& o, const std::vector<Check>& checks, const Rubric& rubric) {
   if (o.out.empty()) throw CheckError("grading needs --out");
   const std::vector<Build> builds = loadBuilds(o);
   for (const auto& c : checks) buildFor(builds, c);
   if (!announceConfinement(o)) return kBadInput;
   GradeReport report;
+  report.rubric = rubric;
   report.confined = !o.unconfined;
   report.identityOnly = !o.unconfined && confinementLevels().best == Confinement::Uid;
   report.notes = o.notes;
@@ -749,7 +761,11 @@ int gradeAll(Options& o, const std::vector<Check>& checks) {
               << " says so)\n";
     return kGraderFailed;
   }
-  std::cout << "score " << summarize(report.results).score << " / 100"
+  const Summary summary = summarize(report.results, report.rubric);
+  for (const auto& p : summary.parts)
+    std::cout << "part " << p.part->name << " (Task " << p.part->task << "): " << p.score << " of " << p.part->points
+              << " points, " << p.passed << " of " << p.total << " checks passed\n";
+  std::cout << "score " << summary.score << " / 100"
             << (report.publicOnly ? " from the public checks only (a grade runs more checks of each task)" : "")
             << ": " << passed << " of " << report.results.size() << " checks passed; report in " << o.out << "/report.md\n";
   return passed == static_cast<int>(report.results.size()) ? kAllPassed : kSomeFailed;
@@ -776,6 +792,9 @@ int main(int argc, char** argv) {
   cli.add_option("--build", o.builds,
                  "N=DIR: Task N's checks run on DIR's asst4-headless and asst4-probe (DIR/about.txt says what it "
                  "is built from, DIR/not-built.txt which files did not compile); repeatable");
+  cli.add_option("--rubric", o.rubric,
+                 "the rubric: each task's parts and their points (default: rubric.txt beside the first --checks "
+                 "folder, else the handout's weights, one part per task)");
   cli.add_option("--only", o.only, "run only checks whose name contains this (or one of several, comma-separated)");
   cli.add_option("--timeout", o.timeout, "seconds per check, overriding the checks' own limits");
   cli.add_flag("--make-expected", o.makeExpected, "only make the expected files with --reference");
@@ -810,12 +829,15 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
-    const std::vector<Check> checks = loadAllChecks(o);
+    std::vector<Check> checks = loadAllChecks(o);
+    const Rubric rubric = rubricFor(o);
+    assignParts(rubric, checks, o.only.empty() && !o.makeExpected &&
+                                    std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.isPublic; }));
     // The children run in folders of their own: every path they are given is absolute.
     o.expected = fs::absolute(o.expected).string();
     if (!o.shaderCache.empty()) o.shaderCache = fs::absolute(o.shaderCache).string();
     if (!o.reference.empty()) o.reference = fs::absolute(o.reference).string();
-    if (!o.makeExpected) return gradeAll(o, checks);
+    if (!o.makeExpected) return gradeAll(o, checks, rubric);
     if (o.reference.empty()) throw CheckError("--make-expected needs --reference");
     for (const auto& c : checks) ensureExpected(o, c);
     makeShaderCache(o, checks);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -101,22 +102,37 @@ std::string escapeMarkdown(const std::string& text) {
   return out;
 }
 
-Summary summarize(const std::vector<CheckResult>& results) {
+const PartScore& Summary::partOf(const Check& check) const {
+  for (const auto& p : parts)
+    if (p.part->name == check.part) return p;
+  throw std::logic_error("check " + check.name + " counts for part '" + check.part + "', which the rubric has not");
+}
+
+Summary summarize(const std::vector<CheckResult>& results, const Rubric& rubric) {
   Summary s;
+  for (const auto& part : rubric.parts) s.parts.push_back({&part});
   for (const auto& r : results) {
-    ++s.tasks[r.check->task].total;
-    if (r.passed) ++s.tasks[r.check->task].passed;
+    const auto counted = std::find_if(s.parts.begin(), s.parts.end(),
+                                      [&](const PartScore& p) { return p.part->name == r.check->part; });
+    if (counted == s.parts.end()) (void)s.partOf(*r.check);  // throws, naming the check
+    PartScore& p = *counted;
+    ++p.total;
+    if (r.passed) ++p.passed;
   }
-  for (int t = 1; t <= 4; ++t) {
-    TaskScore& task = s.tasks[t];
-    task.score = task.total > 0 ? kTaskWeights[t] * task.passed / task.total : 0.0;
-    s.score += task.score;
+  for (auto& p : s.parts) {
+    p.score = p.total > 0 ? p.part->points * p.passed / p.total : 0.0;
+    TaskScore& task = s.tasks[p.part->task];
+    task.weight += p.part->points;
+    task.passed += p.passed;
+    task.total += p.total;
+    task.score += p.score;
+    s.score += p.score;
   }
   return s;
 }
 
 std::string reportJson(const GradeReport& report) {
-  const Summary s = summarize(report.results);
+  const Summary s = summarize(report.results, report.rubric);
   json j{{"format", 1},
          {"score", s.score},
          {"complete", report.graderError.empty()},
@@ -125,12 +141,17 @@ std::string reportJson(const GradeReport& report) {
          {"could_see", couldSeeAt(report)},
          {"public_only", report.publicOnly},
          {"notes", report.notes},
+         {"rubric", orNull(report.rubric.source)},
          {"tasks", json::array()},
+         {"parts", json::array()},
          {"compile_errors", json::array()},
          {"checks", json::array()}};
   for (int t = 1; t <= 4; ++t)
-    j["tasks"].push_back({{"task", t}, {"weight", kTaskWeights[t]}, {"passed", s.tasks[t].passed},
+    j["tasks"].push_back({{"task", t}, {"weight", s.tasks[t].weight}, {"passed", s.tasks[t].passed},
                           {"total", s.tasks[t].total}, {"score", s.tasks[t].score}});
+  for (const auto& p : s.parts)
+    j["parts"].push_back({{"part", p.part->name}, {"task", p.part->task}, {"what", p.part->what},
+                          {"points", p.part->points}, {"passed", p.passed}, {"total", p.total}, {"score", p.score}});
   for (const auto& [file, error] : report.notBuilt) j["compile_errors"].push_back({{"file", file}, {"error", error}});
   for (const auto& r : report.results) {
     json failures = json::array();
@@ -141,7 +162,9 @@ std::string reportJson(const GradeReport& report) {
                           {"nodes_off", nodes}, {"fraction_differing", f.fraction >= 0 ? json(f.fraction) : json(nullptr)},
                           {"picture", orNull(f.picture)}});
     }
-    j["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"public", r.check->isPublic},
+    const double share = s.partOf(*r.check).share();
+    j["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"part", r.check->part},
+                           {"max_points", share}, {"points", r.passed ? share : 0.0}, {"public", r.check->isPublic},
                            {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                            {"not_compiled", orNull(r.notCompiled)}, {"failures", failures}, {"frame", orNull(r.frame)},
                            {"seconds", r.seconds}, {"build", r.build}, {"confinement", orNull(r.confinement)}});
@@ -149,8 +172,30 @@ std::string reportJson(const GradeReport& report) {
   return validStrings(j).dump(2) + "\n";
 }
 
+namespace {
+
+// One check of the Markdown report: its verdict, why it failed and each failed expectation.
+void writeCheck(std::ostringstream& md, const CheckResult& r) {
+  md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
+     << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
+  if (!r.notCompiled.empty())
+    md << "  - failed because `" << escapeMarkdown(r.notCompiled) << "` does not compile (see above)\n";
+  else if (!r.reason.empty())
+    md << "  - " << escapeMarkdown(r.reason) << "\n";
+  for (const auto& f : r.failures) {
+    md << "  - line " << f.line << ", `" << escapeMarkdown(f.expectation) << "`: expected "
+       << escapeMarkdown(f.expected) << "; seen " << escapeMarkdown(f.seen) << "\n";
+    if (!f.picture.empty())
+      md << "    - expected | seen | difference (red: the pixels that differ): [" << f.picture << "](" << f.picture
+         << ")\n";
+  }
+  if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
+}
+
+}  // namespace
+
 std::string reportMarkdown(const GradeReport& report) {
-  const Summary s = summarize(report.results);
+  const Summary s = summarize(report.results, report.rubric);
   std::ostringstream md;
   md.precision(1);
   md << std::fixed << "# Grading report\n\nScore: **" << s.score << " / 100**"
@@ -165,10 +210,23 @@ std::string reportMarkdown(const GradeReport& report) {
                                : "The programs under test ran confined: limits, a private file system view, no "
                                  "network, an unprivileged user")
      << ". They could see " << escapeMarkdown(couldSeeAt(report)) << ".\n\n";
-  md << "| task | weight | passed | score |\n|---|---|---|---|\n";
-  for (int t = 1; t <= 4; ++t)
-    md << "| Task " << t << " | " << kTaskWeights[t] << " | " << s.tasks[t].passed << " / " << s.tasks[t].total
-       << " | " << s.tasks[t].score << " |\n";
+  // The rubric's parts, each task's rows followed by its total when it has more than one part.
+  md << "| task | part | points | checks passed | score |\n|---|---|---|---|---|\n";
+  for (int t = 1; t <= 4; ++t) {
+    int rows = 0;
+    for (const auto& p : s.parts) {
+      if (p.part->task != t) continue;
+      ++rows;
+      md << "| Task " << t << " | " << escapeMarkdown(p.part->name) << " | " << p.part->points << " | " << p.passed
+         << " / " << p.total << " | " << p.score << " |\n";
+    }
+    if (rows > 1)
+      md << "| **Task " << t << "** | | " << s.tasks[t].weight << " | " << s.tasks[t].passed << " / "
+         << s.tasks[t].total << " | **" << s.tasks[t].score << "** |\n";
+  }
+  md << "\nEach part's points are shared equally by its checks";
+  if (!report.rubric.source.empty()) md << " (the rubric: `" << escapeMarkdown(fs::path(report.rubric.source).filename().string()) << "`)";
+  md << ".\n";
   if (!report.notBuilt.empty()) {
     md << "\n## Files that do not compile\n\nThe checks that need them did not run; they count as failed.\n\n";
     for (const auto& [file, error] : report.notBuilt)
@@ -180,22 +238,14 @@ std::string reportMarkdown(const GradeReport& report) {
     for (const auto& r : report.results)
       if (r.check->task == t && !r.build.empty() && builds.insert(r.build).second)
         md << "Ran on " << escapeMarkdown(r.build) << ".\n\n";
-    for (const auto& r : report.results) {
-      if (r.check->task != t) continue;
-      md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
-         << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
-      if (!r.notCompiled.empty())
-        md << "  - failed because `" << escapeMarkdown(r.notCompiled) << "` does not compile (see above)\n";
-      else if (!r.reason.empty())
-        md << "  - " << escapeMarkdown(r.reason) << "\n";
-      for (const auto& f : r.failures) {
-        md << "  - line " << f.line << ", `" << escapeMarkdown(f.expectation) << "`: expected "
-           << escapeMarkdown(f.expected) << "; seen " << escapeMarkdown(f.seen) << "\n";
-        if (!f.picture.empty())
-          md << "    - expected | seen | difference (red: the pixels that differ): [" << f.picture << "](" << f.picture
-             << ")\n";
+    for (const auto& part : s.parts) {
+      if (part.part->task != t) continue;
+      md << "### " << escapeMarkdown(part.part->name) << ": " << part.score << " of " << part.part->points
+         << " points\n\n" << escapeMarkdown(part.part->what) << ".\n\n";
+      if (part.total == 0) md << "No check of this part ran.\n\n";
+      for (const auto& r : report.results) {
+        if (r.check->part == part.part->name) writeCheck(md, r);
       }
-      if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
     }
   }
   return md.str();

@@ -9,8 +9,7 @@
 
 #include "grading/grader/checkfile.h"
 #include "grading/grader/judge.h"
-
-constexpr double kTaskWeights[5] = {0, 20, 35, 35, 10};  // the assignment's weights, in percent
+#include "grading/grader/rubric.h"
 
 struct CheckResult {
   const Check* check = nullptr;
@@ -34,6 +33,7 @@ struct GradeReport {
   std::string couldSee;       // what the programs under test could see ("" : the level's own words)
   std::vector<std::string> notes;  // said at the top of the report (grade.sh: files it could not separate by task)
   std::string graderError;  // the grader's own failure, when it stopped before the end; else ""
+  Rubric rubric = builtInRubric();  // the points of each part (every check's part is one of its parts)
 };
 
 // text with every byte that is not part of well-formed UTF-8 (a stray continuation byte, an
@@ -46,15 +46,26 @@ std::string validUtf8(const std::string& text);
 // what a submission prints cannot open a table row, a link, code, emphasis or HTML.
 std::string escapeMarkdown(const std::string& text);
 
-struct TaskScore {
+// A part's points are shared equally by its checks: a check's share is points / total, and the
+// part scores points * passed / total (0 when none of its checks ran). A task scores its parts' sum.
+struct PartScore {
+  const RubricPart* part = nullptr;
   int passed = 0, total = 0;
-  double score = 0;  // kTaskWeights[task] * passed / total (0 without checks)
+  double score = 0;
+  double share() const { return total > 0 ? part->points / total : 0.0; }  // one check's points
 };
-struct Summary {
-  TaskScore tasks[5];  // 1..4
+struct TaskScore {
+  double weight = 0;  // the rubric's points for the task
+  int passed = 0, total = 0;
   double score = 0;
 };
-Summary summarize(const std::vector<CheckResult>& results);
+struct Summary {
+  std::vector<PartScore> parts;  // the rubric's, in its order
+  TaskScore tasks[5];            // 1..4
+  double score = 0;
+  const PartScore& partOf(const Check& check) const;
+};
+Summary summarize(const std::vector<CheckResult>& results, const Rubric& rubric);
 
 std::string reportJson(const GradeReport& report);      // pretty-printed, valid UTF-8
 std::string reportMarkdown(const GradeReport& report);
