@@ -6,7 +6,8 @@
 #                                           keeps the compiler's first error in CACHE/objects/HASH.error
 #   build-step.sh link N                    links Task N's build (GRADE/build-N) from its objects
 # grade.sh sets the context in the environment: STEP_SANDBOX, STEP_CONFINEMENT, STEP_HARNESS,
-# STEP_CACHE, STEP_GRADE, STEP_STAMP, STEP_PROBE_TASKS (the tasks whose builds link asst4-probe).
+# STEP_CACHE, STEP_GRADE, STEP_STAMP, STEP_PROBE_TASKS (the tasks whose builds link asst4-probe),
+# STEP_PROBE_ONLY (the task files whose submitted code only asst4-probe links: see link below).
 # Relies on POSIX sh, sed, grep, sha256sum.
 set -eu
 sandbox=$STEP_SANDBOX confinement=$STEP_CONFINEMENT harness=$STEP_HARNESS cache=$STEP_CACHE grade=$STEP_GRADE
@@ -71,23 +72,32 @@ link() {
   # asst4-probe only where a probe check will run it (each link costs a confined run).
   wanted=asst4-headless
   case " ${STEP_PROBE_TASKS:-} " in *" $k "*) wanted="asst4-headless asst4-probe";; esac
-  programs=$cache/links/$( (echo "$STEP_STAMP"; echo "$wanted"; cat "$b/units.txt") | digest)
+  programs=$cache/links/$( (echo "$STEP_STAMP"; echo "$wanted"; echo "probe only: ${STEP_PROBE_ONLY:-}"; cat "$b/units.txt") | digest)
   if [ ! -x "$programs/asst4-headless" ]; then
     l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
     # library of the given code that holds the rest (copied: the harness's copy is not the child's).
     # One cp for the library and the reference's objects (each process costs, on a loaded machine).
-    objects="" given="$harness/given/libcore.a"
+    # A file of STEP_PROBE_ONLY (scenegraph.cpp: Task 3's accumulator, which the probe checks judge)
+    # is the submission's in asst4-probe only; asst4-headless has the reference's, so that the app's
+    # checks of the task judge the eye and the manipulation, not the accumulator again.
+    objects="" headless_objects="" given="$harness/given/libcore.a"
+    mkdir -p "$l/reference"
     while read -r f h; do
-      if [ "$h" = reference ]; then given="$given $harness/reference/$f.o"; else cp "$cache/objects/$h.o" "$l/$f.o"; fi
-      objects="$objects $l/$f.o"
+      if [ "$h" = reference ]; then given="$given $harness/reference/$f.o"; objects="$objects $l/$f.o"; headless_objects="$headless_objects $l/$f.o"; continue; fi
+      cp "$cache/objects/$h.o" "$l/$f.o"; objects="$objects $l/$f.o"
+      case " ${STEP_PROBE_ONLY:-} " in
+        *" $f "*) cp "$harness/reference/$f.o" "$l/reference/$f.o"; headless_objects="$headless_objects $l/reference/$f.o";;
+        *) headless_objects="$headless_objects $l/$f.o";;
+      esac
     done < "$b/units.txt"
     # shellcheck disable=SC2086
     cp $given "$l/"
     {
       echo "set -e"
       for program in $wanted; do
-        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
+        these=$objects; [ "$program" != asst4-headless ] || these=$headless_objects
+        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$these $l/libcore.a|" "$harness/link-$program.txt"
       done
     } > "$l/link.sh"
     status=0 start=$(stamp_now)

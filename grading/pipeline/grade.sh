@@ -255,7 +255,7 @@ check_dirs() {
   set -- ${GRADE_OPTIONS:-}
   while [ $# -gt 1 ]; do [ "$1" = --checks ] && echo "$2"; shift; done
 }
-checks_text() { check_dirs | while read -r d; do cat "$d"/*.check; done; }
+checks_text() { cat "$src/grading/checks/rubric.txt"; check_dirs | while read -r d; do cat "$d"/*.check; done; }
 # The tasks that have a probe check (a "# probe:" header): only their builds link asst4-probe. The
 # headers are read as asst4-grade reads them (checkfile.cpp): the words "#", "KEY:", VALUE.
 probe_tasks=$(check_dirs | while read -r d; do
@@ -301,18 +301,30 @@ trap 'rm -rf "$grade"; clock cleanup' EXIT
 trap 'exit 130' INT TERM
 compile=$(cat "$harness/compile.txt")
 mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs, root's after
+# The task files whose submitted code the app's checks do not run (build-step.sh's link): the
+# accumulator of scenegraph.cpp is judged by the probe checks alone, so that a mistake in it costs the
+# rubric's accumulator part and not the view's and the manipulation's as well.
+probe_only="scenegraph.cpp"
 export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
-  STEP_GRADE="$grade" STEP_STAMP=$stamp STEP_PROBE_TASKS="$probe_tasks"
+  STEP_GRADE="$grade" STEP_STAMP=$stamp STEP_PROBE_TASKS="$probe_tasks" STEP_PROBE_ONLY="$probe_only"
 
-# ---- the builds: for task N, each file with Task N's regions is the submission's with the reference's
-# code in the other tasks' regions; every other file is the reference's object.
+# ---- the builds: for task N, each file with Task N's regions is the reference's file (the starter's
+# given code, the reference's code in every region) with the submission's code in Task N's regions
+# (splice.awk, its #line lines keeping the submission's line numbers); every other file is the
+# reference's object. What the submission changed outside its regions is not compiled: the report
+# says where it was (given-diff.sh). A file whose TASK markers do not match the starter's gets the
+# starter's code in its regions, and the report says so: no region of it could be read.
 units=$grade/units.txt; : > "$units"
 top_notes=$grade/notes.txt; : > "$top_notes"
 for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
+for f in $task_files; do
+  [ -f "$submission/$f" ] && [ ! -L "$submission/$f" ] || continue
+  sh "$src/grading/pipeline/given-diff.sh" "$src/grading/pipeline" "$harness/src/$f" "$submission/$f" "$f" >> "$top_notes" 2>/dev/null || true
+done
 # Each file's tasks, found once ("app.cpp 1 3" lines), and what each unit's hash starts with: the compile line.
 file_tasks=$(cd "$src" && tasks_of $task_files)
 printf '%s\n' "$compile" > "$grade/compile.txt"
-# src/ holds the submission's files with the reference's code in the other tasks' regions: root's alone.
+# src/ holds the submission's regions in the reference's files: root's alone.
 mkdir -p -m 700 "$grade/build-1/src" "$grade/build-2/src" "$grade/build-3/src" "$grade/build-4/src"
 for k in 1 2 3 4; do
   b=$grade/build-$k; : > "$b/not-built.txt"; : > "$b/units.txt"
@@ -326,26 +338,24 @@ TASKS
     mine="$mine $f"
     input=$submission/$f
     [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
-    others=""
-    for t in $tasks; do [ "$t" = "$k" ] || others="$others$t "; done
-    if [ -n "$others" ] && ! awk -v tasks="$others" -v lines=1 -v fromname="the reference" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$src/$f" "$input" \
+    if ! awk -v tasks="$k" -v lines=from -v fromname="$f" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$input" "$src/$f" \
          > "$b/src/$f" 2>"$b/splice.log"; then
-      cp "$input" "$b/src/$f"
+      awk -v tasks="$k" -v lines=1 -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$harness/src/$f" "$src/$f" > "$b/src/$f"
       why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
-      notes="$notes; $f has lost its region markers ($why): this build uses it as submitted, with its own code for Task$(echo " $others" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//') too"
-      # Said once, at the top of the report: the file's tasks could not be graded apart.
-      if ! grep -q "^$f " "$top_notes"; then
-        echo "$f could not be separated by task: its TASK markers do not match the starter's ($why), so the whole file was graded for each of Tasks $(echo "$tasks" | sed 's/ *$//; s/ / and /g'), and a mistake anywhere in it can cost each of them points. Keep the markers as the starter has them." >> "$top_notes"
+      notes="$notes; $f's Task $k regions could not be read, so this build has the starter's code in them"
+      # Said once, at the top of the report.
+      if ! grep -q "^$f's TASK markers " "$top_notes"; then
+        echo "$f's TASK markers do not match the starter's ($why), so its task regions could not be read: the grade compiled the starter's code in their place, and $f earned nothing for Task$(echo " $tasks" | sed 's/ *$//; s/ \([1-4]\)/ \1,/g; s/,$//'). Put the markers back as the starter has them (// TASK N BEGIN: ..., // TASK N END) and submit again." >> "$top_notes"
       fi
-    elif [ -z "$others" ]; then
-      cp "$input" "$b/src/$f"
     fi
     h=$(cat "$grade/compile.txt" "$b/src/$f" | sha256sum)
     h=${h%"${h#????????????????????????????????}"}  # its first 32 characters (as digest)
     echo "$f $h" >> "$b/units.txt"
     echo "$h $f $b/src/$f" >> "$units"
   done
-  echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the reference's in the others$notes" \
+  headless_note=""
+  for f in $probe_only; do case " $mine " in *" $f "*) headless_note="$headless_note; its asst4-headless runs the reference's $f (judged by the probe checks)";; esac; done
+  echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the starter's given code and the reference's code in the other regions$headless_note$notes" \
     > "$b/about.txt"
 done
 clock splice

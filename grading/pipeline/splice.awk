@@ -1,8 +1,12 @@
 # Task regions (grading/instructor/grading.md) mixed from two versions of one task file: prints INTO with the
 # body of every region of the tasks in TASKS replaced by the body of the same region in FROM.
-#   awk -v tasks="1 3" [-v lines=1] [-v fromname=NAME] -f markers.awk -f splice.awk FROM INTO
+#   awk -v tasks="1 3" [-v lines=1|from] [-v fromname=NAME] -f markers.awk -f splice.awk FROM INTO
 # With lines=1, a `#line` directive after each replaced region keeps INTO's line numbers for the
-# compiler's messages. fromname names FROM in the messages (default: its path).
+# compiler's messages. With lines=from, `#line` directives give every line FROM's numbers instead:
+# a replaced region's body its own lines in FROM, and what follows each region (replaced or not)
+# the lines after that region's END in FROM (the grader puts a submission's regions into the
+# reference's file and reports in the submission's lines). fromname names FROM in the messages
+# (default: its path).
 # A region is known by its task and its place among that task's regions of the file (the second
 # TASK 1 region, ...); its body is what lies between its BEGIN and END lines, without a STARTER
 # part (in the reference's form, the lines between BEGIN and STARTER). Everything outside the
@@ -30,7 +34,8 @@ FNR == 1 { file++; state = ""; for (t = 1; t <= 4; t++) seen[t] = 0 }
   }
 }
 file == 1 {
-  if (m == "begin") { found[region] = 1; body[region] = "" }
+  if (m == "begin") { found[region] = 1; body[region] = ""; fromBegin[region] = FNR }
+  if (m == "end") fromEnd[region] = FNR
   else if (state == "body" && m == "") body[region] = body[region] $0 "\n"
   next
 }
@@ -39,6 +44,7 @@ file == 1 {
     print
     if (current in chosen) {
       if (!(region in found)) fail("region TASK " current " number " seen[current] " is not in " fromname)
+      if (lines == "from") print "#line " (fromBegin[region] + 1)
       printf "%s", body[region]
       used[region] = 1
     }
@@ -46,7 +52,8 @@ file == 1 {
   }
   if (m == "end") {
     print
-    if (lines && current in chosen) print "#line " (FNR + 1)
+    if (lines == "from") { if (region in fromEnd) print "#line " (fromEnd[region] + 1) }
+    else if (lines && current in chosen) print "#line " (FNR + 1)
     next
   }
   if (state != "" && current in chosen) next

@@ -18,9 +18,14 @@ def confinement:
 # {"1": {weight, passed, total, score}, ...} from the report's task table.
 def task_table: [.tasks[]? | {key: (.task | tostring), value: .}] | from_entries;
 
-# A check's share of the 100 points: its task's weight shared among the task's checks.
-def check_max($tasks): ($tasks[.task | tostring] // {}) as $t
-  | if ($t.total // 0) > 0 then ($t.weight // 0) / $t.total else 0 end;
+# {"accumulator": {part, task, what, points, passed, total, score}, ...} from the report's parts.
+def part_table: [.parts[]? | {key: .part, value: .}] | from_entries;
+
+# A check's share of the 100 points: its part's points shared among the part's checks (the
+# report's max_points); from a report without parts, its task's weight shared among the task's checks.
+def check_max($tasks): if (.max_points | type) == "number" then .max_points
+  else ($tasks[.task | tostring] // {}) as $t
+  | if ($t.total // 0) > 0 then ($t.weight // 0) / $t.total else 0 end end;
 
 # What a check expected and saw, as plain text.
 def check_text:
@@ -40,6 +45,7 @@ def summary_text:
      "",
      ($tasks | to_entries[] | .value
       | "Task \(.task) (weight \(.weight)): \(.passed) of \(.total) checks passed, \(.score // 0 | dec1) points"),
+     (.parts[]? | "  Task \(.task), \(.part): \(.score // 0 | dec1) of \(.points) points (\(.passed) of \(.total) checks passed)"),
      (if (.compile_errors // []) | length > 0 then "", "Files that do not compile:" else empty end),
      (.compile_errors[]? | "  \(.file): \(.error)"),
      "",

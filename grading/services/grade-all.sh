@@ -93,7 +93,7 @@ fi
 # What every report depends on besides the submission: the checks chosen, the reference's task files,
 # the grader's program and scripts, its options.
 base=$( { echo "only=${GRADE_ONLY:-} options=${GRADE_OPTIONS:-}"; cd "$src"; for f in grading/task-files.txt $(cat grading/task-files.txt) grading/pipeline/grade.sh grading/pipeline/build-step.sh grading/pipeline/markers.awk grading/pipeline/splice.awk grading/pipeline/regions.awk; do sha256sum "$f"; done
-          find grading/checks $([ ! -d grading/instructor/checks ] || echo grading/instructor/checks) -type f -name '*.check' | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
+          find grading/checks $([ ! -d grading/instructor/checks ] || echo grading/instructor/checks) -type f \( -name '*.check' -o -name rubric.txt \) | LC_ALL=C sort | while IFS= read -r f; do sha256sum "$f"; done
           sha256sum < "$ref/grading/asst4-grade"; } | sha256sum | cut -d" " -f1)
 
 list=$reports/.logs/folders
@@ -105,18 +105,22 @@ tr '\n' '\0' < "$list" | xargs -0 -r -P "$jobs" -n 1 sh "$self" --one "$src" "$r
 
 # ---- scores.csv, in the folders' order
 csv=$reports/scores.csv
+# The rubric's parts (grading/checks/rubric.txt) are columns of their own, after the tasks'.
+parts=$(awk '$1 == "part" { printf "%s%s", sep, $2; sep = " " }' "$src/grading/checks/rubric.txt")
 {
-  echo "name,score,task1,task2,task3,task4,confinement,status"
+  echo "name,score,task1,task2,task3,task4,$(echo "$parts" | tr ' ' ','),confinement,status"
   while IFS= read -r name; do
     out=$reports/$name
     if [ -f "$out/graded-from.sha256" ] && [ -f "$out/report.json" ]; then
-      jq -r -L "$src/grading/services" --arg name "$name" 'include "common";
-        task_table as $t
-        | [$name, (.score // 0 | round1), ($t["1","2","3","4"] | .score // 0 | round1), confinement, "graded"] | @csv' \
+      jq -r -L "$src/grading/services" --arg name "$name" --arg parts "$parts" 'include "common";
+        task_table as $t | part_table as $p
+        | [$name, (.score // 0 | round1), ($t["1","2","3","4"] | .score // 0 | round1),
+           ($parts | split(" ")[] as $n | $p[$n] | .score // 0 | round1), confinement, "graded"] | @csv' \
         "$out/report.json"
     else
       why=$(grep -m1 -E '^grade: |error' "$out/grade.log" 2>/dev/null | head -c 200 || true)
-      jq -rn --arg name "$name" --arg why "not graded: ${why:-see $name/grade.log}" '[$name, "", "", "", "", "", "", $why] | @csv'
+      jq -rn --arg name "$name" --arg parts "$parts" --arg why "not graded: ${why:-see $name/grade.log}" \
+        '[$name, "", "", "", "", "", ($parts | split(" ")[] | ""), "", $why] | @csv'
     fi
   done < "$list"
 } > "$csv.tmp"

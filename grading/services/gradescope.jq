@@ -1,5 +1,5 @@
-# asst4-grade's report.json -> Gradescope's results.json: one test per check (its task's weight
-# shared among the task's checks), public checks visible, private ones after the due date, a
+# asst4-grade's report.json -> Gradescope's results.json: one test per check (its part's points
+# shared among the part's checks, grading/checks/rubric.txt), public checks visible, private ones after the due date, a
 # visible test per task file that does not compile; the score is the report's. With $error set
 # (the input is then null): score 0 and the error as the output.
 # Arguments: --arg error TEXT --arg notes TEXT --argjson seconds N. Called by grade-submission.sh.
@@ -21,12 +21,12 @@ else
                               output: .error, visibility: "visible"}]
        + [.checks // [] | to_entries[] | .key as $i | .value
           | check_max($tasks) as $max
-          | {name: "Task \(.task): \(.name)",
+          | {name: "Task \(.task) \(.part // ""): \(.name)",
              number: "\(.task).\($i + 1)",
              score: (if .passed then $max else 0 end),
              max_score: $max,
              status: (if .passed then "passed" else "failed" end),
              output: check_text,
-             tags: ["task \(.task)", (if .public then "public" else "private" end)],
+             tags: ["task \(.task)", "part \(.part // "")", (if .public then "public" else "private" end)],
              visibility: (if .public then "visible" else "after_due_date" end)}])}
 end

@@ -1,6 +1,6 @@
 # asst4-grade's report.json -> PrairieLearn's /grade/results/results.json: score 0..1, a message with
-# the per-task table, public checks one test each (points: the task's weight shared among its
-# checks), and one test per task for its private checks that says how many passed and nothing else
+# the per-task and per-part table, public checks one test each (points: the part's points shared
+# among its checks, grading/checks/rubric.txt), and one test per part for its private checks that says how many passed and nothing else
 # (PrairieLearn shows every test at once, and private checks stay private). A task file that does
 # not compile is a test of its own. With $error set (the input is then null): not gradable, so
 # the student loses no attempt. Arguments: --arg error TEXT --arg notes TEXT --argjson seconds N.
@@ -18,11 +18,13 @@ else
      tests: (
        [.compile_errors[]? | {name: "\(.file) compiles", points: 0, max_points: 0, output: .error}]
        + [.checks[]? | select(.public) | check_max($tasks) as $max
-          | {name: "Task \(.task): \(.name)", description: (.what // ""),
+          | {name: "Task \(.task) \(.part // ""): \(.name)", description: (.what // ""),
              points: (if .passed then $max else 0 end), max_points: $max, output: check_text}]
-       + [range(1; 5) as $t | [$report.checks[]? | select(.public | not) | select(.task == $t)]
+       + [($report.parts // [range(1; 5) | {task: ., part: null}])[] as $part
+          | [$report.checks[]? | select(.public | not) | select(.task == $part.task)
+             | select($part.part == null or .part == $part.part)]
           | select(length > 0)
-          | {name: "Task \($t): private checks",
+          | {name: "Task \($part.task)\(if $part.part then " " + $part.part else "" end): private checks",
              description: "checks whose details are not shown",
              points: (map(select(.passed) | check_max($tasks)) | add // 0),
              max_points: (map(check_max($tasks)) | add),

@@ -149,7 +149,8 @@ all 2
 [ $status -eq 0 ] || fail "grade-all: exit $status: $(tail -5 "$work/all2.log")"
 csv=$tree/reports/scores.csv
 row() { grep "^\"$1\"," "$csv" || fail "no row for $1 in $(cat "$csv")"; }
-[ "$(row includes | cut -d, -f2)" = 0 ] && [ "$(row includes | cut -d, -f7)" = '"no check ran"' ] || fail "includes: $(row includes)"
+confinement_col=$(head -n 1 "$csv" | tr ',' '\n' | grep -nx confinement | cut -d: -f1)
+[ "$(row includes | cut -d, -f2)" = 0 ] && [ "$(row includes | cut -d, -f"$confinement_col")" = '"no check ran"' ] || fail "includes: $(row includes)"
 [ "$(row nested | cut -d, -f2)" = 0 ] && row nested | grep -q ',"graded"$' || fail "nested (one folder down): $(row nested)"
 grep -q 'the task files of nested are in its folder my-work' "$tree/reports/nested/grade.log" || fail "nested was not graded from my-work"
 row reads | grep -q ',"uid","graded"$' || fail "reads: $(row reads)"

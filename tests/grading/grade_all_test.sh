@@ -41,15 +41,20 @@ all() { sh "$src/grading/services/grade-all.sh" "$src" "$ref" "$class" "$reports
 all 1
 [ "$(ls "$reports"/*/report.json | wc -l)" -eq 20 ] || fail "$(ls "$reports"/*/report.json | wc -l) reports, not 20"
 csv=$reports/scores.csv
-[ "$(head -n 1 "$csv")" = "name,score,task1,task2,task3,task4,confinement,status" ] || fail "scores.csv header: $(head -n 1 "$csv")"
+parts=$(awk '$1 == "part" { printf ",%s", $2 }' "$src/grading/checks/rubric.txt")
+[ "$(head -n 1 "$csv")" = "name,score,task1,task2,task3,task4$parts,confinement,status" ] || fail "scores.csv header: $(head -n 1 "$csv")"
+col() { head -n 1 "$csv" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
 [ "$(grep -c ',"graded"$' "$csv")" -eq 20 ] || fail "not every row is graded: $(grep -v ',"graded"$' "$csv")"
 row() { grep "^\"$1\"," "$csv"; }
 field() { row "$1" | cut -d, -f"$2"; }
 [ "$(field reference 2)" = 100 ] || fail "the reference: $(row reference)"
-[ "$(field mistake-02-accum-includes-source 5)" = 0 ] || fail "mistake 02 keeps Task 3's points: $(row mistake-02-accum-includes-source)"
-[ "$(field mistake-13-robot-without-legs 6)" = 0 ] || fail "mistake 13 keeps Task 4's points: $(row mistake-13-robot-without-legs)"
+[ "$(field mistake-02-accum-includes-source "$(col accumulator)")" = 0 ] || fail "mistake 02 keeps the accumulator's points: $(row mistake-02-accum-includes-source)"
+# the accumulator's mistake costs the accumulator part alone: Task 3's other parts keep their points
+[ "$(field mistake-02-accum-includes-source "$(col task3)")" = "$(awk '$1 == "part" && $3 == 3 && $2 != "accumulator" { s += $4 } END { print s }' "$src/grading/checks/rubric.txt")" ] ||
+  fail "mistake 02 costs more than the accumulator: $(row mistake-02-accum-includes-source)"
+[ "$(field mistake-13-robot-without-legs "$(col task4)")" = 0 ] || fail "mistake 13 keeps Task 4's points: $(row mistake-13-robot-without-legs)"
 awk -F, -v s="$(field starter 2)" 'BEGIN { exit !(s < 100) }' || fail "the starter: $(row starter)"
-[ -n "$(field reference 7 | tr -d '"')" ] || fail "no confinement in $(row reference)"
+[ -n "$(field reference "$(col confinement)" | tr -d '"')" ] || fail "no confinement in $(row reference)"
 grep -q '^grade-all: the task files of no-scene are in its folder unzipped' "$reports/no-scene/grade.log" ||
   fail "no-scene was not graded from the folder below it: $(head -3 "$reports/no-scene/grade.log")"
 awk -F, -v s="$(field no-scene 2)" 'BEGIN { exit !(s > 0 && s < 100) }' || fail "no-scene (one folder down): $(row no-scene)"
