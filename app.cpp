@@ -12,6 +12,18 @@ namespace {
 const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
 }  // namespace
 
+// TASK 1 BEGIN: your own includes, constants and helpers for Task 1
+// TASK 1 STARTER
+//| // Your #include lines, constants and helper functions for Task 1 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 1 END
+
+// TASK 3 BEGIN: your own includes, constants and helpers for Task 3
+// TASK 3 STARTER
+//| // Your #include lines, constants and helper functions for Task 3 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 3 END
+
 // ---------------------------------------------------------------- drawing (Task 1)
 
 RigTForm App::viewRbt() const {

@@ -7,6 +7,12 @@
 
 using namespace std;
 
+// TASK 2 BEGIN: your own includes, constants and helpers for Task 2
+// TASK 2 STARTER
+//| // Your #include lines, constants and helper functions for Task 2 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 2 END
+
 // TASK 2 BEGIN: Picker::visit and Picker::postVisit for transform nodes
 bool Picker::visit(SgTransformNode& node) {
   nodeStack_.push_back(node.shared_from_this());

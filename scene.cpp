@@ -8,9 +8,19 @@
 
 namespace {
 
-// The course's robot proportions (its constructRobot), and the head and legs of this reference.
+// The course's robot proportions (its constructRobot).
 const double ARM_LEN = 0.7, ARM_THICK = 0.25, TORSO_LEN = 1.5, TORSO_THICK = 0.25, TORSO_WIDTH = 1;
+
+}  // namespace
+
+// TASK 4 BEGIN: your own includes, constants and helpers for Task 4
 const double LEG_LEN = 0.9, LEG_THICK = 0.3, HEAD_RADIUS = 0.3;
+// TASK 4 STARTER
+//| // Your #include lines, constants and helper functions for Task 4 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 4 END
+
+namespace {
 
 // The robot's joints: x is the robot's right, y up. The course gives the right arm, held out along
 // +x: the shoulder at the torso's top corner, the elbow ARM_LEN further out.

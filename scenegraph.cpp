@@ -6,9 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "graph/paths.h"
-
 using namespace std;
+
+// TASK 3 BEGIN: your own includes, constants and helpers for Task 3
+// TASK 3 STARTER
+//| // Your #include lines, constants and helper functions for Task 3 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 3 END
 
 bool SgTransformNode::accept(SgNodeVisitor& v) {
   v.path_.push_back(std::static_pointer_cast<SgTransformNode>(shared_from_this()));
@@ -94,13 +98,33 @@ public:
   // TASK 3 END
 };
 
+// The number of transform nodes on the path from the traversal's start down to destination, both
+// included (0 when destination is not below the start): what getPathAccumRbt checks the offset
+// against. It counts nodes and does nothing else.
+class PathLengthVisitor : public SgNodeVisitor {
+public:
+  explicit PathLengthVisitor(SgTransformNode& destination) : destination_(destination) {}
+  bool visit(SgTransformNode& node) override {
+    if (!(destination_ == node)) return true;
+    length_ = path().size();
+    return false;
+  }
+  size_t length() const { return length_; }
+
+private:
+  SgTransformNode& destination_;
+  size_t length_ = 0;
+};
+
 }  // namespace
 
 RigTForm getPathAccumRbt(const shared_ptr<SgTransformNode>& source, const shared_ptr<SgTransformNode>& destination,
                          int offsetFromDestination) {
   if (!source || !destination) throw invalid_argument("getPathAccumRbt: null node");
   // Checked here, so that the accumulator is only asked for what the path has.
-  const size_t pathLength = findPath(source, destination).size();  // source .. destination
+  PathLengthVisitor counter(*destination);
+  source->accept(counter);
+  const size_t pathLength = counter.length();  // source .. destination
   if (pathLength == 0)
     throw invalid_argument("getPathAccumRbt: '" + destination->getName() + "' is not below '" + source->getName() +
                            "'");

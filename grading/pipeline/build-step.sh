@@ -33,6 +33,15 @@ clock() {  # clock NAME START
 }
 sandbox_reason() { sed -n 's/.*"reason": "\([^"]*\)".*/\1/p' "$1"; }
 
+# grader_code USES FILE: "NAME<TAB>SOURCE" for each symbol of USES (nm -u's lines) that the grader's own
+# code defines (harness/given/harness-symbols.txt) and neither the starter's nor the reference's FILE
+# calls (allowed-FILE.txt), demangled.
+grader_code() {
+  awk '{ print $NF }' "$1" | sort -u | grep -vxF -f "$harness/given/allowed-$2.txt" |
+    awk -F '\t' 'NR == FNR { source[$1] = $2; next } $1 in source { print $1 "\t" source[$1] }' "$harness/given/harness-symbols.txt" - |
+    while IFS="$(printf '\t')" read -r symbol source; do printf '%s\t%s\n' "$(echo "$symbol" | c++filt)" "$source"; done
+}
+
 compile() {  # compile HASH FILE SOURCE
   d=$grade/units/$1
   # 0700 from the start: the source holds the reference's code in the other tasks' regions, and the
@@ -40,11 +49,20 @@ compile() {  # compile HASH FILE SOURCE
   mkdir -m 700 "$d"; cp "$3" "$d/$2"
   status=0 start=$(stamp_now)
   # shellcheck disable=SC2086
+  # nm lists what the object calls (its undefined symbols), read in the same confined run.
   "$sandbox" --work "$d" --ro "$harness/src" --ro "$harness/pch" $limits --confinement "$confinement" --result "$d/result.json" \
-    --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" $(cat "$harness/compile.txt") -o "$2.o" -c "$2" ||
+    --stdout "$d/out.txt" --stderr "$d/err.txt" -- /usr/bin/env TMPDIR="$d" /bin/sh -c \
+    "$(cat "$harness/compile.txt") -o '$2.o' -c '$2' && nm -u '$2.o' > '$2.uses'" ||
     status=$?
   clock "compile:$2" "$start"
-  if [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
+  if [ $status -eq 0 ] && [ -f "$d/$2.o" ] && [ -n "$(grader_code "$d/$2.uses" "$2")" ]; then
+    # It calls the grader's own code (an oracle, the ray caster, the state file's internals): as if
+    # it did not link, with the names in the course's words.
+    names=$(grader_code "$d/$2.uses" "$2" | head -3 | awk -F '\t' '{ printf "%s%s (%s)", sep, $1, $2; sep = ", " }')
+    echo "$2:1: error: it calls the grader's own code, which a submission may not use: $names. Only the course's code (the starter's files and headers) is yours to call; write this part yourself" \
+      > "$cache/objects/$1.error.$$"
+    mv "$cache/objects/$1.error.$$" "$cache/objects/$1.error"
+  elif [ $status -eq 0 ] && [ -f "$d/$2.o" ]; then
     mv "$d/$2.o" "$cache/objects/$1.o.$$"; mv "$cache/objects/$1.o.$$" "$cache/objects/$1.o"
   elif [ $status -ne 125 ] && [ -n "$(first_error "$d/err.txt")" ]; then  # the compiler's verdict: kept
     first_error "$d/err.txt" > "$cache/objects/$1.error.$$"

@@ -119,7 +119,7 @@ harness_files() { printf '%s\n' "$harness_list"; }
 # The stamp leaves out the grader's own sources (the harness builds only the programs under test)
 # and takes in markers.awk and regions.awk, which make the harness's task files. HARNESS_FORMAT changes when
 # build_harness makes the harness differently.
-HARNESS_FORMAT=4
+HARNESS_FORMAT=5
 stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && { harness_files | grep -Ev '^grading/(grader|sandbox)/'; echo grading/pipeline/markers.awk; echo grading/pipeline/regions.awk; } |
   tr '\n' '\0' | xargs -0 cksum) | cksum | cut -d" " -f1)
 harness=$cache/harness-$stamp
@@ -203,13 +203,30 @@ build_harness() {
                   { known[line] = 1 }
                   END { for (l in reference) if (!(l in known)) print l }'
   done | sort -u > "$harness/given/reference-lines.txt"
+  # The grader's own code, which no task needs: every library of the harness but the task files'
+  # one, and the oracles, the node-path helpers, the crowd and the ID pass's internals in that one.
+  # A submitted object may not call any of it (build-step.sh checks each compile's undefined
+  # symbols): "SYMBOL<TAB>SOURCE" lines, strong definitions only (an inline function of a shared
+  # header is defined weakly in every object that uses it). allowed-FILE.txt: what the starter's
+  # and the reference's FILE call themselves (their given code's needs), which stays allowed.
+  {
+    for lib in "$harness"/build/lib*.a "$harness"/build/*/lib*.a; do
+      [ -f "$lib" ] && [ "$lib" != "$harness/build/lib$target.a" ] || continue
+      nm -g --defined-only -A "$lib" 2>/dev/null
+    done
+    for member in crowd.cpp.o paths.cpp.o pathproduct.cpp.o raypick.cpp.o idpass.cpp.o pickcull.cpp.o; do
+      nm -g --defined-only -A "$harness/build/lib$target.a" 2>/dev/null | grep ":$member:"
+    done
+  } | awk '$(NF-1) ~ /^[TDBR]$/ { n = split($1, where, ":"); source = where[n - 1]; sub(/\.o$/, "", source); print $NF "\t" source }' |
+    sort -u > "$harness/given/harness-symbols.txt"
   cp "$harness/build/lib$target.a" "$harness/given/libcore.a"
   objects=""
   for f in $task_files; do
-    ar d "$harness/given/libcore.a" "$f.o"
+    starter_object=$(find "$harness/build" -name "$f.o" -path "*CMakeFiles/$target.dir/*" | head -1)
     # The reference's objects, trusted: compiled here, outside the sandbox, with the harness's line.
     (cd "$src" && $(cat "$harness/compile.txt") -o "$harness/reference/$f.o" -c "$f")
     objects="$objects $harness/reference/$f.o"
+    { nm -u "$starter_object"; nm -u "$harness/reference/$f.o"; } | awk '{ print $NF }' | sort -u > "$harness/given/allowed-$f.txt"
   done
   # The fastest linker that links the reference's programs: lld, else gold, else the default (bfd).
   for linker in lld gold ""; do

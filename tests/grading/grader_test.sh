@@ -4,8 +4,9 @@
 # those tasks' checks and scores their weights (within 2 points), for every single task, every task
 # but one, and the subsets 1, 1+2, 1+2+3, 1+4, 1+2+4; each seeded mistake (grading/instructor/mistakes/*.patch,
 # a small patch to one region) fails the check its header names and costs points only in its own
-# task; a task file that does not compile fails only its task's checks; a file that lost its region
-# markers is used as submitted, and the report says so; two grades at once give the scores they give
+# part; a task file that does not compile fails only its task's checks; a file that lost its region
+# markers gets the starter's code in its regions, and the report says so; a change outside the regions
+# (given code) is not compiled, and the report names its lines; two grades at once give the scores they give
 # one at a time; a folder that is not a submission exits 2, and so does a machine without make. All
 # grades share one harness and one object cache (WORK_DIR/cache), so each compiles only the files
 # it changed.
@@ -123,25 +124,31 @@ for tasks in 1 2 3 4 "1 2" "1 2 3" "1 4" "1 2 4" "2 3 4" "1 3 4"; do
   echo "reference for tasks $tasks, starter for the others: $(score "$work/$name-report") (want $want)"
 done
 
-# ---- each seeded mistake fails the check named in its header and costs only its task's points
+# ---- each seeded mistake fails the check named in its header and costs only its part's points (the
+# rubric's part of that check: a mistake in the accumulator costs the accumulator, not the view too)
 mistakes=0
 for patch in "$src"/grading/instructor/mistakes/*.patch; do
   name=$(basename "$patch" .patch)
   check=$(sed -n 's/^# check: //p' "$patch")
   [ -n "$check" ] || fail "$patch names no check"
-  task=$(cat "$src/grading/checks/public/$check.check" "$src/grading/instructor/checks/private/$check.check" 2>/dev/null | sed -n 's/^# task: //p')
+  header=$(cat "$src/grading/checks/public/$check.check" "$src/grading/instructor/checks/private/$check.check" 2>/dev/null || true)
+  task=$(printf '%s\n' "$header" | sed -n 's/^# task: //p')
+  part=$(printf '%s\n' "$header" | sed -n 's/^# part: //p')
   [ -n "$task" ] || fail "$name: no check $check"
+  [ -n "$part" ] || part=$(awk -v t="$task" '$1 == "part" && $3 == t { print $2 }' "$src/grading/checks/rubric.txt")
+  points=$(awk -v p="$part" '$1 == "part" && $2 == p { print $4 }' "$src/grading/checks/rubric.txt")
+  [ -n "$points" ] || fail "$name: $check's part '$part' is not in the rubric"
   sub=$work/mistake-$name
   reference_submission "$sub"
   (cd "$sub" && git apply "$patch") || fail "$patch does not apply to the reference's task files"
   grade "$sub" "$sub-report"
   [ $status -eq 1 ] || fail "$name: grading exited $status, not 1: $(tail -3 "$sub-report.log")"
   [ "$(check_result "$sub-report" "$check")" = false ] || fail "$name: check $check does not fail"
-  ! grep '^FAIL task' "$sub-report.log" | grep -qv "^FAIL task $task " ||
-    fail "$name (Task $task): checks of other tasks fail: $(grep '^FAIL task' "$sub-report.log" | grep -v "^FAIL task $task " | head -3)"
-  awk -v s="$(score "$sub-report")" -v w=$((100 - $(weight "$task"))) 'BEGIN { exit !(s >= w - 0.001) }' ||
-    fail "$name: score $(score "$sub-report") is below 100 - Task $task's weight"
-  echo "mistake $name: fails $check, costs $(awk -v s="$(score "$sub-report")" 'BEGIN { print 100 - s }') of Task $task's $(weight "$task") points"
+  others=$(jq -r --arg p "$part" '[.checks[] | select(.passed | not) | select(.part != $p) | .name] | join(" ")' "$sub-report/report.json")
+  [ -z "$others" ] || fail "$name (Task $task, part $part): checks of other parts fail: $others"
+  awk -v s="$(score "$sub-report")" -v w="$points" 'BEGIN { exit !(s >= 100 - w - 0.001) }' ||
+    fail "$name: score $(score "$sub-report") is below 100 - part $part's $points points"
+  echo "mistake $name: fails $check, costs $(awk -v s="$(score "$sub-report")" 'BEGIN { print 100 - s }') of part $part's $points points (Task $task)"
   mistakes=$((mistakes + 1))
 done
 [ $mistakes -ge 10 ] || fail "only $mistakes seeded mistakes"
@@ -159,17 +166,37 @@ grep -q 'does not compile' "$sub-report/report.md" || fail "the Task 2 checks do
 ! grep '^FAIL task' "$sub-report.log" | grep -qv '^FAIL task 2 ' || fail "checks of other tasks fail: $(grep '^FAIL task [134]' "$sub-report.log" | head -3)"
 echo "compile error in picker.cpp: only Task 2's checks fail, with the error"
 
-# ---- a file without its region markers is used as submitted, and the report says so
+# ---- a file without its region markers: its regions cannot be read, so the starter's code is graded
+# in them (its tasks' checks fail, the others pass), and the top of the report says so
 sub=$work/no-markers
 reference_submission "$sub"
 grep -v '// TASK [1-4] ' "$src/app.cpp" > "$sub/app.cpp"
 grade "$sub" "$sub-report"
-[ $status -eq 0 ] || fail "app.cpp without markers (the reference's code): exit $status, not 0: $(grep -v '^pass' "$sub-report.log" | tail -3)"
-grep -q 'app.cpp has lost its region markers' "$sub-report/report.md" || fail "the report does not say app.cpp lost its markers"
-grep -q '^\*\*Note:\*\* app.cpp could not be separated by task' "$sub-report/report.md" ||
-  fail "the top of the report does not say app.cpp could not be separated by task: $(head -8 "$sub-report/report.md")"
-jq -e '.notes | length == 1 and (.[0] | test("Tasks 1 and 3"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
-echo "app.cpp without region markers: used as submitted, and the report says so at its top"
+[ $status -eq 1 ] || fail "app.cpp without markers: exit $status, not 1: $(grep -v '^pass' "$sub-report.log" | tail -3)"
+grep -q '^\*\*Note:\*\* app.cpp.s TASK markers do not match the starter.s' "$sub-report/report.md" ||
+  fail "the top of the report does not say app.cpp's markers do not match: $(head -8 "$sub-report/report.md")"
+jq -e '.notes | length == 1 and (.[0] | test("Task 1, 3"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
+grep -q '^FAIL task 1 ' "$sub-report.log" && grep -q '^pass task 2 ' "$sub-report.log" && grep -q '^pass task 4 ' "$sub-report.log" ||
+  fail "app.cpp without markers: $(grep '^\(pass\|FAIL\)' "$sub-report.log" | head -5)"
+echo "app.cpp without region markers: the starter's regions graded in its place, and the report says so at its top"
+
+# ---- given code stays given: the issue's shortcut (the accumulator left a stub, the given
+# getPathAccumRbt answering through the path product) earns nothing for the accumulator, and the
+# report names the lines outside the regions that were not compiled
+sub=$work/given-shortcut
+reference_submission "$sub"
+starter_of scenegraph.cpp > "$work/sg.starter"
+awk '/^  RbtAccumVisitor accum\(\*destination\);$/ { print "  return pathProductRbt(findPath(source, destination), offsetFromDestination);"; skip = 3 }
+     skip > 0 { skip--; next } { print }' "$work/sg.starter" > "$sub/scenegraph.cpp"
+grep -q 'return pathProductRbt' "$sub/scenegraph.cpp" || fail "the shortcut was not written into scenegraph.cpp"
+sed -i 's|^#include "graph/paths.h"$|#include "graph/paths.h"\n#include "oracle/pathproduct.h"|' "$sub/scenegraph.cpp"
+grade "$sub" "$sub-report"
+[ $status -eq 1 ] || fail "the given-code shortcut: exit $status, not 1"
+jq -e '[.parts[] | select(.part == "accumulator")][0].score == 0' "$sub-report/report.json" >/dev/null ||
+  fail "the given-code shortcut keeps accumulator points: $(jq -c '.parts' "$sub-report/report.json")"
+jq -e '.notes | any(test("^scenegraph.cpp: lines [0-9]"))' "$sub-report/report.json" >/dev/null ||
+  fail "the report does not name scenegraph.cpp's changed given lines: $(jq -c .notes "$sub-report/report.json")"
+echo "given code stays given: the shortcut through getPathAccumRbt's given code scores 0 for the accumulator, and the report names its lines"
 
 # ---- a task file that is a symbolic link (to the reference's own) is not used: the starter's is graded
 sub=$work/symbolic-link
