@@ -58,7 +58,11 @@ struct Options {
 struct Build {
   int task = 0;  // 0: the programs of --headless and --probe, for every check
   std::string headless, probe, about;
-  std::map<std::string, std::string> notBuilt;
+  std::map<std::string, std::string> notBuilt;       // what kept asst4-headless from being made
+  std::map<std::string, std::string> notBuiltProbe;  // ... asst4-probe (not-built-probe.txt; else notBuilt)
+  const std::map<std::string, std::string>& notBuiltFor(const Check& check) const {
+    return check.probe.empty() ? notBuilt : notBuiltProbe;
+  }
 };
 
 // What a run left in a file (its stdout or stderr), or "" if it left none.
@@ -106,6 +110,8 @@ Build readBuild(const std::string& spec) {
   b.about = firstLine(outputOf(folder / "about.txt"));
   if (b.about.empty()) b.about = "the Task " + std::to_string(b.task) + " build in " + folder.string();
   b.notBuilt = readNotBuilt((folder / "not-built.txt").string());
+  const fs::path probe = folder / "not-built-probe.txt";
+  b.notBuiltProbe = fs::exists(probe) ? readNotBuilt(probe.string()) : b.notBuilt;
   return b;
 }
 
@@ -382,22 +388,26 @@ void runScript(const Options& o, const Build& build, const Check& check, const R
   judgeScript(o, check, folders.run, result);
 }
 
-// Why no check runs on the build, or "": a file of it that did not compile or link.
-std::string notBuiltReason(const Build& build) {
-  if (build.notBuilt.empty()) return "";
-  const auto& [file, error] = *build.notBuilt.begin();
+// Why the check cannot run on the build, or "": a file of its program that did not compile or link.
+std::string notBuiltReason(const Build& build, const Check& check) {
+  const auto& notBuilt = build.notBuiltFor(check);
+  if (notBuilt.empty()) return "";
+  const auto& [file, error] = *notBuilt.begin();
   return "not run: " + file + (error.rfind("does not link", 0) == 0 ? " " : " does not compile: ") + error;
 }
 
-// The task file that kept the build from being made ("" if it was made).
-std::string notBuiltFile(const Build& build) { return build.notBuilt.empty() ? "" : build.notBuilt.begin()->first; }
+// The task file that kept the check's program from being made ("" if it was made).
+std::string notBuiltFile(const Build& build, const Check& check) {
+  const auto& notBuilt = build.notBuiltFor(check);
+  return notBuilt.empty() ? "" : notBuilt.begin()->first;
+}
 
 // Runs one check in a child of its own.
 void runCheck(const Options& o, const Build& build, CheckResult& result) {
   const Check& check = *result.check;
-  result.reason = notBuiltReason(build);
+  result.reason = notBuiltReason(build, check);
   if (!result.reason.empty()) {
-    result.notCompiled = notBuiltFile(build);
+    result.notCompiled = notBuiltFile(build, check);
     return;
   }
   const RunFolders folders = makeRunFolders(o, fs::path(o.work) / check.name);
@@ -626,6 +636,7 @@ std::vector<Build> loadBuilds(Options& o) {
     b.probe = fs::absolute(o.probe).string();
     b.about = "the programs " + b.headless + " and " + b.probe;
     b.notBuilt = readNotBuilt(o.notBuilt);
+    b.notBuiltProbe = b.notBuilt;
     builds.push_back(b);
   }
   return builds;
@@ -649,7 +660,7 @@ void runBuild(const Options& o, const std::vector<Build>& builds, const Build& b
     if (&buildFor(builds, *r.check) != &build) continue;
     // Probes, checks of a build that was not made, and every check of the window program (which
     // replays one script a run: no --batch) run one child each.
-    if (!r.check->probe.empty() || !notBuiltReason(build).empty() || o.display) {
+    if (!r.check->probe.empty() || !notBuiltReason(build, *r.check).empty() || o.display) {
       const std::string stop = hangs.stop(build);
       if (stop.empty()) runCheck(o, build, r);
       else r.reason = stop;
@@ -719,7 +730,10 @@ int gradeAll(Options& o, const std::vector<Check>& checks, const Rubric& rubric)
   report.couldSee = o.couldSee;
   report.publicOnly = std::none_of(checks.begin(), checks.end(), [](const Check& c) { return !c.isPublic; });
   o.othersSeeFiles = report.identityOnly;
-  for (const auto& b : builds) report.notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
+  for (const auto& b : builds) {
+    report.notBuilt.insert(b.notBuilt.begin(), b.notBuilt.end());
+    report.notBuilt.insert(b.notBuiltProbe.begin(), b.notBuiltProbe.end());
+  }
   ReportFolder folder(o.out, o.othersSeeFiles);
   o.out = folder.path();
   o.reportFiles = folder.staging();

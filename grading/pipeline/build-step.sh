@@ -76,48 +76,71 @@ compile() {  # compile HASH FILE SOURCE
   fi
 }
 
-# Links build N (kept by its objects' hashes); a build with a file that did not compile has none,
-# and its not-built.txt says why.
+# Links build N (kept by its objects' hashes). Each program links the submission's objects it judges
+# and the reference's for the rest: a file of STEP_PROBE_ONLY (scenegraph.cpp: Task 3's accumulator,
+# which the probe checks judge) is the submission's in asst4-probe and the reference's in
+# asst4-headless, so that the app's checks of the task judge the eye and the manipulation, not the
+# accumulator again; and asst4-probe has the reference's other task files, so that a mistake in
+# app.cpp does not keep the accumulator from being judged. A program whose submitted files do not
+# all compile is not linked: not-built.txt (asst4-headless) and not-built-probe.txt say why.
+object_for() {  # object_for PROGRAM FILE HASH: "submitted" or "reference"
+  [ "$3" != reference ] || { echo reference; return; }
+  probe_only=no
+  case " ${STEP_PROBE_ONLY:-} " in *" $2 "*) probe_only=yes;; esac
+  if [ "$1" = asst4-headless ]; then
+    [ $probe_only = yes ] && echo reference || echo submitted
+  elif [ $probe_only = yes ] || [ "$judged_by_probe" = none ]; then echo submitted
+  else echo reference
+  fi
+}
 link() {
   k=$1 b=$grade/build-$1
-  while read -r f h; do
-    [ "$h" = reference ] && continue
-    if [ -f "$cache/objects/$h.error" ]; then printf '%s\t%s\n' "$f" "$(cat "$cache/objects/$h.error")" >> "$b/not-built.txt"
-    elif [ ! -f "$cache/objects/$h.o" ]; then printf '%s\t%s\n' "$f" "$(cat "$grade/units/$h/error")" >> "$b/not-built.txt"
-    fi
-  done < "$b/units.txt"
-  [ -s "$b/not-built.txt" ] && return 0
   # asst4-probe only where a probe check will run it (each link costs a confined run).
   wanted=asst4-headless
   case " ${STEP_PROBE_TASKS:-} " in *" $k "*) wanted="asst4-headless asst4-probe";; esac
-  programs=$cache/links/$( (echo "$STEP_STAMP"; echo "$wanted"; echo "probe only: ${STEP_PROBE_ONLY:-}"; cat "$b/units.txt") | digest)
-  if [ ! -x "$programs/asst4-headless" ]; then
-    l=$grade/link-$k; mkdir -m 700 "$l"  # it holds the reference's objects: closed to other uids
+  judged_by_probe=none
+  while read -r f h; do
+    case " ${STEP_PROBE_ONLY:-} " in *" $f "*) [ "$h" = reference ] || judged_by_probe=some;; esac
+  done < "$b/units.txt"
+  linkable=""
+  for program in $wanted; do
+    out=$b/not-built.txt; [ "$program" = asst4-headless ] || out=$b/not-built-probe.txt
+    : > "$out"
+    while read -r f h; do
+      [ "$(object_for "$program" "$f" "$h")" = submitted ] || continue
+      if [ -f "$cache/objects/$h.error" ]; then printf '%s\t%s\n' "$f" "$(cat "$cache/objects/$h.error")" >> "$out"
+      elif [ ! -f "$cache/objects/$h.o" ]; then printf '%s\t%s\n' "$f" "$(cat "$grade/units/$h/error")" >> "$out"
+      fi
+    done < "$b/units.txt"
+    [ -s "$out" ] || linkable="$linkable $program"
+  done
+  linkable=${linkable# }
+  [ -n "$linkable" ] || return 0
+  programs=$cache/links/$( (echo "$STEP_STAMP"; echo "$linkable"; echo "probe only: ${STEP_PROBE_ONLY:-}"; cat "$b/units.txt") | digest)
+  if [ ! -d "$programs" ]; then
+    l=$grade/link-$k; mkdir -m 700 "$l" "$l/reference"  # it holds the reference's objects: closed to other uids
     # The task files' objects go on the link line where the task files' library was, before the
     # library of the given code that holds the rest (copied: the harness's copy is not the child's).
     # One cp for the library and the reference's objects (each process costs, on a loaded machine).
-    # A file of STEP_PROBE_ONLY (scenegraph.cpp: Task 3's accumulator, which the probe checks judge)
-    # is the submission's in asst4-probe only; asst4-headless has the reference's, so that the app's
-    # checks of the task judge the eye and the manipulation, not the accumulator again.
-    objects="" headless_objects="" given="$harness/given/libcore.a"
-    mkdir -p "$l/reference"
-    while read -r f h; do
-      if [ "$h" = reference ]; then given="$given $harness/reference/$f.o"; objects="$objects $l/$f.o"; headless_objects="$headless_objects $l/$f.o"; continue; fi
-      cp "$cache/objects/$h.o" "$l/$f.o"; objects="$objects $l/$f.o"
-      case " ${STEP_PROBE_ONLY:-} " in
-        *" $f "*) cp "$harness/reference/$f.o" "$l/reference/$f.o"; headless_objects="$headless_objects $l/reference/$f.o";;
-        *) headless_objects="$headless_objects $l/$f.o";;
-      esac
-    done < "$b/units.txt"
-    # shellcheck disable=SC2086
-    cp $given "$l/"
+    copies="$harness/given/libcore.a"
     {
       echo "set -e"
-      for program in $wanted; do
-        these=$objects; [ "$program" != asst4-headless ] || these=$headless_objects
-        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$these $l/libcore.a|" "$harness/link-$program.txt"
+      for program in $linkable; do
+        objects=""
+        while read -r f h; do
+          if [ "$(object_for "$program" "$f" "$h")" = reference ]; then
+            case " $copies " in *" $harness/reference/$f.o "*) ;; *) copies="$copies $harness/reference/$f.o";; esac
+            objects="$objects $l/reference/$f.o"
+          else
+            [ -f "$l/$f.o" ] || cp "$cache/objects/$h.o" "$l/$f.o"
+            objects="$objects $l/$f.o"
+          fi
+        done < "$b/units.txt"
+        sed -e "s|@OUT@|$program|" -e "s|@CORE@|$objects $l/libcore.a|" "$harness/link-$program.txt"
       done
     } > "$l/link.sh"
+    # shellcheck disable=SC2086
+    cp $copies "$l/reference/"; mv "$l/reference/libcore.a" "$l/"
     status=0 start=$(stamp_now)
     # shellcheck disable=SC2086
     "$sandbox" --work "$l" --ro "$harness/build" $limits --confinement "$confinement" \
@@ -125,18 +148,21 @@ link() {
       status=$?
     clock "link:$k" "$start"
     linked=yes
-    for program in $wanted; do [ -x "$l/$program" ] || linked=no; done
+    for program in $linkable; do [ -x "$l/$program" ] || linked=no; done
     if [ $status -ne 0 ] || [ $linked = no ]; then
       reason=$(first_error "$l/err.txt"); [ -n "$reason" ] || reason=$(sandbox_reason "$l/result.json")
       for f in $(sed -n 's/ [0-9a-f]*$//p' "$b/units.txt"); do
-        printf '%s\t%s\n' "$f" "does not link with the harness: $reason" >> "$b/not-built.txt"
+        for out in "$b/not-built.txt" "$b/not-built-probe.txt"; do
+          [ "$out" = "$b/not-built.txt" ] || case " $linkable " in *" asst4-probe "*) ;; *) continue;; esac
+          printf '%s\t%s\n' "$f" "does not link with the harness: $reason" >> "$out"
+        done
       done
       return 0
     fi
-    mkdir -p "$l/keep"; for program in $wanted; do mv "$l/$program" "$l/keep/"; done; cp -r "$harness/build/shaders" "$l/keep/"
+    mkdir -p "$l/keep"; for program in $linkable; do mv "$l/$program" "$l/keep/"; done; cp -r "$harness/build/shaders" "$l/keep/"
     mv "$l/keep" "$programs.$$" && { mv -T "$programs.$$" "$programs" 2>/dev/null || rm -rf "$programs.$$"; }
   fi
-  for program in $wanted; do cp -l "$programs/$program" "$b/"; done
+  for program in $linkable; do cp -l "$programs/$program" "$b/"; done
   cp -rl "$programs/shaders" "$b/"
 }
 
