@@ -103,6 +103,9 @@ public:
   int windowHeight() const { return windowHeight_; }
   int framebufferWidth() const { return framebufferWidth_; }
   int framebufferHeight() const { return framebufferHeight_; }
+  // The framebuffer pixel (GL origin bottom-left) that a click at window pixel (x, y) lands on;
+  // (-1, -1) for a minimised window. click-part (replay/partpixel.h) aims with it.
+  Cvec2 toFramebuffer(int x, int y) const;
   bool pickingMode() const { return pickingMode_; }
   bool worldSkyMode() const { return worldSky_; }
   bool solidShading() const { return activeShader_ == 1; }
@@ -132,7 +135,6 @@ private:
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
-  Cvec2 toFramebuffer(int x, int y) const;  // window (top-left origin) -> framebuffer, GL origin
   void drawScene(const ShaderState& ss);
   void drawPickedTint(const ShaderState& ss);
   void drawArcball(const ShaderState& ss);

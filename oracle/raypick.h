@@ -1,10 +1,14 @@
 // The ray-cast picker: a CPU pick that needs no pixel read-back, with the ID pass's answer. The
-// tests' oracle for Task 2, and `--pick ray` (checks of the other tasks that click parts need no
-// Task 2 code). Not part of the assignment, and none of the student's code is in it.
+// tests' oracle for Task 2, `--pick ray` (checks of the other tasks that click parts need no
+// Task 2 code) and where click-part clicks (replay/partpixel.h). Not part of the assignment, and
+// none of the student's code is in it.
 #pragma once
 
 #include <memory>
+#include <vector>
 
+#include "geometry.h"
+#include "graph/paths.h"
 #include "matrix4.h"
 #include "pick/idpass.h"
 #include "rigtform.h"
@@ -15,3 +19,32 @@
 // counted as the Picker numbers shapes (every shape, in traversal order, from 1).
 PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
                        const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight);
+
+// The same caster for many pixels seen from one eye: the scene's shapes are put in eye space once,
+// each with a bounding sphere that rays which miss it skip (same answers, a fraction of the work).
+// It holds the scene as it was when built: rebuild it after anything moves.
+class RayCaster {
+public:
+  RayCaster(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt, const Matrix4& projection,
+            int framebufferWidth, int framebufferHeight);
+  // The shape the ray through framebuffer pixel (x, y) (origin bottom-left) hits first, as the
+  // visit of listPaths (graph/paths.h) that draws it: its path ends at the shape's transform node.
+  // Null for the background or a pixel outside the framebuffer. Valid while the caster lives.
+  const SgPathVisit* nearestShape(int x, int y) const;
+  PickResult pick(int x, int y) const;  // pickWithRay's answer
+
+private:
+  struct EyeShape {
+    size_t visit;                 // index into visits_
+    long id;                      // the Picker's ID: every shape in traversal order, from 1
+    const Mesh* mesh;
+    std::vector<Cvec3> positions;  // the mesh's vertices in eye space
+    Cvec3 center;                 // a sphere around every position
+    double radius;
+  };
+  const SgPathVisit* nearest(int x, int y, long* id) const;
+  std::vector<SgPathVisit> visits_;
+  std::vector<EyeShape> shapes_;
+  Matrix4 invProjection_;
+  int width_, height_;
+};

@@ -1,37 +1,171 @@
-// Where click-part clicks (see partpixel.h).
+// Where click-part clicks (see partpixel.h): the part's visible pixels, found by ray casting a grid
+// over where its shapes can be drawn, and the middle of the largest patch of them.
 #include "replay/partpixel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "app.h"
 #include "graph/paths.h"
 #include "oracle/pathproduct.h"
+#include "oracle/raypick.h"
+
+namespace {
+
+constexpr int kMaxSamplesPerSide = 128;  // 16384 rays at most: a few tens of milliseconds
+
+// The largest 4-connected group of `on` cells in an nx x ny grid (the first found, in reading
+// order, among equals), and in it the cell farthest (city-block) from any cell outside it or the
+// grid's edge; ties go to the cell nearest the group's centroid, then to the first in reading
+// order. Returns the cell's index, or -1 if no cell is on.
+long middleOfLargestPatch(const std::vector<char>& on, int nx, int ny) {
+  const long cells = static_cast<long>(nx) * ny;
+  std::vector<long> patch(static_cast<size_t>(cells), -1), queue, best;
+  for (long start = 0; start < cells; ++start) {
+    if (!on[static_cast<size_t>(start)] || patch[static_cast<size_t>(start)] >= 0) continue;
+    queue.assign(1, start);
+    patch[static_cast<size_t>(start)] = start;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const long k = queue[q];
+      const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
+      const long neighbours[4] = {i > 0 ? k - 1 : -1, i + 1 < nx ? k + 1 : -1, j > 0 ? k - nx : -1,
+                                  j + 1 < ny ? k + nx : -1};
+      for (const long n : neighbours) {
+        if (n < 0 || !on[static_cast<size_t>(n)] || patch[static_cast<size_t>(n)] >= 0) continue;
+        patch[static_cast<size_t>(n)] = start;
+        queue.push_back(n);
+      }
+    }
+    if (queue.size() > best.size()) best = queue;
+  }
+  if (best.empty()) return -1;
+  // City-block distance to the nearest cell outside the patch (outside the grid counts), in two passes.
+  const long inside = best.front();
+  const long far = cells + nx + ny;
+  std::vector<long> distance(static_cast<size_t>(cells), 0);
+  for (const long k : best) distance[static_cast<size_t>(k)] = far;
+  for (long k = 0; k < cells; ++k) {
+    if (patch[static_cast<size_t>(k)] != inside) continue;
+    const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
+    const long left = i > 0 ? distance[static_cast<size_t>(k - 1)] : 0, up = j > 0 ? distance[static_cast<size_t>(k - nx)] : 0;
+    distance[static_cast<size_t>(k)] = std::min({distance[static_cast<size_t>(k)], left + 1, up + 1});
+  }
+  for (long k = cells - 1; k >= 0; --k) {
+    if (patch[static_cast<size_t>(k)] != inside) continue;
+    const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
+    const long right = i + 1 < nx ? distance[static_cast<size_t>(k + 1)] : 0;
+    const long down = j + 1 < ny ? distance[static_cast<size_t>(k + nx)] : 0;
+    distance[static_cast<size_t>(k)] = std::min({distance[static_cast<size_t>(k)], right + 1, down + 1});
+  }
+  // The centroid, scaled by the patch's size so that the comparison stays in integers.
+  const long n = static_cast<long>(best.size());
+  long sumI = 0, sumJ = 0;
+  for (const long k : best) {
+    sumI += k % nx;
+    sumJ += k / nx;
+  }
+  const auto offCentre = [&](long k) {
+    const long di = (k % nx) * n - sumI, dj = (k / nx) * n - sumJ;
+    return di * di + dj * dj;
+  };
+  std::sort(best.begin(), best.end());  // reading order
+  long chosen = best.front();
+  for (const long k : best) {
+    const long d = distance[static_cast<size_t>(k)], dChosen = distance[static_cast<size_t>(chosen)];
+    if (d > dChosen || (d == dChosen && offCentre(k) < offCentre(chosen))) chosen = k;
+  }
+  return chosen;
+}
+
+}  // namespace
 
 PartPixel partWindowPixel(const App& app, const std::string& node) {
   const auto& world = app.scene().world;
   const auto target = findNodeByName(world, node);
   if (!target) throw std::runtime_error("click-part: the scene has no node called '" + node + "'");
-  std::shared_ptr<SgShapeNode> shape;
-  for (int i = 0; i < target->getNumChildren() && !shape; ++i)
-    shape = std::dynamic_pointer_cast<SgShapeNode>(target->getChild(i));
-  if (!shape) throw std::runtime_error("click-part: '" + node + "' has no shape directly under it");
-  const Cvec3 center = Cvec3(rigTFormToMatrix(pathProductRbt(findPath(world, target))) * shape->getAffineMatrix() *
-                             Cvec4(0, 0, 0, 1));
+  // The part: every shape drawn with NODE as its transform node, on every path to NODE.
+  std::vector<SgPathVisit> part;
+  for (SgPathVisit& visit : listPaths(world))
+    if (visit.shape && visit.path.back() == target) part.push_back(std::move(visit));
+  if (part.empty()) throw std::runtime_error("click-part: '" + node + "' has no shape directly under it");
+
+  // Where the part can be drawn, in NDC: the bounds of its vertices in front of the eye. A shape
+  // reaching behind the eye's plane can be drawn anywhere in the window.
   const RigTForm eye = pathProductRbt(findPath(world, app.eyeNode()));
-  const Cvec3 inEye = Cvec3(inv(eye) * Cvec4(center, 1.0));
-  if (!(inEye[2] < 0)) throw std::runtime_error("click-part: '" + node + "' is not in front of the eye");
+  const Matrix4 projection = app.projection();
+  bool inFront = false, unbounded = false;
+  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  double hi[2] = {-lo[0], -lo[1]};
+  for (const SgPathVisit& visit : part) {
+    const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
+    if (!shape) continue;  // no geometry: nothing drawn, nothing to click
+    const Matrix4 toEye = rigTFormToMatrix(inv(eye) * pathProductRbt(visit.path)) * shape->getAffineMatrix();
+    for (const auto& v : shape->getGeometry()->mesh().vertices) {
+      const Cvec3 p = Cvec3(toEye * Cvec4(v.p[0], v.p[1], v.p[2], 1.0));
+      if (!(p[2] < 0)) {
+        unbounded = true;
+        continue;
+      }
+      inFront = true;
+      const Cvec4 clip = projection * Cvec4(p, 1.0);
+      for (int a = 0; a < 2; ++a) {
+        lo[a] = std::min(lo[a], clip[a] / clip[3]);
+        hi[a] = std::max(hi[a], clip[a] / clip[3]);
+      }
+    }
+  }
+  if (!inFront) throw std::runtime_error("click-part: '" + node + "' is not in front of the eye");
   const int fbWidth = app.framebufferWidth(), fbHeight = app.framebufferHeight();
-  if (fbWidth < 1 || fbHeight < 1 || app.windowWidth() < 1 || app.windowHeight() < 1)
+  const int winWidth = app.windowWidth(), winHeight = app.windowHeight();
+  if (fbWidth < 1 || fbHeight < 1 || winWidth < 1 || winHeight < 1)
     throw std::runtime_error("click-part: the window is minimised");
-  // GL pixel coordinates (pixel i's centre at i), then the window pixel of that framebuffer pixel.
-  const Cvec4 clip = app.projection() * Cvec4(inEye, 1.0);
-  const double glX = (clip[0] / clip[3] + 1) * fbWidth / 2 - 0.5, glY = (clip[1] / clip[3] + 1) * fbHeight / 2 - 0.5;
-  const double fx = std::floor(glX + 0.5), fyTop = fbHeight - 1 - std::floor(glY + 0.5);
-  if (!(fx >= 0 && fx < fbWidth && fyTop >= 0 && fyTop < fbHeight))
-    throw std::runtime_error("click-part: '" + node + "' is drawn outside the window");
-  PartPixel p;
-  p.x = static_cast<int>(std::floor(fx * app.windowWidth() / fbWidth));
-  p.y = static_cast<int>(std::floor(fyTop * app.windowHeight() / fbHeight));
-  return p;
+
+  // The framebuffer pixels (GL: pixel i's centre at i, origin bottom-left) that bound the part,
+  // then the window pixels that land on them (a pixel more each way, for the rounding between them).
+  const int sizes[2] = {fbWidth, fbHeight};
+  int glLo[2], glHi[2];
+  for (int a = 0; a < 2; ++a) {
+    const double pixelLo = unbounded ? 0 : std::floor((lo[a] + 1) * sizes[a] / 2 - 0.5);
+    const double pixelHi = unbounded ? sizes[a] - 1 : std::ceil((hi[a] + 1) * sizes[a] / 2 - 0.5);
+    glLo[a] = static_cast<int>(std::max(0.0, pixelLo));
+    glHi[a] = static_cast<int>(std::min(sizes[a] - 1.0, pixelHi));
+    if (!(pixelLo <= sizes[a] - 1 && pixelHi >= 0))
+      throw std::runtime_error("click-part: '" + node + "' is drawn outside the window");
+  }
+  const double sx = static_cast<double>(fbWidth) / winWidth, sy = static_cast<double>(fbHeight) / winHeight;
+  const int x0 = std::max(0, static_cast<int>(std::floor(glLo[0] / sx)) - 1);
+  const int x1 = std::min(winWidth - 1, static_cast<int>(std::ceil((glHi[0] + 1) / sx)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((fbHeight - 1 - glHi[1]) / sy)) - 1);
+  const int y1 = std::min(winHeight - 1, static_cast<int>(std::ceil((fbHeight - glLo[1]) / sy)));
+
+  // The grid of samples, each ray cast through the framebuffer pixel a click there lands on.
+  const int step = std::max(1, (std::max(x1 - x0, y1 - y0) + kMaxSamplesPerSide) / kMaxSamplesPerSide);
+  const int nx = (x1 - x0) / step + 1, ny = (y1 - y0) / step + 1;
+  const RayCaster caster(world, eye, projection, fbWidth, fbHeight);
+  std::vector<char> onPart(static_cast<size_t>(nx) * static_cast<size_t>(ny), 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const Cvec2 p = app.toFramebuffer(x0 + i * step, y0 + j * step);
+      const SgPathVisit* hit = caster.nearestShape(static_cast<int>(p[0]), static_cast<int>(p[1]));
+      onPart[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] =
+          hit && hit->path.back() == target;
+    }
+  }
+  const long chosen = middleOfLargestPatch(onPart, nx, ny);
+  if (chosen < 0) {
+    const std::string box = "(" + std::to_string(x0) + ", " + std::to_string(y0) + ") to (" + std::to_string(x1) +
+                            ", " + std::to_string(y1) + ")";
+    throw std::runtime_error("click-part: no pixel of '" + node + "' is visible from the eye (" +
+                             app.eyeNode()->getName() + "): other shapes cover it wherever it is drawn (" +
+                             (step == 1 ? "every window pixel from " + box + " was tried)"
+                                        : "window pixels " + box + " were tried, every " + std::to_string(step) +
+                                              " pixels each way)"));
+  }
+  PartPixel pixel;
+  pixel.x = x0 + static_cast<int>(chosen % nx) * step;
+  pixel.y = y0 + static_cast<int>(chosen / nx) * step;
+  return pixel;
 }

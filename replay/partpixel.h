@@ -1,7 +1,9 @@
-// Where a script's `click-part BUTTON NODE` clicks: the window pixel where the centre of the first
-// shape directly under NODE is drawn, found from the scene graph itself with the oracle's path
-// product (oracle/pathproduct.h: no student code), the app's projection and its window. So a check
-// clicks the part wherever the submission's robot puts it.
+// Where a script's `click-part BUTTON NODE` clicks: a window pixel where the part NODE is visible,
+// near the middle of its largest visible area. The part is every shape whose transform node is
+// NODE (a joint's ball and its limb alike); what is visible is found with the ray-cast oracle
+// (oracle/raypick.h) over the scene graph, with the oracle's path product for the eye (no student
+// code), the app's projection and its window. So a check clicks the part wherever and however the
+// submission's robot builds it.
 #pragma once
 
 #include <string>
@@ -12,6 +14,12 @@ struct PartPixel {  // window coordinates as GLUT reports them: origin top-left
   int x = 0, y = 0;
 };
 
-// Throws std::runtime_error saying what is wrong: no node of that name, no shape directly under it,
-// the shape's centre not in front of the eye or outside the window.
+// The pixel: the part's shapes are projected to bound the window pixels where it can be drawn; a
+// grid over them (every pixel, or at most 128 a side, evenly spaced) is ray cast through the pixel
+// each lands on (App::toFramebuffer); of the samples whose nearest hit is one of NODE's shapes,
+// the largest 4-connected group is taken and, in it, the sample farthest from the group's edge
+// (ties: nearest its centroid, then the first in reading order). The same scene, eye and window
+// always give the same pixel. Throws std::runtime_error saying what is wrong: no node of that
+// name, no shape directly under it, the part not in front of the eye, the window minimised, the
+// part drawn outside the window, or no sampled pixel of it visible (other shapes cover it).
 PartPixel partWindowPixel(const App& app, const std::string& node);

@@ -14,8 +14,9 @@
 //   key K                              press and release key K
 //   keydown K / keyup K                press / release only (e.g. keydown space ... keyup space)
 //   click BUTTON X Y                   press and release at (X, Y)
-//   click-part BUTTON NODE             press and release where the centre of NODE's first shape is
-//                                      drawn (replay/partpixel.h), e.g. click-part left robot1/neck
+//   click-part BUTTON NODE             press and release where the part NODE (all the shapes on that
+//                                      joint) is visible, near the middle of its largest visible
+//                                      area (replay/partpixel.h), e.g. click-part left robot1/neck
 //   drag BUTTON X0 Y0 X1 Y1 [STEPS]    press at (X0, Y0), STEPS motions to (X1, Y1), release there
 //   down BUTTON X Y / move X Y / up BUTTON X Y   (move with no button down: a passive motion)
 //   resize W H                         0 <= W, H <= 16384 (0 = a minimised window)

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 
 const RobotPart kRobotParts[9] = {
     {"neck", "", "head"},
@@ -24,7 +23,18 @@ struct Box {
       hi[i] = std::max(hi[i], p[i]);
     }
   }
+  bool empty() const { return !(lo[0] <= hi[0]); }
+  Cvec3 middle() const { return (lo + hi) * 0.5; }
 };
+
+// Grows box by the 8 corners of shape's own bounds (statefile.h), in the frame toFrame maps into.
+void addShape(Box& box, const ShapeState& shape, const RigTForm& toFrame) {
+  for (int corner = 0; corner < 8; ++corner) {
+    Cvec3 p = shape.center;
+    for (int a = 0; a < 3; ++a) p += shape.axes[a] * ((corner >> a & 1) ? shape.hi[a] : shape.lo[a]);
+    box.add(Cvec3(toFrame * Cvec4(p, 1.0)));
+  }
+}
 
 const NodeState* findNode(const SceneState& s, const std::string& name) {
   for (const NodeState& n : s.nodes)
@@ -38,6 +48,11 @@ bool isBelow(const SceneState& s, const std::string& name, const std::string& an
   return false;
 }
 
+std::string point(const Cvec3& c) {
+  return "(" + std::to_string(c[0]).substr(0, 6) + ", " + std::to_string(c[1]).substr(0, 6) + ", " +
+         std::to_string(c[2]).substr(0, 6) + ")";
+}
+
 }  // namespace
 
 std::vector<std::string> robotRuleProblems(const SceneState& s, const std::string& robot) {
@@ -46,18 +61,11 @@ std::vector<std::string> robotRuleProblems(const SceneState& s, const std::strin
   if (!robotNode) return {"there is no node '" + robot + "'"};
   if (!robotNode->hasWorld) return {"'" + robot + "' has no world frame in the state"};
   const RigTForm toRobot = inv(robotNode->world);
-  const auto inRobot = [&](const Cvec3& world) { return Cvec3(toRobot * Cvec4(world, 1.0)); };
-  // The torso's box: every corner of every shape directly under the robot node.
+  // The torso's box: the bounds of every shape directly under the robot node.
   Box torso;
-  for (const ShapeState& shape : s.shapes) {
-    if (shape.parent != robot) continue;
-    for (int corner = 0; corner < 8; ++corner) {
-      Cvec3 p = shape.center;
-      for (int a = 0; a < 3; ++a) p += shape.axes[a] * ((corner >> a & 1) ? 0.5 : -0.5);
-      torso.add(inRobot(p));
-    }
-  }
-  if (!(torso.lo[0] <= torso.hi[0])) return {"'" + robot + "' has no shape directly under it (the torso)"};
+  for (const ShapeState& shape : s.shapes)
+    if (shape.parent == robot) addShape(torso, shape, toRobot);
+  if (torso.empty()) return {"'" + robot + "' has no shape directly under it (the torso)"};
   for (const RobotPart& part : kRobotParts) {
     const std::string name = robot + "/" + part.joint;
     const NodeState* joint = findNode(s, name);
@@ -70,26 +78,31 @@ std::vector<std::string> robotRuleProblems(const SceneState& s, const std::strin
       problems.push_back(label + " hangs from '" + joint->parent + "', not from " + robot + "/" + part.parent);
     else if (!isBelow(s, name, robot))
       problems.push_back(label + " is not below " + robot);
+    // The part is all its shapes (a ball at the joint as much as the limb): its place is the
+    // middle of their bounds, so a ball inside the torso's edge does not make a leg "not below".
+    Box bounds;
     int shapes = 0;
     for (const ShapeState& shape : s.shapes) {
       if (shape.parent != name) continue;
       ++shapes;
-      const Cvec3 c = inRobot(shape.center);
-      const std::string at = label + "'s shape, centred at (" + std::to_string(c[0]).substr(0, 6) + ", " +
-                             std::to_string(c[1]).substr(0, 6) + ", " + std::to_string(c[2]).substr(0, 6) +
-                             ") in the robot's frame,";
-      const std::string jointName = part.joint;
-      const bool head = jointName == "neck";
-      const bool leg = jointName.find("hip") != std::string::npos || jointName.find("knee") != std::string::npos;
-      const bool left = jointName.rfind("left", 0) == 0, right = jointName.rfind("right", 0) == 0;
-      if (head && !(c[1] > torso.hi[1])) problems.push_back(at + " is not above the torso");
-      if (leg && !(c[1] < torso.lo[1])) problems.push_back(at + " is not below the torso");
-      if (!head && !leg && !(c[0] < torso.lo[0] || c[0] > torso.hi[0]))
-        problems.push_back(at + " is not beside the torso");
-      if (left && !(c[0] < 0)) problems.push_back(at + " is not on the robot's left (-x) side");
-      if (right && !(c[0] > 0)) problems.push_back(at + " is not on the robot's right (+x) side");
+      addShape(bounds, shape, toRobot);
     }
-    if (shapes == 0) problems.push_back(label + " has no shape directly under its joint");
+    if (shapes == 0) {
+      problems.push_back(label + " has no shape directly under its joint");
+      continue;
+    }
+    const Cvec3 c = bounds.middle();
+    const std::string at = label + ", centred at " + point(c) + " in the robot's frame (the middle of the bounds of its " +
+                           (shapes == 1 ? std::string("shape") : std::to_string(shapes) + " shapes") + "),";
+    const std::string jointName = part.joint;
+    const bool head = jointName == "neck";
+    const bool leg = jointName.find("hip") != std::string::npos || jointName.find("knee") != std::string::npos;
+    const bool left = jointName.rfind("left", 0) == 0, right = jointName.rfind("right", 0) == 0;
+    if (head && !(c[1] > torso.hi[1])) problems.push_back(at + " is not above the torso");
+    if (leg && !(c[1] < torso.lo[1])) problems.push_back(at + " is not below the torso");
+    if (!head && !leg && !(c[0] < torso.lo[0] || c[0] > torso.hi[0])) problems.push_back(at + " is not beside the torso");
+    if (left && !(c[0] < 0)) problems.push_back(at + " is not on the robot's left (-x) side");
+    if (right && !(c[0] > 0)) problems.push_back(at + " is not on the robot's right (+x) side");
   }
   return problems;
 }

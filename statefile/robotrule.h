@@ -21,7 +21,9 @@ extern const RobotPart kRobotParts[9];
 // the robot node has a shape (the torso); every part of kRobotParts is a joint of its own with at
 // least one shape directly under it, each lower limb's joint hangs from its upper limb's, and every
 // part is below the robot node; in the robot's frame (x its right, y up), with the torso's box the
-// bounds of the shapes directly under the robot node: the head's shapes are centred above the
-// box, the legs' below it, the arms' beside it; left parts are centred on the robot's -x side,
-// right parts on +x.
+// bounds of the shapes directly under the robot node and a part's centre the middle of the bounds
+// of all the shapes directly under its joint (a ball at a hip counts with the leg it turns, not
+// alone): the head is centred above the box, the legs below it, the arms beside it; left parts are
+// centred on the robot's -x side, right parts on +x. A shape's bounds are its geometry's
+// (statefile.h: a sphere's reach its radius, a cube's half its side).
 std::vector<std::string> robotRuleProblems(const SceneState& state, const std::string& robot);

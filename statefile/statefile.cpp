@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
+#include <utility>
 
 #include "files/fileio.h"
 
@@ -86,6 +89,28 @@ void readTopLevel(const json& state, const std::string& fileName, SceneState& s)
   }
 }
 
+// The box around the vertices of geometry `name` ("geometries" in the state), in its own frame.
+std::pair<Cvec3, Cvec3> geometryBounds(const json& state, const std::string& name, const std::string& where) {
+  const std::string at = where + ": geometry '" + name + "'";
+  if (!state.contains("geometries") || !state["geometries"].is_object() || !state["geometries"].contains(name))
+    throw StateFileError(at + " is not in \"geometries\"");
+  const json& geometry = state["geometries"][name];
+  if (!geometry.is_object() || !geometry.contains("positions") || !geometry["positions"].is_array() ||
+      geometry["positions"].empty())
+    throw StateFileError(at + " has no \"positions\"");
+  Cvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const json& p : geometry["positions"]) {
+    if (!p.is_array() || p.size() != 3) throw StateFileError(at + ": a position is not 3 numbers");
+    for (size_t a = 0; a < 3; ++a) {
+      if (!p[a].is_number() || !std::isfinite(p[a].get<double>()))
+        throw StateFileError(at + ": a position is not 3 finite numbers");
+      lo[static_cast<int>(a)] = std::min(lo[static_cast<int>(a)], p[a].get<double>());
+      hi[static_cast<int>(a)] = std::max(hi[static_cast<int>(a)], p[a].get<double>());
+    }
+  }
+  return {lo, hi};
+}
+
 }  // namespace
 
 SceneState parseStateFile(const std::string& text, const std::string& fileName) {
@@ -101,6 +126,7 @@ SceneState parseStateFile(const std::string& text, const std::string& fileName) 
     s.nodes.push_back(node(state["nodes"][i], fileName + ": nodes[" + std::to_string(i) + "]"));
   if (state.contains("shapes")) {
     if (!state["shapes"].is_array()) throw StateFileError(fileName + ": \"shapes\" is not an array");
+    std::map<std::string, std::pair<Cvec3, Cvec3>> bounds;  // of each geometry read so far
     for (size_t i = 0; i < state["shapes"].size(); ++i) {
       const json& shape = state["shapes"][i];
       const std::string where = fileName + ": shapes[" + std::to_string(i) + "]";
@@ -119,6 +145,12 @@ SceneState parseStateFile(const std::string& text, const std::string& fileName) 
       out.parent = shape["parent"].get<std::string>();
       out.center = Cvec3(v[3], v[7], v[11]);
       for (int a = 0; a < 3; ++a) out.axes[a] = Cvec3(v[a], v[4 + a], v[8 + a]);
+      if (shape.contains("geometry")) {
+        if (!shape["geometry"].is_string()) throw StateFileError(where + ": \"geometry\" must be a name");
+        const std::string name = shape["geometry"].get<std::string>();
+        if (!bounds.count(name)) bounds[name] = geometryBounds(state, name, where);
+        std::tie(out.lo, out.hi) = bounds[name];
+      }
       s.shapes.push_back(out);
     }
   }

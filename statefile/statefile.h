@@ -26,7 +26,9 @@ struct NodeState {
 struct ShapeState {
   std::string parent;          // the transform node it hangs from
   Cvec3 center;                // the world position of its local origin (the unit cube's or sphere's centre)
-  Cvec3 axes[3];               // the world images of its local unit x, y and z (half of each is the half-extent)
+  Cvec3 axes[3];               // the world images of its local unit x, y and z
+  Cvec3 lo{-0.5}, hi{0.5};     // the box around its geometry's vertices in its own frame (the unit cube's
+                               // where the file names no geometry); world point = center + sum of axes[a] * p[a]
 };
 
 struct SceneState {
@@ -46,8 +48,9 @@ struct SceneState {
 // each have a "name"; "parent", "rbt" and "world", where present, must be well formed (t: 3 finite
 // numbers, q: 4 finite numbers, not all zero). "eye" must be a string, "picked" a string or null,
 // "window" two integers. Shapes, where present, need a "parent" string and a 16-number
-// "world_matrix" (row-major); the geometries are not read. Throws StateFileError naming
-// fileName and the entry at fault.
+// "world_matrix" (row-major); a shape's "geometry", where present, must name an entry of
+// "geometries" whose "positions" are arrays of 3 finite numbers (only their bounds are read, for
+// Task 4's rule). Throws StateFileError naming fileName and the entry at fault.
 SceneState parseStateFile(const std::string& text, const std::string& fileName);
 
 // Reads the file and parses it; an unreadable file is a StateFileError naming the path.

@@ -50,6 +50,7 @@ if(NOT ASST4_SANITIZE)
 endif()
 asst4_test(test_pose test_pose.cpp)
 asst4_test(test_robotrule test_robotrule.cpp)  # Task 4 by the handout's rule
+asst4_test(test_partpixel test_partpixel.cpp)  # where click-part clicks: where the part is visible
 asst4_test(test_history test_history.cpp)
 
 # The headless runner: the script parser, and the real asst4-headless run as a child process.

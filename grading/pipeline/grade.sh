@@ -420,7 +420,8 @@ fi
 # one (CACHE/results) is reused, unless GRADE_FRESH is set. Grades where a run timed out or the
 # sandbox failed are not kept.
 key=$( (echo "$grader_key"; cat "$top_notes"
-        for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"; done) |
+        for k in 1 2 3 4; do cat "$grade/build-$k/units.txt" "$grade/build-$k/not-built.txt" "$grade/build-$k/about.txt"
+          [ ! -f "$grade/build-$k/not-built-probe.txt" ] || cat "$grade/build-$k/not-built-probe.txt"; done) |
       digest)
 kept=$cache/results/$key
 clock key
