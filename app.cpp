@@ -7,6 +7,7 @@
 #include "app.h"
 
 #include "arcball.h"
+#include "oracle/standin.h"
 
 namespace {
 const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
@@ -26,7 +27,10 @@ const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no 
 
 // ---------------------------------------------------------------- drawing (Task 1)
 
+// In the grader's checks of other parts, the harness's own code stands in for a region's
+// (oracle/standin.h), so that each check judges its own part alone; never in the window.
 RigTForm App::viewRbt() const {
+  if (standingIn(StandIn::View)) return inv(eyeRbt());
   // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from
   return inv(eyeRbt());
   // TASK 1 STARTER
@@ -45,6 +49,7 @@ void App::drawScene(const ShaderState& ss) {
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
   glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
   glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  if (standingIn(StandIn::Drawing)) return standInDraw(*scene_.world, invEye, ss);
   // TASK 1 BEGIN: draw the scene graph with a Drawer
   Drawer drawer(invEye, ss);
   scene_.world->accept(drawer);
@@ -59,6 +64,7 @@ void App::drawScene(const ShaderState& ss) {
 // ---------------------------------------------------------------- viewing from any node (Task 3)
 
 RigTForm App::eyeRbt() const {
+  if (standingIn(StandIn::Eye)) return standInEyeRbt(scene_.world, eyeNode());
   // TASK 3 BEGIN: viewing from any node: C(eye) from the accumulator
   return getPathAccumRbt(scene_.world, eyeNode());
   // TASK 3 STARTER

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "oracle/standin.h"
+
 using namespace std;
 
 // TASK 3 BEGIN: your own includes, constants and helpers for Task 3
@@ -131,6 +133,9 @@ RigTForm getPathAccumRbt(const shared_ptr<SgTransformNode>& source, const shared
   if (offsetFromDestination < 0 || static_cast<size_t>(offsetFromDestination) >= pathLength)
     throw invalid_argument("getPathAccumRbt: offset " + to_string(offsetFromDestination) +
                            " backs up past the source (the path has " + to_string(pathLength) + " nodes)");
+  // In the grader's checks of the view, the manipulation and the other tasks, the harness's own
+  // path product answers instead (oracle/standin.h), so that those checks judge their parts alone.
+  if (standingIn(StandIn::Accumulator)) return standInPathAccumRbt(source, destination, offsetFromDestination);
   RbtAccumVisitor accum(*destination);
   source->accept(accum);
   return accum.getAccumulatedRbt(offsetFromDestination);

@@ -276,13 +276,17 @@ SandboxOptions referenceRun(const Options& o) {
 void ensureExpected(const Options& o, const Check& check) {
   if (!needsReference(check)) return;
   const fs::path folder = fs::path(o.expected) / check.name;
-  bool complete = fs::exists(folder / "run.txt") && outputOf(folder / "run.txt") == childScript(check, true);
+  std::string options;  // the run's options too (the rubric's stand-ins among them): a change remakes the files
+  for (const auto& option : check.options) options += option + "\n";
+  bool complete = fs::exists(folder / "run.txt") && outputOf(folder / "run.txt") == childScript(check, true) &&
+                  outputOf(folder / "options.txt") == options;
   for (const auto& e : check.expectations)
     if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
   if (complete || o.reference.empty()) return;
   fs::remove_all(folder);
   fs::create_directories(folder);
   writeFile((folder / "run.txt").string(), childScript(check, true));
+  writeFile((folder / "options.txt").string(), options);
   const SandboxResult r = runSandboxed(headlessArgs(o.reference, check, "run.txt"),
                                        SandboxView{{}, folder.string()}, referenceRun(o));
   if (!r.succeeded())

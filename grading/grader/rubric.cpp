@@ -32,7 +32,7 @@ Rubric builtInRubric() {
   Rubric r;
   const double weights[] = {20, 35, 35, 10};
   for (int t = 1; t <= 4; ++t)
-    r.parts.push_back({"task" + std::to_string(t), t, weights[t - 1], "Task " + std::to_string(t)});
+    r.parts.push_back({"task" + std::to_string(t), t, weights[t - 1], "", "Task " + std::to_string(t)});
   return r;
 }
 
@@ -60,9 +60,16 @@ Rubric parseRubric(const std::string& text, const std::string& path) {
     std::string keyword;
     if (!(words >> keyword) || keyword[0] == '#') continue;
     RubricPart p;
-    std::string task, points;
-    if (keyword != "part" || !(words >> p.name >> task >> points))
-      throw CheckError(where + ": expected 'part NAME TASK POINTS WHAT...', got '" + line + "'");
+    std::string task, points, standIns;
+    if (keyword != "part" || !(words >> p.name >> task >> points >> standIns))
+      throw CheckError(where + ": expected 'part NAME TASK POINTS STAND-INS WHAT...', got '" + line + "'");
+    if (standIns != "-") {
+      std::istringstream list(standIns);
+      for (std::string name; std::getline(list, name, ',');)
+        if (name != "eye" && name != "view" && name != "draw" && name != "accumulator")
+          throw CheckError(where + ": unknown stand-in '" + name + "' (eye, view, draw, accumulator, or - for none)");
+      p.standIns = standIns;
+    }
     if (!isPartName(p.name))
       throw CheckError(where + ": a part's name is a word of letters, digits and '-', got '" + p.name + "'");
     if (task.size() != 1 || task[0] < '1' || task[0] > '4')
@@ -122,6 +129,10 @@ void assignParts(const Rubric& rubric, std::vector<Check>& checks, bool everyPar
       throw CheckError(c.path + ": part '" + c.part + "' is Task " + std::to_string(p->task) + "'s in " + from +
                        ", but the check is Task " + std::to_string(c.task) + "'s");
     counted.insert(c.part);
+    if (!p->standIns.empty() && c.probe.empty()) {
+      c.options.push_back("--stand-in");
+      c.options.push_back(p->standIns);
+    }
   }
   if (!everyPartChecked) return;
   for (const auto& p : rubric.parts)

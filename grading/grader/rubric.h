@@ -12,7 +12,8 @@ struct RubricPart {
   std::string name;  // a word: letters, digits, '-' (the checks' `# part:` value)
   int task = 0;      // 1..4
   double points = 0;
-  std::string what;  // the handout's words for it, for the report
+  std::string standIns;  // the parts the harness does in its checks' runs (--stand-in), "" for none
+  std::string what;      // the handout's words for it, for the report
 };
 
 struct Rubric {
@@ -30,12 +31,14 @@ Rubric builtInRubric();
 
 // Parses rubric text; throws CheckError "PATH:LINE: ..." for a malformed line, a part named twice,
 // a task without parts, or points that do not add up to 100. Each line:
-//   part NAME TASK POINTS WHAT...
-// with '#' starting a comment line.
+//   part NAME TASK POINTS STAND-INS WHAT...
+// with '#' starting a comment line; STAND-INS is a comma-separated list of the stand-ins of
+// oracle/standin.h (eye, view, draw, accumulator) or "-" for none.
 Rubric parseRubric(const std::string& text, const std::string& path);
 Rubric loadRubric(const std::string& path);
 
 // Gives each check its part: the `# part:` it names (which must be one of its task's parts in the
-// rubric), or the task's only part when it names none. Throws CheckError naming the check's file.
+// rubric), or the task's only part when it names none; a script check gets its part's stand-ins as
+// `--stand-in LIST` after its options. Throws CheckError naming the check's file.
 // With everyPartChecked, a part that no check counts for is an error too (a full grade).
 void assignParts(const Rubric& rubric, std::vector<Check>& checks, bool everyPartChecked);

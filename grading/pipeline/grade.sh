@@ -24,7 +24,9 @@
 # build jobs; GRADE_JOBS, if set, overrides it for the submission's steps (grade-all.sh sets 1).
 # GRADE_OPTIONS (e.g. "--limit memory=1G --limit wall=20", or --unconfined) go to asst4-grade;
 # with --unconfined the build is not confined either. GRADE_BUILDS_OUT: below. GRADE_FRESH=1 runs the checks even when the
-# same programs were graded before. Relies on POSIX sh, awk, git, flock, sha256sum, make.
+# same programs were graded before. GRADE_AS_SUBMITTED=1 grades as the student's `make check` does: every
+# build is the submission's regions of every task in the starter's files (no reference code anywhere),
+# each check's other parts done by the stand-ins alone (the tests compare its verdicts with the grade's). Relies on POSIX sh, awk, git, flock, sha256sum, make.
 # Exit status: 0 every check passed, 1 some failed, 2 not a submission (or no reference build), 3 the
 # grader failed while grading (asst4-grade; the report holds the checks run before, and the error).
 set -eu
@@ -204,7 +206,9 @@ build_harness() {
                   END { for (l in reference) if (!(l in known)) print l }'
   done | sort -u > "$harness/given/reference-lines.txt"
   # The grader's own code, which no task needs: every library of the harness but the task files'
-  # one, and the oracles, the node-path helpers, the crowd and the ID pass's internals in that one.
+  # one, and the oracles (with the stand-ins), the node-path helpers, the crowd and the ID pass's
+  # internals in that one. The stand-ins that given code calls stay callable (allowed-FILE.txt, below):
+  # each refuses to answer unless the runner stood its part in (oracle/standin.h).
   # A submitted object may not call any of it (build-step.sh checks each compile's undefined
   # symbols): "SYMBOL<TAB>SOURCE" lines, strong definitions only (an inline function of a shared
   # header is defined weakly in every object that uses it). allowed-FILE.txt: what the starter's
@@ -214,7 +218,7 @@ build_harness() {
       [ -f "$lib" ] && [ "$lib" != "$harness/build/lib$target.a" ] || continue
       nm -g --defined-only -A "$lib" 2>/dev/null
     done
-    for member in crowd.cpp.o paths.cpp.o pathproduct.cpp.o raypick.cpp.o idpass.cpp.o pickcull.cpp.o; do
+    for member in crowd.cpp.o paths.cpp.o pathproduct.cpp.o raypick.cpp.o standin.cpp.o idpass.cpp.o pickcull.cpp.o; do
       nm -g --defined-only -A "$harness/build/lib$target.a" 2>/dev/null | grep ":$member:"
     done
   } | awk '$(NF-1) ~ /^[TDBR]$/ { n = split($1, where, ":"); source = where[n - 1]; sub(/\.o$/, "", source); print $NF "\t" source }' |
@@ -285,7 +289,7 @@ digest() { sha256sum | cut -c1-32; }
 # What the verdicts depend on besides the builds: the grader, the reference, the checks, the options
 # and the level. Hashed once, for both keys below.
 grader_key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text
-               echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|$confinement|$could_see") | digest)
+               echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|${GRADE_AS_SUBMITTED:-}|$confinement|$could_see") | digest)
 
 # ---- a submission graded before (the same task files, with the same harness, pipeline and grader_key) gets
 # its kept report at once, without splicing, hashing or linking its builds again (CACHE/submissions:
@@ -321,7 +325,7 @@ mkdir -m 711 "$grade/units"  # each step's folder: its uid's alone while it runs
 # The task files whose submitted code the app's checks do not run (build-step.sh's link): the
 # accumulator of scenegraph.cpp is judged by the probe checks alone, so that a mistake in it costs the
 # rubric's accumulator part and not the view's and the manipulation's as well.
-probe_only="scenegraph.cpp"
+probe_only="scenegraph.cpp"; [ -z "${GRADE_AS_SUBMITTED:-}" ] || probe_only=""
 export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
   STEP_GRADE="$grade" STEP_STAMP=$stamp STEP_PROBE_TASKS="$probe_tasks" STEP_PROBE_ONLY="$probe_only"
 
@@ -351,13 +355,16 @@ for k in 1 2 3 4; do
     while read -r name list; do [ "$name" != "$f" ] || tasks=$list; done <<TASKS
 $file_tasks
 TASKS
-    case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
+    chosen=$k into=$src/$f
+    if [ -n "${GRADE_AS_SUBMITTED:-}" ]; then chosen=$tasks into=$harness/src/$f
+    else case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
+    fi
     mine="$mine $f"
     input=$submission/$f
     [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
-    if ! awk -v tasks="$k" -v lines=from -v fromname="$f" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$input" "$src/$f" \
+    if ! awk -v tasks="$chosen" -v lines=from -v fromname="$f" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$input" "$into" \
          > "$b/src/$f" 2>"$b/splice.log"; then
-      awk -v tasks="$k" -v lines=1 -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$harness/src/$f" "$src/$f" > "$b/src/$f"
+      awk -v tasks="$chosen" -v lines=1 -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$harness/src/$f" "$into" > "$b/src/$f"
       why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
       notes="$notes; $f's Task $k regions could not be read, so this build has the starter's code in them"
       # Said once, at the top of the report.
@@ -372,8 +379,12 @@ TASKS
   done
   headless_note=""
   for f in $probe_only; do case " $mine " in *" $f "*) headless_note="$headless_note; its asst4-headless runs the reference's $f (judged by the probe checks)";; esac; done
-  echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the starter's given code and the reference's code in the other regions$headless_note$notes" \
-    > "$b/about.txt"
+  if [ -n "${GRADE_AS_SUBMITTED:-}" ]; then
+    echo "the submission as make check builds it: its code in every region, the starter's given code (the stand-ins do the other parts' work)$notes" > "$b/about.txt"
+  else
+    echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the starter's given code and the reference's code in the other regions$headless_note$notes" \
+      > "$b/about.txt"
+  fi
 done
 clock splice
 
