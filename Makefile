@@ -95,8 +95,10 @@ grader: deps-headless
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-probe asst4-grade asst4-compare $$runner
 
 # The checks against this tree's own build: in a starter tree the public checks with the expected
-# files it ships; in the reference tree all checks, with expected files made by this build. It is
-# the code of whoever runs it, so it runs with limits only (--unconfined), as that user.
+# files it ships, once the task files' code outside the regions is the starter's (grading/checks/given/:
+# the grade compiles the starter's there, so make check stops and names the lines that differ); in
+# the reference tree all checks, with expected files made by this build. It is the code of whoever
+# runs it, so it runs with limits only (--unconfined), as that user.
 check: grader
 	@program="$(BUILD)/asst4-headless"; runner="--headless $$program"; \
 	if ! grep -q '^ASST4_HEADLESS:BOOL=ON' "$(BUILD)/CMakeCache.txt"; then \
@@ -104,6 +106,15 @@ check: grader
 	  program="$(BUILD)/asst4"; runner="--headless $$program --display"; \
 	fi; \
 	if [ -d grading/checks/expected ]; then \
+	  changed=""; \
+	  for f in $$(cat grading/task-files.txt); do \
+	    note=$$(sh grading/pipeline/given-diff.sh grading/pipeline grading/checks/given/$$f $$f $$f) || exit 2; \
+	    [ -z "$$note" ] || changed="$$changed$$note\n"; \
+	  done; \
+	  if [ -n "$$changed" ]; then \
+	    printf '%s\n%b' "check: the grade compiles only the code inside the task regions, and the starter's code outside them:" "$$changed" >&2; \
+	    echo "check: undo those changes (or move them into a task region), then run make check again" >&2; exit 1; \
+	  fi; \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \

@@ -7,7 +7,6 @@
 
 #include "headless/batch.h"
 #include "headless/offscreen_run.h"
-#include "oracle/standin.h"
 #include "replay/run.h"
 #include "session/options.h"
 #include "platform/platform.h"
@@ -38,18 +37,6 @@ void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
   cli.add_flag("--strict", run.strict,
                "fail a click or drag that starts outside the window, and a pick that activates nothing without an "
                "'expect picked' after it");
-  cli.add_option_function<std::string>(
-         "--stand-in",
-         [](const std::string& list) {
-           try {
-             setStandIns(list);
-           } catch (const std::invalid_argument& e) {
-             throw CLI::ValidationError("--stand-in", e.what());
-           }
-         },
-         "the parts of the assignment whose work the harness's own code does, comma-separated (eye, view, draw, "
-         "accumulator): the grader's checks of the other parts (oracle/standin.h)")
-      ->type_name("PART,...");
   CLI::Option* script =
       cli.add_option("--script", run.script,
                      "events to replay, one per line (key p, click left X Y, drag left X0 Y0 X1 Y1 [STEPS], expect "

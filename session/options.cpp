@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "files/image.h"
+#include "oracle/standin.h"
 
 const char* const kVersion = ASST4_VERSION;  // CMakeLists.txt's project(... VERSION)
 
@@ -95,6 +96,18 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
   cli.add_flag_function(
       "--course-robot", [&options](std::int64_t) { options.app.robotParts = RobotParts::CourseOnly; },
       "robots of the course's given parts only (torso, right arm): Task 4's rows left out");
+  cli.add_option_function<std::string>(
+         "--stand-in",
+         [](const std::string& list) {
+           try {
+             setStandIns(list);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError("--stand-in", e.what());
+           }
+         },
+         "for the grader's checks: the parts of the assignment whose work the harness's own code does, "
+         "comma-separated (eye, view, draw, accumulator; oracle/standin.h)")
+      ->type_name("PART,...");
   cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end")
       ->type_name("FILE.json");
   cli.add_option("--pose", options.pose, "start from the pose in this state file (written by --state-out)")

@@ -18,7 +18,8 @@ struct CommonOptions {
   std::string pose;      // --pose: a state file to start from (posefile.h)
 };
 
-// Adds --size, --shaders, --shader-dir, --pick, --state-out, --pose to cli, writing into options.
+// Adds --size, --shaders, --shader-dir, --pick, --course-robot, --stand-in, --state-out, --pose to cli,
+// writing into options (--stand-in straight into oracle/standin.h's set).
 // --pose must be a file that can be read: a bad path is a bad command line (exit 2).
 void addCommonOptions(CLI::App& cli, CommonOptions& options);
 

@@ -36,7 +36,7 @@ diff "$tmp/a" "$tmp/b" | grep -E '^[0-9]' | awk -v name="$name" '
   END {
     if (changed == 0 && missing == 0) exit
     s = name ": "
-    if (changed > 0) s = s "line" (changed > 1 ? "s " : " ") list " lie outside the task regions and differ from the starter"
+    if (changed > 0) s = s (changed > 1 ? "lines " list " lie outside the task regions and differ" : "line " list " lies outside the task regions and differs") " from the starter'"'"'s"
     if (missing > 0) s = s (changed > 0 ? "; and " : "") "lines of the starter'"'"'s given code are missing " gone
     print s "; that is given code, so the grade compiled the starter'"'"'s lines in its place. Put what you need in a task region (each task file has one for your own includes and helpers)."
   }' "$tmp/submitted" -

@@ -127,6 +127,7 @@ done
 # ---- each seeded mistake fails the check named in its header and costs only its part's points (the
 # rubric's part of that check: a mistake in the accumulator costs the accumulator, not the view too)
 mistakes=0
+public_checks=$(cd "$src/grading/checks/public" && ls ./*.check | sed 's|^\./||; s|\.check$||' | paste -sd, -)
 for patch in "$src"/grading/instructor/mistakes/*.patch; do
   name=$(basename "$patch" .patch)
   check=$(sed -n 's/^# check: //p' "$patch")
@@ -148,7 +149,14 @@ for patch in "$src"/grading/instructor/mistakes/*.patch; do
   [ -z "$others" ] || fail "$name (Task $task, part $part): checks of other parts fail: $others"
   awk -v s="$(score "$sub-report")" -v w="$points" 'BEGIN { exit !(s >= 100 - w - 0.001) }' ||
     fail "$name: score $(score "$sub-report") is below 100 - part $part's $points points"
-  echo "mistake $name: fails $check, costs $(awk -v s="$(score "$sub-report")" 'BEGIN { print 100 - s }') of part $part's $points points (Task $task)"
+  # make check's verdicts: the same files built as make check builds them (its code in every region,
+  # the stand-ins doing the other parts' work) give every public check the grade's verdict
+  GRADE_AS_SUBMITTED=1 grade "$sub" "$sub-as-submitted" "$public_checks"
+  jq -r '[.checks[] | select(.public) | "\(.name) \(.passed)"] | sort | .[]' "$sub-report/report.json" > "$sub-public.grade"
+  jq -r '[.checks[] | select(.public) | "\(.name) \(.passed)"] | sort | .[]' "$sub-as-submitted/report.json" > "$sub-public.check"
+  [ -s "$sub-public.check" ] && cmp -s "$sub-public.grade" "$sub-public.check" ||
+    fail "$name: make check's public verdicts differ from the grade's: $(diff "$sub-public.grade" "$sub-public.check" | grep '^[<>]' | tr '\n' ' ')"
+  echo "mistake $name: fails $check, costs $(awk -v s="$(score "$sub-report")" 'BEGIN { print 100 - s }') of part $part's $points points (Task $task); make check gives the public checks the grade's verdicts"
   mistakes=$((mistakes + 1))
 done
 [ $mistakes -ge 10 ] || fail "only $mistakes seeded mistakes"

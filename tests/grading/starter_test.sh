@@ -107,6 +107,18 @@ done
 echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
 grep -E '^(pass|FAIL)' "$work/check.log"
 
+# ---- code outside the regions is the starter's: make check stops, naming the changed lines, as the
+# grade compiles the starter's lines in their place
+cp "$out/picker.cpp" "$work/picker.cpp.kept"
+sed -i 's|^using namespace std;$|using namespace std;  // changed|' "$out/picker.cpp"
+status=0
+(cd "$out" && make -s check BUILD=build >"$work/check-given.log" 2>&1) || status=$?
+cp "$work/picker.cpp.kept" "$out/picker.cpp"
+[ $status -ne 0 ] || fail "make check ran with a changed given line"
+grep -q '^picker.cpp: line [0-9]* lies outside' "$work/check-given.log" && ! grep -q '^score' "$work/check-given.log" ||
+  fail "make check does not stop naming picker.cpp's changed given line: $(tail -3 "$work/check-given.log")"
+echo "starter: a changed given line stops make check, named: $(grep '^picker.cpp' "$work/check-given.log" | cut -c1-80)"
+
 # ---- without OSMesa (configured as where it is not installed): make check replays the checks in
 # the window (asst4 --script) on Xvfb, with the same verdicts as through asst4-headless.
 xvfb_pid=""
