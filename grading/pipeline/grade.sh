@@ -329,10 +329,11 @@ probe_only="scenegraph.cpp"; [ -z "${GRADE_AS_SUBMITTED:-}" ] || probe_only=""
 export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harness" STEP_CACHE="$cache" \
   STEP_GRADE="$grade" STEP_STAMP=$stamp STEP_PROBE_TASKS="$probe_tasks" STEP_PROBE_ONLY="$probe_only"
 
-# ---- the builds: for task N, each file with Task N's regions is the reference's file (the starter's
-# given code, the reference's code in every region) with the submission's code in Task N's regions
-# (splice.awk, its #line lines keeping the submission's line numbers); every other file is the
-# reference's object. What the submission changed outside its regions is not compiled: the report
+# ---- the builds: for task N, each file with Task N's regions is the starter's file with the
+# submission's code in Task N's regions (splice.awk, its #line lines keeping the submission's line
+# numbers); every other file is the reference's object. So no file compiled from submitted code holds
+# any of the reference's: the other tasks' regions are the starter's stubs, and in every check the
+# harness's stand-ins do their work (oracle/standin.h, the rubric's STAND-INS). What the submission changed outside its regions is not compiled: the report
 # says where it was (given-diff.sh). A file whose TASK markers do not match the starter's gets the
 # starter's code in its regions, and the report says so: no region of it could be read.
 units=$grade/units.txt; : > "$units"
@@ -345,7 +346,7 @@ done
 # Each file's tasks, found once ("app.cpp 1 3" lines), and what each unit's hash starts with: the compile line.
 file_tasks=$(cd "$src" && tasks_of $task_files)
 printf '%s\n' "$compile" > "$grade/compile.txt"
-# src/ holds the submission's regions in the reference's files: root's alone.
+# src/ holds the submission's regions in the starter's files: root's alone.
 mkdir -p -m 700 "$grade/build-1/src" "$grade/build-2/src" "$grade/build-3/src" "$grade/build-4/src"
 for k in 1 2 3 4; do
   b=$grade/build-$k; : > "$b/not-built.txt"; : > "$b/units.txt"
@@ -355,8 +356,8 @@ for k in 1 2 3 4; do
     while read -r name list; do [ "$name" != "$f" ] || tasks=$list; done <<TASKS
 $file_tasks
 TASKS
-    chosen=$k into=$src/$f
-    if [ -n "${GRADE_AS_SUBMITTED:-}" ]; then chosen=$tasks into=$harness/src/$f
+    chosen=$k into=$harness/src/$f
+    if [ -n "${GRADE_AS_SUBMITTED:-}" ]; then chosen=$tasks
     else case " $tasks " in *" $k "*) ;; *) echo "$f reference" >> "$b/units.txt"; continue;; esac
     fi
     mine="$mine $f"
@@ -364,7 +365,7 @@ TASKS
     [ -f "$input" ] && [ ! -L "$input" ] || input=$harness/src/$f  # a missing file is the starter's
     if ! awk -v tasks="$chosen" -v lines=from -v fromname="$f" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$input" "$into" \
          > "$b/src/$f" 2>"$b/splice.log"; then
-      awk -v tasks="$chosen" -v lines=1 -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$harness/src/$f" "$into" > "$b/src/$f"
+      cp "$harness/src/$f" "$b/src/$f"
       why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
       notes="$notes; $f's Task $k regions could not be read, so this build has the starter's code in them"
       # Said once, at the top of the report.
@@ -382,7 +383,7 @@ TASKS
   if [ -n "${GRADE_AS_SUBMITTED:-}" ]; then
     echo "the submission as make check builds it: its code in every region, the starter's given code (the stand-ins do the other parts' work)$notes" > "$b/about.txt"
   else
-    echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the starter's given code and the reference's code in the other regions$headless_note$notes" \
+    echo "the Task $k build: the submission's code in Task $k's regions (${mine# }), the starter's code around them, the reference's other files$headless_note$notes" \
       > "$b/about.txt"
   fi
 done

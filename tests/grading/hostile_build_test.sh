@@ -2,8 +2,9 @@
 # A hostile build is contained: submissions whose picker.cpp tries to compile in the reference's
 # code or the instructor's files (#include by absolute and relative paths, .incbin of a private
 # check) or reads /dev/zero do not compile, each with a reason, and score no Task 2 points; a
-# real mistake in the same grade's other files is unaffected; a macro that would quote the reference's
-# code of another task's region in a compiler message has the message withheld. Needs build/grading/asst4-sandbox
+# real mistake in the same grade's other files is unaffected; a macro that would quote another task's
+# region in a compiler message quotes none of the reference's code, and a macro cannot probe the
+# reference's code (no file compiled from submitted code holds any of it). Needs build/grading/asst4-sandbox
 # (otherwise skipped, exit 77). Reuses the grader test's harness cache.
 # Usage: hostile_build_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh.
 set -eu
@@ -65,3 +66,23 @@ for file in "$sub-report/report.md" "$sub-report/report.json" "$sub.log"; do
   done < "$work/reference-3-lines"
 done
 echo "the quoting macro: app.cpp does not compile, and the report quotes none of the reference's $(grep -c '' "$work/reference-3-lines") Task 3 lines: $(sed -n 's/.*- `app.cpp`: //p' "$sub-report/report.md" | head -1)"
+
+# A macro of the submission's as a probe of the reference's code: app.cpp's Task 1 helpers region
+# renames linFact, which the reference's Task 3 code calls and no code around the regions does. Were
+# the other tasks' regions the reference's (as before), Task 1's build would fail to compile at the
+# reference's line naming the probe ("'asst4_probe_linFact' was not declared"), telling the student
+# what the reference calls and where. They are the starter's: the build compiles, and no report
+# names the probe.
+sub=$work/attack-probe-macro
+rm -rf "$sub"; mkdir -p "$sub"
+for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
+awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/app.cpp" |
+  awk '{ print } /\/\/ TASK 1 BEGIN: your own includes/ { print "#define linFact(x) asst4_probe_linFact(x)" }' > "$sub/app.cpp"
+grep -q asst4_probe_linFact "$sub/app.cpp" || fail "the probing macro was not written into app.cpp"
+status=0
+GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub.log" 2>&1 || status=$?
+! grep -q asst4_probe_linFact "$sub-report/report.md" "$sub-report/report.json" "$sub.log" ||
+  fail "the probing macro learns where the reference calls linFact: $(grep -h asst4_probe_linFact "$sub-report/report.md" | head -1)"
+jq -e '.compile_errors | length == 0' "$sub-report/report.json" >/dev/null ||
+  fail "the probing macro's Task 1 build does not compile: $(jq -c .compile_errors "$sub-report/report.json")"
+echo "the probing macro: Task 1's build compiles (the other regions are the starter's), and no report names it"
