@@ -12,6 +12,7 @@
 #include "grading/grader/judge.h"
 #include "grading/probe/probe_graph.h"
 #include "grading/grader/report.h"
+#include "grading/grader/rubric.h"
 #include "replay/script.h"
 #include "support/test_files.h"
 
@@ -275,6 +276,110 @@ TEST(Report, AFolderReusedForANewGradeKeepsNoFileOfTheOldOne) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.file("")), {}), 1);
   writeWholeFile(dir.file("a-file"), "x");
   EXPECT_THROW(ReportFolder(dir.file("a-file")), std::runtime_error);
+}
+
+// ---- the rubric (grading/grader/rubric.h): the handout's parts, their points and stand-ins
+
+const char* kRubric =
+    "# a comment\n"
+    "part draw 1 20 eye,accumulator Task 1\n"
+    "part picking 2 35 eye,view,draw,accumulator Task 2\n"
+    "part accumulator 3 12 - the RBT accumulator\n"
+    "part view 3 8 view,draw,accumulator viewing from any node\n"
+    "part manipulate 3 15 eye,view,draw,accumulator manipulating any node\n"
+    "part robot 4 10 eye,view,draw,accumulator Task 4\n";
+
+TEST(Rubric, PartsPointsAndStandInsAreRead) {
+  const Rubric r = parseRubric(kRubric, "rubric.txt");
+  ASSERT_EQ(r.parts.size(), 6u);
+  EXPECT_EQ(r.partsOf(3).size(), 3u);
+  EXPECT_DOUBLE_EQ(r.taskPoints(3), 35);
+  EXPECT_DOUBLE_EQ(r.taskPoints(1), 20);
+  EXPECT_EQ(r.find("accumulator")->standIns, "");
+  EXPECT_EQ(r.find("view")->standIns, "view,draw,accumulator");
+  EXPECT_EQ(r.find("manipulate")->what, "manipulating any node");
+  EXPECT_EQ(r.find("nothing"), nullptr);
+}
+
+TEST(Rubric, BadRubricsAreErrorsNamingTheLine) {
+  const std::string good = kRubric;
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  EXPECT_THROW(parseRubric(replaced("part robot 4 10", "part robot 4 11"), "r"), CheckError);  // 101 points
+  EXPECT_THROW(parseRubric(replaced("part robot 4", "part draw 4"), "r"), CheckError);          // named twice
+  EXPECT_THROW(parseRubric(replaced("part robot 4 10", "part robot 3 10"), "r"), CheckError);   // no Task 4
+  EXPECT_THROW(parseRubric(replaced("- the RBT", "peek the RBT"), "r"), CheckError);            // no such stand-in
+  EXPECT_THROW(parseRubric(replaced("part view 3 8", "part view 3 x"), "r"), CheckError);
+  try {
+    parseRubric(replaced("part picking 2 35 eye,view,draw,accumulator Task 2", "part picking 2 35"), "r.txt");
+    FAIL() << "no error";
+  } catch (const CheckError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.txt:3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Rubric, EachCheckGetsItsPartAndItsPartsStandIns) {
+  const Rubric r = parseRubric(kRubric, "rubric.txt");
+  std::vector<Check> checks = {parseCheck(kPickCheck, "t2_sky.check", true),  // Task 2 has one part
+                               parseCheck("# task: 3\n# part: view\n# options: --size 64x32\nexpect eye sky\n",
+                                          "t3_v.check", true),
+                               parseCheck("# task: 3\n# part: accumulator\n# probe: path-accum\nexpect accum w l\n",
+                                          "t3_accum.check", true)};
+  assignParts(r, checks, false);
+  EXPECT_EQ(checks[0].part, "picking");
+  EXPECT_EQ(checks[0].options,
+            (std::vector<std::string>{"--size", "64x32", "--stand-in", "eye,view,draw,accumulator"}));
+  EXPECT_EQ(checks[1].options, (std::vector<std::string>{"--size", "64x32", "--stand-in", "view,draw,accumulator"}));
+  EXPECT_TRUE(checks[2].options.empty());  // a probe runs no app: nothing to stand in
+  // every part counted for: the draw and robot parts have no check here
+  std::vector<Check> again = {parseCheck(kPickCheck, "t2_sky.check", true)};
+  EXPECT_THROW(assignParts(r, again, true), CheckError);
+  // a Task 3 check must say which of its task's three parts it is; and a part must be its task's
+  std::vector<Check> unnamed = {parseCheck("# task: 3\nexpect eye sky\n", "t3_x.check", true)};
+  EXPECT_THROW(assignParts(r, unnamed, false), CheckError);
+  std::vector<Check> wrong = {parseCheck("# task: 1\n# part: view\nexpect eye sky\n", "t1_x.check", true)};
+  EXPECT_THROW(assignParts(r, wrong, false), CheckError);
+}
+
+// One mistake in the accumulator that fails two of its three checks costs two thirds of the
+// accumulator's points and nothing of the view's or the manipulation's; report.json shows every
+// part and each check's share, which add up to 100.
+TEST(Rubric, AMistakeCostsItsPartOnly) {
+  GradeReport report;
+  report.rubric = parseRubric(kRubric, "rubric.txt");
+  std::vector<Check> checks;
+  const char* parts[] = {"accumulator", "accumulator", "accumulator", "view", "manipulate", "manipulate"};
+  for (int i = 0; i < 6; ++i)
+    checks.push_back(parseCheck(std::string("# task: 3\n# part: ") + parts[i] + "\nexpect eye sky\n",
+                                "t3_" + std::to_string(i) + ".check", true));
+  for (int t : {1, 2, 4})
+    checks.push_back(parseCheck("# task: " + std::to_string(t) + "\nexpect eye sky\n",
+                                "t" + std::to_string(t) + ".check", true));
+  assignParts(report.rubric, checks, true);
+  for (size_t i = 0; i < checks.size(); ++i) {
+    CheckResult r;
+    r.check = &checks[i];
+    r.passed = i != 0 && i != 1;  // the first two accumulator checks fail
+    report.results.push_back(r);
+  }
+  const Summary s = summarize(report.results, report.rubric);
+  EXPECT_NEAR(s.score, 100 - 12.0 * 2 / 3, 1e-9);
+  EXPECT_NEAR(s.tasks[3].score, 35 - 8, 1e-9);
+  const nlohmann::json j = nlohmann::json::parse(reportJson(report));
+  ASSERT_EQ(j["parts"].size(), 6u);
+  double shares = 0;
+  for (const auto& c : j["checks"]) shares += c["max_points"].get<double>();
+  EXPECT_NEAR(shares, 100, 1e-9);
+  for (const auto& p : j["parts"]) {
+    if (p["part"] == "accumulator") EXPECT_NEAR(p["score"].get<double>(), 4, 1e-9);
+    else EXPECT_DOUBLE_EQ(p["score"].get<double>(), p["points"].get<double>()) << p.dump();
+  }
+  const std::string md = reportMarkdown(report);
+  EXPECT_NE(md.find("| Task 3 | accumulator | 12.0 | 1 / 3 | 4.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("### view: 8.0 of 8.0 points"), std::string::npos) << md;
 }
 
 }  // namespace

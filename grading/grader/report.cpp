@@ -105,6 +105,9 @@ std::string escapeMarkdown(const std::string& text) {
 const PartScore& Summary::partOf(const Check& check) const {
   for (const auto& p : parts)
     if (p.part->name == check.part) return p;
+  if (check.part.empty())  // not given a part (assignParts was not run): its task's first
+    for (const auto& p : parts)
+      if (p.part->task == check.task) return p;
   throw std::logic_error("check " + check.name + " counts for part '" + check.part + "', which the rubric has not");
 }
 
@@ -112,10 +115,7 @@ Summary summarize(const std::vector<CheckResult>& results, const Rubric& rubric)
   Summary s;
   for (const auto& part : rubric.parts) s.parts.push_back({&part});
   for (const auto& r : results) {
-    const auto counted = std::find_if(s.parts.begin(), s.parts.end(),
-                                      [&](const PartScore& p) { return p.part->name == r.check->part; });
-    if (counted == s.parts.end()) (void)s.partOf(*r.check);  // throws, naming the check
-    PartScore& p = *counted;
+    PartScore& p = s.parts[static_cast<size_t>(&s.partOf(*r.check) - s.parts.data())];
     ++p.total;
     if (r.passed) ++p.passed;
   }
@@ -244,7 +244,7 @@ std::string reportMarkdown(const GradeReport& report) {
          << " points\n\n" << escapeMarkdown(part.part->what) << ".\n\n";
       if (part.total == 0) md << "No check of this part ran.\n\n";
       for (const auto& r : report.results) {
-        if (r.check->part == part.part->name) writeCheck(md, r);
+        if (&s.partOf(*r.check) == &part) writeCheck(md, r);
       }
     }
   }
