@@ -206,6 +206,31 @@ jq -e '.notes | any(test("^scenegraph.cpp: lines [0-9]"))' "$sub-report/report.j
   fail "the report does not name scenegraph.cpp's changed given lines: $(jq -c .notes "$sub-report/report.json")"
 echo "given code stays given: the shortcut through getPathAccumRbt's given code scores 0 for the accumulator, and the report names its lines"
 
+# ---- the grader's own code is not the student's: Task 3's eye through the oracles' path product
+# does not link (the report names what it called); the eye through the stand-in given code calls
+# answers nothing outside a check of another part. Either way the view earns nothing, and the
+# accumulator (another file, judged by the probes) keeps its points.
+sub=$work/oracle-shortcut
+reference_submission "$sub"
+awk '{ print } /\/\/ TASK 3 BEGIN: your own includes/ { print "#include \"oracle/pathproduct.h\""; print "#include \"graph/paths.h\"" }' "$src/app.cpp" |
+  sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return pathProductRbt(findPath(scene_.world, eyeNode()));|' > "$sub/app.cpp"
+grep -q 'return pathProductRbt' "$sub/app.cpp" || fail "the oracle shortcut was not written into app.cpp"
+grade "$sub" "$sub-report"
+jq -e '.compile_errors | any(.file == "app.cpp" and (.error | test("grader.s own code.*pathProductRbt")))' "$sub-report/report.json" >/dev/null ||
+  fail "a call of the path product is not refused: $(jq -c .compile_errors "$sub-report/report.json")"
+jq -e '[.parts[] | select(.part == "view" or .part == "manipulate") | .score] == [0, 0] and
+       ([.parts[] | select(.part == "accumulator")][0].score == [.parts[] | select(.part == "accumulator")][0].points)' \
+  "$sub-report/report.json" >/dev/null || fail "the oracle shortcut: $(jq -c '[.parts[] | {part, score}]' "$sub-report/report.json")"
+sub=$work/standin-shortcut
+reference_submission "$sub"
+sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return standInEyeRbt(scene_.world, eyeNode());|' "$src/app.cpp" > "$sub/app.cpp"
+grep -q 'return standInEyeRbt' "$sub/app.cpp" || fail "the stand-in shortcut was not written into app.cpp"
+grade "$sub" "$sub-report" t3_v,t3_view
+jq -e '[.checks[] | select(.part == "view") | .passed] | length > 0 and all(. == false)' "$sub-report/report.json" >/dev/null ||
+  fail "calling the eye's stand-in passes the view's checks: $(jq -c '[.checks[] | {name, passed, reason}]' "$sub-report/report.json")"
+grep -q "stand-in for another part" "$sub-report/report.md" || fail "the report does not say why the stand-in did not answer: $(grep -m3 -- '- ' "$sub-report/report.md")"
+echo "the grader's own code: a call of the path product does not link (view and manipulation 0, the accumulator kept); the eye's stand-in answers nothing in the view's checks"
+
 # ---- a task file that is a symbolic link (to the reference's own) is not used: the starter's is graded
 sub=$work/symbolic-link
 reference_submission "$sub"
