@@ -1,7 +1,6 @@
-// The ray-cast picker: a CPU pick that needs no pixel read-back, with the ID pass's answer. The
-// tests' oracle for Task 2, `--pick ray` (checks of the other tasks that click parts need no
-// Task 2 code) and where click-part clicks (replay/partpixel.h). Not part of the assignment, and
-// none of the student's code is in it.
+// The ray-cast picker: a CPU pick with the ID pass's answer and no read-back. The tests' oracle for
+// Task 2, `--pick ray` (checks of other tasks need no Task 2 code) and click-part's aim
+// (replay/partpixel.h). Not part of the assignment; none of the student's code is in it.
 #pragma once
 
 #include <memory>

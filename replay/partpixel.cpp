@@ -20,64 +20,59 @@ constexpr int kMaxSamplesPerSide = 128;  // 16384 rays at most: a few tens of mi
 // The largest 4-connected group of `on` cells in an nx x ny grid (the first found, in reading
 // order, among equals), and in it the cell farthest (city-block) from any cell outside it or the
 // grid's edge; ties go to the cell nearest the group's centroid, then to the first in reading
-// order. Returns the cell's index, or -1 if no cell is on.
-long middleOfLargestPatch(const std::vector<char>& on, int nx, int ny) {
-  const long cells = static_cast<long>(nx) * ny;
-  std::vector<long> patch(static_cast<size_t>(cells), -1), queue, best;
-  for (long start = 0; start < cells; ++start) {
-    if (!on[static_cast<size_t>(start)] || patch[static_cast<size_t>(start)] >= 0) continue;
+// order. Returns the cell's index (j * nx + i), or -1 if no cell is on.
+long middleOfLargestPatch(const std::vector<char>& on, size_t nx, size_t ny) {
+  const size_t cells = nx * ny, none = cells;
+  std::vector<size_t> patch(cells, none), queue, best;  // patch: the first cell of each cell's group
+  for (size_t start = 0; start < cells; ++start) {
+    if (!on[start] || patch[start] != none) continue;
     queue.assign(1, start);
-    patch[static_cast<size_t>(start)] = start;
+    patch[start] = start;
     for (size_t q = 0; q < queue.size(); ++q) {
-      const long k = queue[q];
-      const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
-      const long neighbours[4] = {i > 0 ? k - 1 : -1, i + 1 < nx ? k + 1 : -1, j > 0 ? k - nx : -1,
-                                  j + 1 < ny ? k + nx : -1};
-      for (const long n : neighbours) {
-        if (n < 0 || !on[static_cast<size_t>(n)] || patch[static_cast<size_t>(n)] >= 0) continue;
-        patch[static_cast<size_t>(n)] = start;
+      const size_t k = queue[q], i = k % nx, j = k / nx;
+      const size_t neighbours[4] = {i > 0 ? k - 1 : none, i + 1 < nx ? k + 1 : none, j > 0 ? k - nx : none,
+                                    j + 1 < ny ? k + nx : none};
+      for (const size_t n : neighbours) {
+        if (n == none || !on[n] || patch[n] != none) continue;
+        patch[n] = start;
         queue.push_back(n);
       }
     }
     if (queue.size() > best.size()) best = queue;
   }
   if (best.empty()) return -1;
-  // City-block distance to the nearest cell outside the patch (outside the grid counts), in two passes.
-  const long inside = best.front();
-  const long far = cells + nx + ny;
-  std::vector<long> distance(static_cast<size_t>(cells), 0);
-  for (const long k : best) distance[static_cast<size_t>(k)] = far;
-  for (long k = 0; k < cells; ++k) {
-    if (patch[static_cast<size_t>(k)] != inside) continue;
-    const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
-    const long left = i > 0 ? distance[static_cast<size_t>(k - 1)] : 0, up = j > 0 ? distance[static_cast<size_t>(k - nx)] : 0;
-    distance[static_cast<size_t>(k)] = std::min({distance[static_cast<size_t>(k)], left + 1, up + 1});
+  // City-block distance to the nearest cell outside the group (outside the grid counts), in two
+  // passes: from the top left, then from the bottom right.
+  const size_t group = best.front();
+  std::vector<size_t> distance(cells, 0);
+  for (const size_t k : best) distance[k] = cells;
+  for (size_t k = 0; k < cells; ++k) {
+    if (patch[k] != group) continue;
+    const size_t left = k % nx > 0 ? distance[k - 1] : 0, up = k / nx > 0 ? distance[k - nx] : 0;
+    distance[k] = std::min({distance[k], left + 1, up + 1});
   }
-  for (long k = cells - 1; k >= 0; --k) {
-    if (patch[static_cast<size_t>(k)] != inside) continue;
-    const int i = static_cast<int>(k % nx), j = static_cast<int>(k / nx);
-    const long right = i + 1 < nx ? distance[static_cast<size_t>(k + 1)] : 0;
-    const long down = j + 1 < ny ? distance[static_cast<size_t>(k + nx)] : 0;
-    distance[static_cast<size_t>(k)] = std::min({distance[static_cast<size_t>(k)], right + 1, down + 1});
+  for (size_t k = cells; k-- > 0;) {
+    if (patch[k] != group) continue;
+    const size_t right = k % nx + 1 < nx ? distance[k + 1] : 0, down = k / nx + 1 < ny ? distance[k + nx] : 0;
+    distance[k] = std::min({distance[k], right + 1, down + 1});
   }
-  // The centroid, scaled by the patch's size so that the comparison stays in integers.
+  // The centroid, times the group's size, so that the comparison stays in whole numbers.
   const long n = static_cast<long>(best.size());
   long sumI = 0, sumJ = 0;
-  for (const long k : best) {
-    sumI += k % nx;
-    sumJ += k / nx;
+  for (const size_t k : best) {
+    sumI += static_cast<long>(k % nx);
+    sumJ += static_cast<long>(k / nx);
   }
-  const auto offCentre = [&](long k) {
-    const long di = (k % nx) * n - sumI, dj = (k / nx) * n - sumJ;
+  const auto offCentre = [&](size_t k) {
+    const long di = static_cast<long>(k % nx) * n - sumI, dj = static_cast<long>(k / nx) * n - sumJ;
     return di * di + dj * dj;
   };
   std::sort(best.begin(), best.end());  // reading order
-  long chosen = best.front();
-  for (const long k : best) {
-    const long d = distance[static_cast<size_t>(k)], dChosen = distance[static_cast<size_t>(chosen)];
-    if (d > dChosen || (d == dChosen && offCentre(k) < offCentre(chosen))) chosen = k;
-  }
-  return chosen;
+  size_t chosen = best.front();
+  for (const size_t k : best)
+    if (distance[k] > distance[chosen] || (distance[k] == distance[chosen] && offCentre(k) < offCentre(chosen)))
+      chosen = k;
+  return static_cast<long>(chosen);
 }
 
 }  // namespace
@@ -145,16 +140,16 @@ PartPixel partWindowPixel(const App& app, const std::string& node) {
   const int step = std::max(1, (std::max(x1 - x0, y1 - y0) + kMaxSamplesPerSide) / kMaxSamplesPerSide);
   const int nx = (x1 - x0) / step + 1, ny = (y1 - y0) / step + 1;
   const RayCaster caster(world, eye, projection, fbWidth, fbHeight);
-  std::vector<char> onPart(static_cast<size_t>(nx) * static_cast<size_t>(ny), 0);
+  std::vector<char> onPart;
+  onPart.reserve(static_cast<size_t>(nx) * static_cast<size_t>(ny));
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const Cvec2 p = app.toFramebuffer(x0 + i * step, y0 + j * step);
       const SgPathVisit* hit = caster.nearestShape(static_cast<int>(p[0]), static_cast<int>(p[1]));
-      onPart[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] =
-          hit && hit->path.back() == target;
+      onPart.push_back(hit && hit->path.back() == target);
     }
   }
-  const long chosen = middleOfLargestPatch(onPart, nx, ny);
+  const long chosen = middleOfLargestPatch(onPart, static_cast<size_t>(nx), static_cast<size_t>(ny));
   if (chosen < 0) {
     const std::string box = "(" + std::to_string(x0) + ", " + std::to_string(y0) + ") to (" + std::to_string(x1) +
                             ", " + std::to_string(y1) + ")";

@@ -1,9 +1,6 @@
-// Where a script's `click-part BUTTON NODE` clicks: a window pixel where the part NODE is visible,
-// near the middle of its largest visible area. The part is every shape whose transform node is
-// NODE (a joint's ball and its limb alike); what is visible is found with the ray-cast oracle
-// (oracle/raypick.h) over the scene graph, with the oracle's path product for the eye (no student
-// code), the app's projection and its window. So a check clicks the part wherever and however the
-// submission's robot builds it.
+// Where a script's `click-part BUTTON NODE` clicks: a window pixel where the part NODE (all its
+// shapes) is visible, found with the oracle's path product and ray caster (no student code), the
+// app's projection and its window. So a check clicks the part however the submission builds it.
 #pragma once
 
 #include <string>
@@ -14,6 +11,7 @@ struct PartPixel {  // window coordinates as GLUT reports them: origin top-left
   int x = 0, y = 0;
 };
 
+// The part is every shape whose transform node is NODE (a ball at the joint as much as the limb).
 // The pixel: the part's shapes are projected to bound the window pixels where it can be drawn; a
 // grid over them (every pixel, or at most 128 a side, evenly spaced) is ray cast through the pixel
 // each lands on (App::toFramebuffer); of the samples whose nearest hit is one of NODE's shapes,

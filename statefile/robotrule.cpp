@@ -92,15 +92,17 @@ std::vector<std::string> robotRuleProblems(const SceneState& s, const std::strin
       continue;
     }
     const Cvec3 c = bounds.middle();
-    const std::string at = label + ", centred at " + point(c) + " in the robot's frame (the middle of the bounds of its " +
-                           (shapes == 1 ? std::string("shape") : std::to_string(shapes) + " shapes") + "),";
+    const std::string its = shapes == 1 ? std::string("its shape") : "its " + std::to_string(shapes) + " shapes";
+    const std::string at = label + ", centred at " + point(c) + " in the robot's frame (the middle of the bounds of " +
+                           its + "),";
     const std::string jointName = part.joint;
     const bool head = jointName == "neck";
     const bool leg = jointName.find("hip") != std::string::npos || jointName.find("knee") != std::string::npos;
     const bool left = jointName.rfind("left", 0) == 0, right = jointName.rfind("right", 0) == 0;
     if (head && !(c[1] > torso.hi[1])) problems.push_back(at + " is not above the torso");
     if (leg && !(c[1] < torso.lo[1])) problems.push_back(at + " is not below the torso");
-    if (!head && !leg && !(c[0] < torso.lo[0] || c[0] > torso.hi[0])) problems.push_back(at + " is not beside the torso");
+    if (!head && !leg && !(c[0] < torso.lo[0] || c[0] > torso.hi[0]))
+      problems.push_back(at + " is not beside the torso");
     if (left && !(c[0] < 0)) problems.push_back(at + " is not on the robot's left (-x) side");
     if (right && !(c[0] > 0)) problems.push_back(at + " is not on the robot's right (+x) side");
   }

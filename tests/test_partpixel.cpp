@@ -1,7 +1,6 @@
-// Where click-part clicks (replay/partpixel.h): a pixel where the part itself is visible. On a robot
-// whose parts start with a ball hidden at the joint, the ray through the chosen pixel hits the
-// part's own joint for every part and from every eye, where the centre of the first shape (the old
-// rule) hits another part; the same scene gives the same pixel; the errors say what is wrong.
+// Where click-part clicks (replay/partpixel.h): on a robot whose parts start with a hidden ball, its
+// pixel hits each part's own joint, from the sky and from a robot, where its first shape's centre hits
+// another part; the same scene gives the same pixel; a part that cannot be clicked is a clear error.
 #include <gtest/gtest.h>
 
 #include <algorithm>

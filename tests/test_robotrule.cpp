@@ -1,7 +1,6 @@
-// Task 4's rule (statefile/robotrule.h) on real scenes: the reference's robots pass, robots of other
-// proportions pass, a robot whose parts start with a ball at the joint passes (a part is all its
-// shapes), and a robot missing a part, with a lower limb on the wrong joint, or with a left part
-// on its right side fails, naming what is wrong.
+// Task 4's rule (statefile/robotrule.h) on real scenes: the reference's, posed and ball-jointed robots
+// pass (a part is all its shapes); a missing part, a lower limb on the wrong joint, a left part on
+// the right side or a head inside the torso fails, naming what is wrong.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -122,7 +121,8 @@ TEST(RobotRule, BallsAtTheJointsDoNotExcuseAMisplacedLimb) {
   node(app, "robot1/left-hip")->setRbt(RigTForm(Cvec3(-0.25, 0, 0)));
   node(app, "robot1/left-shoulder")->setRbt(RigTForm(Cvec3(0.5, 0.75, 0), Quat::makeYRotation(180)));
   const std::string problems = joined(robotRuleProblems(stateOf(app), "robot1"));
-  EXPECT_NE(problems.find("left upper leg (robot1/left-hip), centred at (-0.250, -0.450"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("left upper leg (robot1/left-hip), centred at (-0.250, -0.450"), std::string::npos)
+      << problems;
   EXPECT_NE(problems.find("(the middle of the bounds of its 2 shapes), is not below the torso"), std::string::npos)
       << problems;
   EXPECT_NE(problems.find("left upper arm (robot1/left-shoulder), centred at (0.8"), std::string::npos) << problems;

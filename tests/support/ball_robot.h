@@ -1,7 +1,5 @@
-// A Task 4 robot as students often build it: a small ball at every joint, listed before the limb it
-// turns, so that each part's first shape is a ball hidden inside the torso or the limb above (the
-// hip balls 0.1 inside the torso, each upper leg hanging below its ball); hands, feet and eyes
-// come after. The same rows as
+// A Task 4 robot as students often build it: a ball at every joint listed before its limb, hidden in
+// the torso or the limb above (hips 0.1 inside the torso); hands, feet, eyes after. The same rows as
 // tests/grading/right-answers/06-task4-balls-at-the-joints-first.patch writes in scene.cpp.
 #pragma once
 
