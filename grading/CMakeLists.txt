@@ -20,7 +20,7 @@ add_executable(asst4-sandbox sandbox/sandbox_command.cpp)
 target_link_libraries(asst4-sandbox PRIVATE asst4_sandbox asst4_files CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(asst4-sandbox PRIVATE ${ASST4_WARNINGS})
 
-add_library(asst4_grading STATIC grader/checkfile.cpp grader/judge.cpp grader/report.cpp grader/rubric.cpp)
+add_library(asst4_grading STATIC grader/checkfile.cpp grader/diagnose.cpp grader/judge.cpp grader/report.cpp grader/rubric.cpp)
 target_include_directories(asst4_grading PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asst4_grading PUBLIC asst4_sandbox asst4_imagecompare asst4_statefile asst4_script
                       nlohmann_json::nlohmann_json)

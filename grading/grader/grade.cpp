@@ -16,6 +16,7 @@
 #include "files/fileio.h"
 #include "files/image.h"
 #include "grading/grader/checkfile.h"
+#include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/grader/report.h"
 #include "grading/sandbox/sandbox.h"
@@ -34,6 +35,8 @@ constexpr int kGraderFailed = 3;   // the grader itself failed while grading; th
 struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only, rubric;
+  std::string signatures;   // --signatures: the seeded mistakes' outputs, to name a failed check's mistake
+  std::string keepOutputs;  // --keep-outputs: where each failed check's outputs go (making signatures)
   std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
   const ReportFolder* report = nullptr;  // the folder being written (its files kept from others at the uid level)
   std::vector<std::string> notes;  // --note: said at the top of the report
@@ -351,6 +354,9 @@ void runProbe(const Options& o, const Build& build, const Check& check, const Ru
   for (std::string line; std::getline(out, line);) lines.push_back(line);
   result.failures = judgeProbe(check, lines);
   result.reason = runFailure(o, check, r, folders, build.probe);
+  if (result.failures.empty() && result.reason.empty()) return;
+  if (!o.keepOutputs.empty()) keepProbeOutputs(lines, (fs::path(o.keepOutputs) / check.name).string());
+  result.diagnoses = diagnoseProbe(o.signatures, check, lines);
 }
 
 // Judges a script check's outputs in `work` (the folder its script wrote into); a failed image
@@ -371,6 +377,8 @@ void judgeScript(const Options& o, const Check& check, const fs::path& work, Che
     result.failures.push_back(std::move(f));
   }
   if (!result.failures.empty() || !result.reason.empty()) {
+    if (!o.keepOutputs.empty()) keepScriptOutputs(check, work.string(), (fs::path(o.keepOutputs) / check.name).string());
+    result.diagnoses = diagnoseScript(o.signatures, check, work.string());
     const fs::path frame = work / "final.png";
     if (fs::is_regular_file(frame)) {
       result.frame = check.name + ".png";
@@ -813,6 +821,11 @@ int main(int argc, char** argv) {
   cli.add_option("--rubric", o.rubric,
                  "the rubric: each task's parts and their points (default: rubric.txt beside the first --checks "
                  "folder, else the handout's weights, one part per task)");
+  cli.add_option("--signatures", o.signatures,
+                 "the seeded mistakes' signatures (SIGNATURES/MISTAKE/what.txt and MISTAKE/CHECK/ outputs): a failed "
+                 "check whose outputs are a mistake's is said to be what happens when it is made");
+  cli.add_option("--keep-outputs", o.keepOutputs,
+                 "copy each failed check's outputs into DIR/CHECK/ (how signatures are made)");
   cli.add_option("--only", o.only, "run only checks whose name contains this (or one of several, comma-separated)");
   cli.add_option("--timeout", o.timeout, "seconds per check, overriding the checks' own limits");
   cli.add_flag("--make-expected", o.makeExpected, "only make the expected files with --reference");

@@ -131,6 +131,26 @@ Summary summarize(const std::vector<CheckResult>& results, const Rubric& rubric)
   return s;
 }
 
+namespace {
+
+// The handout's section a part is in: the quoted title of its rubric line ("Task 3, \"RBT
+// Accumulator\": ..."), or the task's name when it quotes none.
+std::string handoutSection(const RubricPart& part) {
+  const size_t open = part.what.find('"');
+  const size_t close = open == std::string::npos ? open : part.what.find('"', open + 1);
+  if (close == std::string::npos) return "Task " + std::to_string(part.task);
+  return part.what.substr(open + 1, close - open - 1);
+}
+
+json diagnosesJson(const CheckResult& r, const Summary& s) {
+  json list = json::array();
+  const std::string section = handoutSection(*s.partOf(*r.check).part);
+  for (const auto& d : r.diagnoses) list.push_back({{"mistake", d.mistake}, {"what", d.what}, {"handout", section}});
+  return list;
+}
+
+}  // namespace
+
 std::string reportJson(const GradeReport& report) {
   const Summary s = summarize(report.results, report.rubric);
   json j{{"format", 1},
@@ -167,15 +187,17 @@ std::string reportJson(const GradeReport& report) {
                            {"max_points", share}, {"points", r.passed ? share : 0.0}, {"public", r.check->isPublic},
                            {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
                            {"not_compiled", orNull(r.notCompiled)}, {"failures", failures}, {"frame", orNull(r.frame)},
-                           {"seconds", r.seconds}, {"build", r.build}, {"confinement", orNull(r.confinement)}});
+                           {"seconds", r.seconds}, {"build", r.build}, {"confinement", orNull(r.confinement)},
+                           {"diagnoses", diagnosesJson(r, s)}});
   }
   return validStrings(j).dump(2) + "\n";
 }
 
 namespace {
 
-// One check of the Markdown report: its verdict, why it failed and each failed expectation.
-void writeCheck(std::ostringstream& md, const CheckResult& r) {
+// One check of the Markdown report: its verdict, why it failed, each failed expectation, and the
+// mistakes whose results these are.
+void writeCheck(std::ostringstream& md, const CheckResult& r, const RubricPart& part) {
   md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
      << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
   if (!r.notCompiled.empty())
@@ -190,6 +212,9 @@ void writeCheck(std::ostringstream& md, const CheckResult& r) {
          << ")\n";
   }
   if (!r.frame.empty()) md << "  - last frame: [" << r.frame << "](" << r.frame << ")\n";
+  for (const auto& d : r.diagnoses)
+    md << "  - **This is what happens when** " << escapeMarkdown(d.what) << " (see the handout's \""
+       << escapeMarkdown(handoutSection(part)) << "\")\n";
 }
 
 }  // namespace
@@ -244,7 +269,7 @@ std::string reportMarkdown(const GradeReport& report) {
          << " points\n\n" << escapeMarkdown(part.part->what) << ".\n\n";
       if (part.total == 0) md << "No check of this part ran.\n\n";
       for (const auto& r : report.results) {
-        if (&s.partOf(*r.check) == &part) writeCheck(md, r);
+        if (&s.partOf(*r.check) == &part) writeCheck(md, r, *part.part);
       }
     }
   }

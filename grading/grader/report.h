@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grading/grader/checkfile.h"
+#include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/grader/rubric.h"
 
@@ -22,6 +23,7 @@ struct CheckResult {
   std::string build;        // what the programs it ran were built from (grade.cpp's Build::about)
   double seconds = 0;
   bool timedOut = false;
+  std::vector<Diagnosis> diagnoses;  // the seeded mistakes whose results on this check these are
 };
 
 struct GradeReport {

@@ -265,6 +265,16 @@ private=""; [ -d "$src/grading/instructor/checks/private" ] && private="--checks
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" $private \
   --reference "$ref/asst4-headless" --expected "$expected" --shader-cache "$cache/shader-cache"
 chmod -R o-rwx "$expected"  # the reference's frames and states: never the child's
+# The seeded mistakes' signatures, which name the mistake a failed check shows (made again when the
+# harness, a mistake, a check or the rubric changes; root's alone like the expected files).
+signatures=""
+if [ -d "$src/grading/instructor/mistakes" ]; then
+  signatures=$cache/closed/signatures
+  # shellcheck disable=SC2086
+  sh "$src/grading/pipeline/signatures.sh" "$src" "$ref" "$harness" "$signatures" "$expected" \
+    --checks "$src/grading/checks/public" $private 2>"$cache/closed/signatures.log" ||
+    { cat "$cache/closed/signatures.log" >&2; exit 3; }
+fi
 flock -u 9
 clock expected
 
@@ -288,7 +298,7 @@ probe_tasks=$(check_dirs | while read -r d; do
 digest() { sha256sum | cut -c1-32; }
 # What the verdicts depend on besides the builds: the grader, the reference, the checks, the options
 # and the level. Hashed once, for both keys below.
-grader_key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text
+grader_key=$( (cat "$ref/grading/asst4-grade" "$ref/asst4-headless"; checks_text; cat "$signatures/key" 2>/dev/null || true
                echo "${GRADE_OPTIONS:-}|${GRADE_ONLY:-}|${GRADE_AS_SUBMITTED:-}|$confinement|$could_see") | digest)
 
 # ---- a submission graded before (the same task files, with the same harness, pipeline and grader_key) gets
@@ -451,7 +461,7 @@ while IFS= read -r note; do set -- "$@" --note "$note"; done < "$top_notes"
 "$ref/grading/asst4-grade" --checks "$src/grading/checks/public" $private "$@" \
   --build "1=$grade/build-1" --build "2=$grade/build-2" --build "3=$grade/build-3" --build "4=$grade/build-4" \
   --reference "$ref/asst4-headless" --expected "$expected" --out "$report" --work "$grade/runs" --jobs "$jobs" \
-  --shader-cache "$cache/shader-cache" \
+  --shader-cache "$cache/shader-cache" ${signatures:+--signatures "$signatures"} \
   ${GRADE_ONLY:+--only "$GRADE_ONLY"} ${GRADE_OPTIONS:-} > "$grade/grade.log" || status=$?
 clock checks
 cat "$grade/grade.log"
