@@ -115,7 +115,8 @@ check: grader
 	    printf '%s\n%b' "check: the grade compiles only the code inside the task regions, and the starter's code outside them:" "$$changed" >&2; \
 	    echo "check: undo those changes (or move them into a task region), then run make check again" >&2; exit 1; \
 	  fi; \
-	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected \
+	  signatures=""; [ ! -d grading/checks/signatures ] || signatures="--signatures grading/checks/signatures"; \
+	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --expected grading/checks/expected $$signatures \
 	    $$runner --probe "$(BUILD)/grading/asst4-probe" --out "$(BUILD)/check-report" --unconfined; \
 	else \
 	  "$(BUILD)/grading/asst4-grade" --checks grading/checks/public --checks grading/instructor/checks/private \

@@ -37,4 +37,25 @@ for file in $(cat "$src/grading/task-files.txt"); do cp "$out/$file" "$out/gradi
 
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" \
   --reference "$ref/asst4-headless" --expected "$out/grading/checks/expected"
+
+# The seeded mistakes' signatures on the public checks (grading/grader/diagnose.h), so that make check
+# names the mistake a failed public check shows, as the grade does; the patches stay here. grade.sh
+# makes them once in the grade cache (GRADE_CACHE, else REFERENCE_BUILD_DIR/grade-cache), grading the
+# reference's own task files (unconfined: it is the instructor's code).
+cache=${GRADE_CACHE:-$ref/grade-cache}
+scratch=$(mktemp -d); trap 'rm -rf "$scratch"' EXIT
+for file in $(cat "$src/grading/task-files.txt"); do cp "$src/$file" "$scratch/"; done
+GRADE_OPTIONS=--unconfined GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$scratch" \
+  "$scratch/report" "$cache" >"$scratch/grade.log" 2>&1 || [ $? -eq 1 ] ||
+  { echo "make-starter: the mistakes' signatures could not be made: $(tail -3 "$scratch/grade.log")" >&2; exit 3; }
+for mistake in "$cache"/closed/signatures/*/; do
+  name=$(basename "$mistake")
+  for check in "$src"/grading/checks/public/*.check; do
+    check=$(basename "$check" .check)
+    [ -d "$mistake/$check" ] || continue
+    mkdir -p "$out/grading/checks/signatures/$name"
+    cp -r "$mistake/$check" "$out/grading/checks/signatures/$name/"
+    cp "$mistake/what.txt" "$out/grading/checks/signatures/$name/"
+  done
+done
 echo "make-starter: wrote $out (build it with: cd $out && make check)"

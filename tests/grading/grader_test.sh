@@ -145,6 +145,9 @@ for patch in "$src"/grading/instructor/mistakes/*.patch; do
   grade "$sub" "$sub-report"
   [ $status -eq 1 ] || fail "$name: grading exited $status, not 1: $(tail -3 "$sub-report.log")"
   [ "$(check_result "$sub-report" "$check")" = false ] || fail "$name: check $check does not fail"
+  # the report names it: every check it fails says this is what happens when it is made
+  undiagnosed=$(jq -r --arg m "$name" '[.checks[] | select(.passed | not) | select(any(.diagnoses[]; .mistake == $m) | not) | .name] | join(" ")' "$sub-report/report.json")
+  [ -z "$undiagnosed" ] || fail "$name: failed checks that do not name it: $undiagnosed ($(jq -c '[.checks[] | select(.passed | not) | {name, diagnoses: [.diagnoses[].mistake]}]' "$sub-report/report.json"))"
   others=$(jq -r --arg p "$part" '[.checks[] | select(.passed | not) | select(.part != $p) | .name] | join(" ")' "$sub-report/report.json")
   [ -z "$others" ] || fail "$name (Task $task, part $part): checks of other parts fail: $others"
   awk -v s="$(score "$sub-report")" -v w="$points" 'BEGIN { exit !(s >= 100 - w - 0.001) }' ||
@@ -160,6 +163,19 @@ for patch in "$src"/grading/instructor/mistakes/*.patch; do
   mistakes=$((mistakes + 1))
 done
 [ $mistakes -ge 10 ] || fail "only $mistakes seeded mistakes"
+jq -e '[.checks[].diagnoses[]] | length == 0' "$work/reference-report/report.json" >/dev/null ||
+  fail "the reference gets a diagnosis: $(jq -c '[.checks[] | select(.diagnoses | length > 0) | .name]' "$work/reference-report/report.json")"
+
+# ---- a mistake written otherwise, with the same effect, is named the same: the view matrix that is
+# the eye's RBT itself (mistake 09 writes `return eyeRbt();`), built here by hand from its parts
+sub=$work/mistake-by-hand
+reference_submission "$sub"
+sed 's|^  return inv(eyeRbt());$|  const RigTForm eye = eyeRbt();\n  return RigTForm(eye.getTranslation(), eye.getRotation());|' "$src/app.cpp" > "$sub/app.cpp"
+grep -q 'return RigTForm(eye.getTranslation(), eye.getRotation());' "$sub/app.cpp" || fail "the hand-made mistake was not written"
+grade "$sub" "$sub-report"
+jq -e '[.checks[] | select(.passed | not)] | length > 0 and all(any(.diagnoses[]; .mistake == "09-eye-not-inverted"))' "$sub-report/report.json" >/dev/null ||
+  fail "the hand-made view matrix is not named as mistake 09: $(jq -c '[.checks[] | select(.passed | not) | {name, diagnoses: [.diagnoses[].mistake]}]' "$sub-report/report.json")"
+echo "a mistake written otherwise (the eye's RBT by hand as the view) is named as mistake 09 on each check it fails"
 
 # ---- a file that does not compile: reported with its first error; only its task's checks fail
 sub=$work/compile-error

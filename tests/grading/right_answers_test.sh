@@ -24,6 +24,8 @@ for patch in "$src"/tests/grading/right-answers/*.patch; do
   "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub-report.log" 2>&1 || status=$?
   [ $status -eq 0 ] || fail "$name ($(sed -n 's/^# what: //p' "$patch")): exit $status, not 0: $(grep -v '^pass' "$sub-report.log" | tail -8)"
   grep -q '^score 100 ' "$sub-report.log" || fail "$name: $(grep '^score' "$sub-report.log")"
+  jq -e '[.checks[].diagnoses[]?] | length == 0' "$sub-report/report.json" >/dev/null ||
+    fail "$name: a right answer is diagnosed as a mistake: $(jq -c '[.checks[] | select((.diagnoses // []) | length > 0) | .name]' "$sub-report/report.json")"
   echo "$name: 100 / 100"
   count=$((count + 1))
 done

@@ -10,7 +10,13 @@ src=$1 ref=$2 work=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"; mkdir -p "$work"
 out=$work/starter
-"$src/grading/instructor/make-starter.sh" "$src" "$out" "$ref" >/dev/null
+# The grader test's cache, whose harness and signatures either test makes first and the other reuses.
+GRADE_CACHE=${GRADE_CACHE:-$ref/grading-test/cache} "$src/grading/instructor/make-starter.sh" "$src" "$out" "$ref" >/dev/null
+[ -n "$(ls "$out/grading/checks/signatures" 2>/dev/null)" ] || fail "the starter has no signatures of the seeded mistakes"
+for d in "$out"/grading/checks/signatures/*/*/; do
+  [ -f "$src/grading/checks/public/$(basename "$d").check" ] || fail "the starter's signatures hold a private check's outputs: $d"
+done
+! find "$out" -name '*.patch' | grep -q . || fail "the starter holds a patch: $(find "$out" -name '*.patch' | head -1)"
 
 # ---- no reference code: every line of a region's reference part that does not also occur outside
 # the regions or in a stub must be absent from the starter's file (blank lines, lone braces and
@@ -106,6 +112,18 @@ for program in $(find "$out" -name '*.md' -not -path "$out/build/*" -exec grep -
 done
 echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
 grep -E '^(pass|FAIL)' "$work/check.log"
+
+# ---- make check names the mistake: the reference's task files with a seeded mistake of Task 3's
+# manipulation (A_s = A) fail its public check, and the report says what happens when it is made
+for f in $(cat "$src/grading/task-files.txt"); do cp "$out/$f" "$work/$f.starter"; cp "$src/$f" "$out/$f"; done
+(cd "$out" && git apply "$src/grading/instructor/mistakes/05-As-without-inverse.patch") || fail "mistake 05 does not apply"
+status=0
+(cd "$out" && make -s check BUILD=build >"$work/check-mistake.log" 2>&1) || status=$?
+for f in $(cat "$src/grading/task-files.txt"); do cp "$work/$f.starter" "$out/$f"; done
+[ $status -ne 0 ] || fail "make check passes with mistake 05"
+grep -q 'This is what happens when\*\* A\\_s = A, without inv(C(s))' "$out/build/check-report/report.md" ||
+  fail "make check does not name mistake 05: $(grep -A3 'FAIL `t3_rotate' "$out/build/check-report/report.md" | head -5)"
+echo "starter: make check names the seeded mistake A_s = A on its failed public check"
 
 # ---- code outside the regions is the starter's: make check stops, naming the changed lines, as the
 # grade compiles the starter's lines in their place
