@@ -33,6 +33,7 @@ def check_text:
     (if .passed then "passed" else "FAILED" end),
     (.reason // "" | select(. != "")),
     (.failures[]? | "line \(.line // "?"), \(.expectation // ""): expected \(.expected // "?"); seen \(.seen // "?")"),
+    (.diagnoses[]? | "This is what happens when \(.what // "?") (see the handout's \"\(.handout // "?")\")"),
     (.frame // empty | strings | "the frame it saw: \(.) in the grader's report") ]
   | join("\n");
 
