@@ -49,9 +49,11 @@ row() { grep "^\"$1\"," "$csv"; }
 field() { row "$1" | cut -d, -f"$2"; }
 [ "$(field reference 2)" = 100 ] || fail "the reference: $(row reference)"
 [ "$(field mistake-02-accum-includes-source "$(col accumulator)")" = 0 ] || fail "mistake 02 keeps the accumulator's points: $(row mistake-02-accum-includes-source)"
-# the accumulator's mistake costs the accumulator part alone: Task 3's other parts keep their points
-[ "$(field mistake-02-accum-includes-source "$(col task3)")" = "$(awk '$1 == "part" && $3 == 3 && $2 != "accumulator" { s += $4 } END { print s }' "$src/grading/checks/rubric.txt")" ] ||
-  fail "mistake 02 costs more than the accumulator: $(row mistake-02-accum-includes-source)"
+# the accumulator's mistake costs the accumulator part alone: every other part scores as the reference's
+for part in $(awk '$1 == "part" && $2 != "accumulator" { print $2 }' "$src/grading/checks/rubric.txt"); do
+  [ "$(field mistake-02-accum-includes-source "$(col "$part")")" = "$(field reference "$(col "$part")")" ] ||
+    fail "mistake 02 costs part $part too: $(row mistake-02-accum-includes-source)"
+done
 [ "$(field mistake-13-robot-without-legs "$(col task4)")" = 0 ] || fail "mistake 13 keeps Task 4's points: $(row mistake-13-robot-without-legs)"
 awk -F, -v s="$(field starter 2)" 'BEGIN { exit !(s < 100) }' || fail "the starter: $(row starter)"
 [ -n "$(field reference "$(col confinement)" | tr -d '"')" ] || fail "no confinement in $(row reference)"
