@@ -1,6 +1,7 @@
 #!/bin/sh
 # Packs the grader for a grading service: the tracked files that grading/audiences.txt gives the
-# autograder (no tests, benchmarks, CI, documents, seeded mistakes or instructor docs; asst4/, with
+# autograder (no tests, benchmarks, CI, documents or instructor docs; the seeded mistakes go, for the
+# report to name them; asst4/, with
 # the list of its files in asst4/.tracked-files, which grade.sh reads where there is no git), and the service's scripts
 # from grading/services/. gradescope: a zip with setup.sh and run_autograder at its top (upload
 # it under Configure Autograder). prairielearn: a zip with a Dockerfile (FROM ubuntu:22.04; runs

@@ -32,7 +32,8 @@ if [ "${INSIDE:-}" != 1 ]; then
   for f in setup.sh run_autograder asst4/grading/pipeline/grade.sh asst4/grading/instructor/checks/private/; do
     echo "$listing" | grep -qx "$f" || fail "the Gradescope zip lacks $f"
   done
-  ! echo "$listing" | grep -Eq '^asst4/(tests|bench|\.ci|\.github|grading/instructor/mistakes)/' || fail "the zip holds the project's tests, CI or mistakes"
+  ! echo "$listing" | grep -Eq '^asst4/(tests|bench|\.ci|\.github)/' || fail "the zip holds the project's tests or CI"
+  echo "$listing" | grep -q '^asst4/grading/instructor/mistakes/.*\.patch$' || fail "the zip lacks the seeded mistakes the report names"
   mkdir "$work/pl" && (cd "$work/pl" && unzip -q "$work/prairielearn.zip")
   [ -f "$work/pl/Dockerfile" ] && [ ! -e "$work/pl/run_autograder" ] || fail "the PrairieLearn zip is not the image's build context"
   rm -rf "$work/gs-unpacked"; mkdir "$work/gs-unpacked"
@@ -147,6 +148,8 @@ FORGE
                        and (.output | test("picker.cpp:[0-9]+")))' "$out/gs-mistake.json" >/dev/null ||
     fail "no visible test for picker.cpp not compiling: $(jq -c '[.tests[].name][:3]' "$out/gs-mistake.json")"
   jq -e '.score < 100' "$out/gs-mistake.json" >/dev/null || fail "the mistake scores 100"
+  jq -e --arg c "$mistake_check" 'any(.tests[]; (.name | endswith($c)) and (.output | test("This is what happens when")))' \
+    "$out/gs-mistake.json" >/dev/null || fail "Gradescope's output does not name the mistake on $mistake_check"
   echo "gradescope mistake one folder down: fails $mistake_check, picker.cpp's compile error is a visible test"
 
   jq -e '.score == 0 and .tests == [] and (.output | startswith("Not graded"))' "$out/gs-empty.json" >/dev/null ||
