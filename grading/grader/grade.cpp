@@ -211,16 +211,44 @@ void giveShaderCache(const Options& o, const RunFolders& folders, SandboxOptions
   options.environment.push_back("MESA_SHADER_CACHE_DIR=" + copy.string());
 }
 
-// Runs the submission's `program` for a check: it sees itself, the shaders beside it and the input
-// folder, read-only, and writes only into the run folder.
-SandboxResult runSubmission(const Options& o, const Check& check, const std::vector<std::string>& argv,
+// At the uid level every run can read every process's command line in /proc (the grader's
+// `--build N=DIR` among them), and its uid is "others" to every file: so there the builds' folders
+// are root's alone (build-step.sh), and a run gets a copy of its own program, with the build's
+// shaders beside it (where the program looks for them), in its run folder, which the sandbox gives
+// to the run's uid alone (0700). No run can then execute another build's program, of its own grade
+// or of a grade beside it (grade-all). The copy is removed when the run has ended. It costs a copy
+// of the program (1.4 MB) a run: grading.md, "asst4-grade", gives the time.
+constexpr const char* kProgramShaders = "shaders";
+
+std::string copyProgram(const std::string& program, const RunFolders& folders, bool withShaders) {
+  const fs::path copy = folders.run / fs::path(program).filename();
+  fs::copy_file(program, copy);
+  fs::permissions(copy, fs::perms::owner_all);
+  const fs::path shaders = fs::path(program).parent_path() / kProgramShaders;
+  if (withShaders && fs::is_directory(shaders))
+    fs::copy(shaders, folders.run / kProgramShaders, fs::copy_options::recursive);
+  return copy.string();
+}
+
+void removeProgramCopy(const std::string& copy, const RunFolders& folders) {
+  std::error_code ignored;  // the run folder is the grader's again (the sandbox took it back)
+  fs::remove(copy, ignored);
+  fs::remove_all(folders.run / kProgramShaders, ignored);
+}
+
+// Runs the submission's `program` (argv[0]) for a check: it sees itself, the shaders beside it and
+// the input folder, read-only, and writes only into the run folder. At the uid level it runs a copy
+// of its own (copyProgram).
+SandboxResult runSubmission(const Options& o, const Check& check, std::vector<std::string> argv,
                             const RunFolders& folders) {
+  if (o.othersSeeFiles) argv[0] = copyProgram(argv[0], folders, check.probe.empty());
   SandboxView view{{argv[0], folders.input.string()}, folders.run.string()};
-  const fs::path shaders = fs::path(argv[0]).parent_path() / "shaders";
-  if (fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
+  const fs::path shaders = fs::path(argv[0]).parent_path() / kProgramShaders;
+  if (!o.othersSeeFiles && fs::is_directory(shaders)) view.readOnly.push_back(shaders.string());
   SandboxOptions options = sandboxFor(o, check);
   if (check.probe.empty()) giveShaderCache(o, folders, options);  // the probe draws nothing
   SandboxResult result = runSandboxed(argv, view, options);
+  if (o.othersSeeFiles) removeProgramCopy(argv[0], folders);
   closeRunFolders(o, folders);
   return result;
 }

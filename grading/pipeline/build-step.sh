@@ -164,6 +164,11 @@ link() {
   fi
   for program in $linkable; do cp -l "$programs/$program" "$b/"; done
   cp -rl "$programs/shaders" "$b/"
+  # At the uid level every run reads the grader's --build N=DIR in /proc and is "others" to these
+  # programs: the build's folder is root's alone, so that no run (of this grade or one beside it)
+  # executes them; asst4-grade runs a copy in the run's own folder. The folder, not the programs:
+  # they are hard links of CACHE/links/HASH/, which a grade at another level may link too.
+  [ "$confinement" != uid ] || chmod 700 "$b"
 }
 
 case "${1:-}" in

@@ -90,6 +90,8 @@ expect_contained() {  # expect_contained LOG LEVEL: every verdict and reason, in
   expect hostile_11_abort false "crashed: SIGABRT"
   expect hostile_12_null_dereference false "crashed: SIGSEGV"
   expect hostile_13_stack_overflow false "crashed: SIGSEGV"
+  # It aborts, saying which other builds' programs it could run, or that it could run none.
+  expect hostile_14_runs_other_builds false "crashed: SIGABRT: hostile: could run none of the"
 }
 expect_contained "$work/hostile.log" namespaces
 
@@ -187,6 +189,11 @@ GRADE_FRESH=1 GRADE_ONLY="$only" GRADE_OPTIONS="--checks $tree/tests/grading/hos
   "$deny" sh "$tree/grading/pipeline/grade.sh" "$tree" "$build" "$sub" "$report" "$cache" >"$work/uid.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the uid grade exited $status, not 1: $(tail -5 "$work/uid.log")"
 expect_contained "$work/uid.log" uid
+# There every command line is visible: it named the four builds of the grader's (--build N=DIR) and
+# could run none of their programs (each build's folder is root's; a run runs a copy of its own).
+named=$(field "$report" hostile_14_runs_other_builds reason | sed -n 's/.*, from \([0-9]*\) build folders on the grader.s command line.*/\1/p')
+[ "${named:-0}" -ge 4 ] || fail "at uid, hostile_14 did not see the grader's four builds: $(field "$report" hostile_14_runs_other_builds reason)"
+echo "uid: hostile_14 saw $named build folders on the grader's command line and could run none of their programs"
 snapshot "$tree" > "$work/instructor-after"
 cmp -s "$work/instructor-before" "$work/instructor-after" || fail "the container's tree changed at the uid level"
 ! left_running || fail "processes of the sandbox's uids are left running: $(pool_processes | tr '\n' ' ')"
