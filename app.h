@@ -77,6 +77,7 @@ public:
   void cycleEye();                               // v
   bool canBeEye(const std::string& name) const;  // the sky or a robot
   void setEye(const std::string& name);          // precondition: canBeEye(name)
+  void setWorldSkyMode(bool worldSky);           // the sky camera's frame without m: scripts' set-mode
 
   // ---- the pose's history: every drag that moves something is one step; picks, the eye (v) and
   // the sky camera's mode (m) are not steps. A pose change during a drag ends the drag: what it

@@ -56,6 +56,13 @@ void App::setEye(const std::string& name) {
   throw std::invalid_argument("setEye: '" + name + "' is not the sky or a robot");
 }
 
+// m toggles the mode only while the sky is the eye and is manipulated, which is the case a script's
+// set-up skips: it sets the mode whatever the eye and the pick are (worldSkyMode() reads it).
+void App::setWorldSkyMode(bool worldSky) {
+  worldSky_ = worldSky;
+  retakeDragScale();
+}
+
 void App::retakeDragScale() {
   if (dragScale_ && framebufferHeight_ > 0) dragScale_ = translateScale();
 }

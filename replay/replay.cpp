@@ -1,12 +1,15 @@
-// Replaying a script on the App (see replay.h): events, expectations and --strict's checks.
+// Replaying a script on the App (see replay.h): events, set-up events, expectations and --strict's checks.
 #include "replay/replay.h"
 
 #include <cmath>
+#include <memory>
 #include <ostream>
+#include <stdexcept>
 
 #include "app.h"
 #include "files/fileio.h"
 #include "files/image.h"
+#include "graph/paths.h"
 #include "replay/partpixel.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
@@ -32,6 +35,28 @@ public:
 private:
   bool down_[3] = {false, false, false};
 };
+
+// The node a turn or shift moves: a transform node with an RBT of its own, or null.
+std::shared_ptr<SgRbtNode> movableNode(const App& app, const std::string& name) {
+  return std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(app.scene().world, name));
+}
+
+// turn: RBT * R_axis(degrees), about the node's own origin and axis; shift: T(x, y, z) * RBT, in
+// its parent's frame. One undoable step, as a loaded pose.
+void applySetUpMotion(App& app, const ScriptEvent& e) {
+  const std::shared_ptr<SgRbtNode> node = movableNode(app, e.name);
+  if (!node) throw std::runtime_error("this scene has no node called '" + e.name + "' with an RBT");
+  RigTForm rbt = node->getRbt();
+  if (e.type == ScriptEventType::Turn) {
+    const Quat turn = e.axis == 0   ? Quat::makeXRotation(e.degrees)
+                      : e.axis == 1 ? Quat::makeYRotation(e.degrees)
+                                    : Quat::makeZRotation(e.degrees);
+    rbt = rbt * RigTForm(turn);
+  } else {
+    rbt = RigTForm(Cvec3(e.shift[0], e.shift[1], e.shift[2])) * rbt;
+  }
+  app.setRbts({{node, rbt}});
+}
 
 // One replay: the events in order, the failures found so far, and the pick --strict waits to see
 // an `expect picked` for.
@@ -180,6 +205,16 @@ bool Replayer::replay(const ScriptEvent& e) {
     case ScriptEventType::Expect:
       expect(e);
       return true;
+    case ScriptEventType::SetEye:
+      app_.setEye(e.name);
+      return true;
+    case ScriptEventType::SetMode:
+      app_.setWorldSkyMode(e.worldSky);
+      return true;
+    case ScriptEventType::Turn:
+    case ScriptEventType::Shift:
+      applySetUpMotion(app_, e);
+      return true;
   }
   return true;
 }
@@ -196,6 +231,20 @@ void Replayer::finish(const std::vector<ScriptEvent>& events, size_t replayed, c
 }
 
 }  // namespace
+
+void checkSetUpEvents(const std::vector<ScriptEvent>& events, const App& app) {
+  for (const ScriptEvent& e : events) {
+    const bool eye = e.type == ScriptEventType::SetEye;
+    const bool moves = e.type == ScriptEventType::Turn || e.type == ScriptEventType::Shift;
+    if (eye && !app.canBeEye(e.name))
+      throw ScriptError(e.where() + ": set-eye " + e.name + ": '" + e.name +
+                        "' is not the sky or a robot, so it cannot be the eye");
+    if (moves && !movableNode(app, e.name))
+      throw ScriptError(e.where() + ": " + (e.type == ScriptEventType::Turn ? "turn " : "shift ") + e.name +
+                        ": this scene has no node called '" + e.name + "' with an RBT to " +
+                        (e.type == ScriptEventType::Turn ? "turn" : "shift"));
+  }
+}
 
 std::string outputPath(const std::string& outDir, const std::string& path) {
   if (outDir.empty()) return path;
@@ -232,6 +281,7 @@ ReplayOutcome replayScript(App& app, ReplaySurface& context, const std::vector<S
 }
 
 size_t runScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events, std::ostream& log) {
+  checkSetUpEvents(events, app);
   const ExpectedFiles expected = loadExpectedFiles(events, app);
   return replayScript(app, context, events, expected, ReplaySettings(), log).replayed;
 }

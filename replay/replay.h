@@ -30,13 +30,22 @@ struct ReplayError : std::runtime_error {
 //    none is (as GLUT's motion and passive motion callbacks);
 //  - resize: context.resize(W, H) (at least 1x1) and app.reshape(W, H);
 //  - screenshot: app.saveScreenshot(FILE); state: the state JSON, written atomically;
-//  - expect: checkExpectation (expect.h), with the expected files loaded by loadExpectedFiles.
+//  - expect: checkExpectation (expect.h), with the expected files loaded by loadExpectedFiles;
+//  - the set-up events, on the scene graph and the App's state directly, through none of the tasks'
+//    code: set-eye: app.setEye; set-mode: app.setWorldSkyMode; turn: the node's RBT times
+//    R_axis(DEGREES) on the right; shift: T(X, Y, Z) times its RBT on the left; each turn or shift is
+//    one undoable step (app.setRbts, as a loaded pose), and it ends a drag in progress as one does.
 // Frames are drawn only where a screenshot or an expect image needs one. What the App prints goes
 // to the App's own stream; the replayer's notes (files written, Esc) go to log. Esc (KeyAction::Quit) ends the
 // replay as it closes the window. Returns the number of events replayed. Throws ReplayError at
 // the first event that fails; events before it have taken effect.
 // Failed expectations are written to log as they happen (see replayScript) and not counted here.
 size_t runScript(App& app, ReplaySurface& context, const std::vector<ScriptEvent>& events, std::ostream& log);
+
+// Checks the set-up events' names against app's scene before anything replays: set-eye must name
+// the sky or a robot, turn and shift a node with an RBT (not the world). Throws ScriptError
+// "FILE:LINE: ..." for the first that does not: a bad script. runScript checks them too.
+void checkSetUpEvents(const std::vector<ScriptEvent>& events, const App& app);
 
 struct ReplaySettings {
   // Every file the script writes (screenshot, state, an expect image's diff) goes under this

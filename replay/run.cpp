@@ -119,6 +119,7 @@ Prepared prepare(const RunOptions& options, std::ostream& out) {
     p.app = std::make_unique<App>(appOptions, out);
     if (!options.common.pose.empty()) loadPoseFile(*p.app, options.common.pose);
     p.app->clearHistory();  // the loaded pose is where undo stops
+    checkSetUpEvents(p.events, *p.app);
     p.expected = loadExpectedFiles(p.events, *p.app);
   } catch (const BadInput&) {
     throw;

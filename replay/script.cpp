@@ -33,7 +33,18 @@ const EventForm kForms[] = {
     {"screenshot", ScriptEventType::Screenshot, "screenshot FILE", 2, 2},
     {"state", ScriptEventType::State, "state FILE", 2, 2},
     {"expect", ScriptEventType::Expect, "expect picked|eye|mode|state|image|robot ...", 2, 5},  // parseExpect checks
+    {"set-eye", ScriptEventType::SetEye, "set-eye NAME", 2, 2},
+    {"set-mode", ScriptEventType::SetMode, "set-mode world-sky|sky-sky", 2, 2},
+    {"turn", ScriptEventType::Turn, "turn NODE x|y|z DEGREES", 4, 4},
+    {"shift", ScriptEventType::Shift, "shift NODE X Y Z", 5, 5},
 };
+
+// "key, keydown, ..., shift": every event's name, for the message about a line that names none.
+std::string eventNames() {
+  std::string names;
+  for (const EventForm& f : kForms) names += (names.empty() ? "" : ", ") + std::string(f.name);
+  return names;
+}
 
 struct ExpectForm {
   const char* name;
@@ -208,6 +219,25 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
     case ScriptEventType::Expect:
       parseExpect(p, words, e);
       break;
+    case ScriptEventType::SetEye:
+      e.name = p.word(1);
+      break;
+    case ScriptEventType::SetMode:
+      if (words[1] != "world-sky" && words[1] != "sky-sky") p.failWord(1, "the mode to be world-sky or sky-sky");
+      e.worldSky = words[1] == "world-sky";
+      break;
+    case ScriptEventType::Turn:
+      e.name = p.word(1);
+      if (words[2] != "x" && words[2] != "y" && words[2] != "z") p.failWord(2, "AXIS to be x, y or z");
+      e.axis = words[2][0] - 'x';
+      e.degrees = p.number(3, "DEGREES", -kMaxTurnDegrees, kMaxTurnDegrees);
+      break;
+    case ScriptEventType::Shift:
+      e.name = p.word(1);
+      e.shift[0] = p.number(2, "X", -kMaxShift, kMaxShift);
+      e.shift[1] = p.number(3, "Y", -kMaxShift, kMaxShift);
+      e.shift[2] = p.number(4, "Z", -kMaxShift, kMaxShift);
+      break;
   }
   return e;
 }
@@ -223,7 +253,7 @@ std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::s
   const EventForm* form = nullptr;
   for (const EventForm& f : kForms)
     if (words[0] == f.name) form = &f;
-  if (!form) p.fail("an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, expect)");
+  if (!form) p.fail("an event (" + eventNames() + ")");
   const int count = static_cast<int>(words.size());
   if (form->type != ScriptEventType::Expect && (count < form->minWords || count > form->maxWords))
     p.fail(std::string("'") + form->usage + "'");

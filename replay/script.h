@@ -28,23 +28,38 @@
 //   expect state FILE [T [A]]          every node within T world units and A degrees of a state file
 //   expect image FILE [F]              at most a fraction F of the frame's pixels differ from a PNG
 //   expect robot NAME                  NAME is a complete robot by the handout's rule (statefile/robotrule.h)
+// Set-up events: harness code that puts the scene in a known state without the tasks' code (no v,
+// no m, no drag), so that a check reaches its subject whatever the student's other parts do:
+//   set-eye NAME                       the eye is NAME (sky, robot1, ...), without v (Task 3's cycleEye)
+//   set-mode world-sky|sky-sky         the sky camera's frame, without m (whatever the eye and the pick)
+//   turn NODE x|y|z DEGREES            NODE's RBT becomes RBT * R_axis(DEGREES): a turn about its own
+//                                      origin and axis, in its own frame (right-handed, degrees)
+//   shift NODE X Y Z                   NODE's RBT becomes T(X, Y, Z) * RBT: a move in its parent's frame
+// NODE is a transform node's name as click-part takes it (robot1, robot1/right-shoulder, sky, ...).
 // K is a key as keys.h's table names it, in any case: one printable character (p, v, m, f, a, h,
 // s, r, ...), a name (Esc, space, Ctrl-Z, tab, enter, hash: the '#' key, as '#' starts a comment,
 // ...) or Ctrl-A .. Ctrl-Z (the codes 1..26 GLUT reports for Ctrl+letter); keyName writes it back.
 // BUTTON is left, middle or right. Numbers are decimal integers (optional '-'), nothing else;
 // coordinates lie in -100000..100000, STEPS in 1..10000 (default 8). T, A and F are decimal
 // numbers (1e-6, 0.5, 2): T in 0..1e6, A in 0..180, F in 0..1; left out, the comparison's defaults
-// apply (compare/). '#' starts a comment; blank lines are ignored; a UTF-8 byte-order mark at the
-// start of the text is skipped. What an expectation means, and when its files are read, is
-// replay/expect.h's; the parser only checks its form.
+// apply (compare/); DEGREES (-360..360) and X, Y, Z (-1000..1000 world units) are decimal numbers
+// too. '#' starts a comment; blank lines are ignored; a UTF-8 byte-order mark at the start of the
+// text is skipped. What an expectation means, and when its files are read, is
+// replay/expect.h's; the parser only checks its form (the names of set-up events are checked
+// against the scene before anything replays: replay.h's checkSetUpEvents).
 constexpr int kMaxScriptCoordinate = 100000;
 constexpr int kMaxScriptWindowSize = 16384;
 constexpr int kMaxDragSteps = 10000;
 constexpr int kDefaultDragSteps = 8;
 constexpr double kMaxTranslationTolerance = 1e6;
 constexpr double kMaxAngleTolerance = 180;
+constexpr double kMaxTurnDegrees = 360;
+constexpr double kMaxShift = 1000;
 
-enum class ScriptEventType { Key, KeyDown, KeyUp, Click, ClickPart, Drag, Down, Move, Up, Resize, Screenshot, State, Expect };
+enum class ScriptEventType {
+  Key, KeyDown, KeyUp, Click, ClickPart, Drag, Down, Move, Up, Resize, Screenshot, State, Expect,
+  SetEye, SetMode, Turn, Shift  // set-up events
+};
 enum class ScriptButton { Left, Middle, Right };
 enum class ExpectKind { Picked, Eye, Mode, State, Image, Robot };
 
@@ -60,8 +75,11 @@ struct ScriptEvent {
   int width = 0, height = 0;                    // Resize
   std::string path;                             // Screenshot, State; Expect State / Image: the file
   ExpectKind expect = ExpectKind::Picked;       // Expect
-  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye, Robot: a node's name
-  bool worldSky = true;                         // Expect Mode
+  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye, Robot, SetEye, Turn, Shift: a node's name
+  bool worldSky = true;                         // Expect Mode, SetMode
+  int axis = 0;                                 // Turn: 0 x, 1 y, 2 z
+  double degrees = 0;                           // Turn
+  double shift[3] = {0, 0, 0};                  // Shift: X, Y, Z
   std::optional<double> translationTolerance;   // Expect State: T, A (unset: the defaults)
   std::optional<double> angleTolerance;
   std::optional<double> maxFraction;            // Expect Image: F (unset: the default)

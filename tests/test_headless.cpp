@@ -5,6 +5,7 @@
 #include "app.h"
 #include "files/fileio.h"
 #include "files/image.h"
+#include "graph/paths.h"
 #include "headless/offscreen.h"
 #include "replay/replay.h"
 #include "replay/script.h"
@@ -281,6 +282,72 @@ TEST(Headless, ClickPartPicksThePartFromAnyEye) {
   }
 }
 
+// ---------------------------------------------------------------- set-up events
+
+// The script's set-up events act on the scene graph and the App directly: set-eye and set-mode
+// print nothing (v and m would), a turn is about the node's own origin and axis, a shift is in its
+// parent's frame, and each turn or shift is one undoable step.
+TEST(Headless, SetUpEventsActOnTheSceneDirectly) {
+  OffscreenContext context(64, 64, GlProfile::Core);
+  std::ostringstream messages, log;
+  AppOptions options;
+  options.width = options.height = 64;
+  App app(options, messages);
+  app.initGL();
+  const auto rbtNode = [&app](const std::string& name) {
+    return std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(app.scene().world, name));
+  };
+  const auto robot = rbtNode("robot1"), shoulder = rbtNode("robot1/right-shoulder"), elbow = rbtNode("robot1/right-elbow");
+  ASSERT_TRUE(robot && shoulder && elbow);
+  const RigTForm shoulderBefore = shoulder->getRbt();
+  runScript(app, context,
+            parseScript("set-eye robot2\nset-mode sky-sky\nturn robot1/right-shoulder z 90\nshift robot1 1 2 3\n", "s.txt"),
+            log);
+  EXPECT_EQ(app.eyeNode()->getName(), "robot2");
+  EXPECT_FALSE(app.worldSkyMode()) << "set-mode sets the mode whatever the eye";
+  EXPECT_EQ(messages.str(), "") << "set-up events are no key presses";
+  // turn: RBT * R_z(90), so the shoulder stays where it is and the elbow swings from +x to +y.
+  const RigTForm expectedShoulder = shoulderBefore * RigTForm(Quat::makeZRotation(90));
+  EXPECT_LT(norm(shoulder->getRbt().getTranslation() - expectedShoulder.getTranslation()), 1e-12);
+  EXPECT_LT(std::abs(std::abs(dot(shoulder->getRbt().getRotation(), expectedShoulder.getRotation())) - 1), 1e-12);
+  // shift: T(1, 2, 3) * RBT, in the world's frame: robot1 from (-2, 1, 0) to (-1, 3, 3).
+  const Cvec3 elbowWorld = (robot->getRbt() * shoulder->getRbt() * elbow->getRbt()).getTranslation();
+  EXPECT_LT(norm(elbowWorld - Cvec3(-1 + 0.5, 3 + 0.75 + 0.7, 3)), 1e-12);
+
+  // After the robot turns, a shift is still along the parent's (the world's) axes, not the robot's.
+  runScript(app, context, parseScript("turn robot1 y 90\nshift robot1 1 0 0\n", "t.txt"), log);
+  EXPECT_LT(norm(robot->getRbt().getTranslation() - Cvec3(0, 3, 3)), 1e-12);
+
+  // Each turn or shift is one step of the pose's history: Ctrl-Z undoes the last shift only.
+  messages.str("");
+  runScript(app, context, parseScript("key ctrl-z\n", "u.txt"), log);
+  EXPECT_EQ(messages.str(), "undo: robot1\n");
+  EXPECT_LT(norm(robot->getRbt().getTranslation() - Cvec3(-1, 3, 3)), 1e-12);
+}
+
+// A set-up event naming what the scene lacks is a bad script, found before anything replays.
+TEST(Headless, SetUpEventsNameTheSkyARobotOrANodeWithAnRbt) {
+  OffscreenContext context(64, 64, GlProfile::Core);
+  std::ostringstream messages, log;
+  AppOptions options;
+  options.width = options.height = 64;
+  App app(options, messages);
+  app.initGL();
+  for (const auto& [script, message] :
+       {std::pair<std::string, std::string>{"key v\nset-eye ground\n",
+                                            "bad.txt:2: set-eye ground: 'ground' is not the sky or a robot"},
+        {"key v\nturn robot1/tail x 30\n", "bad.txt:2: turn robot1/tail: this scene has no node called 'robot1/tail'"},
+        {"key v\nshift world 1 0 0\n", "bad.txt:2: shift world: this scene has no node called 'world' with an RBT"}}) {
+    try {
+      runScript(app, context, parseScript(script, "bad.txt"), log);
+      FAIL() << "expected a ScriptError for " << script;
+    } catch (const ScriptError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
+    }
+  }
+  EXPECT_EQ(app.eyeNode()->getName(), "sky") << "an event before the bad line was replayed";
+}
+
 // ---------------------------------------------------------------- the picture
 
 class HeadlessColours : public ::testing::TestWithParam<const char*> {};
@@ -341,6 +408,9 @@ TEST(Headless, EveryEventKindRuns) {
   const json* sky = findNode(state, "sky");
   ASSERT_TRUE(sky);
   EXPECT_NE((*sky)["rbt"]["t"], (json{0.0, 0.25, 4.0})) << "the drags moved the sky camera";
+  const json* robot2 = findNode(state, "robot2");
+  ASSERT_TRUE(robot2);
+  EXPECT_EQ((*robot2)["rbt"]["t"], (json{2.0, 1.0, 1.0})) << "the set-up's shift moved robot2";
 }
 
 TEST(Headless, ScriptFromStdin) {
@@ -510,8 +580,8 @@ INSTANTIATE_TEST_SUITE_P(
     Scripts, HeadlessBadScript,
     ::testing::Values(
         BadScript{"bad-unknown-event.txt",
-                  "3: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, state, "
-                  "expect), got 'jump 1 2'"},
+                  "3: expected an event (key, keydown, keyup, click, click-part, drag, down, move, up, resize, "
+                  "screenshot, state, expect, set-eye, set-mode, turn, shift), got 'jump 1 2'"},
         BadScript{"bad-missing-numbers.txt", "2: expected 'click BUTTON X Y', got 'click left 10'"},
         BadScript{"bad-not-a-number.txt", "4: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'"},
         BadScript{"bad-trailing-junk.txt",
@@ -529,7 +599,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{"bad-steps.txt", "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
         BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"},
         BadScript{"bad-screenshot-not-png.txt",
-                  "2: expected FILE to end in .png, got 'frame.jpg' in 'screenshot frame.jpg'"}),
+                  "2: expected FILE to end in .png, got 'frame.jpg' in 'screenshot frame.jpg'"},
+        BadScript{"bad-turn-axis.txt", "3: expected AXIS to be x, y or z, got 'w' in 'turn robot1 w 30'"},
+        BadScript{"bad-set-up-node.txt",
+                  "3: turn robot1/tail: this scene has no node called 'robot1/tail' with an RBT to turn"}),
     [](const ::testing::TestParamInfo<BadScript>& param) {
       std::string name = param.param.file;
       name = name.substr(0, name.find('.'));

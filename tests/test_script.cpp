@@ -228,8 +228,8 @@ TEST(ScriptErrors, ExtraWordsAreTrailingJunk) {
 
 TEST(ScriptErrors, UnknownEvent) {
   EXPECT_EQ(errorOf("key p\njump 1 2\n", "x.txt"),
-            "x.txt:2: expected an event (key, keydown, keyup, click, drag, down, move, up, resize, screenshot, "
-            "state, expect), got 'jump 1 2'");
+            "x.txt:2: expected an event (key, keydown, keyup, click, click-part, drag, down, move, up, resize, "
+            "screenshot, state, expect, set-eye, set-mode, turn, shift), got 'jump 1 2'");
   EXPECT_NE(errorOf("Key p").find("s.txt:1: expected an event"), std::string::npos);  // names are lower case
   EXPECT_NE(errorOf("250 300").find("s.txt:1: expected an event"), std::string::npos);
 }
@@ -305,6 +305,67 @@ TEST(ScriptKeyName, NamesReadBack) {
   EXPECT_EQ(keyName(26), "Ctrl-Z");
   EXPECT_EQ(keyName(1), "Ctrl-A");  // unbound: named by the rule
   EXPECT_EQ(keyName(8), "backspace");  // Ctrl-H is the same code: the key's own name wins
+}
+
+// ---------------------------------------------------------------- set-up events
+
+TEST(ScriptSetUp, SetEyeNamesTheEye) {
+  const ScriptEvent e = only("set-eye robot2  # not v: the student's cycleEye is not run");
+  EXPECT_EQ(e.type, ScriptEventType::SetEye);
+  EXPECT_EQ(e.name, "robot2");
+}
+
+TEST(ScriptSetUp, SetModeIsWorldSkyOrSkySky) {
+  EXPECT_EQ(only("set-mode sky-sky").type, ScriptEventType::SetMode);
+  EXPECT_FALSE(only("set-mode sky-sky").worldSky);
+  EXPECT_TRUE(only("set-mode world-sky").worldSky);
+}
+
+TEST(ScriptSetUp, TurnNamesANodeAnAxisAndDegrees) {
+  const ScriptEvent e = only("turn robot1/right-shoulder z 60");
+  EXPECT_EQ(e.type, ScriptEventType::Turn);
+  EXPECT_EQ(e.name, "robot1/right-shoulder");
+  EXPECT_EQ(e.axis, 2);
+  EXPECT_EQ(e.degrees, 60);
+  EXPECT_EQ(only("turn robot2 x -12.5").axis, 0);
+  EXPECT_EQ(only("turn robot2 x -12.5").degrees, -12.5);
+  EXPECT_EQ(only("turn sky y 360").axis, 1);
+  EXPECT_EQ(only("turn sky y -360").degrees, -360);
+}
+
+TEST(ScriptSetUp, ShiftNamesANodeAndAnOffset) {
+  const ScriptEvent e = only("shift sky 1 -2.5 1e-3");
+  EXPECT_EQ(e.type, ScriptEventType::Shift);
+  EXPECT_EQ(e.name, "sky");
+  EXPECT_EQ(e.shift[0], 1);
+  EXPECT_EQ(e.shift[1], -2.5);
+  EXPECT_EQ(e.shift[2], 0.001);
+  EXPECT_EQ(only("shift robot1 -1000 0 1000").shift[2], 1000);
+}
+
+TEST(ScriptSetUpErrors, MissingOrExtraWordsNameTheForm) {
+  EXPECT_EQ(errorOf("set-eye"), "s.txt:1: expected 'set-eye NAME', got 'set-eye'");
+  EXPECT_EQ(errorOf("set-eye robot1 robot2"), "s.txt:1: expected 'set-eye NAME', got 'set-eye robot1 robot2'");
+  EXPECT_EQ(errorOf("set-mode"), "s.txt:1: expected 'set-mode world-sky|sky-sky', got 'set-mode'");
+  EXPECT_EQ(errorOf("turn robot1 z"), "s.txt:1: expected 'turn NODE x|y|z DEGREES', got 'turn robot1 z'");
+  EXPECT_EQ(errorOf("turn robot1 z 60 1"), "s.txt:1: expected 'turn NODE x|y|z DEGREES', got 'turn robot1 z 60 1'");
+  EXPECT_EQ(errorOf("shift sky 1 2"), "s.txt:1: expected 'shift NODE X Y Z', got 'shift sky 1 2'");
+  EXPECT_EQ(errorOf("key p\nshift sky 1 2 3 4\n"), "s.txt:2: expected 'shift NODE X Y Z', got 'shift sky 1 2 3 4'");
+}
+
+TEST(ScriptSetUpErrors, ModeAxisAndNumbers) {
+  EXPECT_EQ(errorOf("set-mode orbit"),
+            "s.txt:1: expected the mode to be world-sky or sky-sky, got 'orbit' in 'set-mode orbit'");
+  EXPECT_EQ(errorOf("turn robot1 w 60"), "s.txt:1: expected AXIS to be x, y or z, got 'w' in 'turn robot1 w 60'");
+  EXPECT_EQ(errorOf("turn robot1 X 60").rfind("s.txt:1: expected AXIS to be x, y or z, got 'X'", 0), 0u);  // lower case
+  EXPECT_EQ(errorOf("turn robot1 x 361"),
+            "s.txt:1: expected DEGREES to be a number in -360..360, got '361' in 'turn robot1 x 361'");
+  EXPECT_EQ(errorOf("shift sky 0 1001 0"),
+            "s.txt:1: expected Y to be a number in -1000..1000, got '1001' in 'shift sky 0 1001 0'");
+  for (const char* bad : {"nan", "inf", "+1", "1,5", "1e999", "60deg", "0x10"}) {
+    EXPECT_EQ(errorOf(std::string("turn robot1 y ") + bad).rfind("s.txt:1: expected DEGREES to be a number", 0), 0u) << bad;
+    EXPECT_EQ(errorOf(std::string("shift robot1 0 0 ") + bad).rfind("s.txt:1: expected Z to be a number", 0), 0u) << bad;
+  }
 }
 
 // ---------------------------------------------------------------- expectations

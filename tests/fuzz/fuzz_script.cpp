@@ -2,6 +2,7 @@
 // ScriptError, and what parses keeps the parser's contract (ranges, one-word paths and names,
 // finite tolerances) and reads back the same when written out again. A broken contract aborts,
 // which the fuzzer reports as a crash.
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -30,6 +31,13 @@ const char* buttonWord(ScriptButton b) {
   return "left";
 }
 
+// Shortest text that reads back as the same double.
+std::string decimal(double v) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, v);
+  return " " + std::string(text, result.ptr);
+}
+
 // The script line that means e (the grammar of script.h).
 std::string format(const ScriptEvent& e) {
   const auto n = [](int v) { return " " + std::to_string(v); };
@@ -48,6 +56,10 @@ std::string format(const ScriptEvent& e) {
     case ScriptEventType::Screenshot: return "screenshot " + e.path;
     case ScriptEventType::State: return "state " + e.path;
     case ScriptEventType::Expect: return expectationText(e);
+    case ScriptEventType::SetEye: return "set-eye " + e.name;
+    case ScriptEventType::SetMode: return std::string("set-mode ") + (e.worldSky ? "world-sky" : "sky-sky");
+    case ScriptEventType::Turn: return "turn " + e.name + " " + std::string(1, static_cast<char>('x' + e.axis)) + decimal(e.degrees);
+    case ScriptEventType::Shift: return "shift " + e.name + decimal(e.shift[0]) + decimal(e.shift[1]) + decimal(e.shift[2]);
   }
   return "";
 }
@@ -122,6 +134,19 @@ void checkContract(const ScriptEvent& e, int lines) {
     case ScriptEventType::Expect:
       checkExpectContract(e);
       break;
+    case ScriptEventType::SetEye:
+    case ScriptEventType::SetMode:
+      if (e.type == ScriptEventType::SetEye && !oneWord(e.name)) broken(e, "eye name is not one word");
+      break;
+    case ScriptEventType::Turn:
+      if (!oneWord(e.name) || !inRange(e.axis, 0, 2)) broken(e, "turn's node or axis");
+      if (!finiteIn(e.degrees, -kMaxTurnDegrees, kMaxTurnDegrees)) broken(e, "turn's degrees");
+      break;
+    case ScriptEventType::Shift:
+      if (!oneWord(e.name)) broken(e, "shift's node is not one word");
+      for (double v : e.shift)
+        if (!finiteIn(v, -kMaxShift, kMaxShift)) broken(e, "shift out of range");
+      break;
   }
 }
 
@@ -130,7 +155,8 @@ bool sameEvent(const ScriptEvent& a, const ScriptEvent& b) {
          a.y1 == b.y1 && a.steps == b.steps && a.width == b.width && a.height == b.height && a.path == b.path &&
          a.expect == b.expect && a.name == b.name && a.worldSky == b.worldSky &&
          a.translationTolerance == b.translationTolerance && a.angleTolerance == b.angleTolerance &&
-         a.maxFraction == b.maxFraction;
+         a.maxFraction == b.maxFraction && a.axis == b.axis && a.degrees == b.degrees && a.shift[0] == b.shift[0] &&
+         a.shift[1] == b.shift[1] && a.shift[2] == b.shift[2];
 }
 
 }  // namespace
