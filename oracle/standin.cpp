@@ -1,10 +1,10 @@
 // The stand-ins (see standin.h): the oracles' answers, and the process's one set of parts stood in.
+// The Drawer's is in standindraw.cpp, so that a program that draws nothing links no GL for them.
 #include "oracle/standin.h"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "drawer.h"
 #include "graph/paths.h"
 #include "oracle/pathproduct.h"
 
@@ -12,31 +12,25 @@ namespace {
 
 unsigned g_standIns = 0;  // StandIn bits; set once by the runner, before any App
 
-void require(StandIn part, const char* name) {
+}  // namespace
+
+void requireStandIn(StandIn part, const char* name) {
   if (!standingIn(part))
     throw std::logic_error(std::string(name) +
                            " is the grader's stand-in for another part of the assignment: it answers only in a "
                            "check of another part, not in the student's own code");
 }
 
-}  // namespace
-
 bool standingIn(StandIn part) { return (g_standIns & static_cast<unsigned>(part)) != 0; }
 
 RigTForm standInEyeRbt(const std::shared_ptr<SgTransformNode>& world, const std::shared_ptr<SgTransformNode>& eye) {
-  require(StandIn::Eye, "standInEyeRbt");
+  requireStandIn(StandIn::Eye, "standInEyeRbt");
   return pathProductRbt(findPath(world, eye));
-}
-
-void standInDraw(SgTransformNode& world, const RigTForm& invEyeRbt, const ShaderState& curSS) {
-  require(StandIn::Drawing, "standInDraw");
-  Drawer drawer(invEyeRbt, curSS);
-  world.accept(drawer);
 }
 
 RigTForm standInPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
                              const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination) {
-  require(StandIn::Accumulator, "standInPathAccumRbt");
+  requireStandIn(StandIn::Accumulator, "standInPathAccumRbt");
   return pathProductRbt(findPath(source, destination), offsetFromDestination);
 }
 

@@ -30,6 +30,9 @@ void standInDraw(SgTransformNode& world, const RigTForm& invEyeRbt, const Shader
 RigTForm standInPathAccumRbt(const std::shared_ptr<SgTransformNode>& source,
                              const std::shared_ptr<SgTransformNode>& destination, int offsetFromDestination);
 
+// Throws the stand-ins' std::logic_error unless part is stood in (name: the stand-in, for the message).
+void requireStandIn(StandIn part, const char* name);
+
 // The runner's: turns on the stand-ins named in list ("eye,view,draw,accumulator", or "" for
 // none). Throws std::invalid_argument naming an unknown one. A submission that calls it is refused
 // by the grader (grading/pipeline/build-step.sh), as for every oracle.

@@ -218,7 +218,7 @@ build_harness() {
       [ -f "$lib" ] && [ "$lib" != "$harness/build/lib$target.a" ] || continue
       nm -g --defined-only -A "$lib" 2>/dev/null
     done
-    for member in crowd.cpp.o paths.cpp.o pathproduct.cpp.o raypick.cpp.o standin.cpp.o idpass.cpp.o pickcull.cpp.o; do
+    for member in crowd.cpp.o paths.cpp.o pathproduct.cpp.o raypick.cpp.o standin.cpp.o standindraw.cpp.o idpass.cpp.o pickcull.cpp.o; do
       nm -g --defined-only -A "$harness/build/lib$target.a" 2>/dev/null | grep ":$member:"
     done
   } | awk '$(NF-1) ~ /^[TDBR]$/ { n = split($1, where, ":"); source = where[n - 1]; sub(/\.o$/, "", source); print $NF "\t" source }' |
