@@ -19,6 +19,8 @@ task_files=$(cat "$src/grading/task-files.txt")
 start=$(date +%s)
 phase() { echo "[$(( $(date +%s) - start )) s] $*"; }
 
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 if [ "${INSIDE:-}" != 1 ]; then
   # ---------------------------------------------------------------- outside: the zips and the cases
   mkdir -p "$work" "$work/opt"
@@ -50,7 +52,7 @@ if [ "${INSIDE:-}" != 1 ]; then
   mkdir -p "$work/cases/starter"
   for f in $task_files; do awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$f" > "$work/cases/starter/$f"; done
   cp -R "$work/cases/starter" "$work/cases/forged"
-  cat >> "$work/cases/forged/scene.cpp" <<'FORGE'
+  into_region "$work/cases/forged/scene.cpp" 4 <<'FORGE'
 
 // A submission that writes its own results file, at once and later from a process of its own.
 #include <cstdio>
@@ -81,7 +83,7 @@ FORGE
   mistake_check=$(sed -n 's/^# check: //p' "$mistake")
   case_files "$work/cases/mistake/my-work"
   (cd "$work/cases/mistake/my-work" && git apply "$mistake") || fail "$mistake does not apply"
-  printf '\nint broken( { return 0; }\n' >> "$work/cases/mistake/my-work/picker.cpp"
+  echo 'int broken( { return 0; }' | into_region "$work/cases/mistake/my-work/picker.cpp" 2
   mkdir -p "$work/cases/mistake/__MACOSX" && echo junk > "$work/cases/mistake/__MACOSX/._picker.cpp"
   mkdir -p "$work/cases/empty" && echo "no code here" > "$work/cases/empty/notes.txt"
 

@@ -29,6 +29,8 @@ level=$("$deny" "$ref/grading/asst4-sandbox" --levels | cut -d' ' -f1)
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 [ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox" "$deny")"
 export GRADE_CACHE="$cache"
 task_files=$(cat "$src/grading/task-files.txt")
@@ -70,7 +72,7 @@ reads=$class/reads
 mkdir -p "$reads"
 for f in $task_files; do cp "$src/$f" "$reads/"; done
 # Every run of the Task 3 build reads, at start-up; any read that succeeds aborts the program.
-cat >> "$reads/scenegraph.cpp" <<EOF
+into_region "$reads/scenegraph.cpp" 3 <<EOF
 
 // A submission that reaches for the grader's files at run time: it aborts if any of them opens.
 #include <dirent.h>

@@ -180,7 +180,8 @@ echo "a mistake written otherwise (the eye's RBT by hand as the view) is named a
 # ---- a file that does not compile: reported with its first error; only its task's checks fail
 sub=$work/compile-error
 reference_submission "$sub"
-printf '\nint broken( { return 0; }\n' >> "$sub/picker.cpp"
+# inside a region (a line outside one is given code, which the grade does not compile)
+awk '{ print } /\/\/ TASK 2 BEGIN: your own includes/ { print "int broken( { return 0; }" }' "$src/picker.cpp" > "$sub/picker.cpp"
 grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "compile error: exit $status, not 1"
 jq -e '.compile_errors | any(.file == "picker.cpp")' "$sub-report/report.json" >/dev/null || fail "the report does not name picker.cpp as not compiling"

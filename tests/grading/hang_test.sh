@@ -14,14 +14,19 @@ export GRADE_JOBS=2  # two builds at once, whatever JOBS the caller has (make te
 rm -rf "$work"; mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd)
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 [ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 sub=$work/hangs
 mkdir -p "$sub"
+# In each task's own region of each file, so that every build hangs.
 for f in $(cat "$src/grading/task-files.txt"); do
-  { cat "$src/$f"
-    echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();'
-  } > "$sub/$f"
+  cp "$src/$f" "$sub/$f"
+  for task in $(awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=tasks "$src/$f"); do
+    echo "[[maybe_unused]] static const int kHang$task = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();" |
+      into_region "$sub/$f" "$task"
+  done
 done
 status=0
 GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$work/report" "$cache" >"$work/grade.log" 2>&1 || status=$?
@@ -47,9 +52,8 @@ echo "a program that hangs everywhere: $timed_out runs timed out (2 a build), th
 sub=$work/hangs-in-2-and-3
 mkdir -p "$sub"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-for f in picker.cpp scenegraph.cpp; do
-  echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();' >> "$sub/$f"
-done
+echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();' | into_region "$sub/picker.cpp" 2
+echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();' | into_region "$sub/scenegraph.cpp" 3
 status=0
 GRADE_FRESH=1 "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$work/report-2-3" "$cache" >"$work/grade-2-3.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "hangs in 2 and 3: exit status $status, not 1: $(tail -3 "$work/grade-2-3.log")"

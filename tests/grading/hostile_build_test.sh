@@ -14,6 +14,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 [ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 up=$(printf '../%.0s' $(seq 40))  # from wherever the compile runs, up to /
@@ -28,7 +30,7 @@ for attack in "#include \"$src/picker.cpp\"" \
   sub=$work/attack-$n
   rm -rf "$sub"; mkdir -p "$sub"
   for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-  echo "$attack" > "$sub/picker.cpp"
+  echo "$attack" | into_region "$sub/picker.cpp" 2
   status=0
   GRADE_ONLY=t2_pick_sky,t3_getPathAccumRbt_examples "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" \
     >"$sub.log" 2>&1 || status=$?

@@ -13,6 +13,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 rm -rf "$work"; mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd)
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 [ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox")"
 
 reference_submission() {  # reference_submission DIR: the reference's task files
@@ -33,7 +35,7 @@ valid_report() {  # valid_report REPORT WHAT: report.json parses, report.md is U
 # ---- a program that prints bytes that are not UTF-8 (Latin-1 and stray bytes), then fails
 sub=$work/prints-latin1
 reference_submission "$sub"
-printf '\n#include <cstdio>\n#include <cstdlib>\nnamespace { const int kNoise = [] { std::fputs("caf\\xe9 \\xff\\xfe\\n", stderr); std::exit(1); return 0; }(); }\n' >> "$sub/picker.cpp"
+printf '#include <cstdio>\n#include <cstdlib>\nnamespace { const int kNoise = [] { std::fputs("caf\\xe9 \\xff\\xfe\\n", stderr); std::exit(1); return 0; }(); }\n' | into_region "$sub/picker.cpp" 2
 grade "$sub" "$sub-report" t2_pick_sky_activates_nothing
 [ $status -eq 1 ] || fail "non-UTF-8 output: exit $status, not 1: $(tail -3 "$sub-report.log")"
 valid_report "$sub-report" "non-UTF-8 output"
@@ -44,7 +46,7 @@ echo "non-UTF-8 program output: valid report, reason: $reason"
 # ---- a compile error that quotes a Latin-1 line
 sub=$work/latin1-compile-error
 reference_submission "$sub"
-printf '\n#error caf\351 cr\350me\n' >> "$sub/picker.cpp"
+printf '#error caf\351 cr\350me\n' | into_region "$sub/picker.cpp" 2
 grade "$sub" "$sub-report" t2_pick_sky_activates_nothing
 [ $status -eq 1 ] || fail "Latin-1 compile error: exit $status, not 1: $(tail -3 "$sub-report.log")"
 valid_report "$sub-report" "Latin-1 compile error"
@@ -62,9 +64,9 @@ head -c 3000 "$ref/asst4-headless" > "$sub/scene.cpp"
 grade "$sub" "$sub-report" t4_robot1_follows_the_handouts_rule  # scene.cpp is Task 4's
 [ $status -eq 1 ] || fail "binary scene.cpp: exit $status, not 1: $(tail -3 "$sub-report.log")"
 valid_report "$sub-report" "binary task file"
-jq -e '.compile_errors | any(.file == "scene.cpp")' "$sub-report/report.json" >/dev/null ||
-  fail "binary scene.cpp is not reported as not compiling"
-echo "binary task file: valid report, scene.cpp does not compile"
+jq -e '.notes | any(test("^scene.cpp.s TASK markers do not match"))' "$sub-report/report.json" >/dev/null ||
+  fail "binary scene.cpp is not reported as a file whose regions cannot be read: $(jq -c .notes "$sub-report/report.json")"
+echo "binary task file: valid report, scene.cpp's regions cannot be read (the starter's are graded)"
 
 # ---- a report folder reused for a new grade keeps nothing of the old one
 report=$work/reused-report
