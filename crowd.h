@@ -1,4 +1,4 @@
-// Crowds of robots for the benchmarks and `--robots N`: the assignment's scene with its two robots
+// Crowds of robots for the benchmarks and `--crowd N`: the assignment's scene with its two robots
 // replaced by N, each built by constructRobot (scene.h).
 #pragma once
 

@@ -57,7 +57,6 @@ public:
   bool postVisit(SgShapeNode&) override { return true; }
 
   const ShaderState& getCurSS() const { return curSS_; }
-  const RigTForm& getAccumRbt() const { return rbtStack_.back(); }  // inv(eye) · C(current transform node)
 
 private:
   std::vector<RigTForm> rbtStack_;

@@ -1,5 +1,6 @@
 // The teaching views App switches on (keys c and t): the picker's ID frame on screen, and axis
-// triads of Task 3's frames. Drawing only; App holds the state. Needs a current GL context.
+// triads of Task 3's frames, and the ID under the mouse for the title; App holds the state. Needs a
+// current GL context.
 #pragma once
 
 #include <vector>

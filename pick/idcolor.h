@@ -4,7 +4,8 @@
 
 #include "cvec.h"
 
-// One pixel as glReadPixels(x, y, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, &pixel) writes it.
+// One pixel's colour channels as glReadPixels reads them back (getRbtNodeAtXY reads GL_RGBA, the
+// one format every GL reads back, and keeps r, g and b).
 struct PackedPixel {
   unsigned char r, g, b;
 };
