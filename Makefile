@@ -72,7 +72,7 @@ docs-pictures: configure
 	cmake --build "$(BUILD)" -j$(JOBS) --target asst4-headless
 	scripts/docs-pictures.sh "$(BUILD)/asst4-headless" docs
 
-# The reference as a WebGL2 page (docs/web.md): $(WEB_BUILD)/asst4.html with its .js, .wasm and
+# The app as a WebGL2 page (docs/web.md): $(WEB_BUILD)/asst4.html with its .js, .wasm and
 # .data, built with Debian's emscripten from the same CMakeLists.txt (scripts/web-build.sh).
 web:
 	@scripts/install-deps.sh web
@@ -97,7 +97,7 @@ grader: deps-headless
 # The checks against this tree's own build: in a starter tree the public checks with the expected
 # files it ships, once the task files' code outside the regions is the starter's (grading/checks/given/:
 # the grade compiles the starter's there, so make check stops and names the lines that differ); in
-# the reference tree all checks, with expected files made by this build. It is the code of whoever
+# the instructor's tree (the answers in its regions) all checks, with expected files made by this build. It is the code of whoever
 # runs it, so it runs with limits only (--unconfined), as that user.
 check: grader
 	@program="$(BUILD)/asst4-headless"; runner="--headless $$program"; \

@@ -51,8 +51,8 @@ struct ShapeDesc {
 };
 
 // Adds a robot under parent: the robot node (named `name`, at rbt) with the torso shape directly
-// under it, the course's joints name/right-shoulder and name/right-elbow, and Task 4's joints (in
-// this reference name/neck, name/left-shoulder, name/left-elbow, name/left-hip, name/left-knee,
+// under it, the course's joints name/right-shoulder and name/right-elbow, and Task 4's joints (the
+// checks look for name/neck, name/left-shoulder, name/left-elbow, name/left-hip, name/left-knee,
 // name/right-hip, name/right-knee).
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
                                           const std::string& name, const RigTForm& rbt, const Cvec3& color,

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   CompareOptions o;
   CLI::App cli{"Compares two state files (written by --state-out or a script's `state`) or two PNG frames. "
                "Exit status: 0 the same within the tolerances, 1 different, 2 bad input."};
-  cli.add_option("expected", o.expected, "the reference: a state file or a PNG")->required()->type_name("FILE");
+  cli.add_option("expected", o.expected, "the expected one: a state file or a PNG")->required()->type_name("FILE");
   cli.add_option("seen", o.seen, "the one to check, of the same kind")->required()->type_name("FILE");
   cli.add_option("--translation", o.state.translation, "states: how far a node's origin may move, in world units")
       ->capture_default_str()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make web: builds the reference as a WebGL2 page, build-web/asst4.html with its .js, .wasm and
+# make web: builds the app as a WebGL2 page, build-web/asst4.html with its .js, .wasm and
 # .data (the shaders), with Debian's emscripten from the same CMakeLists.txt and the same App,
 # scene graph, Drawer, Picker and arcball code as the desktop programs (docs/web.md). zlib and
 # libpng, which the screenshot (s) encodes with, are built for WebAssembly here from Debian's

@@ -1,4 +1,4 @@
-// Task 4 judged by the handout's rule, not by the reference's pixels: "a complete robot with at
+// Task 4 judged by the handout's rule, not by another robot's pixels: "a complete robot with at
 // least the following parts: head, left/right upper arm, left/right lower arm, left/right upper
 // leg, left/right lower leg". Read from a state file (statefile.h), in the robot's own frame, so
 // any proportions and shapes pass. Used by scripts' `expect robot` and by the grader's judge.

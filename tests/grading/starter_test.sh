@@ -47,6 +47,13 @@ done
 [ ! -e "$out/tests" ] || fail "the project's tests are in the starter"
 [ ! -e "$out/grading/instructor/mistakes" ] || fail "the seeded mistakes are in the starter"
 grep -q 'make check' "$out/README.md" || fail "the starter's README does not say how to run the checks"
+# Not a word of "the reference" in what a student reads and builds (the grader's own sources aside;
+# the handout's "pass references" and asst4-grade's --reference option are not that word), and no
+# design constant of the answers' robot.
+words=$(cd "$out" && find . -type f ! -path './grading/*' ! -path './build/*' -print | xargs grep -inE '\breferences?\b' 2>/dev/null |
+        grep -v 'pass references to the scene graph nodes' | grep -v -- '--reference' || true)
+[ -z "$words" ] || fail "the starter speaks of the reference: $(echo "$words" | head -3)"
+! grep -nE 'LEG_LEN|LEG_THICK|HEAD_RADIUS' "$out"/*.cpp "$out"/*.h || fail "the starter keeps the answers' robot constants"
 grep -q 'keep the markers' "$out/README.md" || fail "the starter's README does not ask to keep the task markers"
 # ---- what a student needs, and nothing that describes the private checks or how grading works
 for f in grading/instructor/grading.md grading/instructor/STARTER-README.md grading/instructor/make-starter.sh grading/pipeline/grade.sh grading/pipeline/build-step.sh \
