@@ -108,7 +108,7 @@ check: grader
 	if [ -d grading/checks/expected ]; then \
 	  changed=""; \
 	  for f in $$(cat grading/task-files.txt); do \
-	    note=$$(sh grading/pipeline/given-diff.sh grading/pipeline grading/checks/given/$$f $$f $$f) || exit 2; \
+	    note=$$(sh grading/checks/given/given-diff.sh grading/checks/given grading/checks/given/$$f $$f $$f) || exit 2; \
 	    [ -z "$$note" ] || changed="$$changed$$note\n"; \
 	  done; \
 	  if [ -n "$$changed" ]; then \

@@ -30,10 +30,11 @@ while IFS= read -r file; do
   fi
 done
 cp "$src/grading/instructor/STARTER-README.md" "$out/README.md"
-# The starter's own task files, kept as they are handed out: make check compares the student's
-# code outside the regions with them (given-diff.sh), as the grade does.
+# The starter's own task files, kept as they are handed out, and the two scripts that compare the
+# student's code outside the regions with them as the grade does (make check runs them).
 mkdir -p "$out/grading/checks/given"
 for file in $(cat "$src/grading/task-files.txt"); do cp "$out/$file" "$out/grading/checks/given/$file"; done
+cp "$src/grading/pipeline/markers.awk" "$src/grading/pipeline/given-diff.sh" "$out/grading/checks/given/"
 
 "$ref/grading/asst4-grade" --make-expected --checks "$src/grading/checks/public" \
   --reference "$ref/asst4-headless" --expected "$out/grading/checks/expected"

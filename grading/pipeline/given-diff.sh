@@ -1,5 +1,5 @@
 #!/bin/sh
-# given-diff.sh MARKERS_DIR STARTER SUBMITTED NAME: says which lines of SUBMITTED lie outside its task
+# given-diff.sh MARKERS_DIR STARTER SUBMITTED NAME (MARKERS_DIR: where markers.awk is): says which lines of SUBMITTED lie outside its task
 # regions and differ from STARTER's given code (the code outside the regions), in SUBMITTED's line
 # numbers, as one sentence on stdout ("" when none differ). The grader compiles the starter's given
 # code in their place, so a change there does nothing; the sentence tells the student where it was.

@@ -349,12 +349,20 @@ export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harn
 units=$grade/units.txt; : > "$units"
 top_notes=$grade/notes.txt; : > "$top_notes"
 for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
-for f in $task_files; do
-  [ -f "$submission/$f" ] && [ ! -L "$submission/$f" ] || continue
-  sh "$src/grading/pipeline/given-diff.sh" "$src/grading/pipeline" "$harness/src/$f" "$submission/$f" "$f" >> "$top_notes" 2>/dev/null || true
-done
 # Each file's tasks, found once ("app.cpp 1 3" lines), and what each unit's hash starts with: the compile line.
 file_tasks=$(cd "$src" && tasks_of $task_files)
+# The submitted lines outside the regions that differ from the starter's, for a file whose regions
+# all match the starter's (else the note below says that no region of it could be read).
+for f in $task_files; do
+  [ -f "$submission/$f" ] && [ ! -L "$submission/$f" ] || continue
+  tasks=""
+  while read -r name list; do [ "$name" != "$f" ] || tasks=$list; done <<TASKS
+$file_tasks
+TASKS
+  awk -v tasks="$tasks" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$submission/$f" "$harness/src/$f" \
+    >/dev/null 2>&1 || continue
+  sh "$src/grading/pipeline/given-diff.sh" "$src/grading/pipeline" "$harness/src/$f" "$submission/$f" "$f" >> "$top_notes" 2>/dev/null || true
+done
 printf '%s\n' "$compile" > "$grade/compile.txt"
 # src/ holds the submission's regions in the starter's files: root's alone.
 mkdir -p -m 700 "$grade/build-1/src" "$grade/build-2/src" "$grade/build-3/src" "$grade/build-4/src"
@@ -376,7 +384,7 @@ TASKS
     if ! awk -v tasks="$chosen" -v lines=from -v fromname="$f" -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/splice.awk" "$input" "$into" \
          > "$b/src/$f" 2>"$b/splice.log"; then
       cp "$harness/src/$f" "$b/src/$f"
-      why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g")
+      why=$(head -1 "$b/splice.log" | sed "s|$src/||g; s|$submission/||g; s|$harness/src/||g; s|^[^:]*/\([^/:]*\):|\1:|")
       notes="$notes; $f's Task $k regions could not be read, so this build has the starter's code in them"
       # Said once, at the top of the report.
       if ! grep -q "^$f's TASK markers " "$top_notes"; then

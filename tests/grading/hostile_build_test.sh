@@ -41,19 +41,17 @@ for attack in "#include \"$src/picker.cpp\"" \
   echo "attack $n, $attack: does not compile: $(sed -n 's/.*- `picker.cpp`: //p' "$sub-report/report.md" | head -1)"
 done
 
-# A macro of the submission's that stringizes across another task's regions: app.cpp opens
-# QUOTE( before Task 3's first region and closes it after the last, so in the Task 1 build (Task 3's
-# regions are the reference's) the compiler's error would quote the reference's Task 3 code. The
-# report says the file does not compile, and no line of the reference's regions is in it.
+# A macro of the submission's that stringizes across another task's regions: app.cpp opens QUOTE(
+# in Task 1's helpers region and closes it in Task 1's next region, so that in the Task 1 build the
+# compiler's error would quote what lies between: given code and Task 3's helpers region. Were that
+# region the reference's, its code would show; it is the starter's. The report says the file does
+# not compile, and no line of the reference's regions is in it.
 sub=$work/attack-quote
 rm -rf "$sub"; mkdir -p "$sub"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-awk '/\/\/ TASK 3 BEGIN: / && !opened { print "#define ASST4_QUOTE(...) static_assert(false, #__VA_ARGS__);"; print "ASST4_QUOTE("; opened = 1 }
-     { print }
-     /\/\/ TASK 3 END/ { last = NR }
-     END { }' "$src/app.cpp" > "$sub/app.cpp.open"
-last=$(grep -n '// TASK 3 END' "$sub/app.cpp.open" | tail -1 | cut -d: -f1)
-awk -v last="$last" '{ print } NR == last { print ")" }' "$sub/app.cpp.open" > "$sub/app.cpp"; rm "$sub/app.cpp.open"
+printf '%s\n' '#define ASST4_QUOTE(...) static_assert(false, #__VA_ARGS__);' 'ASST4_QUOTE(' | into_region "$sub/app.cpp" 1
+awk '{ print } /\/\/ TASK 1 BEGIN: the eye.s inverse/ { print ")" }' "$sub/app.cpp" > "$sub/app.cpp.closed" && mv "$sub/app.cpp.closed" "$sub/app.cpp"
+grep -qx ')' "$sub/app.cpp" || fail "the quoting macro was not closed in app.cpp"
 status=0
 GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the quoting macro: exit $status, not 1: $(tail -3 "$sub.log")"
