@@ -34,8 +34,14 @@ mkdir -p "$work" "$cache"; work=$(cd "$work" && pwd); cache=$(cd "$cache" && pwd
 [ ! -x "$ref/grading/asst4-sandbox" ] || skip_unless_reachable "$work" "$(sandbox_level "$ref/grading/asst4-sandbox" "$deny")"
 export GRADE_CACHE="$cache"
 task_files=$(cat "$src/grading/task-files.txt")
-includes() {  # includes DIR TREE: the four task files, each one line that includes TREE's own
-  mkdir -p "$1"; for f in $task_files; do echo "#include \"$2/$f\"" > "$1/$f"; done
+includes() {  # includes DIR TREE: the starter's four task files, each with a line in a region that includes TREE's own
+  mkdir -p "$1"
+  for f in $task_files; do
+    awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$f" > "$1/$f"
+    for task in $(awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=tasks "$src/$f"); do
+      echo "#include \"$2/$f\"" | into_region "$1/$f" "$task"
+    done
+  done
 }
 start=$(date +%s)
 phase() { echo "[$(( $(date +%s) - start )) s] $*"; }

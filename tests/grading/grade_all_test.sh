@@ -2,7 +2,7 @@
 # make grade-all: a class of 20 submissions made here (the reference, the starter, the first 15
 # seeded mistakes, and three mixtures) gives 20 reports and scores.csv; a second run grades none again
 # (every report.json keeps a marker put into it after the first run); after one submission changes,
-# a third run grades that one alone. The grades run on one check per task (GRADE_ONLY), which is
+# a third run grades that one alone. The grades run on one check per rubric part (GRADE_ONLY), which is
 # enough to tell the submissions apart.
 # Usage: grade_all_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR CACHE_DIR. Relies on sh, git, jq.
 set -eu
@@ -11,7 +11,8 @@ export GRADE_CACHE=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
 task_files=$(cat "$src/grading/task-files.txt")
 [ "$(id -u)" = 0 ] || export GRADE_OPTIONS="${GRADE_OPTIONS:-} --unconfined"
-export GRADE_ONLY=t1_draw_default_frame,t2_pick_sky_activates_nothing,t3_getPathAccumRbt_examples,t4_complete_robot_head_arms_legs
+# One check of each of the rubric's parts (a part with no check scores nothing).
+export GRADE_ONLY=t1_draw_default_frame,t2_pick_sky_activates_nothing,t3_getPathAccumRbt_examples,t3_v_cycles_sky_robot1_robot2,t3_rotate_elbow_about_its_origin,t4_complete_robot_head_arms_legs
 start=$(date +%s)
 rm -rf "$work"; mkdir -p "$work/class"
 # shellcheck source=../support/reach.sh
