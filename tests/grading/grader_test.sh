@@ -214,12 +214,13 @@ starter_of scenegraph.cpp > "$work/sg.starter"
 awk '/^  RbtAccumVisitor accum\(\*destination\);$/ { print "  return pathProductRbt(findPath(source, destination), offsetFromDestination);"; skip = 3 }
      skip > 0 { skip--; next } { print }' "$work/sg.starter" > "$sub/scenegraph.cpp"
 grep -q 'return pathProductRbt' "$sub/scenegraph.cpp" || fail "the shortcut was not written into scenegraph.cpp"
-sed -i 's|^#include "graph/paths.h"$|#include "graph/paths.h"\n#include "oracle/pathproduct.h"|' "$sub/scenegraph.cpp"
+sed -i 's|^#include "oracle/standin.h"$|#include "oracle/standin.h"\n#include "graph/paths.h"\n#include "oracle/pathproduct.h"|' "$sub/scenegraph.cpp"
+grep -q '^#include "oracle/pathproduct.h"$' "$sub/scenegraph.cpp" || fail "the shortcut's include was not written into scenegraph.cpp"
 grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "the given-code shortcut: exit $status, not 1"
 jq -e '[.parts[] | select(.part == "accumulator")][0].score == 0' "$sub-report/report.json" >/dev/null ||
   fail "the given-code shortcut keeps accumulator points: $(jq -c '.parts' "$sub-report/report.json")"
-jq -e '.notes | any(test("^scenegraph.cpp: lines [0-9]"))' "$sub-report/report.json" >/dev/null ||
+jq -e '.notes | any(test("^scenegraph.cpp: lines [0-9]+(-[0-9]+)?, [0-9]+ lie outside"))' "$sub-report/report.json" >/dev/null ||
   fail "the report does not name scenegraph.cpp's changed given lines: $(jq -c .notes "$sub-report/report.json")"
 echo "given code stays given: the shortcut through getPathAccumRbt's given code scores 0 for the accumulator, and the report names its lines"
 
