@@ -30,9 +30,15 @@ steps() {  # steps KIND: each step's median over the runs, in the order of the f
                printf "%s%s %.2f", (i > 1 ? ", " : ""), order[i], v[int((m + 1) / 2)] }
              print "" }' "$work/clock-$1.txt"
 }
-submission() {  # submission DIR MARK: the reference's task files, each with a comment line MARK
+# in_regions FILE LINE: LINE put into every helpers region of FILE (// TASK N BEGIN: your own includes
+# ...), so that every build of the file compiles it (a line outside the regions is given code, which
+# the grade does not compile).
+in_regions() {
+  LINE=$2 awk '{ print } index($0, " BEGIN: your own includes") { print ENVIRON["LINE"] }' "$1" > "$1.new" && mv "$1.new" "$1"
+}
+submission() {  # submission DIR MARK: the reference's task files, each region of helpers with a comment line MARK
   rm -rf "$1"; mkdir -p "$1"
-  for f in $(cat "$src/grading/task-files.txt"); do { cat "$src/$f"; echo "// $2"; } > "$1/$f"; done
+  for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$1/$f"; in_regions "$1/$f" "// $2"; done
 }
 rm -f "$work"/clock-*.txt "$work"/runs-*
 echo "machine: $(nproc) CPUs, $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(uname -r)"
@@ -45,11 +51,10 @@ for i in 1 2 3; do
   grade "$work/sub" unchanged >> "$work/unchanged.txt"
 done
 # A program that hangs before its first frame in every build: an endless loop in a static
-# initializer of each task file, outside the regions.
+# initializer of each task file, in its regions of helpers.
 submission "$work/hang" "hangs $(seconds)"
 for f in $(cat "$src/grading/task-files.txt"); do
-  echo '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();' \
-    >> "$work/hang/$f"
+  in_regions "$work/hang/$f" '[[maybe_unused]] static const int kHang = [] { for (volatile int spin = 0;; spin = spin + 1) {} return 0; }();'
 done
 for i in 1 2 3; do grade "$work/hang" hangs >> "$work/hangs.txt"; done
 grep -c 'not run' "$work/report/report.md" > "$work/not-run.txt" || true
