@@ -22,10 +22,8 @@ class Picker : public SgNodeVisitor {
 
   Drawer drawer_;
 
-  // ---- given utilities (the course's, and this project's bookkeeping behind them) ----
-  ColorBits bits_;                   // how IDs are written as colours (pick/idcolor.h)
-  std::map<int, SgPath> idToPath_;   // the path (root .. node) each ID was mapped along
-  int lastFoundId_ = 0;              // the ID find() looked up last
+  // ---- given utilities (the course's) ----
+  ColorBits bits_;  // how IDs are written as colours (pick/idcolor.h)
 
   // Records that ID `id` activates `node` (null: nothing, e.g. a shape directly under the root).
   // IDs start at 1: ID 0 is what the pass clears to, the background. Throws if the ID is 0 or more
@@ -56,8 +54,4 @@ public:
 
   // ---- given, for the pick pass (pick/idpass.cpp) and the ID view ----
   ColorBits colorBits() const { return bits_; }
-  int lastFoundId() const { return lastFoundId_; }
-  // The path (root .. node) along which addToMap mapped `id`, so that in a DAG the frame of the
-  // drawing that was clicked is known; empty if `id` was not mapped.
-  SgPath pathOf(int id) const;
 };

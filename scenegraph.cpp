@@ -17,7 +17,7 @@ using namespace std;
 // TASK 3 END
 
 bool SgTransformNode::accept(SgNodeVisitor& v) {
-  v.path_.push_back(std::static_pointer_cast<SgTransformNode>(shared_from_this()));
+  v.path_.push_back(this);
   if (!v.visit(*this)) return false;
   for (const auto& child : children_)
     if (!child->accept(v)) return false;  // a false anywhere below ends everything, postVisits too

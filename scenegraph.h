@@ -35,11 +35,13 @@ public:
   virtual bool postVisit(SgTransformNode&) { return true; }
   virtual bool postVisit(SgShapeNode&) { return true; }
 
-  const SgPath& path() const { return path_; }  // from the node the traversal started at
+  SgPath path() const;  // from the node the traversal started at; while those nodes live
 
 private:
   friend class SgTransformNode;  // its accept keeps the path
-  SgPath path_;
+  // Plain pointers, made into an SgPath only when asked: a shared_ptr pushed and popped at every
+  // transform node of every traversal (every frame's Drawer too) costs four atomic operations.
+  std::vector<SgTransformNode*> path_;
 };
 
 class SgNode : public std::enable_shared_from_this<SgNode> {
@@ -69,6 +71,14 @@ private:
   std::string name_;
   std::vector<std::shared_ptr<SgNode>> children_;
 };
+
+inline SgPath SgNodeVisitor::path() const {
+  SgPath path;
+  path.reserve(path_.size());
+  for (SgTransformNode* node : path_)
+    path.push_back(std::static_pointer_cast<SgTransformNode>(node->shared_from_this()));
+  return path;
+}
 
 // The world frame: its RBT is the identity.
 class SgRootNode : public SgTransformNode {

@@ -51,6 +51,26 @@ private:
   GLboolean depthMask_ = GL_TRUE;
 };
 
+// Stops at the shape numbered `id` as the Picker numbers them (the handout's "increase the id
+// counter" at every shape: 1, 2, ... in traversal order), so the base's path is then root .. that
+// shape's parent: in a DAG, the drawing with that ID.
+class ShapeCounter : public SgNodeVisitor {
+public:
+  explicit ShapeCounter(long id) : id_(id) {}
+  bool visit(SgShapeNode&) override { return ++count_ < id_; }
+  SgPath foundPath() const { return count_ == id_ ? path() : SgPath(); }
+
+private:
+  long id_, count_ = 0;
+};
+
+// The ID the pass wrote at pixel (x, y), read as the Picker reads it.
+long idAt(int x, int y, ColorBits bits) {
+  unsigned char rgba[4] = {0, 0, 0, 0};
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  return decodeIdColor(PackedPixel{rgba[0], rgba[1], rgba[2]}, bits);
+}
+
 // The ID pass shared by picking and the ID view. pixel: the one framebuffer pixel the pass is for
 // (origin bottom-left), or null for the whole viewport (then options are ignored).
 void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, const int* pixel,
@@ -84,14 +104,15 @@ PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, cons
   runIdPass(root, invEyeRbt, pickSS, pixel, options, [&](Picker& picker) {
     result.node = picker.getRbtNodeAtXY(x, y);
     if (!result.node) return;
-    // The path of the drawing clicked: the one addToMap recorded for the ID that find looked up, when
-    // that is the node returned; else (a getRbtNodeAtXY that does not use find) the node's first path.
-    SgPath path = picker.pathOf(picker.lastFoundId());
-    if (!path.empty() && path.back() == result.node) {
-      result.id = picker.lastFoundId();
-    } else {
-      path = findPath(std::static_pointer_cast<SgTransformNode>(root.shared_from_this()), result.node);
-    }
+    // The path of the drawing clicked, found once, after the pass: the pixel's ID names a shape,
+    // and the node sits on that shape's path (cut after it). Else (a Picker that maps IDs other
+    // than the handout numbers them) the node's first path.
+    result.id = idAt(x, y, picker.colorBits());
+    ShapeCounter counter(result.id);
+    root.accept(counter);
+    SgPath path = counter.foundPath();
+    while (!path.empty() && path.back() != result.node) path.pop_back();
+    if (path.empty()) path = findPath(std::static_pointer_cast<SgTransformNode>(root.shared_from_this()), result.node);
     result.path = std::move(path);
     if (result.path.empty()) result.node = nullptr;  // a node that is not in this graph
   });

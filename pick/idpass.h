@@ -25,7 +25,9 @@ struct PickOptions {
 // The whole ID pass: with pickSS already in use and its projection sent, turns off what alters
 // written colours (dithering, blending, multisampling, sRGB), clears the (1x1 scissored) pixel to ID
 // 0, draws the IDs with a Picker, asks it for the node at pixel (x, y) (framebuffer pixels, origin
-// bottom-left), and restores the GL state exactly. Never swaps buffers: the ID image is not seen.
+// bottom-left), reads the pixel's ID and finds the path of that drawing in one more traversal
+// (shapes counted as the Picker numbers them), and restores the GL state exactly. Never swaps
+// buffers: the ID image is not seen.
 // With cullToRay, the projection is read back from pickSS's uProjMatrix and the viewport from GL to
 // build the pixel's ray. Throws std::runtime_error if the scene has more shapes than the
 // framebuffer has IDs.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 namespace {
 
@@ -47,8 +48,9 @@ PixelRay pixelRay(const ShaderState& pickSS, int x, int y) {
 // footprint(|d| + r) of the ray's line. Farther than that (with a factor 2 of slack for the
 // rasteriser's float and sub-pixel snapping), the shape cannot reach the pixel.
 bool PickCuller::culls(const SgShapeNode& shape, const RigTForm& toEye) {
-  const auto* geometryShape = dynamic_cast<const MyShapeNode*>(&shape);
-  return geometryShape && missesRay(*geometryShape, toEye);
+  // typeid, not dynamic_cast: asked for every shape of every pick, a dynamic_cast cost 3-4% of
+  // the pick at 1,000 robots. A class derived from MyShapeNode is then drawn, never culled.
+  return typeid(shape) == typeid(MyShapeNode) && missesRay(static_cast<const MyShapeNode&>(shape), toEye);
 }
 
 bool PickCuller::missesRay(const MyShapeNode& shape, const RigTForm& toEye) {

@@ -1,10 +1,11 @@
 // The course's utilities of the picking visitor (picker.h), given: the constructor, addToMap and
-// find (the map from ID to SgRbtNode), idToColor and colorToId (pick/idcolor.h); and what this app
-// adds: the path each ID was mapped along. The task's visits and getRbtNodeAtXY are in picker.cpp.
+// find (the map from ID to SgRbtNode), idToColor and colorToId (pick/idcolor.h). The task's visits
+// and getRbtNodeAtXY are in picker.cpp; the path of the drawing clicked is pick/idpass.cpp's.
 #include "picker.h"
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 using namespace std;
 
@@ -21,17 +22,11 @@ void Picker::addToMap(int id, shared_ptr<SgRbtNode> node) {
     throw runtime_error("picking: the scene has more than " + to_string(bits_.maxId()) +
                         " shapes, more than this framebuffer's " + to_string(bits_.r) + "/" + to_string(bits_.g) +
                         "/" + to_string(bits_.b) + " colour bits can number");
-  idToRbtNode_[id] = node;
-  // The path to the node in this drawing: the base visitor's path (root .. the shape's parent), cut
-  // after the node's last occurrence. A node that is not on it keeps no path (pick/ then finds one).
-  SgPath path = this->path();
-  while (!path.empty() && !(node && path.back().get() == static_cast<SgTransformNode*>(node.get())))
-    path.pop_back();
-  idToPath_[id] = std::move(path);
+  // IDs come in increasing order (one per shape): the hint at the end saves the tree's search.
+  idToRbtNode_.insert_or_assign(idToRbtNode_.end(), id, std::move(node));
 }
 
 shared_ptr<SgRbtNode> Picker::find(int id) {
-  lastFoundId_ = id;
   const auto found = idToRbtNode_.find(id);
   return found == idToRbtNode_.end() ? nullptr : found->second;
 }
@@ -39,8 +34,3 @@ shared_ptr<SgRbtNode> Picker::find(int id) {
 Cvec3 Picker::idToColor(int id) const { return encodeIdColor(id, bits_); }
 
 int Picker::colorToId(const PackedPixel& p) const { return static_cast<int>(decodeIdColor(p, bits_)); }
-
-SgPath Picker::pathOf(int id) const {
-  const auto found = idToPath_.find(id);
-  return found == idToPath_.end() ? SgPath() : found->second;
-}

@@ -236,6 +236,7 @@ TEST(Picking, SharedSubtreeInADagPicksThePathThatWasClicked) {
     const PickResult ray = pickWithRay(world, eye, projection, x, y, 512, 512);
     ASSERT_TRUE(id) << robot->getName();
     EXPECT_EQ(id.node, arm);
+    EXPECT_EQ(id.id, robot == robotA ? 1 : 2) << "each drawing of the shared arm has an ID of its own";
     const SgPath expected{world, robot, arm};
     EXPECT_EQ(id.path, expected) << robot->getName();
     EXPECT_EQ(ray.path, expected) << robot->getName();
