@@ -16,17 +16,23 @@
 
 namespace {
 std::atomic<long> gLiveBytes{0};  // atomic: Mesa's and LLVM's threads allocate too
+// Only measureSceneMemory counts: elsewhere the two atomic operations and the usable-size look-up
+// of every allocation would be timed too (a pick allocates one map node per shape), which the
+// app's own operator new does not pay.
+std::atomic<bool> gCounting{false};
 
 void* countedAlloc(std::size_t size) {
   void* p = std::malloc(size == 0 ? 1 : size);
   if (!p) throw std::bad_alloc();
-  gLiveBytes.fetch_add(static_cast<long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  if (gCounting.load(std::memory_order_relaxed))
+    gLiveBytes.fetch_add(static_cast<long>(malloc_usable_size(p)), std::memory_order_relaxed);
   return p;
 }
 
 void countedFree(void* p) noexcept {
   if (!p) return;
-  gLiveBytes.fetch_sub(static_cast<long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  if (gCounting.load(std::memory_order_relaxed))
+    gLiveBytes.fetch_sub(static_cast<long>(malloc_usable_size(p)), std::memory_order_relaxed);
   std::free(p);
 }
 }  // namespace
@@ -56,7 +62,9 @@ SceneMemory measureSceneMemory(int robots) {
   releaseFreeMemory();
   const long heapBefore = liveHeapBytes(), rssBefore = residentBytes();
   {
+    gCounting = true;
     const Scene scene = makeCrowdScene(robots);
+    gCounting = false;
     m.heapBytes = liveHeapBytes() - heapBefore;
     m.residentBytes = residentBytes() - rssBefore;
     m.nodes = listPaths(scene.world).size();  // after measuring: listPaths allocates too

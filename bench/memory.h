@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-long liveHeapBytes();  // bytes currently allocated with operator new (usable size of each block)
+long liveHeapBytes();  // bytes allocated with operator new while measureSceneMemory counts (usable sizes)
 long residentBytes();  // VmRSS; 0 if /proc/self/status cannot be read
 void releaseFreeMemory();  // returns free heap pages to the system (glibc malloc_trim), before measuring RSS
 

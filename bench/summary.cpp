@@ -124,5 +124,5 @@ void printTables(const std::map<std::string, Timing>& timings, const std::map<in
   std::printf("\n### Targets, scene %s, %dx%d\n\n", big.c_str(), size, size);
   line("traversal graph / flat", traversal, 2, 1.3);
   line("frame Drawer / flat GL calls", drawing, 3, 1.05);
-  line("pick (scissor + cull) / frame", picking, 3, 0.25);
+  line("pick (scissor + cull) / frame", picking, 3, 0.10);
 }
