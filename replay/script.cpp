@@ -61,6 +61,24 @@ const ExpectForm kExpectForms[] = {
     {"robot", ExpectKind::Robot, "expect robot NAME", 3, 3},
 };
 
+}  // namespace
+
+bool isExpectKind(const std::string& word) {
+  for (const ExpectForm& f : kExpectForms)
+    if (word == f.name) return true;
+  return false;
+}
+
+std::string expectKindNames() {
+  std::string names;
+  const size_t n = sizeof(kExpectForms) / sizeof(kExpectForms[0]);
+  for (size_t i = 0; i < n; ++i)
+    names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kExpectForms[i].name;
+  return names;
+}
+
+namespace {
+
 // One line being parsed: its words and how to complain about it.
 class LineParser {
 public:
@@ -145,7 +163,7 @@ void parseExpect(const LineParser& p, const std::vector<std::string>& words, Scr
   const ExpectForm* form = nullptr;
   for (const ExpectForm& f : kExpectForms)
     if (words[1] == f.name) form = &f;
-  if (!form) p.failWord(1, "what to expect: picked, eye, mode, state, image or robot");
+  if (!form) p.failWord(1, "what to expect: " + expectKindNames());
   const int count = static_cast<int>(words.size());
   if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
   e.expect = form->kind;

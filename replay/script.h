@@ -104,3 +104,8 @@ std::optional<ScriptEvent> parseScriptLine(const std::string& line, const std::s
 // An expectation's line as the script would write it ("expect picked none", "expect state a.json
 // 0.001"), for messages. Precondition: e.type == Expect.
 std::string expectationText(const ScriptEvent& e);
+
+// Whether word is a kind of expectation the runner knows (picked, eye, ...), and their names as a
+// list for a message ("picked, eye, mode, state, image or robot"): the one table of them.
+bool isExpectKind(const std::string& word);
+std::string expectKindNames();

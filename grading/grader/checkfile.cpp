@@ -54,7 +54,7 @@ Expectation parseExpectation(const std::string& line, const std::vector<std::str
   try {
     event = parseScriptLine(line, path, lineNumber).value();
   } catch (const ScriptError& error) {
-    const bool knownKind = w.size() > 1 && std::string(" picked eye mode state image robot ").find(" " + w[1] + " ") != std::string::npos;
+    const bool knownKind = w.size() > 1 && isExpectKind(w[1]);
     throw CheckError(std::string(error.what()) + (knownKind ? "" : " (or accum, in a probe check)"));
   }
   e.text = expectationText(event);
