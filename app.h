@@ -107,6 +107,11 @@ public:
   // The framebuffer pixel (GL origin bottom-left) that a click at window pixel (x, y) lands on;
   // (-1, -1) for a minimised window. click-part (replay/partpixel.h) aims with it.
   Cvec2 toFramebuffer(int x, int y) const;
+  // Whether framebuffer pixel p (as toFramebuffer gives it) lies inside the framebuffer: the one
+  // test of a click, a pick and the ID view's cursor.
+  bool insideFramebuffer(const Cvec2& p) const {
+    return p[0] >= 0 && p[1] >= 0 && p[0] < framebufferWidth_ && p[1] < framebufferHeight_;
+  }
   bool pickingMode() const { return pickingMode_; }
   bool worldSkyMode() const { return worldSky_; }
   bool solidShading() const { return activeShader_ == 1; }

@@ -71,7 +71,7 @@ void App::retakeDragScale() {
 
 PickResult App::pickAt(int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
-  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_) return {};  // ignored
+  if (!insideFramebuffer(p)) return {};  // ignored
   const PickResult result = pick(options_.pickMethod, x, y);
   setPicked(result);
   return result;

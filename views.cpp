@@ -160,8 +160,7 @@ std::string App::title() const {
 std::string App::underCursorText() const {
   if (!cursorKnown_) return "move the mouse over the frame";
   const Cvec2 p = toFramebuffer(cursorX_, cursorY_);
-  if (p[0] < 0 || p[1] < 0 || p[0] >= framebufferWidth_ || p[1] >= framebufferHeight_)
-    return "the mouse is outside the window";
+  if (!insideFramebuffer(p)) return "the mouse is outside the window";
   const long id = underCursor_.id;
   if (id == 0) return "ID 0: nothing (the background)";
   // The colour the pass writes: channel levels k of 2^bits - 1 (on 8 bits, the bytes read back).

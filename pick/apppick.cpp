@@ -9,8 +9,8 @@
 
 PickResult App::pick(PickMethod method, int x, int y) {
   const Cvec2 p = toFramebuffer(x, y);
+  if (!insideFramebuffer(p)) return {};
   const int px = static_cast<int>(p[0]), py = static_cast<int>(p[1]);
-  if (px < 0 || py < 0 || px >= framebufferWidth_ || py >= framebufferHeight_) return {};
   PickResult result;
   if (method == PickMethod::Ray) {
     result = pickWithRay(scene_.world, eyeRbt(), projection(), px, py, framebufferWidth_, framebufferHeight_);
