@@ -34,12 +34,10 @@ std::vector<fs::path> signaturesOf(const std::string& signatures, const Check& c
 }
 
 // Whether expectation e came out the same in both runs: an image or a state within the check's
-// tolerances of the mistake's, else the same verdict with the same thing seen; or neither run got
-// as far as writing it (then `compared` stays as it was).
-bool sameOutcome(const Expectation& e, const fs::path& mine, const fs::path& theirs, bool& compared) {
+// tolerances of the mistake's, else the same verdict with the same thing seen.
+bool sameOutcome(const Expectation& e, const fs::path& mine, const fs::path& theirs) {
   const bool mineThere = fs::exists(mine), theirsThere = fs::exists(theirs);
   if (!mineThere || !theirsThere) return mineThere == theirsThere;
-  compared = true;
   Failure f;
   if (e.kind == CheckExpectKind::Image || e.kind == CheckExpectKind::State)
     return judgeScriptExpectation(e, mine.string(), theirs.string(), f);
@@ -77,14 +75,12 @@ bool sameAnswer(const std::string& a, const std::string& b) {
 std::vector<Diagnosis> diagnoseScript(const std::string& signatures, const Check& check, const std::string& outputs) {
   std::vector<Diagnosis> found;
   for (const auto& mistake : signaturesOf(signatures, check)) {
-    // At least one output compared: two runs that both ended before writing anything (a crash at
-    // start-up, say) show no mistake in particular.
-    bool same = true, compared = false;
+    bool same = true;
     for (size_t i = 0; i < check.expectations.size() && same; ++i) {
       const std::string file = outputFile(check, i);
-      same = sameOutcome(check.expectations[i], fs::path(outputs) / file, mistake / check.name / file, compared);
+      same = sameOutcome(check.expectations[i], fs::path(outputs) / file, mistake / check.name / file);
     }
-    if (same && compared) found.push_back({mistake.filename().string(), firstLineOf(mistake / "what.txt")});
+    if (same) found.push_back({mistake.filename().string(), firstLineOf(mistake / "what.txt")});
   }
   return found;
 }

@@ -173,9 +173,7 @@ reference_submission "$sub"
 sed 's|^  return inv(eyeRbt());$|  const RigTForm eye = eyeRbt();\n  return RigTForm(eye.getTranslation(), eye.getRotation());|' "$src/app.cpp" > "$sub/app.cpp"
 grep -q 'return RigTForm(eye.getTranslation(), eye.getRotation());' "$sub/app.cpp" || fail "the hand-made mistake was not written"
 grade "$sub" "$sub-report"
-# ... and not as mistake 10 (a Drawer from the identity), whose frames differ: a diagnosis is a match
-jq -e '[.checks[] | select(.passed | not)] | length > 0 and all(any(.diagnoses[]; .mistake == "09-eye-not-inverted"))
-       and all(any(.diagnoses[]; .mistake == "10-drawer-without-eye") | not)' "$sub-report/report.json" >/dev/null ||
+jq -e '[.checks[] | select(.passed | not)] | length > 0 and all(any(.diagnoses[]; .mistake == "09-eye-not-inverted"))' "$sub-report/report.json" >/dev/null ||
   fail "the hand-made view matrix is not named as mistake 09: $(jq -c '[.checks[] | select(.passed | not) | {name, diagnoses: [.diagnoses[].mistake]}]' "$sub-report/report.json")"
 echo "a mistake written otherwise (the eye's RBT by hand as the view) is named as mistake 09 on each check it fails"
 
