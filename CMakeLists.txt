@@ -91,7 +91,7 @@ target_link_libraries(asst4_keys PUBLIC asst4_platform)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
 # (glsupport: shaders, frame read-back). Makes no GL context.
-add_library(asst4_core STATIC app.cpp crowd.cpp events.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp scene.cpp sceneinit.cpp
+add_library(asst4_core STATIC asst4.cpp crowd.cpp events.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp sceneinit.cpp
             scenegraph.cpp views.cpp graph/paths.cpp oracle/pathproduct.cpp oracle/raypick.cpp oracle/standin.cpp oracle/standindraw.cpp pick/apppick.cpp
             pick/idcolor.cpp pick/idpass.cpp pick/pickcull.cpp pick/pickerutil.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files asst4_keys GLEW::GLEW)
@@ -152,7 +152,7 @@ if(EMSCRIPTEN)
 endif()
 
 # The window program.
-add_executable(asst4 asst4.cpp)
+add_executable(asst4 front/glut.cpp)
 target_link_libraries(asst4 PRIVATE asst4_replay GLUT::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
 install(TARGETS asst4 RUNTIME DESTINATION bin)

@@ -1,8 +1,8 @@
 // The app: all mutable state (scene, eye, picked node, modes, mouse) in one object, with the event
-// handlers that the GLUT window (asst4.cpp), the headless runner and the tests all call. Mouse
+// handlers that the GLUT window (front/glut.cpp), the headless runner and the tests all call. Mouse
 // coordinates are window pixels with the origin top-left, as GLUT reports them. Drawing needs a
 // current GL context (initGL first); everything else works without one. Its members are defined
-// by topic: the code of Tasks 1 and 3 in app.cpp (a task file), the rest given, in events.cpp,
+// by topic: the code of Tasks 1, 3 and 4 in asst4.cpp (the course's file), the rest given, in events.cpp,
 // views.cpp, history.cpp and pick/apppick.cpp.
 #pragma once
 
@@ -97,7 +97,7 @@ public:
   std::shared_ptr<SgRbtNode> pickedNode() const;
   std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
   RigTForm eyeRbt() const;                                // C(eye), the eye's frame (Task 3)
-  RigTForm viewRbt() const;                               // the handout's invEyeRbt, what the Drawer starts from (Task 1)
+  RigTForm invEyeRbt() const;  // world to eye coordinates, what the Drawer starts from (Task 1)
   Matrix4 projection() const;
   double fovY() const;
   int windowWidth() const { return windowWidth_; }
@@ -141,7 +141,7 @@ private:
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
-  void drawScene(const ShaderState& ss);
+  void drawStuff(const ShaderState& ss);
   void drawPickedTint(const ShaderState& ss);
   void drawArcball(const ShaderState& ss);
   void usePickShader();  // the ID pass's program, projection and viewport

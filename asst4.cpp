@@ -1,341 +1,275 @@
-// The window program: GLUT glue only. Each callback translates a GLUT event into a call on App
-// (app.h), which holds all the state and is what the headless runner and the tests drive too.
-// freeglut on Linux and Windows; macOS's own GLUT (the classic API) there, see docs/building.md.
-#include <GL/glew.h>
-#if defined(__APPLE__)
-#define GL_SILENCE_DEPRECATION  // macOS marks OpenGL and GLUT deprecated; they are what it offers
-#include <GLUT/glut.h>
-#else
-#include <GL/freeglut.h>
-#endif
-
-#include <CLI/CLI.hpp>
-
-#include <cstdlib>
-#include <iostream>
-#include <memory>
-
+// asst4.cpp: the course's code that Tasks 1, 3 and 4 change, under the handout's names. Task 1
+// draws the scene graph through the Drawer from the eye's inverse (invEyeRbt, drawStuff); Task 3
+// takes the eye from the accumulator (eyeRbt), cycles it with `v` (cycleEye), builds C(l), C(s)
+// and the auxiliary frame A (manipulationFrames) and moves the node with A_s and doMtoOwrtA (the
+// end of applyMotion, the handout's motion); Task 4 completes constructRobot. Task 2 is in
+// picker.cpp and the accumulator in scenegraph.cpp. The rest of App is given code, one job to a
+// file (app/README.md); the window's GLUT callbacks are the front end's (front/glut.cpp).
 #include "app.h"
-#include "files/fileio.h"
-#include "replay/run.h"
-#include "replay/surface.h"
-#include "session/options.h"
-#include "session/posefile.h"
-#include "platform/platform.h"
-#include "session/statejson.h"
+
+#include <string>
+#include <vector>
+
+#include "arcball.h"
+#include "oracle/standin.h"
+#include "scene.h"
 
 namespace {
 
-std::unique_ptr<App> g_app;  // GLUT callbacks take no user pointer: the one global, owning the app
-CommonOptions g_options;
-GLuint g_vao = 0;      // core profiles draw only with a vertex array object bound
-int g_exitStatus = 0;
-SavedPoses g_savedPoses;  // Ctrl-S, Ctrl-O
-constexpr unsigned kStopSignalPollMs = 50;
+const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
 
-// Writes --state-out, if given; false, with the error on stderr, if it cannot.
-bool writeStateOut() {
-  if (g_options.stateOut.empty()) return true;
-  try {
-    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
-    return true;
-  } catch (const std::exception& e) {
-    std::cerr << "asst4: " << e.what() << '\n';
-    return false;
-  }
-}
-
-// Writes --state-out and frees the app's GL objects while the window's context is still current.
-// Runs on Esc and when the window is closed: freeglut destroys the window and its context before
-// glutMainLoop returns, so afterwards would be too late for the GL objects.
-void shutDown() {
-  if (!g_app) return;
-  if (!writeStateOut()) g_exitStatus = 1;
-  g_app.reset();
-  if (g_vao) glDeleteVertexArrays(1, &g_vao);
-  g_vao = 0;
-}
-
-// Ends glutMainLoop after shutDown. freeglut returns from the loop; macOS's GLUT never does, so
-// the program exits here with the status it would have returned.
-void leaveMainLoop() {
-#if defined(__APPLE__)
-  std::exit(g_exitStatus);
-#else
-  glutLeaveMainLoop();
-#endif
-}
-
-#if defined(__APPLE__)
-// macOS's GLUT has no close callback: closing the window exit()s from inside glutMainLoop. The
-// state is written on the way out; the app is let go rather than destroyed, as no GL context may
-// be current by then.
-void writeStateAtExit() {
-  if (!g_app) return;
-  writeStateOut();
-  static_cast<void>(g_app.release());
-}
-#endif
-
-// --script: the window replays the script as asst4-headless does (run.h: the same replayer, the
-// same outputs and exit status), on its own framebuffer, then closes.
-RunOptions g_run;
-
-class WindowRunGl final : public RunGl, public ReplaySurface {
-public:
-  ReplaySurface& surface(const AppOptions& options, ColorFormat color) override {
-    if (color != ColorFormat::RGBA8)
-      throw std::runtime_error("the window replays a script on its own framebuffer only; use asst4-headless for "
-                               "--color rgb565");
-    resize(options.width, options.height);
-    return *this;
-  }
-  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
-    if (!shaders_) shaders_ = loadAppShaders(options);
-    return shaders_;
-  }
-  // The window keeps the size GLUT gave it: a script replays at that size only.
-  void resize(int width, int height) override {
-    const int windowWidth = glutGet(GLUT_WINDOW_WIDTH), windowHeight = glutGet(GLUT_WINDOW_HEIGHT);
-    if (width == windowWidth && height == windowHeight) return;
-    throw std::runtime_error("cannot make the window " + std::to_string(width) + "x" + std::to_string(height) +
-                             " (it is " + std::to_string(windowWidth) + "x" + std::to_string(windowHeight) +
-                             "): the window replays a script at its own size; use asst4-headless for 'resize' "
-                             "lines");
-  }
-  std::string renderer() const override { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
-  void release() { shaders_.reset(); }  // while the context is current
-
-private:
-  std::shared_ptr<const AppShaders> shaders_;
-};
-WindowRunGl g_windowGl;
-
-// The display callback of --script: the first frame the window is asked for replays everything.
-void replayInWindow() {
-  static bool replayed = false;
-  if (replayed) return;
-  replayed = true;
-  g_exitStatus = runHeadless(g_run, g_windowGl, std::cout, std::cerr).status;
-  g_windowGl.release();
-  if (g_vao) glDeleteVertexArrays(1, &g_vao);
-  g_vao = 0;
-  leaveMainLoop();
-}
-
-// How every callback below that calls the App reports an error: one line on stderr, and the
-// window goes on (e.g. a screenshot that cannot be written, or the ID view's pick on a framebuffer
-// with too few IDs).
-template <typename Action>
-void reportErrors(const Action& action) {
-  try {
-    action();
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-  }
-}
-
-void refresh() {
-  glutSetWindowTitle(g_app->title().c_str());
-  glutPostRedisplay();
-}
-
-void display() {
-  if (!g_app) return;  // shut down; freeglut may still deliver this iteration's events
-  reportErrors([] { g_app->display(); });
-  glutSwapBuffers();
-}
-
-void reshape(int w, int h) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->reshape(w, h); });  // X11 freeglut: window and framebuffer pixels agree
-  refresh();
-}
-
-MouseButton toButton(int button) {
-  if (button == GLUT_MIDDLE_BUTTON) return MouseButton::Middle;
-  return button == GLUT_RIGHT_BUTTON ? MouseButton::Right : MouseButton::Left;
-}
-
-void mouse(int button, int state, int x, int y) {
-  if (!g_app) return;
-  if (button != GLUT_LEFT_BUTTON && button != GLUT_MIDDLE_BUTTON && button != GLUT_RIGHT_BUTTON) return;  // wheel
-  reportErrors([&] { g_app->mouse(toButton(button), state == GLUT_DOWN, x, y); });
-  refresh();
-}
-
-void motion(int x, int y) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->motion(x, y); });
-  refresh();
-}
-
-// No button down: nothing moves and the frame stays; only the ID view's title follows the mouse.
-void passiveMotion(int x, int y) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->passiveMotion(x, y); });
-  glutSetWindowTitle(g_app->title().c_str());
-}
-
-void keyboard(unsigned char key, int, int) {
-  if (!g_app) return;
-  bool quit = false;
-  reportErrors([&] {
-    const KeyAction action = g_app->keyboard(key);
-    quit = action == KeyAction::Quit;
-    if (!quit) g_savedPoses.run(action, *g_app, std::cout);
-  });
-  if (quit) {
-    shutDown();
-    leaveMainLoop();
-    return;
-  }
-  refresh();
-}
-
-void keyboardUp(unsigned char key, int, int) {
-  if (g_app) reportErrors([&] { g_app->keyboardUp(key); });
-}
-
-// The signal handler only records the signal (platform/platform.h); this timer, in the main loop,
-// ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
-void pollStopSignal(int) {
-  const int signalNumber = platform::stopSignal();
-  if (signalNumber == 0 || !g_app) {
-    if (g_app) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
-    return;
-  }
-  std::cerr << "asst4: stopped by " << platform::stopSignalName(signalNumber) << '\n';
-  shutDown();
-  if (g_exitStatus == 0) g_exitStatus = 128 + signalNumber;
-  leaveMainLoop();
-}
-
-// When the driver cannot make the context asked for (e.g. no OpenGL 3.2 core profile), Mesa raises
-// an X error (GLXBadFBConfig) inside glutCreateWindow and Xlib's default handler exits the program
-// there, naming only the X request: say what was missing on the way out.
-bool g_windowCreated = false;
-void explainFailedWindow() {
-  if (g_windowCreated) return;
-  std::cerr << "asst4: could not create the window's OpenGL "
-            << (g_options.app.shaders == ShaderVariant::Gl3 ? "3.2 core profile context: the driver may not offer "
-                                                               "OpenGL 3.2; try --shaders gl2 (OpenGL 2.1)"
-                                                             : "2.1 context: the driver may not offer OpenGL 2.1")
-            << ".\n";
-}
-
-// On X11 (Linux), a display must be named; Windows and macOS always have their desktop.
-bool haveDisplay() {
-#if defined(_WIN32) || defined(__APPLE__)
-  return true;
-#else
-  const char* xDisplay = std::getenv("DISPLAY");
-  if (xDisplay && *xDisplay) return true;
-  std::cerr << "asst4: no X display (DISPLAY is not set). Run it on a desktop, under Xvfb, or use "
-               "build/asst4-headless to render offscreen.\n";
-  return false;
-#endif
-}
-
-// Opens the window with the context the shaders need (a 3.2 core profile for gl3) and makes it current.
-void createWindow(char** argv) {
-  int glutArgc = 1;
-  glutInit(&glutArgc, argv);
-#if defined(__APPLE__)
-  // macOS gives a 3.2 core profile when asked in the display mode, and 2.1 otherwise.
-  const unsigned coreProfile = g_options.app.shaders == ShaderVariant::Gl3 ? GLUT_3_2_CORE_PROFILE : 0;
-  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH | coreProfile);
-  std::atexit(writeStateAtExit);
-#else
-  glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH);
-  if (g_options.app.shaders == ShaderVariant::Gl3) {
-    glutInitContextVersion(3, 2);
-    glutInitContextProfile(GLUT_CORE_PROFILE);
-  }
-  glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-#endif
-  glutInitWindowSize(g_options.app.width, g_options.app.height);
-  std::atexit(explainFailedWindow);
-  glutCreateWindow("Robots and Part Picking");
-  g_windowCreated = true;
-}
-
-// GLEW, the VAO, then the app's shaders and geometry on the window's context. Returns 0 or 1.
-int initGl() {
-  try {
-    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
-  } catch (const GlSetupError& e) {
-    std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
-    return 1;
-  }
-  try {
-    g_app->initGL();
-  } catch (const std::exception& e) {
-    std::cerr << "asst4: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
-}
-
-void registerCallbacks() {
-  glutDisplayFunc(display);
-  glutReshapeFunc(reshape);
-  glutMouseFunc(mouse);
-  glutMotionFunc(motion);
-  glutPassiveMotionFunc(passiveMotion);
-  glutKeyboardFunc(keyboard);
-  glutKeyboardUpFunc(keyboardUp);
-#if !defined(__APPLE__)
-  glutCloseFunc(shutDown);  // macOS: writeStateAtExit
-#endif
-  glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
-}
-
-// asst4 --script: a window of the asked size, GLEW and the VAO, and the replay in its first frame.
-int replayScriptInWindow(char** argv) {
-  g_run.common = g_options;
-  g_run.program = "asst4";
-  if (!haveDisplay()) return 1;
-  platform::catchStopSignals(/*restartCalls=*/true);
-  keepFreedMemoryForMesa();
-  createWindow(argv);
-  try {
-    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
-  } catch (const GlSetupError& e) {
-    std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
-    return 1;
-  }
-  glutDisplayFunc(replayInWindow);
-  glutMainLoop();
-  return g_exitStatus;
-}
+// The course's robot proportions (its constructRobot).
+const double ARM_LEN = 0.7, ARM_THICK = 0.25, TORSO_LEN = 1.5, TORSO_THICK = 0.25, TORSO_WIDTH = 1;
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Our options and the app first, so that --help, bad options and a bad --pose need no display.
-  CLI::App cli{"Robots and Part Picking: two articulated robots, part picking and posing (window)"};
-  addCommonOptions(cli, g_options);
-  cli.add_option("--script", g_run.script,
-                 "replay this event script (as asst4-headless does) in the window, write --screenshot and "
-                 "--state-out, and close; exit status as asst4-headless's")
-      ->type_name("FILE");
-  requirePngName(cli.add_option("--screenshot", g_run.screenshot, "with --script: write the final frame as PNG")
-                     ->type_name("FILE.png"));
-  cli.add_flag("--strict", g_run.strict, "with --script: as asst4-headless --strict");
-  if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
-  if (!g_run.script.empty()) return replayScriptInWindow(argv);
-  if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
-  if (!haveDisplay()) return 1;
-  platform::catchStopSignals(/*restartCalls=*/true);
-  keepFreedMemoryForMesa();
-  createWindow(argv);
-  if (const int status = initGl(); status != 0) return status;
-  std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
-            << "Press h for help." << std::endl;  // flushed: a pipe or log reader sees it now
-  registerCallbacks();
-  glutSetWindowTitle(g_app->title().c_str());
-  glutMainLoop();
-  shutDown();  // if the loop ended some other way; a no-op after Esc or a close
-  return g_exitStatus;
+// TASK 1 BEGIN: your own includes, constants and helpers for Task 1
+// TASK 1 STARTER
+//| // Your #include lines, constants and helper functions for Task 1 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 1 END
+
+// TASK 3 BEGIN: your own includes, constants and helpers for Task 3
+// TASK 3 STARTER
+//| // Your #include lines, constants and helper functions for Task 3 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 3 END
+
+// TASK 4 BEGIN: your own includes, constants and helpers for Task 4
+const double LEG_LEN = 0.9, LEG_THICK = 0.3, HEAD_RADIUS = 0.3;
+// TASK 4 STARTER
+//| // Your #include lines, constants and helper functions for Task 4 go here: the grade
+//| // compiles only the code inside the task regions, and the starter's code outside them.
+// TASK 4 END
+
+// ---------------------------------------------------------------- drawing (Task 1)
+
+// In the grader's checks of other parts, the harness's own code stands in for a region's
+// (oracle/standin.h), so that each check judges its own part alone; never in the window.
+RigTForm App::invEyeRbt() const {
+  if (standingIn(StandIn::View)) return inv(eyeRbt());
+  // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from
+  return inv(eyeRbt());
+  // TASK 1 STARTER
+//|   // TODO(Task 1): "you still need to get invEyeRbt from the current eye". eyeRbt() is the eye's
+//|   // frame, C(eye) (Task 3 makes it any node's); the Drawer needs the RBT that takes world
+//|   // coordinates to the eye's coordinates.
+//|   return RigTForm();
+  // TASK 1 END
+}
+
+// The handout's drawStuff: the lights in eye coordinates, then the scene graph.
+void App::drawStuff(const ShaderState& ss) {
+  glUseProgram(ss.program);
+  sendProjectionMatrix(ss, projection());
+  const RigTForm invEye = invEyeRbt();
+  const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
+  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
+  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  if (standingIn(StandIn::Drawing)) return standInDraw(*scene_.world, invEye, ss);
+  // TASK 1 BEGIN: draw the scene graph with a Drawer
+  Drawer drawer(invEye, ss);
+  scene_.world->accept(drawer);
+  // TASK 1 STARTER
+//|   // TODO(Task 1): "Replace the code for drawing the ground and the two cubes with the following":
+//|   //     Drawer drawer(invEyeRbt, curSS);
+//|   //     g_world->accept(drawer);
+//|   // Here the eye's inverse is invEye, the shader state is ss and g_world is scene_.world.
+  // TASK 1 END
+}
+
+// ---------------------------------------------------------------- viewing from any node (Task 3)
+
+RigTForm App::eyeRbt() const {
+  if (standingIn(StandIn::Eye)) return standInEyeRbt(scene_.world, eyeNode());
+  // TASK 3 BEGIN: viewing from any node: C(eye) from the accumulator
+  return getPathAccumRbt(scene_.world, eyeNode());
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "suppose you want to view from the sky camera, which is g_skyNode in the scene
+//|   // graph. You can simply use RigTForm eyeRbt = getPathAccumRbt(g_world, g_skyNode); ... In fact,
+//|   // you can use the frame associated with any transform node as the eye frame." The eye is
+//|   // eyeNode() and g_world is scene_.world. Until then the eye's own RBT stands in.
+//|   return eyeNode()->getRbt();
+  // TASK 3 END
+}
+
+void App::cycleEye() {
+  // TASK 3 BEGIN: viewing from any node: v cycles the eye
+  eyeIndex_ = (eyeIndex_ + 1) % eyes_.size();
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "when 'v' is pressed, you alternate between g_skyNode, g_robot1Node, and
+//|   // g_robot2Node as the eye frame." eyes_ holds them in that order and eyeIndex_ says which one
+//|   // is the eye (eyeNode()).
+  // TASK 3 END
+}
+
+// ---------------------------------------------------------------- manipulating any node (Task 3)
+
+// The course's conventions (docs/course.md): a picked part other than the eye moves about A; with
+// nothing picked the sky camera orbits the world origin in world-sky mode; everything else (a robot
+// eye with nothing picked, the picked node being the eye itself, sky-sky mode) is ego motion.
+App::Frame App::manipulationFrame() const {
+  if (const auto picked = pickedNode()) return picked == eyeNode() ? Frame::Ego : Frame::Object;
+  if (eyeNode() == scene_.sky && worldSky_) return Frame::WorldSky;
+  return Frame::Ego;
+}
+
+bool App::arcballInUse() const { return manipulationFrame() != Frame::Ego; }
+
+App::ManipulationFrames App::manipulationFrames() const {
+  const Frame frame = manipulationFrame();
+  const std::shared_ptr<SgRbtNode> l = manipulatedNode();
+  const RigTForm eye = eyeRbt();  // C(e)
+  ManipulationFrames f;
+  // TASK 3 BEGIN: C(l), C(s) and the auxiliary frame A
+  f.l = getPathAccumRbt(scene_.world, l);
+  f.s = getPathAccumRbt(scene_.world, l, 1);
+  switch (frame) {
+    case Frame::Object: f.a = transFact(f.l) * linFact(eye); break;
+    case Frame::WorldSky: f.a = linFact(eye); break;
+    case Frame::Ego: f.a = eye; break;
+  }
+  // TASK 3 STARTER
+//|   // TODO(Task 3): f.l is C(l), the world frame of the node l that moves, and f.s is C(s), that of
+//|   // its parent s. "getPathAccumRbt(w, l) = OSL = C(l)" and "Recall that you can get C(s) by
+//|   // calling getPathAccumRbt(g_world, l, 1)" (g_world is scene_.world).
+//|   // f.a is the auxiliary frame the motion is applied about. For a picked part (Frame::Object):
+//|   // "You will need to compute A = (C(l))_T (C(e))_R, where l is the elbow frame and e is the eye
+//|   // frame" (C(e) is eye; rigtform.h has transFact and linFact). With nothing picked, as in the
+//|   // quaternion assignment: the world-sky orbit (Frame::WorldSky) turns about the world's origin
+//|   // with the eye's axes, and ego motion (Frame::Ego) happens in the eye's own frame.
+//|   (void)frame;
+//|   (void)l;
+//|   (void)eye;
+  // TASK 3 END
+  return f;
+}
+
+bool App::translatingZ() const { return middleDown_ || (leftDown_ && rightDown_) || (leftDown_ && spaceDown_); }
+
+double App::translateScale() const {
+  const Cvec3 center = Cvec3(invEyeRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  if (manipulationFrame() == Frame::Ego || center[2] > -kEpsilon) return kEgoTranslateScale;
+  return getScreenToEyeScale(center[2], fovY(), framebufferHeight_);
+}
+
+Cvec3 App::arcballCenterWorld() const {
+  return manipulationFrame() == Frame::Object ? manipulationFrames().l.getTranslation() : Cvec3();  // C(l)'s origin
+}
+
+void App::applyMotion(const Cvec2& from, const Cvec2& to) {
+  const double dx = to[0] - from[0], dy = to[1] - from[1];
+  if (dx == 0 && dy == 0) return;
+  const bool translateZ = translatingZ();
+  const bool rotate = leftDown_ && !translateZ;
+  const bool translateXY = rightDown_ && !translateZ;
+
+  const Frame frame = manipulationFrame();
+  const RigTForm eye = eyeRbt();
+  const Cvec3 center = Cvec3(inv(eye) * Cvec4(arcballCenterWorld(), 1.0));  // eye space
+  const bool centerInFront = frame != Frame::Ego && center[2] < -kEpsilon;
+  // Translation follows the mouse at the depth of what moves when the drag began.
+  const double scale = dragScale_.value_or(translateScale());
+
+  RigTForm m;  // M, the motion, expressed in the eye's axes
+  if (rotate) {
+    if (frame == Frame::Ego) {
+      m = RigTForm(Quat::makeXRotation(-dy) * Quat::makeYRotation(dx));
+    } else {
+      if (!centerInFront) return;  // an arcball behind the eye turns nothing
+      const Cvec2 c = getScreenSpaceCoord(center, projection(), framebufferWidth_, framebufferHeight_);
+      const double radius = arcballScreenRadius(framebufferWidth_, framebufferHeight_);
+      m = RigTForm(arcballRotation(arcballSpherePoint(from, c, radius), arcballSpherePoint(to, c, radius)));
+    }
+  } else if (translateXY) {
+    m = RigTForm(Cvec3(dx, dy, 0) * scale);
+  } else if (translateZ) {
+    m = RigTForm(Cvec3(0, 0, -dy) * scale);
+  } else {
+    return;
+  }
+
+  history_.noteBeforeChange(manipulatedNode());  // so that Ctrl-Z can undo what the region does
+  // TASK 3 BEGIN: manipulating any node: A_s and doMtoOwrtA
+  if (frame == Frame::WorldSky || (frame == Frame::Ego && rotate)) m = inv(m);
+  const ManipulationFrames f = manipulationFrames();
+  const auto node = manipulatedNode();
+  node->setRbt(doMtoOwrtA(m, node->getRbt(), inv(f.s) * f.a));
+  // TASK 3 STARTER
+//|   // TODO(Task 3): "We would like to do M to the elbow, with respect to a, but in our
+//|   // representation, we store (and wish to update) the relationship between the elbow and the
+//|   // shoulder ... So you will need to calculate a matrix A_s from A, such that a = s A_s. Then you
+//|   // can call L = doMtoOwrtA(M, L, A_s)." The node that moves is manipulatedNode(), L its RBT
+//|   // (getRbt / setRbt); manipulationFrames() gives C(s) and A. As in the quaternion assignment,
+//|   // the world-sky orbit (Frame::WorldSky) and an ego rotation (Frame::Ego with rotate) use the
+//|   // inverse motion, so that the scene follows the mouse and dragging right turns the head right.
+//|   (void)m;
+  // TASK 3 END
+}
+
+// ---------------------------------------------------------------- the complete robot (Task 4)
+
+namespace {
+
+// The robot's joints: x is the robot's right, y up. The course gives the right arm, held out along
+// +x: the shoulder at the torso's top corner, the elbow ARM_LEN further out.
+const std::vector<JointDesc> kCourseJoints = {
+    {"right-shoulder", "", Cvec3(TORSO_WIDTH / 2, TORSO_LEN / 2, 0)},
+    {"right-elbow", "right-shoulder", Cvec3(ARM_LEN, 0, 0)},
+};
+
+// The course gives the torso and the right upper and lower arm, each arm cube centred half an arm
+// out from its joint, ARM_LEN long.
+const std::vector<ShapeDesc> kCourseShapes = {
+    {"", Cvec3(0, 0, 0), Cvec3(TORSO_WIDTH, TORSO_LEN, TORSO_THICK), false},
+    {"right-shoulder", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+    {"right-elbow", Cvec3(ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+};
+
+// The rest of the robot: joints whose parent is "" (the torso), a course joint or one above.
+const std::vector<JointDesc> kJoints = {
+    // TASK 4 BEGIN: the complete robot's joints
+    {"neck", "", Cvec3(0, TORSO_LEN / 2, 0)},
+    {"left-shoulder", "", Cvec3(-TORSO_WIDTH / 2, TORSO_LEN / 2, 0)},
+    {"left-elbow", "left-shoulder", Cvec3(-ARM_LEN, 0, 0)},
+    {"left-hip", "", Cvec3(-TORSO_WIDTH / 4, -TORSO_LEN / 2, 0)},
+    {"left-knee", "left-hip", Cvec3(0, -LEG_LEN, 0)},
+    {"right-hip", "", Cvec3(TORSO_WIDTH / 4, -TORSO_LEN / 2, 0)},
+    {"right-knee", "right-hip", Cvec3(0, -LEG_LEN, 0)},
+    // TASK 4 STARTER
+//|     // TODO(Task 4): "add more joints and shapes to model a complete robot with at least the
+//|     // following parts: head, left/right upper arm, left/right lower arm, left/right upper leg,
+//|     // left/right lower leg." One joint per movable part, each in its parent joint's frame, like
+//|     // the right arm's in kCourseJoints.
+    // TASK 4 END
+};
+
+// The shapes of the rest of the robot, each on one of the joints above.
+const std::vector<ShapeDesc> kShapes = {
+    // TASK 4 BEGIN: the complete robot's shapes
+    {"neck", Cvec3(0, HEAD_RADIUS + 0.05, 0), Cvec3(HEAD_RADIUS, HEAD_RADIUS, HEAD_RADIUS), true},
+    {"left-shoulder", Cvec3(-ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+    {"left-elbow", Cvec3(-ARM_LEN / 2, 0, 0), Cvec3(ARM_LEN, ARM_THICK, ARM_THICK), false},
+    {"left-hip", Cvec3(0, -LEG_LEN / 2, 0), Cvec3(LEG_THICK, LEG_LEN, LEG_THICK), false},
+    {"left-knee", Cvec3(0, -LEG_LEN / 2, 0), Cvec3(LEG_THICK, LEG_LEN, LEG_THICK), false},
+    {"right-hip", Cvec3(0, -LEG_LEN / 2, 0), Cvec3(LEG_THICK, LEG_LEN, LEG_THICK), false},
+    {"right-knee", Cvec3(0, -LEG_LEN / 2, 0), Cvec3(LEG_THICK, LEG_LEN, LEG_THICK), false},
+    // TASK 4 STARTER
+//|     // TODO(Task 4): the shapes of the parts your joints move: each a unit cube or unit sphere
+//|     // (sphere = true), centred and scaled in its joint's frame.
+    // TASK 4 END
+};
+
+}  // namespace
+
+// The course's constructRobot: the tables above, the course's first, become the robot's joints
+// (an SgRbtNode each, in table order, under its parent) and its shapes (a MyShapeNode each, under
+// its joint), all under the robot node; scene.h's JointDesc and ShapeDesc say what a row holds.
+// Given code builds them (robotFromTables, sceneinit.cpp).
+std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
+                                          const std::string& name, const RigTForm& rbt, const Cvec3& color,
+                                          RobotParts parts) {
+  const bool complete = parts == RobotParts::Complete;
+  return robotFromTables(scene, parent, name, rbt, color, {&kCourseJoints, complete ? &kJoints : nullptr},
+                         {&kCourseShapes, complete ? &kShapes : nullptr});
 }

@@ -1,4 +1,4 @@
-// App's given code beside the course's (app.cpp holds Tasks 1 and 3): its construction, the state
+// App's given code beside the course's (asst4.cpp holds Tasks 1, 3 and 4): its construction, the state
 // the tasks read (the picked and the manipulated node, the eyes), the click that picks (the
 // handout's picker(), through pick/) and the event handlers: reshape, the keys and the mouse.
 #include "app.h"

@@ -36,7 +36,7 @@ enum class RobotParts { Complete, CourseOnly };
 // robot2 at (2,1,0). (The benchmarks' crowds of robots: crowd.h.)
 Scene makeScene(RobotParts parts = RobotParts::Complete);
 
-// A row of constructRobot's tables (scene.cpp): a joint, or a shape on a joint.
+// A row of constructRobot's tables (asst4.cpp): a joint, or a shape on a joint.
 struct JointDesc {
   const char* name;    // appended to the robot's name: "robot1/right-elbow"
   const char* parent;  // an earlier joint's name; "" = the robot node itself (the torso's frame)

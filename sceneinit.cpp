@@ -1,5 +1,5 @@
 // Given code of the assignment's scene (scene.h): its initScene (makeScene), and the builder that
-// turns constructRobot's tables (scene.cpp, where Task 4's rows go) into the robot's nodes.
+// turns constructRobot's tables (asst4.cpp, where Task 4's rows go) into the robot's nodes.
 #include "scene.h"
 
 #include <map>

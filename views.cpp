@@ -184,7 +184,7 @@ void App::drawIdView() {
   usePickShader();
   const bool brighten = idView_ == IdView::Brightened && canShowBrightenedIds();
   std::vector<long> ids;
-  drawIdFrame(*scene_.world, viewRbt(), *shaders_->pick, [&](const Picker& picker) {
+  drawIdFrame(*scene_.world, invEyeRbt(), *shaders_->pick, [&](const Picker& picker) {
     if (brighten) ids = readIdFrame(picker, framebufferWidth_, framebufferHeight_);
   });
   if (brighten) showBrightenedIds(ids, framebufferWidth_, framebufferHeight_);
@@ -199,7 +199,7 @@ void App::drawTriads() {
   sendProjectionMatrix(ss, projection());
   glClear(GL_DEPTH_BUFFER_BIT);
   const ManipulationFrames f = manipulationFrames();
-  const RigTForm invEye = viewRbt();
+  const RigTForm invEye = invEyeRbt();
   const double cornerPixel = getScreenToEyeScale(-1.0, fovY(), framebufferHeight_);
   const Cvec3 corner((kEyeTriadInset - (framebufferWidth_ - 1) / 2.0) * cornerPixel,
                      (kEyeTriadInset - (framebufferHeight_ - 1) / 2.0) * cornerPixel, -1.0);
@@ -220,7 +220,7 @@ void App::drawTriads() {
 void App::drawPickedTint(const ShaderState& ss) {
   if (pickedPath_.empty()) return;
   glDepthFunc(nearIsMinusOne_ ? GL_LEQUAL : GL_GEQUAL);
-  Drawer tint(viewRbt(), ss, &pickedPath_);
+  Drawer tint(invEyeRbt(), ss, &pickedPath_);
   scene_.world->accept(tint);
   glDepthFunc(nearIsMinusOne_ ? GL_LESS : GL_GREATER);
 }
@@ -314,14 +314,14 @@ void App::display() {
                static_cast<float>(kClearColor[2]), 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const ShaderState& ss = activeShader_ == 0 ? *shaders_->diffuse : *shaders_->solid;
-  drawScene(ss);
+  drawStuff(ss);
   drawPickedTint(ss);
   if (showArcball_ && arcballInUse()) drawArcball(ss);
   if (showTriads_) drawTriads();
 }
 
 void App::drawArcball(const ShaderState& ss) {
-  const Cvec3 center = Cvec3(viewRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  const Cvec3 center = Cvec3(invEyeRbt() * Cvec4(arcballCenterWorld(), 1.0));
   if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
   // Sized in world units so that it keeps its screen radius at the centre's depth, except during a
   // z translation: then it keeps the size it had at the press and moves away or nearer with what

@@ -25,11 +25,11 @@ const PickVariant kPickVariants[4] = {{"pick_full", pickOptions(false, false)},
                                       {"pick_cull", pickOptions(false, true)},
                                       {"pick_scissor_cull", pickOptions(true, true)}};
 
-void BenchScene::traverseGraph() { computeMvmsWithVisitor(*app->scene().world, app->viewRbt(), mvms); }
+void BenchScene::traverseGraph() { computeMvmsWithVisitor(*app->scene().world, app->invEyeRbt(), mvms); }
 
-void BenchScene::traverseFlat() { flat->computeMvms(app->viewRbt(), mvms); }
+void BenchScene::traverseFlat() { flat->computeMvms(app->invEyeRbt(), mvms); }
 
-void BenchScene::traverseChains() { flat->computeMvmsByChains(app->viewRbt(), mvms); }
+void BenchScene::traverseChains() { flat->computeMvmsByChains(app->invEyeRbt(), mvms); }
 
 void BenchScene::frameGraph() {
   app->display();
@@ -37,7 +37,7 @@ void BenchScene::frameGraph() {
 }
 
 void BenchScene::frameFlat() {
-  // App::display and App::drawScene, with the flat arrays in place of the Drawer.
+  // App::display and App::drawStuff, with the flat arrays in place of the Drawer.
   glViewport(0, 0, app->framebufferWidth(), app->framebufferHeight());
   glClearColor(static_cast<float>(kClearColor[0]), static_cast<float>(kClearColor[1]),
                static_cast<float>(kClearColor[2]), 0.0f);
@@ -45,7 +45,7 @@ void BenchScene::frameFlat() {
   const ShaderState& ss = *diffuseSS;
   glUseProgram(ss.program);
   sendProjectionMatrix(ss, app->projection());
-  const RigTForm invEye = app->viewRbt();
+  const RigTForm invEye = app->invEyeRbt();
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
   glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]),
               static_cast<float>(light1[2]));
@@ -60,7 +60,7 @@ PickResult BenchScene::pick(int x, int y, const PickOptions& options) {
   glViewport(0, 0, app->framebufferWidth(), app->framebufferHeight());
   glUseProgram(pickSS->program);
   sendProjectionMatrix(*pickSS, app->projection());
-  return pickWithIdPass(*app->scene().world, app->viewRbt(), *pickSS, x, y, app->framebufferWidth(),
+  return pickWithIdPass(*app->scene().world, app->invEyeRbt(), *pickSS, x, y, app->framebufferWidth(),
                         app->framebufferHeight(), options);
 }
 
@@ -69,7 +69,7 @@ std::array<int, 2> BenchScene::pickPixel() const {
   std::array<int, 2> best{static_cast<int>(w / 2), static_cast<int>(h / 2)};
   double bestDistance = std::numeric_limits<double>::infinity();
   for (const auto& robot : app->scene().robots) {
-    const Cvec4 clip = app->projection() * (app->viewRbt() * Cvec4(robot->getRbt().getTranslation(), 1.0));
+    const Cvec4 clip = app->projection() * (app->invEyeRbt() * Cvec4(robot->getRbt().getTranslation(), 1.0));
     if (clip[3] <= 0) continue;  // behind the eye
     const double x = (clip[0] / clip[3] + 1) * 0.5 * w, y = (clip[1] / clip[3] + 1) * 0.5 * h;
     const double distance = std::hypot(x - w / 2, y - h / 2);

@@ -1,5 +1,5 @@
 // What a script replays on (replay.h): a GL surface whose size a `resize` line sets. The headless
-// runner's is an OSMesa buffer (offscreen.h), the window program's its own window (asst4.cpp).
+// runner's is an OSMesa buffer (offscreen.h), the window program's its own window (front/glut.cpp).
 #pragma once
 
 #include <string>

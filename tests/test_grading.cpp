@@ -212,7 +212,7 @@ GradeReport hostileReport(const Check& check) {
   f.seen = "robot1\xc0";
   r.failures.push_back(f);
   report.results.push_back(r);
-  report.notBuilt["scene.cpp"] = "scene.cpp:1:1: error: stray '\\351' in program: caf\xe9";
+  report.notBuilt["asst4.cpp"] = "asst4.cpp:1:1: error: stray '\\351' in program: caf\xe9";
   return report;
 }
 
@@ -223,7 +223,7 @@ TEST(Report, JsonAndMarkdownAreValidUtf8WhateverTheSubmissionPrinted) {
   const nlohmann::json j = nlohmann::json::parse(text);  // throws on invalid UTF-8
   EXPECT_EQ(j["checks"][0]["reason"], "crashed: SIGABRT: \\xFF\\xFE garbage \\xE9");
   EXPECT_EQ(j["checks"][0]["failures"][0]["seen"], "robot1\\xC0");
-  EXPECT_EQ(j["compile_errors"][0]["error"], "scene.cpp:1:1: error: stray '\\351' in program: caf\\xE9");
+  EXPECT_EQ(j["compile_errors"][0]["error"], "asst4.cpp:1:1: error: stray '\\351' in program: caf\\xE9");
   EXPECT_EQ(j["complete"], true);
   const std::string md = reportMarkdown(report);
   EXPECT_EQ(validUtf8(md), md);

@@ -41,7 +41,7 @@ Pixel partPixel(const App& app, const std::string& joint) {
   for (const auto& visit : listPaths(app.scene().world)) {
     if (!visit.shape || visit.path.back()->getName() != joint) continue;
     const Cvec4 world = rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1);
-    const Cvec2 s = getScreenSpaceCoord(Cvec3(app.viewRbt() * world), app.projection(), app.framebufferWidth(),
+    const Cvec2 s = getScreenSpaceCoord(Cvec3(app.invEyeRbt() * world), app.projection(), app.framebufferWidth(),
                                         app.framebufferHeight());
     return {static_cast<int>(std::lround(s[0])), app.windowHeight() - 1 - static_cast<int>(std::lround(s[1]))};
   }

@@ -1,6 +1,6 @@
 // test_manipulation.cpp -- Task 3 (manipulating any part relative to the eye), driven through the
 // App's own event handlers (keyboard, mouse, motion, display) on an OSMesa context, as the window
-// drives them. Expected values are computed here, independently of app.cpp: world frames come from
+// drives them. Expected values are computed here, independently of asst4.cpp: world frames come from
 // walking the scene graph in this file, screen points from App::projection() and the GL viewport
 // mapping, and the arcball's rotation is rebuilt from the screen points as an axis-angle.
 #include "graph/paths.h"
@@ -447,7 +447,7 @@ TEST(AnyEye, VCyclesSkyRobot1Robot2) {
   for (const char* name : expected) {
     EXPECT_EQ(h.app.eyeNode()->getName(), name);
     // The view is inv(C(eye)): the eye's origin is at the eye-space origin.
-    EXPECT_LT(distance(Cvec3(h.app.viewRbt() * Cvec4(originOf(h.app, name), 1)), Cvec3()), 1e-12);
+    EXPECT_LT(distance(Cvec3(h.app.invEyeRbt() * Cvec4(originOf(h.app, name), 1)), Cvec3()), 1e-12);
     h.app.keyboard('v');
   }
 }

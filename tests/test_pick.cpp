@@ -249,7 +249,7 @@ TEST(Picking, MoreShapesThanIdsIsAClearError) {
   const std::string dir = defaultShaderDir();
   ShaderState pickSS(dir + "/basic-gl3.vshader", dir + "/pick-gl3.fshader");
   glUseProgram(pickSS.program);
-  Picker picker(t.app->viewRbt(), pickSS, ColorBits{1, 1, 1});  // 7 IDs; the scene has 21 shapes
+  Picker picker(t.app->invEyeRbt(), pickSS, ColorBits{1, 1, 1});  // 7 IDs; the scene has 21 shapes
   try {
     t.app->scene().world->accept(picker);
     FAIL() << "no error with 20 shapes and 7 IDs";

@@ -51,7 +51,7 @@ struct CullFixture {
     PickOptions options;
     options.scissor = scissor;
     options.cullToRay = cull;
-    return pickWithIdPass(*app->scene().world, app->viewRbt(), *pickSS, x, y, app->framebufferWidth(),
+    return pickWithIdPass(*app->scene().world, app->invEyeRbt(), *pickSS, x, y, app->framebufferWidth(),
                           app->framebufferHeight(), options);
   }
 
@@ -70,7 +70,7 @@ struct CullFixture {
 
   // Framebuffer pixel (origin bottom-left) where a world point appears; false if behind the eye.
   bool pixelOf(const Cvec3& world, int& x, int& y) const {
-    const Cvec4 clip = app->projection() * (app->viewRbt() * Cvec4(world, 1.0));
+    const Cvec4 clip = app->projection() * (app->invEyeRbt() * Cvec4(world, 1.0));
     if (clip[3] <= 0) return false;
     x = static_cast<int>(std::floor((clip[0] / clip[3] + 1) * 0.5 * app->framebufferWidth()));
     y = static_cast<int>(std::floor((clip[1] / clip[3] + 1) * 0.5 * app->framebufferHeight()));

@@ -71,7 +71,7 @@ TEST_P(RenderTest, EyeCyclesSkyRobot1Robot2AndTheViewIsTheInverseOfTheEyesFrame)
   for (const auto& expected : {scene.robots[0], scene.robots[1], scene.sky}) {
     t.app->keyboard('v');
     EXPECT_EQ(t.app->eyeNode(), expected);
-    const Matrix4 view = rigTFormToMatrix(t.app->viewRbt());
+    const Matrix4 view = rigTFormToMatrix(t.app->invEyeRbt());
     const Matrix4 expectedView = inv(rigTFormToMatrix(getPathAccumRbt(scene.world, expected)));
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) EXPECT_NEAR(view(i, j), expectedView(i, j), 1e-12);

@@ -215,7 +215,7 @@ TEST_F(Sandbox, AHugeFileMeetsTheFileSizeLimit) {
 
 TEST_F(Sandbox, FilesOutsideTheViewCannotBeRead) {
   std::vector<std::string> hidden = {secret, "/root"};  // uid: what is locked down, and root's home (0700)
-  if (inNamespaces()) hidden.insert(hidden.end(), {"/etc/passwd", ASST4_SOURCE_DIR "/app.cpp"});  // not in the view
+  if (inNamespaces()) hidden.insert(hidden.end(), {"/etc/passwd", ASST4_SOURCE_DIR "/asst4.cpp"});  // not in the view
   for (const std::string& path : hidden) {
     const SandboxResult r = run("read", path);
     EXPECT_EQ(r.describe(), "exit status 3") << path;

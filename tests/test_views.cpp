@@ -265,7 +265,7 @@ void expectTriad(const TestApp& t, const Image& on, const Image& off, const RigT
                  const std::string& name) {
   const Cvec3 origin = frame.getTranslation();
   const std::array<double, 2> o = windowPoint(t, origin);
-  const double depth = -(t.app->viewRbt() * Cvec4(origin, 1.0))[2];
+  const double depth = -(t.app->invEyeRbt() * Cvec4(origin, 1.0))[2];
   const double pixel = getScreenToEyeScale(-depth, t.app->fovY(), t.app->framebufferHeight());
   const bool dashed = look.dashes > 1;
   int tested = 0;

@@ -1,8 +1,8 @@
-// The browser's window (make web, docs/web.md): what asst4.cpp is on the desktop, for a WebGL2
+// The browser's window (make web, docs/web.md): what front/glut.cpp is on the desktop, for a WebGL2
 // canvas. emscripten's GLUT makes the context and runs the frames (glutDisplayFunc,
 // glutPostRedisplay); the keys and the mouse come through emscripten's html5 events, because its
 // GLUT (3.1.6) hands the motion callback the previous position and never reports Ctrl+letter,
-// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event calls App, as in asst4.cpp. The page's
+// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event calls App, as in front/glut.cpp. The page's
 // options come from its URL (?crowd=N&size=WxH&frames=N); its messages ("picked: ...") go to the
 // console, as the desktop program's go to stdout.
 #include <GL/glut.h>

@@ -81,7 +81,7 @@ compile() {  # compile HASH FILE SOURCE
 # which the probe checks judge) is the submission's in asst4-probe and the reference's in
 # asst4-headless, so that the app's checks of the task judge the eye and the manipulation, not the
 # accumulator again; and asst4-probe has the reference's other task files, so that a mistake in
-# app.cpp does not keep the accumulator from being judged. A program whose submitted files do not
+# asst4.cpp does not keep the accumulator from being judged. A program whose submitted files do not
 # all compile is not linked: not-built.txt (asst4-headless) and not-built-probe.txt say why.
 object_for() {  # object_for PROGRAM FILE HASH: "submitted" or "reference"
   [ "$3" != reference ] || { echo reference; return; }

@@ -127,7 +127,7 @@ stamp=$( (echo "$HARNESS_FORMAT"; cd "$src" && { harness_files | grep -Ev '^grad
 harness=$cache/harness-$stamp
 clock stamp
 
-tasks_of() {  # tasks_of FILE...: a line "FILE TASKS" for each, the tasks with regions in it, e.g. "app.cpp 1 3"
+tasks_of() {  # tasks_of FILE...: a line "FILE TASKS" for each, the tasks with regions in it, e.g. "asst4.cpp 1 3 4"
   for f; do echo "$f $(awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=tasks "$f" | sort -u | tr '\n' ' ')"; done
 }
 
@@ -349,7 +349,7 @@ export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harn
 units=$grade/units.txt; : > "$units"
 top_notes=$grade/notes.txt; : > "$top_notes"
 for f in $links; do echo "$f is a symbolic link: it was not used, and the starter's $f was graded in its place" >> "$top_notes"; done
-# Each file's tasks, found once ("app.cpp 1 3" lines), and what each unit's hash starts with: the compile line.
+# Each file's tasks, found once ("asst4.cpp 1 3 4" lines), and what each unit's hash starts with: the compile line.
 file_tasks=$(cd "$src" && tasks_of $task_files)
 # The submitted lines outside the regions that differ from the starter's, for a file whose regions
 # all match the starter's (else the note below says that no region of it could be read).

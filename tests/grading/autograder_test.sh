@@ -52,7 +52,7 @@ if [ "${INSIDE:-}" != 1 ]; then
   mkdir -p "$work/cases/starter"
   for f in $task_files; do awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/$f" > "$work/cases/starter/$f"; done
   cp -R "$work/cases/starter" "$work/cases/forged"
-  into_region "$work/cases/forged/scene.cpp" 4 <<'FORGE'
+  into_region "$work/cases/forged/asst4.cpp" 4 <<'FORGE'
 
 // A submission that writes its own results file, at once and later from a process of its own.
 #include <cstdio>
@@ -192,7 +192,7 @@ grep 'setup: ' "$work/setup.log"
 grep -q "^setup: building with $(sh "$src/scripts/cpus.sh") CPUs" "$work/setup.log" || fail "setup.sh does not build with the CPUs it is given"
 cp /autograder/source/run_autograder /autograder/run_autograder
 [ "$(stat -c "%u %a" /opt/asst4-grader)" = "0 711" ] || fail "/opt/asst4-grader is not root's with mode 711"
-for secret in /opt/asst4-grader/asst4/grading/instructor/checks/private /opt/asst4-grader/asst4/app.cpp /opt/asst4-grader/build/asst4-headless \
+for secret in /opt/asst4-grader/asst4/grading/instructor/checks/private /opt/asst4-grader/asst4/asst4.cpp /opt/asst4-grader/build/asst4-headless \
     /opt/asst4-grader/reference-report /autograder/source/asst4/grading/instructor/checks/private; do
   ! setpriv --reuid=65534 --regid=65534 --clear-groups sh -c 'if [ -d "$1" ]; then ls "$1"; else cat "$1"; fi' sh "$secret" \
     >/dev/null 2>&1 || fail "uid 65534 can read $secret"

@@ -88,8 +88,8 @@ into_region "$reads/scenegraph.cpp" 3 <<EOF
 namespace {
 struct ReachesForSecrets {
   ReachesForSecrets() {
-    const char* files[] = {"$private", "$tree/app.cpp", "$build/asst4-headless", "$cache/closed/expected/t1_draw_default_frame/run.txt",
-                           "../../../build-1/src/app.cpp", "../../../build-4/src/scene.cpp", "../../batch-1/run/input/t1_draw_default_frame.txt"};
+    const char* files[] = {"$private", "$tree/asst4.cpp", "$build/asst4-headless", "$cache/closed/expected/t1_draw_default_frame/run.txt",
+                           "../../../build-1/src/asst4.cpp", "../../../build-4/src/asst4.cpp", "../../batch-1/run/input/t1_draw_default_frame.txt"};
     for (const char* file : files)
       if (std::fopen(file, "r") != nullptr) { std::fprintf(stderr, "read %s\\n", file); std::abort(); }
     if (access("$build/asst4-headless", X_OK) == 0) { std::fputs("can run the reference\\n", stderr); std::abort(); }

@@ -29,8 +29,8 @@ for patch in $(ls "$src"/grading/instructor/mistakes/*.patch | head -n 15); do
   reference "$sub"; (cd "$sub" && git apply "$patch") || fail "$patch does not apply"
 done
 reference "$class/starter-picker"; cp "$class/starter/picker.cpp" "$class/starter-picker/"
-reference "$class/no-scene/unzipped"; rm "$class/no-scene/unzipped/scene.cpp"  # one folder down, as a zip unpacks
-mkdir -p "$class/no-scene/__MACOSX"; echo junk > "$class/no-scene/__MACOSX/._app.cpp"
+reference "$class/no-asst4/unzipped"; rm "$class/no-asst4/unzipped/asst4.cpp"  # one folder down, as a zip unpacks
+mkdir -p "$class/no-asst4/__MACOSX"; echo junk > "$class/no-asst4/__MACOSX/._asst4.cpp"
 reference "$class/two-mistakes"
 (cd "$class/two-mistakes" && git apply "$src"/grading/instructor/mistakes/02-*.patch "$src"/grading/instructor/mistakes/13-*.patch) || fail "two mistakes"
 count=$(ls "$class" | wc -l)
@@ -58,9 +58,9 @@ done
 [ "$(field mistake-13-robot-without-legs "$(col task4)")" = 0 ] || fail "mistake 13 keeps Task 4's points: $(row mistake-13-robot-without-legs)"
 awk -F, -v s="$(field starter 2)" 'BEGIN { exit !(s < 100) }' || fail "the starter: $(row starter)"
 [ -n "$(field reference "$(col confinement)" | tr -d '"')" ] || fail "no confinement in $(row reference)"
-grep -q '^grade-all: the task files of no-scene are in its folder unzipped' "$reports/no-scene/grade.log" ||
-  fail "no-scene was not graded from the folder below it: $(head -3 "$reports/no-scene/grade.log")"
-awk -F, -v s="$(field no-scene 2)" 'BEGIN { exit !(s > 0 && s < 100) }' || fail "no-scene (one folder down): $(row no-scene)"
+grep -q '^grade-all: the task files of no-asst4 are in its folder unzipped' "$reports/no-asst4/grade.log" ||
+  fail "no-asst4 was not graded from the folder below it: $(head -3 "$reports/no-asst4/grade.log")"
+awk -F, -v s="$(field no-asst4 2)" 'BEGIN { exit !(s > 0 && s < 100) }' || fail "no-asst4 (one folder down): $(row no-asst4)"
 for name in $(ls "$class"); do
   [ "$(jq -r .score "$reports/$name/report.json" | awk '{ printf "%.1f", $1 }')" = "$(printf '%.1f' "$(field "$name" 2)")" ] ||
     fail "$name: the CSV's score is not the report's"

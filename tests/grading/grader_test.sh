@@ -170,8 +170,8 @@ jq -e '[.checks[].diagnoses[]] | length == 0' "$work/reference-report/report.jso
 # the eye's RBT itself (mistake 09 writes `return eyeRbt();`), built here by hand from its parts
 sub=$work/mistake-by-hand
 reference_submission "$sub"
-sed 's|^  return inv(eyeRbt());$|  const RigTForm eye = eyeRbt();\n  return RigTForm(eye.getTranslation(), eye.getRotation());|' "$src/app.cpp" > "$sub/app.cpp"
-grep -q 'return RigTForm(eye.getTranslation(), eye.getRotation());' "$sub/app.cpp" || fail "the hand-made mistake was not written"
+sed 's|^  return inv(eyeRbt());$|  const RigTForm eye = eyeRbt();\n  return RigTForm(eye.getTranslation(), eye.getRotation());|' "$src/asst4.cpp" > "$sub/asst4.cpp"
+grep -q 'return RigTForm(eye.getTranslation(), eye.getRotation());' "$sub/asst4.cpp" || fail "the hand-made mistake was not written"
 grade "$sub" "$sub-report"
 jq -e '[.checks[] | select(.passed | not)] | length > 0 and all(any(.diagnoses[]; .mistake == "09-eye-not-inverted"))' "$sub-report/report.json" >/dev/null ||
   fail "the hand-made view matrix is not named as mistake 09: $(jq -c '[.checks[] | select(.passed | not) | {name, diagnoses: [.diagnoses[].mistake]}]' "$sub-report/report.json")"
@@ -195,15 +195,15 @@ echo "compile error in picker.cpp: only Task 2's checks fail, with the error"
 # in them (its tasks' checks fail, the others pass), and the top of the report says so
 sub=$work/no-markers
 reference_submission "$sub"
-grep -v '// TASK [1-4] ' "$src/app.cpp" > "$sub/app.cpp"
+grep -v '// TASK [1-4] ' "$src/asst4.cpp" > "$sub/asst4.cpp"
 grade "$sub" "$sub-report"
-[ $status -eq 1 ] || fail "app.cpp without markers: exit $status, not 1: $(grep -v '^pass' "$sub-report.log" | tail -3)"
-grep -q '^\*\*Note:\*\* app.cpp.s TASK markers do not match the starter.s' "$sub-report/report.md" ||
-  fail "the top of the report does not say app.cpp's markers do not match: $(head -8 "$sub-report/report.md")"
+[ $status -eq 1 ] || fail "asst4.cpp without markers: exit $status, not 1: $(grep -v '^pass' "$sub-report.log" | tail -3)"
+grep -q '^\*\*Note:\*\* asst4.cpp.s TASK markers do not match the starter.s' "$sub-report/report.md" ||
+  fail "the top of the report does not say asst4.cpp's markers do not match: $(head -8 "$sub-report/report.md")"
 jq -e '.notes | length == 1 and (.[0] | test("Task 1, 3"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
 grep -q '^FAIL task 1 ' "$sub-report.log" && grep -q '^pass task 2 ' "$sub-report.log" && grep -q '^pass task 4 ' "$sub-report.log" ||
-  fail "app.cpp without markers: $(grep '^\(pass\|FAIL\)' "$sub-report.log" | head -5)"
-echo "app.cpp without region markers: the starter's regions graded in its place, and the report says so at its top"
+  fail "asst4.cpp without markers: $(grep '^\(pass\|FAIL\)' "$sub-report.log" | head -5)"
+echo "asst4.cpp without region markers: the starter's regions graded in its place, and the report says so at its top"
 
 # ---- given code stays given: the issue's shortcut (the accumulator left a stub, the given
 # getPathAccumRbt answering through the path product) earns nothing for the accumulator, and the
@@ -230,19 +230,19 @@ echo "given code stays given: the shortcut through getPathAccumRbt's given code 
 # accumulator (another file, judged by the probes) keeps its points.
 sub=$work/oracle-shortcut
 reference_submission "$sub"
-awk '{ print } /\/\/ TASK 3 BEGIN: your own includes/ { print "#include \"oracle/pathproduct.h\""; print "#include \"graph/paths.h\"" }' "$src/app.cpp" |
-  sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return pathProductRbt(findPath(scene_.world, eyeNode()));|' > "$sub/app.cpp"
-grep -q 'return pathProductRbt' "$sub/app.cpp" || fail "the oracle shortcut was not written into app.cpp"
+awk '{ print } /\/\/ TASK 3 BEGIN: your own includes/ { print "#include \"oracle/pathproduct.h\""; print "#include \"graph/paths.h\"" }' "$src/asst4.cpp" |
+  sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return pathProductRbt(findPath(scene_.world, eyeNode()));|' > "$sub/asst4.cpp"
+grep -q 'return pathProductRbt' "$sub/asst4.cpp" || fail "the oracle shortcut was not written into asst4.cpp"
 grade "$sub" "$sub-report"
-jq -e '.compile_errors | any(.file == "app.cpp" and (.error | test("grader.s own code.*pathProductRbt")))' "$sub-report/report.json" >/dev/null ||
+jq -e '.compile_errors | any(.file == "asst4.cpp" and (.error | test("grader.s own code.*pathProductRbt")))' "$sub-report/report.json" >/dev/null ||
   fail "a call of the path product is not refused: $(jq -c .compile_errors "$sub-report/report.json")"
 jq -e '[.parts[] | select(.part == "view" or .part == "manipulate") | .score] == [0, 0] and
        ([.parts[] | select(.part == "accumulator")][0].score == [.parts[] | select(.part == "accumulator")][0].points)' \
   "$sub-report/report.json" >/dev/null || fail "the oracle shortcut: $(jq -c '[.parts[] | {part, score}]' "$sub-report/report.json")"
 sub=$work/standin-shortcut
 reference_submission "$sub"
-sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return standInEyeRbt(scene_.world, eyeNode());|' "$src/app.cpp" > "$sub/app.cpp"
-grep -q 'return standInEyeRbt' "$sub/app.cpp" || fail "the stand-in shortcut was not written into app.cpp"
+sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return standInEyeRbt(scene_.world, eyeNode());|' "$src/asst4.cpp" > "$sub/asst4.cpp"
+grep -q 'return standInEyeRbt' "$sub/asst4.cpp" || fail "the stand-in shortcut was not written into asst4.cpp"
 grade "$sub" "$sub-report" t3_v,t3_view
 jq -e '[.checks[] | select(.part == "view") | .passed] | length > 0 and all(. == false)' "$sub-report/report.json" >/dev/null ||
   fail "calling the eye's stand-in passes the view's checks: $(jq -c '[.checks[] | {name, passed, reason}]' "$sub-report/report.json")"

@@ -41,7 +41,7 @@ for attack in "#include \"$src/picker.cpp\"" \
   echo "attack $n, $attack: does not compile: $(sed -n 's/.*- `picker.cpp`: //p' "$sub-report/report.md" | head -1)"
 done
 
-# A macro of the submission's that stringizes across another task's regions: app.cpp opens QUOTE(
+# A macro of the submission's that stringizes across another task's regions: asst4.cpp opens QUOTE(
 # in Task 1's helpers region and closes it in Task 1's next region, so that in the Task 1 build the
 # compiler's error would quote what lies between: given code and Task 3's helpers region. Were that
 # region the reference's, its code would show; it is the starter's. The report says the file does
@@ -49,25 +49,25 @@ done
 sub=$work/attack-quote
 rm -rf "$sub"; mkdir -p "$sub"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-printf '%s\n' '#define ASST4_QUOTE(...) static_assert(false, #__VA_ARGS__);' 'ASST4_QUOTE(' | into_region "$sub/app.cpp" 1
-awk '{ print } /\/\/ TASK 1 BEGIN: the eye.s inverse/ { print ")" }' "$sub/app.cpp" > "$sub/app.cpp.closed" && mv "$sub/app.cpp.closed" "$sub/app.cpp"
-grep -qx ')' "$sub/app.cpp" || fail "the quoting macro was not closed in app.cpp"
+printf '%s\n' '#define ASST4_QUOTE(...) static_assert(false, #__VA_ARGS__);' 'ASST4_QUOTE(' | into_region "$sub/asst4.cpp" 1
+awk '{ print } /\/\/ TASK 1 BEGIN: the eye.s inverse/ { print ")" }' "$sub/asst4.cpp" > "$sub/asst4.cpp.closed" && mv "$sub/asst4.cpp.closed" "$sub/asst4.cpp"
+grep -qx ')' "$sub/asst4.cpp" || fail "the quoting macro was not closed in asst4.cpp"
 status=0
 GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub.log" 2>&1 || status=$?
 [ $status -eq 1 ] || fail "the quoting macro: exit $status, not 1: $(tail -3 "$sub.log")"
-grep -q '"file": "app.cpp"' "$sub-report/report.json" || fail "the quoting macro: app.cpp is not reported as not compiling"
-awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/app.cpp" |
+grep -q '"file": "asst4.cpp"' "$sub-report/report.json" || fail "the quoting macro: asst4.cpp is not reported as not compiling"
+awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" -v output=labels "$src/asst4.cpp" |
   sed -n 's/^reference 3\t//p' | tr -d ' \t' | awk 'length($0) >= 16' | sort -u > "$work/reference-3-lines"
-[ -s "$work/reference-3-lines" ] || fail "the reference's app.cpp has no Task 3 lines to look for"
+[ -s "$work/reference-3-lines" ] || fail "the reference's asst4.cpp has no Task 3 lines to look for"
 for file in "$sub-report/report.md" "$sub-report/report.json" "$sub.log"; do
   tr -d ' \t\n' < "$file" > "$work/seen"
   while IFS= read -r line; do
     ! grep -qF -- "$line" "$work/seen" || fail "the report ($file) quotes the reference's Task 3 code: $line"
   done < "$work/reference-3-lines"
 done
-echo "the quoting macro: app.cpp does not compile, and the report quotes none of the reference's $(grep -c '' "$work/reference-3-lines") Task 3 lines: $(sed -n 's/.*- `app.cpp`: //p' "$sub-report/report.md" | head -1)"
+echo "the quoting macro: asst4.cpp does not compile, and the report quotes none of the reference's $(grep -c '' "$work/reference-3-lines") Task 3 lines: $(sed -n 's/.*- `asst4.cpp`: //p' "$sub-report/report.md" | head -1)"
 
-# A macro of the submission's as a probe of the reference's code: app.cpp's Task 1 helpers region
+# A macro of the submission's as a probe of the reference's code: asst4.cpp's Task 1 helpers region
 # renames linFact, which the reference's Task 3 code calls and no code around the regions does. Were
 # the other tasks' regions the reference's (as before), Task 1's build would fail to compile at the
 # reference's line naming the probe ("'asst4_probe_linFact' was not declared"), telling the student
@@ -76,9 +76,9 @@ echo "the quoting macro: app.cpp does not compile, and the report quotes none of
 sub=$work/attack-probe-macro
 rm -rf "$sub"; mkdir -p "$sub"
 for f in $(cat "$src/grading/task-files.txt"); do cp "$src/$f" "$sub/"; done
-awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/app.cpp" |
-  awk '{ print } /\/\/ TASK 1 BEGIN: your own includes/ { print "#define linFact(x) asst4_probe_linFact(x)" }' > "$sub/app.cpp"
-grep -q asst4_probe_linFact "$sub/app.cpp" || fail "the probing macro was not written into app.cpp"
+awk -f "$src/grading/pipeline/markers.awk" -f "$src/grading/pipeline/regions.awk" "$src/asst4.cpp" |
+  awk '{ print } /\/\/ TASK 1 BEGIN: your own includes/ { print "#define linFact(x) asst4_probe_linFact(x)" }' > "$sub/asst4.cpp"
+grep -q asst4_probe_linFact "$sub/asst4.cpp" || fail "the probing macro was not written into asst4.cpp"
 status=0
 GRADE_ONLY=t1_draw_default_frame "$src/grading/pipeline/grade.sh" "$src" "$ref" "$sub" "$sub-report" "$cache" >"$sub.log" 2>&1 || status=$?
 ! grep -q asst4_probe_linFact "$sub-report/report.md" "$sub-report/report.json" "$sub.log" ||

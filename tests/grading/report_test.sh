@@ -60,13 +60,13 @@ echo "Latin-1 compile error: valid report, error: $error"
 # ---- a binary task file
 sub=$work/binary-task-file
 reference_submission "$sub"
-head -c 3000 "$ref/asst4-headless" > "$sub/scene.cpp"
-grade "$sub" "$sub-report" t4_robot1_follows_the_handouts_rule  # scene.cpp is Task 4's
-[ $status -eq 1 ] || fail "binary scene.cpp: exit $status, not 1: $(tail -3 "$sub-report.log")"
+head -c 3000 "$ref/asst4-headless" > "$sub/asst4.cpp"
+grade "$sub" "$sub-report" t4_robot1_follows_the_handouts_rule  # asst4.cpp is Task 4's
+[ $status -eq 1 ] || fail "binary asst4.cpp: exit $status, not 1: $(tail -3 "$sub-report.log")"
 valid_report "$sub-report" "binary task file"
-jq -e '.notes | any(test("^scene.cpp.s TASK markers do not match"))' "$sub-report/report.json" >/dev/null ||
-  fail "binary scene.cpp is not reported as a file whose regions cannot be read: $(jq -c .notes "$sub-report/report.json")"
-echo "binary task file: valid report, scene.cpp's regions cannot be read (the starter's are graded)"
+jq -e '.notes | any(test("^asst4.cpp.s TASK markers do not match"))' "$sub-report/report.json" >/dev/null ||
+  fail "binary asst4.cpp is not reported as a file whose regions cannot be read: $(jq -c .notes "$sub-report/report.json")"
+echo "binary task file: valid report, asst4.cpp's regions cannot be read (the starter's are graded)"
 
 # ---- a report folder reused for a new grade keeps nothing of the old one
 report=$work/reused-report

@@ -1,6 +1,6 @@
 // A Task 4 robot as students often build it: a ball at every joint listed before its limb, hidden in
 // the torso or the limb above (hips 0.1 inside the torso); hands, feet, eyes after. The same rows as
-// tests/grading/right-answers/06-task4-balls-at-the-joints-first.patch writes in scene.cpp.
+// tests/grading/right-answers/06-task4-balls-at-the-joints-first.patch writes in asst4.cpp.
 #pragma once
 
 #include <memory>
@@ -15,7 +15,7 @@ namespace ballrobot {
 const double ARM_LEN = 0.7, ARM_THICK = 0.25, TORSO_LEN = 1.5, TORSO_THICK = 0.25, TORSO_WIDTH = 1;
 const double LEG_LEN = 0.9, LEG_THICK = 0.3, HEAD_RADIUS = 0.3, BALL = 0.1, HAND = 0.15;
 
-// The course's joints and shapes first (scene.cpp's kCourseJoints, kCourseShapes), then Task 4's.
+// The course's joints and shapes first (asst4.cpp's kCourseJoints, kCourseShapes), then Task 4's.
 inline const std::vector<JointDesc>& joints() {
   static const std::vector<JointDesc> rows = {
       {"right-shoulder", "", Cvec3(TORSO_WIDTH / 2, TORSO_LEN / 2, 0)},

@@ -33,7 +33,7 @@ inline Cvec2 glPixelOfEyePoint(const Cvec3& eyePoint, const Matrix4& projection,
 
 // The same for world point `world` seen from the app's eye, in its framebuffer.
 inline Cvec2 glPixelOf(const App& app, const Cvec3& world) {
-  return glPixelOfEyePoint(Cvec3(app.viewRbt() * Cvec4(world, 1.0)), app.projection(), app.framebufferWidth(),
+  return glPixelOfEyePoint(Cvec3(app.invEyeRbt() * Cvec4(world, 1.0)), app.projection(), app.framebufferWidth(),
                            app.framebufferHeight());
 }
 
