@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "grading/sandbox/sandbox.h"
+#include "grading/grader/run.h"
 #include "replay/script.h"
 
 namespace {

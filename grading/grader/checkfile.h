@@ -31,7 +31,7 @@ struct Check {
   std::vector<std::string> options;  // for asst4-headless, e.g. --size 700x400 --shaders gl2
   std::string probe;               // non-empty: an API probe (asst4-probe PROBE) instead of a script
   double timeoutSeconds = 10;
-  std::vector<std::string> limits;  // NAME=VALUE for the sandbox (grading/sandbox/sandbox.h), e.g. memory=1G
+  std::vector<std::string> limits;  // NAME=VALUE for the run (grading/grader/run.h), e.g. memory=1G
   std::vector<std::string> scriptLines;  // events, with "" where a header or expectation was
   std::vector<Expectation> expectations;
 };

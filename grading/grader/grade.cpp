@@ -1,7 +1,8 @@
 // asst4-grade: runs the checks against a submission's asst4-headless and asst4-probe in confined
-// children (grading/sandbox/sandbox.h): each task's checks on that task's build (--build N=DIR), the script
-// checks of a build in one `--batch` child, judges the raw outputs itself (judge.h), writes report.md
-// and report.json (report.h). Links no task file. Usage and exit status: grading/instructor/grading.md.
+// children (grading/grader/run.h: the sandbox's, or limits only in a build without it): each task's
+// checks on that task's build (--build N=DIR), the script checks of a build in one `--batch` child,
+// judges the raw outputs itself (judge.h), writes report.md and report.json (report.h). Links no
+// task file. Usage and exit status: grading/instructor/grading.md.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
@@ -19,7 +20,7 @@
 #include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/grader/report.h"
-#include "grading/sandbox/sandbox.h"
+#include "grading/grader/run.h"
 #include "headless/batchsummary.h"
 
 namespace fs = std::filesystem;
@@ -631,9 +632,13 @@ bool announceConfinement(const Options& o) {
     }
     return true;
   }
-  std::cerr << "asst4-grade: cannot confine the programs under test: " << problem
-            << ".\nGrade on Linux with bubblewrap installed, or pass --unconfined to run them with limits only (only for "
-               "code you trust).\n";
+  std::cerr << "asst4-grade: cannot confine the programs under test: " << problem << ".\n";
+  if (sandboxBuilt())
+    std::cerr << "Grade on Linux with bubblewrap installed, or pass --unconfined to run them with limits only (only "
+                 "for code you trust).\n";
+  else
+    std::cerr << "Pass --unconfined to grade your own code with limits only (make check does), or grade submissions "
+                 "with an asst4-grade built from the instructor's tree, which has the sandbox.\n";
   return false;
 }
 

@@ -20,7 +20,7 @@
 #endif
 
 #include "files/fileio.h"
-#include "grading/sandbox/sandbox.h"
+#include "grading/grader/run.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;

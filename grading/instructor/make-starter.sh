@@ -17,8 +17,9 @@ mkdir -p "$out"
 # What the starter holds: the tracked files that grading/audiences.txt gives it (the task files, the
 # given code, the public checks, the grader's and the headless runner's sources that `make check`
 # builds); the tests, benchmarks, CI, the instructor's folder (private checks, seeded mistakes,
-# instructor docs and tools) and the grading pipeline and services stay with the instructor. The
-# top-level README is replaced by grading/instructor/STARTER-README.md.
+# instructor docs and tools), the grading pipeline and services and the sandbox stay with the
+# instructor: the starter's asst4-grade is built without the sandbox and grades --unconfined only, as
+# make check does. The top-level README is replaced by grading/instructor/STARTER-README.md.
 files=$(sh "$src/grading/pipeline/files-for.sh" "$src" starter) || exit 2
 printf '%s\n' "$files" |
 while IFS= read -r file; do

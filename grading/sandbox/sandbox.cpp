@@ -1,7 +1,7 @@
-// The confinement layer (see sandbox.h): limits and reasons, the choice of level, and the
-// grader's side of a run: start the supervisor (in bubblewrap for namespaces and rootless, a fork
-// of this process for uid and none), wait up to the wall limit, end every process the child
-// started, make the work folder safe to read and say how the child ended.
+// The confinement layer (see sandbox.h): the choice of level, and the grader's side of a run:
+// start the supervisor (in bubblewrap for namespaces and rootless, a fork of this process for uid
+// and none), wait up to the wall limit, end every process the child started, make the work folder
+// safe to read and say how the child ended (the limits and reasons themselves: grading/grader/run.cpp).
 #include "grading/sandbox/sandbox.h"
 
 #include <fcntl.h>
@@ -32,114 +32,6 @@
 
 namespace fs = std::filesystem;
 
-// ---- limits
-
-namespace {
-
-std::uint64_t parseBytes(const std::string& text) {
-  size_t used = 0;
-  const double number = std::stod(text, &used);
-  std::string suffix = text.substr(used);
-  std::uint64_t unit = 1;
-  if (suffix == "K" || suffix == "KiB") unit = 1ull << 10;
-  else if (suffix == "M" || suffix == "MiB") unit = 1ull << 20;
-  else if (suffix == "G" || suffix == "GiB") unit = 1ull << 30;
-  else if (!suffix.empty() && suffix != "B") throw std::invalid_argument("unknown unit '" + suffix + "'");
-  if (number < 0) throw std::invalid_argument("negative");
-  return static_cast<std::uint64_t>(number * static_cast<double>(unit));
-}
-
-double parseSeconds(const std::string& text) {
-  size_t used = 0;
-  const double seconds = std::stod(text, &used);
-  if (used != text.size() && text.substr(used) != "s") throw std::invalid_argument("not a number of seconds");
-  if (!(seconds >= 0)) throw std::invalid_argument("negative");
-  return seconds;
-}
-
-int parseCount(const std::string& text) {
-  size_t used = 0;
-  const int count = std::stoi(text, &used);
-  if (used != text.size() || count < 0) throw std::invalid_argument("not a count");
-  return count;
-}
-
-std::string formatSeconds(double seconds) {
-  std::ostringstream out;
-  out << seconds;
-  return out.str();
-}
-
-}  // namespace
-
-void setSandboxLimit(SandboxLimits& limits, const std::string& assignment) {
-  const size_t equals = assignment.find('=');
-  if (equals == std::string::npos)
-    throw std::invalid_argument("limit '" + assignment + "': expected NAME=VALUE (wall, cpu, memory, processes, file, files)");
-  const std::string name = assignment.substr(0, equals), value = assignment.substr(equals + 1);
-  try {
-    if (name == "wall") limits.wallSeconds = parseSeconds(value);
-    else if (name == "cpu") limits.cpuSeconds = parseSeconds(value);
-    else if (name == "memory") limits.memoryBytes = parseBytes(value);
-    else if (name == "processes") limits.processes = parseCount(value);
-    else if (name == "file") limits.fileBytes = parseBytes(value);
-    else if (name == "files") limits.openFiles = parseCount(value);
-    else throw std::invalid_argument("unknown limit (wall, cpu, memory, processes, file, files)");
-  } catch (const std::logic_error& e) {  // std::stod's own exceptions too
-    throw std::invalid_argument("limit '" + assignment + "': " + e.what());
-  }
-  if (name == "wall" && limits.wallSeconds <= 0) throw std::invalid_argument("limit '" + assignment + "': wall must be > 0");
-}
-
-std::string describeBytes(std::uint64_t bytes) {
-  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB"};
-  int unit = 0;
-  double value = static_cast<double>(bytes);
-  while (value >= 1024 && unit < 4) {
-    value /= 1024;
-    ++unit;
-  }
-  std::ostringstream out;
-  out << std::round(value * 10) / 10 << " " << units[unit];
-  return out.str();
-}
-
-std::string SandboxResult::describe() const {
-  switch (end) {
-    case End::Exited: return "exit status " + std::to_string(status);
-    case End::Crashed: {
-      const char* name = sigabbrev_np(signal);
-      return std::string("crashed: SIG") + (name ? name : std::to_string(signal).c_str());
-    }
-    case End::TimedOut: return "timed out after " + formatSeconds(limits.wallSeconds) + " s";
-    case End::CpuLimit: return "killed: CPU time limit (" + formatSeconds(limits.cpuSeconds) + " s)";
-    case End::MemoryLimit: return "killed: memory limit (" + describeBytes(limits.memoryBytes) + ")";
-    case End::TooManyProcesses: return "too many processes (limit " + std::to_string(limits.processes) + ")";
-    case End::FileSizeLimit: return "file size limit (" + describeBytes(limits.fileBytes) + ")";
-    case End::SetupFailed: return "sandbox failed: " + detail;
-  }
-  return "?";
-}
-
-
-const char* confinementName(Confinement level) {
-  switch (level) {
-    case Confinement::Auto: return "auto";
-    case Confinement::Namespaces: return "namespaces";
-    case Confinement::Rootless: return "rootless";
-    case Confinement::Uid: return "uid";
-    case Confinement::None: return "none";
-  }
-  return "?";
-}
-
-Confinement parseConfinement(const std::string& name) {
-  for (Confinement level : {Confinement::Auto, Confinement::Namespaces, Confinement::Rootless, Confinement::Uid,
-                            Confinement::None})
-    if (name == confinementName(level)) return level;
-  throw std::invalid_argument("confinement '" + name + "': expected auto, namespaces, rootless, uid or none");
-}
-
 char* const* PlanStrings::list(const std::vector<std::string>& items) {
   std::vector<char*>& pointers = lists_.emplace_back();
   for (const std::string& item : items) pointers.push_back(const_cast<char*>(keep(item)));
@@ -151,26 +43,7 @@ char* const* PlanStrings::list(const std::vector<std::string>& items) {
 
 namespace {
 
-std::string readTail(const fs::path& path, size_t maxBytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff start = std::max<std::streamoff>(0, size - static_cast<std::streamoff>(maxBytes));
-  in.seekg(start);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-bool ranOutOfMemory(const SandboxLimits& limits, const InitReport& report, const fs::path& workFolder) {
-  if (limits.memoryBytes == 0) return false;
-  if (static_cast<double>(report.maxRssKiB) * 1024 >= 0.8 * static_cast<double>(limits.memoryBytes)) return true;
-  const std::string err = readTail(workFolder / "stderr.txt", 4096);
-  return err.find("std::bad_alloc") != std::string::npos || err.find("Cannot allocate memory") != std::string::npos ||
-         err.find("out of memory") != std::string::npos;
-}
-
 void classify(SandboxResult& result, const InitReport& report, const fs::path& workFolder) {
-  const SandboxLimits& limits = result.limits;
   if (report.setupError[0] != '\0') {
     result.end = SandboxResult::End::SetupFailed;
     result.detail = report.setupError;
@@ -184,39 +57,7 @@ void classify(SandboxResult& result, const InitReport& report, const fs::path& w
     result.end = SandboxResult::End::TimedOut;
     return;
   }
-  const int status = report.waitStatus;
-  if (WIFSIGNALED(status)) {
-    result.signal = WTERMSIG(status);
-    const bool cpuSpent = limits.cpuSeconds > 0 && report.cpuSeconds >= std::ceil(limits.cpuSeconds);
-    if (result.signal == SIGXCPU || (result.signal == SIGKILL && cpuSpent)) result.end = SandboxResult::End::CpuLimit;
-    else if (result.signal == SIGXFSZ) result.end = SandboxResult::End::FileSizeLimit;
-    else if (ranOutOfMemory(limits, report, workFolder)) result.end = SandboxResult::End::MemoryLimit;
-    else result.end = SandboxResult::End::Crashed;
-    return;
-  }
-  result.status = WEXITSTATUS(status);
-  result.end = result.status != 0 && ranOutOfMemory(limits, report, workFolder) ? SandboxResult::End::MemoryLimit
-                                                                                 : SandboxResult::End::Exited;
-}
-
-// The child's files become the caller's plain files (0644, or 0755 for folders and programs the
-// child made executable, such as a linked build): links, FIFOs, sockets and devices removed, so a
-// later read cannot be sent elsewhere or block.
-void reclaimWorkFolder(const fs::path& folder) {
-  std::vector<fs::path> strays;
-  std::error_code error;
-  for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-    const fs::file_status status = it->symlink_status();
-    const bool plain = fs::is_regular_file(status) || fs::is_directory(status);
-    if (!plain) strays.push_back(it->path());
-    else {
-      if (lchown(it->path().c_str(), getuid(), getgid()) != 0) {}
-      const bool executable = (status.permissions() & fs::perms::owner_exec) != fs::perms::none;
-      fs::permissions(it->path(), fs::is_directory(status) || executable ? fs::perms(0755) : fs::perms(0644), error);
-    }
-  }
-  for (const fs::path& stray : strays) fs::remove(stray, error);
-  if (lchown(folder.c_str(), getuid(), getgid()) != 0) {}
+  classifyWaitStatus(result, report.waitStatus, report.maxRssKiB, report.cpuSeconds, workFolder.string());
 }
 
 void giveWorkFolderTo(const fs::path& folder, uid_t uid, gid_t gid) {
@@ -397,7 +238,7 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
   if (level == Confinement::Uid) endEveryTaskOf(lease->uid);
   close(s.reportFd);
   if (s.infoFd >= 0) close(s.infoFd);
-  reclaimWorkFolder(work);  // before the leftovers go: the work folder itself may lie in /tmp
+  reclaimWorkFolder(work.string());  // before the leftovers go: the work folder itself may lie in /tmp
   if (level == Confinement::Uid) removeLeftoversOf(lease->uid);
   if (timedOut) result.end = SandboxResult::End::TimedOut;
   else if (!report.complete) {  // the supervisor, or bwrap before it, ended without a report
@@ -424,15 +265,6 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxVi
     if (level == Confinement::None) return setupFailed(level, options.limits, confinementProblem());  // none only when asked
   }
   return runAt(level, argv, view, options);
-}
-
-std::string ConfinementReport::describe() const {
-  std::string text = confinementName(best);
-  if (unavailable.empty()) return text;
-  text += " (";
-  for (size_t i = 0; i < unavailable.size(); ++i)
-    text += (i ? "; " : "") + std::string(confinementName(unavailable[i].first)) + ": " + unavailable[i].second;
-  return text + ")";
 }
 
 const ConfinementReport& confinementLevels() {
@@ -475,3 +307,5 @@ std::string confinementProblem() {
     text += (i ? "; " : "") + std::string(confinementName(report.unavailable[i].first)) + ": " + report.unavailable[i].second;
   return text + ")";
 }
+
+bool sandboxBuilt() { return true; }

@@ -97,17 +97,3 @@ void removeLeftoversOf(uid_t uid) {
   }
 }
 
-void lockDownForSandbox(const std::string& path) {
-  const auto lock = [](const fs::path& p) {
-    struct stat info{};
-    if (lstat(p.c_str(), &info) != 0) throw std::runtime_error("lock down " + p.string() + ": " + std::strerror(errno));
-    if (S_ISLNK(info.st_mode)) return;  // a link's own permissions mean nothing; its target is locked where it lies
-    if (chmod(p.c_str(), info.st_mode & 07770) != 0)
-      throw std::runtime_error("lock down " + p.string() + ": " + std::strerror(errno));
-  };
-  lock(path);
-  std::error_code error;
-  if (!fs::is_directory(fs::symlink_status(path, error))) return;
-  for (fs::recursive_directory_iterator it(path, error), end; !error && it != end; it.increment(error)) lock(it->path());
-  if (error) throw std::runtime_error("lock down " + path + ": " + error.message());
-}

@@ -1,8 +1,9 @@
 #!/bin/sh
 # The starter tree (make starter): no line of any region's reference code survives in it; it holds
 # what a student needs (task files, given code, public checks and their expected files, its README)
-# and no instructor's document; it configures and builds (window and headless); its public checks
-# run, Task 2's and Task 3's fail. Without OSMesa, make check runs them in the window program on
+# and no instructor's document, nor anything of the grade's sandbox, pipeline or services; it
+# configures and builds (window and headless) from itself alone, its asst4-grade without the sandbox
+# (a confined grade is refused); its public checks run, Task 2's and Task 3's fail. Without OSMesa, make check runs them in the window program on
 # Xvfb with the same verdicts.
 # Usage: starter_test.sh SOURCE_DIR REFERENCE_BUILD_DIR WORK_DIR. Relies on sh, awk, cmake, git.
 set -eu
@@ -76,9 +77,24 @@ leaks=$(find "$out" -name '*.md' -type f -exec grep -l -i 'private check\|checks
 
 # ---- it ships only what it links to: none of the instructor's folders, every link of its documents
 # resolves, and every make target it has dry-runs with the scripts it names all there.
-for d in grading/pipeline grading/services grading/instructor tests bench .ci .github; do
+for d in grading/sandbox grading/pipeline grading/services grading/instructor tests bench .ci .github; do
   [ ! -e "$out/$d" ] || fail "the starter ships the instructor's $d"
 done
+# Nothing of the grade's confinement, its pipeline or its services under any name: no file of the
+# starter has the content of a tracked file of grading/sandbox, grading/pipeline or grading/services
+# (but the two scripts make check runs, grading/checks/given/), and no source includes the sandbox.
+# make check runs the student's own code unconfined, with an asst4-grade built without the sandbox.
+(cd "$src" && git ls-files -- grading/sandbox grading/pipeline grading/services | while IFS= read -r f; do
+   [ -s "$f" ] && echo "$(cksum < "$f" | tr ' ' :) $f"; done) | LC_ALL=C sort > "$work/grader-only.sums"
+[ -s "$work/grader-only.sums" ] || fail "no tracked file of grading/sandbox, grading/pipeline or grading/services to compare with"
+(cd "$out" && find . -path ./build -prune -o -type f -print | sed 's|^\./||' | while IFS= read -r f; do
+   case $f in grading/checks/given/markers.awk|grading/checks/given/given-diff.sh) continue ;; esac
+   echo "$(cksum < "$f" | tr ' ' :) $f"; done) | LC_ALL=C sort > "$work/starter.sums"
+shipped=$(LC_ALL=C join -o 1.2,2.2 "$work/starter.sums" "$work/grader-only.sums" | head -3)
+[ -z "$shipped" ] || fail "the starter holds the grade's own sandbox, pipeline or services sources (starter file, source): $shipped"
+included=$(cd "$out" && grep -rlE '#[[:space:]]*include[[:space:]]*"grading/(sandbox|pipeline|services)/' --include='*.cpp' --include='*.h' . || true)
+[ -z "$included" ] || fail "sources in the starter include the sandbox: $included"
+echo "starter: $(wc -l < "$work/starter.sums") files, $(cd "$out" && find . -path ./build -prune -o -type f -print | xargs cat | wc -l) lines; nothing of the sandbox, pipeline or services"
 sh "$src/scripts/check-links.sh" "$out" >"$work/links.log" 2>&1 ||
   fail "links in the starter's documents lead nowhere: $(head -n 5 "$work/links.log" | tr '\n' ' ')"
 targets=$(cd "$out" && make -qp 2>/dev/null | sed -n 's/^\.PHONY: //p' | tr ' ' '\n' | sort -u)
@@ -117,6 +133,22 @@ for program in $(find "$out" -name '*.md' -not -path "$out/build/*" -exec grep -
   [ -x "$out/$program" ] || [ -x "$out/build/grading/${program#build/}" ] ||
     fail "the starter's documents describe $program, which make check does not build"
 done
+# Its asst4-grade is built without the sandbox: it grades --unconfined only (make check did above),
+# and a confined grade is refused, saying why, with status 2, before any check runs.
+grep -q '^ASST4_SANDBOX:BOOL=OFF' "$out/build/CMakeCache.txt" || fail "the starter was not configured without the sandbox"
+[ ! -e "$out/build/grading/asst4-sandbox" ] && [ ! -e "$out/build/grading/asst4-sandbox-init" ] ||
+  fail "the starter's build made the sandbox's programs"
+status=0
+"$out/build/grading/asst4-grade" --checks "$out/grading/checks/public" --expected "$out/grading/checks/expected" \
+  --headless "$out/build/asst4-headless" --probe "$out/build/grading/asst4-probe" --out "$work/confined-report" \
+  >"$work/confined.log" 2>&1 || status=$?
+[ $status -eq 2 ] || fail "a confined grade in the starter exits $status, not 2: $(tail -3 "$work/confined.log")"
+grep -q 'cannot confine the programs under test: this asst4-grade was built without the sandbox' "$work/confined.log" &&
+  grep -q 'Pass --unconfined' "$work/confined.log" ||
+  fail "a confined grade in the starter does not say that it was built without the sandbox: $(tail -3 "$work/confined.log")"
+! grep -q '^\(pass\|FAIL\) task' "$work/confined.log" || fail "a confined grade in the starter ran checks"
+echo "starter: asst4-grade built without the sandbox; a confined grade is refused: $(grep -m1 'cannot confine' "$work/confined.log" | cut -c1-100)"
+
 echo "starter: no reference code, builds, Task 2 and 3 checks fail:"
 grep -E '^(pass|FAIL)' "$work/check.log"
 
