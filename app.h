@@ -136,11 +136,12 @@ private:
   bool translatingZ() const;       // the buttons (and space) down ask for a z translation
   double translateScale() const;   // eye units per pixel at the depth of what moves, now
   void retakeDragScale();          // the eye, its mode or the window changed during a drag
-  KeyAction addedKey(KeyCommand command);  // the keys beyond the course's (views.cpp)
-  KeyAction poseKey(KeyCommand command);  // r, Ctrl-Z, Ctrl-Y; Ctrl-S and Ctrl-O are the program's
+  void toggleTriads();  // t (views.cpp)
+  void resetKey();      // r (history.cpp); Ctrl-Z and Ctrl-Y print their step, Ctrl-S and Ctrl-O are the program's
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
+  Cvec3 arcballCenterEye() const;  // the same point in the eye's coordinates
   void drawStuff(const ShaderState& ss);
   void drawPickedTint(const ShaderState& ss);
   void drawArcball(const ShaderState& ss);

@@ -148,7 +148,7 @@ App::ManipulationFrames App::manipulationFrames() const {
 bool App::translatingZ() const { return middleDown_ || (leftDown_ && rightDown_) || (leftDown_ && spaceDown_); }
 
 double App::translateScale() const {
-  const Cvec3 center = Cvec3(invEyeRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  const Cvec3 center = arcballCenterEye();
   if (manipulationFrame() == Frame::Ego || center[2] > -kEpsilon) return kEgoTranslateScale;
   return getScreenToEyeScale(center[2], fovY(), framebufferHeight_);
 }
@@ -156,6 +156,8 @@ double App::translateScale() const {
 Cvec3 App::arcballCenterWorld() const {
   return manipulationFrame() == Frame::Object ? manipulationFrames().l.getTranslation() : Cvec3();  // C(l)'s origin
 }
+
+Cvec3 App::arcballCenterEye() const { return Cvec3(invEyeRbt() * Cvec4(arcballCenterWorld(), 1.0)); }
 
 void App::applyMotion(const Cvec2& from, const Cvec2& to) {
   const double dx = to[0] - from[0], dy = to[1] - from[1];
@@ -165,8 +167,7 @@ void App::applyMotion(const Cvec2& from, const Cvec2& to) {
   const bool translateXY = rightDown_ && !translateZ;
 
   const Frame frame = manipulationFrame();
-  const RigTForm eye = eyeRbt();
-  const Cvec3 center = Cvec3(inv(eye) * Cvec4(arcballCenterWorld(), 1.0));  // eye space
+  const Cvec3 center = arcballCenterEye();
   const bool centerInFront = frame != Frame::Ego && center[2] < -kEpsilon;
   // Translation follows the mouse at the depth of what moves when the drag began.
   const double scale = dragScale_.value_or(translateScale());

@@ -109,8 +109,9 @@ Cvec2 App::toFramebuffer(int x, int y) const {
   return Cvec2(fx, framebufferHeight_ - 1 - fyTop);  // y_gl = height - y - 1
 }
 
-// The course's keys; the keys this app adds are addedKey's (views.cpp). Which key gives which
-// command, and the help's line for it: keys.h's table.
+// Every key, in one dispatch: keys.h's table says which key gives which command (and the help's
+// line for it); each case calls the job's own code (the frame's views in views.cpp, the pose's
+// history in history.cpp). No default: the compiler names a command of the table left out here.
 KeyAction App::keyboard(unsigned char key) {
   const KeyCommand command = keyCommand(key);
   KeyAction action = KeyAction::None;
@@ -156,8 +157,28 @@ KeyAction App::keyboard(unsigned char key) {
     case KeyCommand::MiddleButton:
       spaceDown_ = true;
       break;
-    default:
-      action = addedKey(command);
+    case KeyCommand::IdView:
+      cycleIdView();
+      break;
+    case KeyCommand::Triads:
+      toggleTriads();
+      break;
+    case KeyCommand::Reset:
+      resetKey();
+      break;
+    case KeyCommand::Undo:
+      printStep("undo", undo());
+      break;
+    case KeyCommand::Redo:
+      printStep("redo", redo());
+      break;
+    case KeyCommand::SavePose:  // the program's: the App does no file I/O
+      action = KeyAction::SavePose;
+      break;
+    case KeyCommand::LoadPose:
+      action = KeyAction::LoadPose;
+      break;
+    case KeyCommand::None:
       break;
   }
   updateUnderCursor();  // the key may have changed what is under the cursor (v, c)

@@ -90,26 +90,10 @@ void PoseHistory::clear() {
   changes_ = 0;
 }
 
-KeyAction App::poseKey(KeyCommand command) {
-  switch (command) {
-    case KeyCommand::Reset:
-      if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
-      else out_ << "reset: every robot is already as in the starting scene\n";
-      break;
-    case KeyCommand::Undo:
-      printStep("undo", undo());
-      break;
-    case KeyCommand::Redo:
-      printStep("redo", redo());
-      break;
-    case KeyCommand::SavePose:
-      return KeyAction::SavePose;
-    case KeyCommand::LoadPose:
-      return KeyAction::LoadPose;
-    default:
-      break;
-  }
-  return KeyAction::None;
+// r
+void App::resetKey() {
+  if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
+  else out_ << "reset: every robot is already as in the starting scene\n";
 }
 
 // ---------------------------------------------------------------- the pose's history

@@ -10,8 +10,7 @@
 // Keys beyond the course's are left free by it and by its next assignment (keyframes). GLUT reports
 // Ctrl+letter as the ASCII control code: Ctrl-A = 1 ... Ctrl-Z = 26.
 
-// What a bound key does. App::keyboard switches on it: the course's keys in events.cpp, c and t in
-// views.cpp (App::addedKey), the pose's keys in history.cpp (App::poseKey).
+// What a bound key does. App::keyboard (events.cpp) switches on it, every command in one switch.
 enum class KeyCommand {
   None,  // a key the app does not bind: a script may still press it, by its name
   Quit, Help, Screenshot, ToggleShader, CycleEye, ToggleSkyFrame, Pick, ToggleArcball, MiddleButton,

@@ -132,20 +132,11 @@ std::string screenshotPattern(const std::string& dir) {
 }
 }  // namespace
 
-// The keys this app adds to the course's: c and t here, the pose's keys in history.cpp.
-KeyAction App::addedKey(KeyCommand command) {
-  switch (command) {
-    case KeyCommand::IdView:
-      cycleIdView();
-      return KeyAction::None;
-    case KeyCommand::Triads:
-      showTriads_ = !showTriads_;
-      if (showTriads_) out_ << "triads: shown (" << keyName(keyFor(KeyCommand::Help)) << " tells which is which)\n";
-      else out_ << "triads: hidden\n";
-      return KeyAction::None;
-    default:
-      return poseKey(command);
-  }
+// t
+void App::toggleTriads() {
+  showTriads_ = !showTriads_;
+  if (showTriads_) out_ << "triads: shown (" << keyName(keyFor(KeyCommand::Help)) << " tells which is which)\n";
+  else out_ << "triads: hidden\n";
 }
 
 std::string App::title() const {
@@ -321,7 +312,7 @@ void App::display() {
 }
 
 void App::drawArcball(const ShaderState& ss) {
-  const Cvec3 center = Cvec3(invEyeRbt() * Cvec4(arcballCenterWorld(), 1.0));
+  const Cvec3 center = arcballCenterEye();
   if (center[2] > -kEpsilon) return;  // behind the eye: nothing to draw
   // Sized in world units so that it keeps its screen radius at the centre's depth, except during a
   // z translation: then it keeps the size it had at the press and moves away or nearer with what

@@ -200,8 +200,8 @@ grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "asst4.cpp without markers: exit $status, not 1: $(grep -v '^pass' "$sub-report.log" | tail -3)"
 grep -q '^\*\*Note:\*\* asst4.cpp.s TASK markers do not match the starter.s' "$sub-report/report.md" ||
   fail "the top of the report does not say asst4.cpp's markers do not match: $(head -8 "$sub-report/report.md")"
-jq -e '.notes | length == 1 and (.[0] | test("Task 1, 3"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
-grep -q '^FAIL task 1 ' "$sub-report.log" && grep -q '^pass task 2 ' "$sub-report.log" && grep -q '^pass task 4 ' "$sub-report.log" ||
+jq -e '.notes | length == 1 and (.[0] | test("Task 1, 3, 4"))' "$sub-report/report.json" >/dev/null || fail "report.json's notes: $(jq -c .notes "$sub-report/report.json")"
+grep -q '^FAIL task 1 ' "$sub-report.log" && grep -q '^pass task 2 ' "$sub-report.log" && grep -q '^FAIL task 4 ' "$sub-report.log" ||
   fail "asst4.cpp without markers: $(grep '^\(pass\|FAIL\)' "$sub-report.log" | head -5)"
 echo "asst4.cpp without region markers: the starter's regions graded in its place, and the report says so at its top"
 
