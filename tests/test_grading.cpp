@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "files/fileio.h"
 #include "files/image.h"
 #include "grading/grader/checkfile.h"
+#include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/probe/probe_graph.h"
 #include "grading/grader/report.h"
@@ -276,6 +278,78 @@ TEST(Report, AFolderReusedForANewGradeKeepsNoFileOfTheOldOne) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.file("")), {}), 1);
   writeWholeFile(dir.file("a-file"), "x");
   EXPECT_THROW(ReportFolder(dir.file("a-file")), std::runtime_error);
+}
+
+// ---- naming the mistake (grading/grader/diagnose.h): two runs that both ended before writing any
+// output are the same mistake only when they ended for the same reason
+
+// A mistake's signature on kPickCheck's check (t2_sky) that wrote no output and ended for `reason`
+// (kept as the grader keeps it); std::nullopt: a signature kept before reasons were.
+std::string emptySignature(const TempDir& dir, const std::string& mistake, const std::optional<std::string>& reason) {
+  const Check check = parseCheck(kPickCheck, "t2_sky.check", true);
+  const std::string signatures = dir.file("signatures");
+  std::filesystem::create_directories(signatures + "/" + mistake);
+  writeWholeFile(signatures + "/" + mistake + "/what.txt", "the mistake " + mistake + "\n");
+  std::filesystem::create_directories(dir.file("empty-run"));
+  if (reason) keepScriptOutputs(check, dir.file("empty-run"), *reason, signatures + "/" + mistake + "/t2_sky");
+  else std::filesystem::create_directories(signatures + "/" + mistake + "/t2_sky");
+  return signatures;
+}
+
+std::vector<std::string> named(const std::vector<Diagnosis>& found) {
+  std::vector<std::string> names;
+  for (const auto& d : found) names.push_back(d.mistake);
+  return names;
+}
+
+TEST(Diagnose, ReasonsAreComparedWithoutPathsProcessIdsOrAddresses) {
+  EXPECT_EQ(normalisedReason("exit status 3: cannot read /tmp/run-81/shaders/basic.fshader (pid 4711)\nmore"),
+            "exit status 3: cannot read basic.fshader (pid ?)");
+  EXPECT_EQ(normalisedReason("crashed: SIGSEGV: at 0x7ffd3a2c, thread 12 of '/a/b/asst4-headless'"),
+            "crashed: SIGSEGV: at 0x?, thread ? of 'asst4-headless'");
+  EXPECT_EQ(normalisedReason("exit status 3: t2_sky.check:6: click left 5 5: ID 0 is the background's  "),
+            "exit status 3: t2_sky.check:6: click left 5 5: ID 0 is the background's");
+  EXPECT_EQ(normalisedReason("exit status 3: /x/run.txt:6: no such node"), normalisedReason("exit status 3: /y/z/run.txt:6: no such node"));
+}
+
+TEST(Diagnose, RunsThatWroteNothingMatchOnlyForTheSameReason) {
+  TempDir dir;
+  const Check check = parseCheck(kPickCheck, "t2_sky.check", true);
+  const std::string addToMap = "exit status 3: t2_sky.check:6: click left 5 5: Picker::addToMap: ID 0 is the background's";
+  const std::string signatures = emptySignature(dir, "06-ids-from-zero", addToMap + " (pid 77)");
+  EXPECT_EQ(readWholeFile(signatures + "/06-ids-from-zero/t2_sky/" + kSignatureReasonFile), addToMap + " (pid ?)\n");
+  const std::string outputs = dir.file("empty-run");
+  // the same reason, from another process: the mistake is named
+  EXPECT_EQ(named(diagnoseScript(signatures, check, outputs, addToMap + " (pid 4242)")),
+            std::vector<std::string>{"06-ids-from-zero"});
+  // another reason (a crash at start-up), or none, with nothing written: no mistake in particular
+  EXPECT_TRUE(diagnoseScript(signatures, check, outputs, "crashed: SIGABRT").empty());
+  EXPECT_TRUE(diagnoseScript(signatures, check, outputs, "exit status 3: t2_sky.check:5: key p: no GL").empty());
+  EXPECT_TRUE(diagnoseScript(signatures, check, outputs, "").empty());
+  // a run that wrote an output is not a mistake whose run wrote none
+  writeWholeFile(outputs + "/expect-1.json", "{}");
+  EXPECT_TRUE(diagnoseScript(signatures, check, outputs, addToMap).empty());
+}
+
+TEST(Diagnose, ASignatureKeptWithoutItsReasonMatchesNoRunThatWroteNothing) {
+  TempDir dir;
+  const Check check = parseCheck(kPickCheck, "t2_sky.check", true);
+  const std::string signatures = emptySignature(dir, "06-ids-from-zero", std::nullopt);
+  EXPECT_TRUE(diagnoseScript(signatures, check, dir.file("empty-run"), "crashed: SIGABRT").empty());
+  EXPECT_TRUE(diagnoseScript(signatures, check, dir.file("empty-run"), "").empty());
+}
+
+TEST(Diagnose, ProbesThatAnsweredNothingMatchOnlyForTheSameReason) {
+  TempDir dir;
+  const Check check = parseCheck("# task: 3\n# probe: path-accum\nexpect accum w l\n", "p_accum.check", false);
+  const std::string signatures = dir.file("signatures");
+  std::filesystem::create_directories(signatures + "/03-no-pop");
+  writeWholeFile(signatures + "/03-no-pop/what.txt", "postVisit does not pop\n");
+  keepProbeOutputs({}, "exit status 3: stack underflow", signatures + "/03-no-pop/p_accum");
+  EXPECT_EQ(named(diagnoseProbe(signatures, check, {}, "exit status 3: stack underflow")),
+            std::vector<std::string>{"03-no-pop"});
+  EXPECT_TRUE(diagnoseProbe(signatures, check, {}, "crashed: SIGABRT").empty());
+  EXPECT_TRUE(diagnoseProbe(signatures, check, {"error no such node"}, "exit status 3: stack underflow").empty());
 }
 
 // ---- the rubric (grading/grader/rubric.h): the handout's parts, their points and stand-ins

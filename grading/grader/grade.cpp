@@ -384,8 +384,8 @@ void runProbe(const Options& o, const Build& build, const Check& check, const Ru
   result.failures = judgeProbe(check, lines);
   result.reason = runFailure(o, check, r, folders, build.probe);
   if (result.failures.empty() && result.reason.empty()) return;
-  if (!o.keepOutputs.empty()) keepProbeOutputs(lines, (fs::path(o.keepOutputs) / check.name).string());
-  result.diagnoses = diagnoseProbe(o.signatures, check, lines);
+  if (!o.keepOutputs.empty()) keepProbeOutputs(lines, result.reason, (fs::path(o.keepOutputs) / check.name).string());
+  result.diagnoses = diagnoseProbe(o.signatures, check, lines, result.reason);
 }
 
 // Judges a script check's outputs in `work` (the folder its script wrote into); a failed image
@@ -406,8 +406,9 @@ void judgeScript(const Options& o, const Check& check, const fs::path& work, Che
     result.failures.push_back(std::move(f));
   }
   if (!result.failures.empty() || !result.reason.empty()) {
-    if (!o.keepOutputs.empty()) keepScriptOutputs(check, work.string(), (fs::path(o.keepOutputs) / check.name).string());
-    result.diagnoses = diagnoseScript(o.signatures, check, work.string());
+    if (!o.keepOutputs.empty())
+      keepScriptOutputs(check, work.string(), result.reason, (fs::path(o.keepOutputs) / check.name).string());
+    result.diagnoses = diagnoseScript(o.signatures, check, work.string(), result.reason);
     const fs::path frame = work / "final.png";
     if (fs::is_regular_file(frame)) {
       result.frame = check.name + ".png";

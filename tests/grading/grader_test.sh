@@ -4,7 +4,10 @@
 # those tasks' checks and scores their weights (within 2 points), for every single task, every task
 # but one, and the subsets 1, 1+2, 1+2+3, 1+4, 1+2+4; each seeded mistake (grading/instructor/mistakes/*.patch,
 # a small patch to one region) fails the check its header names and costs points only in its own
-# part; a task file that does not compile fails only its task's checks; a file that lost its region
+# part, and each check it fails names it; the signatures keep each failed run's reason, and are
+# stale without them or from another grader; a submission whose runs end before writing anything for
+# a reason of its own (it aborts at start-up) is named as no mistake, though 06's runs end early too;
+# a task file that does not compile fails only its task's checks; a file that lost its region
 # markers gets the starter's code in its regions, and the report says so; a change outside the regions
 # (given code) is not compiled, and the report names its lines; two grades at once give the scores they give
 # one at a time; a folder that is not a submission exits 2, and so does a machine without make. All
@@ -24,6 +27,8 @@ mkdir -p "$work"
 rm -rf "$cache/results" "$cache/submissions"
 # shellcheck source=../support/reach.sh
 . "$src/tests/support/reach.sh"
+# shellcheck source=../support/regions.sh
+. "$src/tests/support/regions.sh"
 # Where the uid level cannot reach the work folder (below /root, say), the grade must refuse and say
 # what to open: proved here before the rest skips.
 if [ -x "$ref/grading/asst4-sandbox" ] && [ "$(sandbox_level "$ref/grading/asst4-sandbox")" = uid ] &&
@@ -165,6 +170,53 @@ done
 [ $mistakes -ge 10 ] || fail "only $mistakes seeded mistakes"
 jq -e '[.checks[].diagnoses[]] | length == 0' "$work/reference-report/report.json" >/dev/null ||
   fail "the reference gets a diagnosis: $(jq -c '[.checks[] | select(.diagnoses | length > 0) | .name]' "$work/reference-report/report.json")"
+
+# ---- each signature keeps its run's reason for failing, and is keyed by the grader that compares
+# them: signatures kept without their reasons (an older grader's), or by another grader, are stale,
+# and the next grade makes them again (signatures.sh)
+signatures=$cache/closed/signatures
+for d in "$signatures"/*/*/; do
+  [ -f "$d/reason.txt" ] || fail "the signature $d keeps no reason.txt"
+done
+harness=$(ls -d "$cache"/harness-* | head -1)
+say() {  # say SIGNATURES REFERENCE_BUILD_DIR: current or stale
+  SIGNATURES_SAY=1 sh "$src/grading/pipeline/signatures.sh" "$src" "$2" "$harness" "$1" "$cache/closed/expected"
+}
+[ "$(say "$signatures" "$ref")" = current ] || fail "the signatures just made are not current: $(say "$signatures" "$ref")"
+rm -rf "$work/old-signatures"; cp -r "$signatures" "$work/old-signatures"
+find "$work/old-signatures" -name reason.txt -exec rm {} +
+[ "$(say "$work/old-signatures" "$ref")" = stale ] || fail "signatures without their reasons count as current"
+rm -rf "$work/other-grader"; mkdir -p "$work/other-grader/grading"
+{ cat "$ref/grading/asst4-grade"; echo; } > "$work/other-grader/grading/asst4-grade"
+[ "$(say "$signatures" "$work/other-grader")" = stale ] || fail "the signatures of another grader count as current"
+echo "signatures keep their runs' reasons; without them, or from another grader, they are made again"
+
+# ---- runs that end before writing anything for a reason of their own are named as no mistake,
+# though mistake 06's runs (IDs from zero) end before writing anything too, at its first pick:
+# a Task 2 region of picker.cpp that aborts at start-up
+reason06=$signatures/06-ids-from-zero/t2_pick_first_shape_is_not_background
+[ -s "$reason06/reason.txt" ] && ! ls "$reason06"/expect-* >/dev/null 2>&1 ||
+  fail "mistake 06's run on t2_pick_first_shape_is_not_background is no longer one that ends before writing anything: $(ls "$reason06")"
+sub=$work/aborts-at-start-up
+reference_submission "$sub"
+into_region "$sub/picker.cpp" 2 <<'EOF'
+#include <cstdlib>
+namespace {
+struct AbortsAtStartUp {
+  AbortsAtStartUp() { std::abort(); }
+} abortsAtStartUp;
+}  // namespace
+EOF
+task2_checks=$(grep -l '^# task: 2$' "$src"/grading/checks/public/*.check "$src"/grading/instructor/checks/private/*.check |
+               sed 's|.*/||; s|\.check$||' | paste -sd, -)
+grade "$sub" "$sub-report" "$task2_checks"
+[ $status -eq 1 ] || fail "the submission that aborts at start-up: exit $status, not 1: $(tail -3 "$sub-report.log")"
+jq -e '[.checks[] | select(.name == "t2_pick_first_shape_is_not_background")][0] | (.passed | not) and (.reason | test("SIGABRT"))' \
+  "$sub-report/report.json" >/dev/null ||
+  fail "the submission that aborts at start-up does not crash in t2_pick_first_shape_is_not_background: $(jq -c '[.checks[] | {name, passed, reason}]' "$sub-report/report.json")"
+jq -e '[.checks[].diagnoses[]] | length == 0' "$sub-report/report.json" >/dev/null ||
+  fail "the submission that aborts at start-up is named as a mistake: $(jq -c '[.checks[] | select(.diagnoses | length > 0) | {name, reason, diagnoses: [.diagnoses[].mistake]}]' "$sub-report/report.json")"
+echo "a submission that aborts at start-up: its $(jq '[.checks[] | select(.passed | not)] | length' "$sub-report/report.json") Task 2 checks fail and none is named as a mistake (06's runs end early too, for their own reason)"
 
 # ---- a mistake written otherwise, with the same effect, is named the same: the view matrix that is
 # the eye's RBT itself (mistake 09 writes `return eyeRbt();`), built here by hand from its parts
