@@ -1,6 +1,7 @@
-// The window program: GLUT glue only. Each callback translates a GLUT event into a call on App
-// (app.h), which holds all the state and is what the headless runner and the tests drive too.
-// freeglut on Linux and Windows; macOS's own GLUT (the classic API) there, see docs/building.md.
+// The window program: GLUT glue only. Each callback translates a GLUT event into a call on the
+// shell (front/shell.h), which runs it on the App (app.h): all the state is the App's, which the
+// headless runner and the tests drive too. freeglut on Linux and Windows; macOS's own GLUT (the
+// classic API) there, see docs/building.md.
 #include <GL/glew.h>
 #if defined(__APPLE__)
 #define GL_SILENCE_DEPRECATION  // macOS marks OpenGL and GLUT deprecated; they are what it offers
@@ -17,6 +18,7 @@
 
 #include "app.h"
 #include "files/fileio.h"
+#include "front/shell.h"
 #include "replay/run.h"
 #include "replay/surface.h"
 #include "session/options.h"
@@ -26,18 +28,16 @@
 
 namespace {
 
-std::unique_ptr<App> g_app;  // GLUT callbacks take no user pointer: the one global, owning the app
+Shell g_shell(std::cout, std::cerr);  // GLUT callbacks take no user pointer: the one global, owning the app
 CommonOptions g_options;
-GLuint g_vao = 0;      // core profiles draw only with a vertex array object bound
 int g_exitStatus = 0;
-SavedPoses g_savedPoses;  // Ctrl-S, Ctrl-O
 constexpr unsigned kStopSignalPollMs = 50;
 
 // Writes --state-out, if given; false, with the error on stderr, if it cannot.
 bool writeStateOut() {
   if (g_options.stateOut.empty()) return true;
   try {
-    writeFileAtomic(g_options.stateOut, stateToJson(*g_app));
+    writeFileAtomic(g_options.stateOut, stateToJson(g_shell.app()));
     return true;
   } catch (const std::exception& e) {
     std::cerr << "asst4: " << e.what() << '\n';
@@ -49,11 +49,9 @@ bool writeStateOut() {
 // Runs on Esc and when the window is closed: freeglut destroys the window and its context before
 // glutMainLoop returns, so afterwards would be too late for the GL objects.
 void shutDown() {
-  if (!g_app) return;
+  if (!g_shell.running()) return;
   if (!writeStateOut()) g_exitStatus = 1;
-  g_app.reset();
-  if (g_vao) glDeleteVertexArrays(1, &g_vao);
-  g_vao = 0;
+  g_shell.end();
 }
 
 // Ends glutMainLoop after shutDown. freeglut returns from the loop; macOS's GLUT never does, so
@@ -71,9 +69,9 @@ void leaveMainLoop() {
 // state is written on the way out; the app is let go rather than destroyed, as no GL context may
 // be current by then.
 void writeStateAtExit() {
-  if (!g_app) return;
+  if (!g_shell.running()) return;
   writeStateOut();
-  static_cast<void>(g_app.release());
+  g_shell.abandon();
 }
 #endif
 
@@ -90,10 +88,7 @@ public:
     resize(options.width, options.height);
     return *this;
   }
-  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
-    if (!shaders_) shaders_ = loadAppShaders(options);
-    return shaders_;
-  }
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override { return shaders_.get(options); }
   // The window keeps the size GLUT gave it: a script replays at that size only.
   void resize(int width, int height) override {
     const int windowWidth = glutGet(GLUT_WINDOW_WIDTH), windowHeight = glutGet(GLUT_WINDOW_HEIGHT);
@@ -104,12 +99,13 @@ public:
                              "lines");
   }
   std::string renderer() const override { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
-  void release() { shaders_.reset(); }  // while the context is current
+  void release() { shaders_.release(); }  // while the context is current
 
 private:
-  std::shared_ptr<const AppShaders> shaders_;
+  ShaderCache shaders_;
 };
 WindowRunGl g_windowGl;
+GLuint g_scriptVao = 0;  // core profiles draw only with a vertex array object bound
 
 // The display callback of --script: the first frame the window is asked for replays everything.
 void replayInWindow() {
@@ -118,37 +114,28 @@ void replayInWindow() {
   replayed = true;
   g_exitStatus = runHeadless(g_run, g_windowGl, std::cout, std::cerr).status;
   g_windowGl.release();
-  if (g_vao) glDeleteVertexArrays(1, &g_vao);
-  g_vao = 0;
+  if (g_scriptVao) glDeleteVertexArrays(1, &g_scriptVao);
+  g_scriptVao = 0;
   leaveMainLoop();
 }
 
-// How every callback below that calls the App reports an error: one line on stderr, and the
-// window goes on (e.g. a screenshot that cannot be written, or the ID view's pick on a framebuffer
-// with too few IDs).
-template <typename Action>
-void reportErrors(const Action& action) {
-  try {
-    action();
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-  }
-}
-
+// Each callback: the event to the shell (which reports a failed one as a line on stderr, and the
+// window goes on), then the title and a redisplay. After Esc or a close the shell has ended, and
+// the events freeglut still delivers in that iteration do nothing.
 void refresh() {
-  glutSetWindowTitle(g_app->title().c_str());
+  if (!g_shell.running()) return;
+  glutSetWindowTitle(g_shell.title().c_str());
   glutPostRedisplay();
 }
 
 void display() {
-  if (!g_app) return;  // shut down; freeglut may still deliver this iteration's events
-  reportErrors([] { g_app->display(); });
+  if (!g_shell.running()) return;
+  g_shell.display();
   glutSwapBuffers();
 }
 
 void reshape(int w, int h) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->reshape(w, h); });  // X11 freeglut: window and framebuffer pixels agree
+  g_shell.reshape(w, h);  // X11 freeglut: window and framebuffer pixels agree
   refresh();
 }
 
@@ -158,34 +145,25 @@ MouseButton toButton(int button) {
 }
 
 void mouse(int button, int state, int x, int y) {
-  if (!g_app) return;
   if (button != GLUT_LEFT_BUTTON && button != GLUT_MIDDLE_BUTTON && button != GLUT_RIGHT_BUTTON) return;  // wheel
-  reportErrors([&] { g_app->mouse(toButton(button), state == GLUT_DOWN, x, y); });
-  refresh();
+  if (g_shell.mouse(toButton(button), state == GLUT_DOWN, x, y)) refresh();
 }
 
 void motion(int x, int y) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->motion(x, y); });
+  g_shell.motion(x, y);
   refresh();
 }
 
 // No button down: nothing moves and the frame stays; only the ID view's title follows the mouse.
 void passiveMotion(int x, int y) {
-  if (!g_app) return;
-  reportErrors([&] { g_app->passiveMotion(x, y); });
-  glutSetWindowTitle(g_app->title().c_str());
+  if (!g_shell.running()) return;
+  g_shell.passiveMotion(x, y);
+  glutSetWindowTitle(g_shell.title().c_str());
 }
 
 void keyboard(unsigned char key, int, int) {
-  if (!g_app) return;
-  bool quit = false;
-  reportErrors([&] {
-    const KeyAction action = g_app->keyboard(key);
-    quit = action == KeyAction::Quit;
-    if (!quit) g_savedPoses.run(action, *g_app, std::cout);
-  });
-  if (quit) {
+  if (!g_shell.running()) return;
+  if (!g_shell.key(key)) {  // Esc
     shutDown();
     leaveMainLoop();
     return;
@@ -193,16 +171,14 @@ void keyboard(unsigned char key, int, int) {
   refresh();
 }
 
-void keyboardUp(unsigned char key, int, int) {
-  if (g_app) reportErrors([&] { g_app->keyboardUp(key); });
-}
+void keyboardUp(unsigned char key, int, int) { g_shell.keyUp(key); }
 
 // The signal handler only records the signal (platform/platform.h); this timer, in the main loop,
 // ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
 void pollStopSignal(int) {
   const int signalNumber = platform::stopSignal();
-  if (signalNumber == 0 || !g_app) {
-    if (g_app) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
+  if (signalNumber == 0 || !g_shell.running()) {
+    if (g_shell.running()) glutTimerFunc(kStopSignalPollMs, pollStopSignal, 0);
     return;
   }
   std::cerr << "asst4: stopped by " << platform::stopSignalName(signalNumber) << '\n';
@@ -263,13 +239,10 @@ void createWindow(char** argv) {
 // GLEW, the VAO, then the app's shaders and geometry on the window's context. Returns 0 or 1.
 int initGl() {
   try {
-    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
+    g_shell.initGl(g_options.app.shaders);
   } catch (const GlSetupError& e) {
     std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
     return 1;
-  }
-  try {
-    g_app->initGL();
   } catch (const std::exception& e) {
     std::cerr << "asst4: " << e.what() << '\n';
     return 1;
@@ -300,7 +273,7 @@ int replayScriptInWindow(char** argv) {
   keepFreedMemoryForMesa();
   createWindow(argv);
   try {
-    g_vao = setUpGlewAndVertexArray(g_options.app.shaders);
+    g_scriptVao = setUpGlewAndVertexArray(g_options.app.shaders);
   } catch (const GlSetupError& e) {
     std::cerr << "asst4: " << e.what() << ". Try --shaders gl2 (or gl3).\n";
     return 1;
@@ -325,7 +298,9 @@ int main(int argc, char** argv) {
   cli.add_flag("--strict", g_run.strict, "with --script: as asst4-headless --strict");
   if (const int status = parseCommandLine(cli, argc, argv, "asst4"); status >= 0) return status;
   if (!g_run.script.empty()) return replayScriptInWindow(argv);
-  if (const int status = createApp(g_options, std::cout, "asst4", g_app); status != 0) return status;
+  std::unique_ptr<App> app;
+  if (const int status = createApp(g_options, std::cout, "asst4", app); status != 0) return status;
+  g_shell.start(std::move(app));
   if (!haveDisplay()) return 1;
   platform::catchStopSignals(/*restartCalls=*/true);
   keepFreedMemoryForMesa();
@@ -334,7 +309,7 @@ int main(int argc, char** argv) {
   std::cout << "Robots and Part Picking " << kVersion << " (OpenGL " << glGetString(GL_VERSION) << ")\n"
             << "Press h for help." << std::endl;  // flushed: a pipe or log reader sees it now
   registerCallbacks();
-  glutSetWindowTitle(g_app->title().c_str());
+  glutSetWindowTitle(g_shell.title().c_str());
   glutMainLoop();
   shutDown();  // if the loop ended some other way; a no-op after Esc or a close
   return g_exitStatus;

@@ -1,24 +1,25 @@
-// asst4-headless's RunGl (run.h): one OSMesa context and one set of the app's shader programs,
-// made on first use and kept for the next run, so that a batch pays for them, and for llvmpipe's
+// asst4-headless's RunGl (run.h): one OSMesa context and the shell's cache of the app's shader
+// programs (front/shell.h), made on first use and kept for the next run, so that a batch pays for them, and for llvmpipe's
 // compiling of its draw code, once.
 #pragma once
 
 #include <memory>
 
+#include "front/shell.h"
 #include "headless/offscreen.h"
 #include "replay/run.h"
 
 class OffscreenRunGl final : public RunGl {
 public:
   OffscreenRunGl() = default;
-  ~OffscreenRunGl() { shaders_.reset(); }  // while the context is still there
+  ~OffscreenRunGl() { shaders_.release(); }  // while the context is still there
   OffscreenRunGl(const OffscreenRunGl&) = delete;
   OffscreenRunGl& operator=(const OffscreenRunGl&) = delete;
 
   // Throws if OSMesa or GLEW fail. A colour format other than the last run's makes a new context.
   ReplaySurface& surface(const AppOptions& options, ColorFormat color) override {
     if (context_ && context_->format() != color) {
-      shaders_.reset();  // the programs belong to the context
+      shaders_.release();  // the programs belong to the context
       context_.reset();
     }
     if (!context_)
@@ -30,12 +31,9 @@ public:
     return *context_;
   }
 
-  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override {
-    if (!shaders_) shaders_ = loadAppShaders(options);
-    return shaders_;
-  }
+  std::shared_ptr<const AppShaders> shaders(const AppOptions& options) override { return shaders_.get(options); }
 
 private:
   std::unique_ptr<OffscreenContext> context_;
-  std::shared_ptr<const AppShaders> shaders_;
+  ShaderCache shaders_;
 };

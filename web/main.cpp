@@ -2,7 +2,8 @@
 // canvas. emscripten's GLUT makes the context and runs the frames (glutDisplayFunc,
 // glutPostRedisplay); the keys and the mouse come through emscripten's html5 events, because its
 // GLUT (3.1.6) hands the motion callback the previous position and never reports Ctrl+letter,
-// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event calls App, as in front/glut.cpp. The page's
+// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event is one call on the shell (front/shell.h),
+// as in front/glut.cpp. The page's
 // options come from its URL (?crowd=N&size=WxH&frames=N); its messages ("picked: ...") go to the
 // console, as the desktop program's go to stdout.
 #include <GL/glut.h>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "app.h"
+#include "front/shell.h"
 #include "keys.h"
 #include "session/options.h"
 #include "session/posefile.h"
@@ -119,12 +121,10 @@ std::string takeString(char* s) {
   return text;
 }
 
-// ---- The app and its window.
-std::unique_ptr<App> g_app;
-SavedPoses g_savedPoses;  // Ctrl-S, Ctrl-O: in the page's memory; a saved pose is also a download
+// ---- The app and its window. Ctrl-S and Ctrl-O (the shell's) save into the page's memory.
+Shell g_shell(std::cout, std::cerr);
 PageOptions g_page;
 double g_pixelRatio = 1;
-GLuint g_vao = 0;
 bool g_firstFrameDrawn = false;
 bool g_cursorInside = false;
 
@@ -134,20 +134,9 @@ void fail(const std::string& message) {
 }
 
 void refresh() {
-  if (!g_app) return;
-  jsSetPageTitle(g_app->title().c_str());
+  if (!g_shell.running()) return;
+  jsSetPageTitle(g_shell.title().c_str());
   glutPostRedisplay();
-}
-
-// Runs an event's handler; a failure is reported as the desktop program reports it, and the page goes on.
-template <typename Handler>
-void handle(Handler&& handler) {
-  if (!g_app) return;
-  try {
-    handler();
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << std::endl;
-  }
 }
 
 // --frames: the desktop runner's measure (replay/run.cpp runFrames), each frame finished.
@@ -155,35 +144,39 @@ void runFrames(int frames) {
   glFinish();
   const double start = emscripten_get_now();
   for (int i = 0; i < frames; ++i) {
-    g_app->display();
+    g_shell.app().display();
     glFinish();
   }
   const double mean = (emscripten_get_now() - start) / frames;
   std::ostringstream report;
   report << "frames: " << frames << ", mean " << std::fixed << std::setprecision(3) << mean << " ms/frame ("
-         << sizeText(g_app->framebufferWidth(), g_app->framebufferHeight()) << ", " << takeString(jsWebglRenderer())
+         << sizeText(g_shell.app().framebufferWidth(), g_shell.app().framebufferHeight()) << ", " << takeString(jsWebglRenderer())
          << ")";
   std::cout << report.str() << std::endl;
   jsReportFrames(frames, mean);
 }
 
 void display() {
-  if (!g_app) return;
-  handle([] { g_app->display(); });
+  if (!g_shell.running()) return;
+  g_shell.display();
   glutSwapBuffers();  // the browser shows the frame when this callback returns
   if (!g_firstFrameDrawn) {
     g_firstFrameDrawn = true;
     glFinish();
     jsReportFirstFrame();
-    if (g_page.frames > 0) handle([] { runFrames(g_page.frames); });
+    if (g_page.frames > 0) {
+      try {
+        runFrames(g_page.frames);
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << std::endl;
+      }
+    }
   }
 }
 
 // Esc: the session ends as the window closes; the page keeps its last frame.
 void endSession() {
-  g_app.reset();  // its GL objects, while the context is current
-  if (g_vao) glDeleteVertexArrays(1, &g_vao);
-  g_vao = 0;
+  g_shell.end();  // its GL objects, while the context is current
   std::cout << "session ended (Esc): reload the page to start again" << std::endl;
   jsReportEnded();
 }
@@ -211,24 +204,16 @@ int keyCode(const EmscriptenKeyboardEvent& e) {
 
 EM_BOOL onKeyDown(int, const EmscriptenKeyboardEvent* e, void*) {
   const int code = keyCode(*e);
-  if (code < 0 || !g_app) return EM_FALSE;
-  handle([code] {
-    const KeyAction action = g_app->keyboard(static_cast<unsigned char>(code));
-    if (action == KeyAction::Quit) {
-      endSession();
-      return;
-    }
-    g_savedPoses.run(action, *g_app, std::cout);
-  });
-  std::cout.flush();
+  if (code < 0 || !g_shell.running()) return EM_FALSE;
+  if (!g_shell.key(static_cast<unsigned char>(code))) endSession();  // Esc
   refresh();
   return EM_TRUE;  // Ctrl-S saves the pose, not the page
 }
 
 EM_BOOL onKeyUp(int, const EmscriptenKeyboardEvent* e, void*) {
   const int code = keyCode(*e);
-  if (code < 0 || !g_app) return EM_FALSE;
-  g_app->keyboardUp(static_cast<unsigned char>(code));
+  if (code < 0 || !g_shell.running()) return EM_FALSE;
+  g_shell.keyUp(static_cast<unsigned char>(code));
   return EM_TRUE;
 }
 
@@ -250,48 +235,45 @@ bool toButton(unsigned short button, MouseButton& out) {
   }
 }
 
-int g_buttonsDown = 0;  // as the window grabs the pointer during a drag: its motion and release count outside too
-
+// As the window grabs the pointer during a drag, the page follows a drag's motion and release
+// outside the canvas too (the shell knows which buttons are down).
 EM_BOOL onMouseDown(int, const EmscriptenMouseEvent* e, void*) {
   MouseButton button;
-  if (!g_app || !toButton(e->button, button)) return EM_FALSE;
+  if (!g_shell.running() || !toButton(e->button, button)) return EM_FALSE;
   int x = 0, y = 0;
   canvasPoint(*e, x, y);
-  g_buttonsDown |= 1 << e->button;
-  handle([&] { g_app->mouse(button, true, x, y); });
-  std::cout.flush();
+  g_shell.mouse(button, true, x, y);
   refresh();
   return EM_TRUE;
 }
 
 EM_BOOL onMouseUp(int, const EmscriptenMouseEvent* e, void*) {
   MouseButton button;
-  if (!g_app || !toButton(e->button, button) || !(g_buttonsDown & (1 << e->button))) return EM_FALSE;
+  if (!g_shell.running() || !toButton(e->button, button)) return EM_FALSE;
   int x = 0, y = 0;
   canvasPoint(*e, x, y);
-  g_buttonsDown &= ~(1 << e->button);
-  handle([&] { g_app->mouse(button, false, x, y); });
+  if (!g_shell.mouse(button, false, x, y)) return EM_FALSE;  // not pressed on the canvas
   refresh();
   return EM_TRUE;
 }
 
 EM_BOOL onMouseMove(int, const EmscriptenMouseEvent* e, void*) {
-  if (!g_app) return EM_FALSE;
+  if (!g_shell.running()) return EM_FALSE;
   int x = 0, y = 0;
   canvasPoint(*e, x, y);
-  if (g_buttonsDown) {
-    handle([&] { g_app->motion(x, y); });
+  if (g_shell.dragging()) {
+    g_shell.motion(x, y);
     refresh();
     return EM_TRUE;
   }
   g_cursorInside = inside(x, y);
   if (!g_cursorInside) return EM_FALSE;
-  handle([&] { g_app->passiveMotion(x, y); });  // only the ID view's title follows it
-  jsSetPageTitle(g_app->title().c_str());
+  g_shell.passiveMotion(x, y);  // only the ID view's title follows it
+  jsSetPageTitle(g_shell.title().c_str());
   // With the ID view on, that motion ran a pick: an ID pass into the back buffer. A window never
   // shows it (no swap), but a WebGL canvas shows whatever its buffer holds when the event's task
   // ends, so the frame is drawn again before the browser presents it (the same frame as before).
-  if (g_app->idView() != IdView::Off) glutPostRedisplay();
+  if (g_shell.app().idView() != IdView::Off) glutPostRedisplay();
   return EM_FALSE;
 }
 
@@ -309,7 +291,7 @@ int start() {
   options.shaderDir = "/shaders";  // preloaded from asst4.data
   options.robots = g_page.robots;
   try {
-    g_app = std::make_unique<App>(options, std::cout);
+    g_shell.start(std::make_unique<App>(options, std::cout));
   } catch (const std::exception& e) {
     fail(e.what());
     return 1;
@@ -332,14 +314,13 @@ int start() {
   }
   jsSetCanvasCssSize(g_page.width, g_page.height);
   try {
-    g_vao = setUpGlewAndVertexArray(ShaderVariant::Es3);
-    g_app->initGL();
+    g_shell.initGl(ShaderVariant::Es3);
   } catch (const std::exception& e) {
     fail(e.what());
-    g_app.reset();
+    g_shell.end();
     return 1;
   }
-  g_app->reshape(g_page.width, g_page.height, framebufferWidth, framebufferHeight);
+  g_shell.reshape(g_page.width, g_page.height, framebufferWidth, framebufferHeight);
   std::cout << "Robots and Part Picking " << kVersion << " (" << glGetString(GL_VERSION) << ", "
             << takeString(jsWebglRenderer()) << ", canvas " << sizeText(g_page.width, g_page.height) << " CSS pixels, "
             << sizeText(framebufferWidth, framebufferHeight) << " framebuffer)\n"
@@ -351,7 +332,7 @@ int start() {
   emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, true, onMouseUp);
   emscripten_set_mousemove_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, true, onMouseMove);
   glutDisplayFunc(display);
-  jsSetPageTitle(g_app->title().c_str());
+  jsSetPageTitle(g_shell.title().c_str());
   glutMainLoop();  // returns at once (emscripten): the browser runs the frames and events
   return 0;
 }
@@ -363,7 +344,7 @@ std::string g_exported;  // what the last exported call returned, kept until the
 // For the page and the tests (web/asst4.html, tests/web): the state as asst4-headless's
 // --state-out writes it, "" once the session has ended; and the help text h prints.
 extern "C" EMSCRIPTEN_KEEPALIVE const char* asst4_state_json() {
-  g_exported = g_app ? stateToJson(*g_app) : "";
+  g_exported = g_shell.running() ? stateToJson(g_shell.app()) : "";
   return g_exported.c_str();
 }
 
