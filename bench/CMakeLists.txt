@@ -10,3 +10,7 @@ target_link_libraries(asst4-bench PRIVATE benchmark::benchmark)
 add_executable(asst4-startup startup.cpp)
 asst4_link_headless(asst4-startup)
 target_include_directories(asst4-startup PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/test_process.h
+
+# asst4-frame-profile: the Drawer's frame or the flat one alone, for callgrind (see its header).
+add_executable(asst4-frame-profile frame_profile.cpp bench_fixture.cpp flat_scene.cpp)
+asst4_link_headless(asst4-frame-profile)

@@ -1,8 +1,12 @@
 // Rendering the default scene offscreen, in both shader variants: the robots' colours where their
 // torsos project, the ground below, the clear colour in the top corners; a rotated joint draws
-// differently; eye cycling; shader errors name the file.
+// differently; robots built in chunks draw and pick as make_shared ones; eye cycling; shader errors
+// name the file.
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +14,7 @@
 
 #include "graph/paths.h"
 #include "scene.h"
+#include "scenegraph.h"
 #include "support/test_files.h"
 #include "support/test_support.h"
 
@@ -20,6 +25,18 @@ class RenderTest : public ::testing::TestWithParam<ShaderVariant> {};
 bool isRed(const std::array<int, 3>& p) { return p[0] > 120 && p[1] < 40 && p[2] < 40; }
 bool isBlue(const std::array<int, 3>& p) { return p[2] > 120 && p[0] < 40 && p[1] < 40; }
 bool isGreen(const std::array<int, 3>& p) { return p[1] > 20 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
+
+// A copy of a subtree made of plain make_shared nodes (robotFromTables puts the robots' nodes in
+// shared chunks of memory, sceneinit.cpp).
+std::shared_ptr<SgNode> copyWithMakeShared(const std::shared_ptr<SgNode>& node) {
+  if (const auto shape = std::dynamic_pointer_cast<MyShapeNode>(node))
+    return std::make_shared<MyShapeNode>(shape->getGeometry(), shape->getColor(), shape->getAffineMatrix());
+  const auto rbtNode = std::dynamic_pointer_cast<SgRbtNode>(node);
+  if (!rbtNode) throw std::logic_error("copyWithMakeShared: a node that is neither a MyShapeNode nor an SgRbtNode");
+  auto copy = std::make_shared<SgRbtNode>(rbtNode->getName(), rbtNode->getRbt());
+  for (int i = 0; i < rbtNode->getNumChildren(); ++i) copy->addChild(copyWithMakeShared(rbtNode->getChild(i)));
+  return copy;
+}
 
 }  // namespace
 
@@ -38,6 +55,30 @@ TEST_P(RenderTest, DefaultSceneShowsRobotColoursGroundAndSky) {
   const std::array<int, 3> clear{128, 200, 255};
   EXPECT_EQ(pixelAt(img, 0, 0), clear);
   EXPECT_EQ(pixelAt(img, 511, 0), clear);
+}
+
+// The robots' nodes lie in chunks, in the order a traversal visits them (sceneinit.cpp): the same
+// robots made of make_shared nodes draw the same pixels, and the ID pass finds the same drawings
+// everywhere (the app names only its own robots' parts, so the copies' picks are compared by ID).
+TEST_P(RenderTest, RobotsBuiltInChunksDrawAndPickAsRobotsOfMakeSharedNodes) {
+  TestApp t(GetParam());
+  const auto picks = [&t] {
+    std::vector<long> ids;
+    for (int y = 4; y < 512; y += 24)
+      for (int x = 4; x < 512; x += 24) ids.push_back(t.app->pick(PickMethod::IdPass, x, y).id);
+    return ids;
+  };
+  const Image chunked = t.frame();
+  const std::vector<long> chunkedPicks = picks();
+  const std::shared_ptr<SgRootNode> world = t.app->scene().world;
+  for (const auto& robot : t.app->scene().robots) {
+    world->removeChild(robot);
+    world->addChild(copyWithMakeShared(robot));  // in the same order: the robots are the last children
+  }
+  EXPECT_EQ(t.frame().rgb, chunked.rgb);
+  EXPECT_EQ(picks(), chunkedPicks);
+  std::set<long> drawings(chunkedPicks.begin(), chunkedPicks.end());
+  EXPECT_GT(drawings.size(), 10u);  // the grid hits the background, the ground and many parts
 }
 
 TEST_P(RenderTest, RotatingAJointChangesTheFrame) {

@@ -1,7 +1,11 @@
 // Scene graph without GL: visit/postVisit order on a tree and a DAG, early termination, and
-// getPathAccumRbt on the assignment's own examples; the default scene's structure.
+// getPathAccumRbt on the assignment's own examples; the default scene's structure; robotFromTables
+// builds the course loop's tree, its nodes in traversal order.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,6 +76,55 @@ bool near(const RigTForm& a, const RigTForm& b, double eps = 1e-12) {
     for (int j = 0; j < 4; ++j)
       if (std::abs(ma(i, j) - mb(i, j)) > eps) return false;
   return true;
+}
+
+// robotFromTables as the course's loop wrote it (before it put the nodes in chunks, in traversal
+// order): the joint rows in order under their parents, then the shape rows under their joints.
+std::shared_ptr<SgRbtNode> courseRobotFromTables(const Scene& scene, const std::string& name, const RigTForm& rbt,
+                                                 const Cvec3& color, const std::vector<JointDesc>& jointTable,
+                                                 const std::vector<ShapeDesc>& shapeTable) {
+  auto robot = std::make_shared<SgRbtNode>(name, rbt);
+  std::map<std::string, std::shared_ptr<SgRbtNode>> joints{{"", robot}};
+  for (const JointDesc& j : jointTable) {
+    auto joint = std::make_shared<SgRbtNode>(name + "/" + j.name, RigTForm(j.offset));
+    joints.at(j.parent)->addChild(joint);
+    joints[j.name] = joint;
+  }
+  for (const ShapeDesc& s : shapeTable) {
+    const Matrix4 affine = Matrix4::makeTranslation(s.center) * Matrix4::makeScale(s.scale);
+    joints.at(s.joint)->addChild(std::make_shared<MyShapeNode>(s.sphere ? scene.sphere : scene.cube, color, affine));
+  }
+  return robot;
+}
+
+bool sameMatrix(const Matrix4& a, const Matrix4& b) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (a(i, j) != b(i, j)) return false;
+  return true;
+}
+
+// "" when the two subtrees have the same nodes in the same order, else where they first differ.
+std::string firstDifference(const SgNode& a, const SgNode& b) {
+  const auto* shapeA = dynamic_cast<const MyShapeNode*>(&a);
+  const auto* shapeB = dynamic_cast<const MyShapeNode*>(&b);
+  if (shapeA || shapeB) {
+    if (!shapeA || !shapeB) return "a shape and a transform";
+    if (!sameMatrix(shapeA->getAffineMatrix(), shapeB->getAffineMatrix())) return "affine matrices";
+    if (shapeA->getGeometry() != shapeB->getGeometry()) return "geometries";
+    const Cvec3 ca = shapeA->getColor(), cb = shapeB->getColor();
+    return ca[0] == cb[0] && ca[1] == cb[1] && ca[2] == cb[2] ? "" : "colours";
+  }
+  const auto& ta = dynamic_cast<const SgRbtNode&>(a);
+  const auto& tb = dynamic_cast<const SgRbtNode&>(b);
+  if (ta.getName() != tb.getName()) return "names " + ta.getName() + ", " + tb.getName();
+  if (!sameMatrix(rigTFormToMatrix(ta.getRbt()), rigTFormToMatrix(tb.getRbt()))) return "RBTs of " + ta.getName();
+  if (ta.getNumChildren() != tb.getNumChildren()) return "children of " + ta.getName();
+  for (int i = 0; i < ta.getNumChildren(); ++i) {
+    const std::string difference = firstDifference(*ta.getChild(i), *tb.getChild(i));
+    if (!difference.empty()) return difference + " (child " + std::to_string(i) + " of " + ta.getName() + ")";
+  }
+  return "";
 }
 
 // The assignment's notation: w (world), o (object), s (shoulder), l (elbow).
@@ -318,4 +371,81 @@ TEST(CrowdScene, NamesRobotsOneToN) {
   EXPECT_EQ(scene.robots[6]->getName(), "robot7");
   EXPECT_NE(findNodeByName(scene.world, "robot7/right-knee"), nullptr);
   EXPECT_THROW(makeCrowdScene(0), std::invalid_argument);
+}
+
+// robotFromTables builds the rows as the course's loop does, whatever their order: joints nested
+// several deep, a shape on the robot node listed first, a joint name used twice (the later row is
+// the one later rows hang from), a joint with only joints below it.
+TEST(RobotFromTables, BuildsTheSameTreeAsTheCoursesLoop) {
+  const Scene scene = makeScene();
+  const std::vector<JointDesc> joints = {
+      {"a", "", Cvec3(1, 0, 0)},   {"b", "a", Cvec3(0, 1, 0)}, {"c", "", Cvec3(0, 0, 1)}, {"d", "b", Cvec3(2, 0, 0)},
+      {"a", "c", Cvec3(0, 2, 0)},  {"e", "a", Cvec3(0, 0, 2)}, {"f", "d", Cvec3(3, 0, 0)}};
+  const std::vector<ShapeDesc> shapes = {{"", Cvec3(0, 0, 0), Cvec3(1, 2, 3), false},
+                                         {"e", Cvec3(0.5, 0, 0), Cvec3(1, 1, 1), true},
+                                         {"b", Cvec3(0, 0.5, 0), Cvec3(2, 1, 1), false},
+                                         {"", Cvec3(0, 1, 0), Cvec3(1, 1, 1), true},
+                                         {"f", Cvec3(0, 0, 0.5), Cvec3(1, 1, 2), false},
+                                         {"a", Cvec3(1, 1, 1), Cvec3(0.5, 0.5, 0.5), true}};
+  const RigTForm rbt(Cvec3(4, 5, 6), Quat::makeYRotation(20));
+  auto parent = std::make_shared<SgRootNode>();
+  const auto built = robotFromTables(scene, parent, "r", rbt, Cvec3(0.1, 0.2, 0.3), {&joints}, {&shapes});
+  ASSERT_EQ(parent->getNumChildren(), 1);
+  EXPECT_EQ(parent->getChild(0), built);
+  const auto course = courseRobotFromTables(scene, "r", rbt, Cvec3(0.1, 0.2, 0.3), joints, shapes);
+  EXPECT_EQ(firstDifference(*built, *course), "");
+}
+
+TEST(RobotFromTables, AJointUsedBeforeItsRowIsAnError) {
+  const Scene scene = makeScene();
+  auto parent = std::make_shared<SgRootNode>();
+  const std::vector<JointDesc> early = {{"b", "a", Cvec3()}, {"a", "", Cvec3()}};
+  EXPECT_THROW(robotFromTables(scene, parent, "r", RigTForm(), Cvec3(), {&early}, {}), std::logic_error);
+  const std::vector<JointDesc> joints = {{"a", "", Cvec3()}};
+  const std::vector<ShapeDesc> shapes = {{"nowhere", Cvec3(), Cvec3(1, 1, 1), false}};
+  EXPECT_THROW(robotFromTables(scene, parent, "r", RigTForm(), Cvec3(), {&joints}, {&shapes}), std::logic_error);
+  EXPECT_EQ(parent->getNumChildren(), 0);
+}
+
+// The nodes of a crowd lie one after another in the order a traversal visits them, and each is a
+// shared_ptr's like any other: a node kept after its scene is gone is still whole.
+TEST(RobotFromTables, ACrowdsNodesLieInTraversalOrderAndOutliveTheirScene) {
+  std::shared_ptr<SgRbtNode> knee;
+  std::shared_ptr<SgShapeNode> shin;
+  Matrix4 kneeRbt, shinAffine;
+  {
+    const Scene scene = makeCrowdScene(40);
+    class Addresses : public SgNodeVisitor {
+    public:
+      bool visit(SgTransformNode& node) override { return add(&node); }
+      bool visit(SgShapeNode& node) override { return add(&node); }
+      std::vector<const char*> addresses;
+
+    private:
+      bool add(const SgNode* node) {
+        addresses.push_back(reinterpret_cast<const char*>(node));
+        return true;
+      }
+    };
+    size_t ascending = 0, steps = 0;
+    for (const auto& robot : scene.robots) {
+      Addresses a;
+      robot->accept(a);
+      ASSERT_EQ(a.addresses.size(), 20u);
+      for (size_t i = 1; i < a.addresses.size(); ++i) ascending += a.addresses[i] > a.addresses[i - 1];
+      steps += a.addresses.size() - 1;
+      EXPECT_LT(a.addresses.back() - a.addresses.front(), 8192) << robot->getName();  // ~200 bytes a node
+    }
+    EXPECT_EQ(ascending, steps);
+    knee = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, "robot40/left-knee"));
+    ASSERT_NE(knee, nullptr);
+    ASSERT_GT(knee->getNumChildren(), 0);
+    shin = std::dynamic_pointer_cast<SgShapeNode>(knee->getChild(knee->getNumChildren() - 1));
+    ASSERT_NE(shin, nullptr);
+    kneeRbt = rigTFormToMatrix(knee->getRbt());
+    shinAffine = shin->getAffineMatrix();
+  }
+  EXPECT_EQ(knee->getName(), "robot40/left-knee");
+  EXPECT_TRUE(sameMatrix(rigTFormToMatrix(knee->getRbt()), kneeRbt));
+  EXPECT_TRUE(sameMatrix(shin->getAffineMatrix(), shinAffine));
 }
