@@ -20,8 +20,8 @@ option(ASST4_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only: CC=cla
 if(EMSCRIPTEN)
   # The browser build (make web, docs/web.md): emscripten's WebGL2 and GLUT, and libpng, zlib and
   # the header-only libraries from scripts/web-build.sh's prefix. The same libraries below, then
-  # web/CMakeLists.txt's page instead of the desktop programs.
-  include(web/web.cmake)
+  # front/web/CMakeLists.txt's page instead of the desktop programs.
+  include(front/web/web.cmake)
 else()
   find_package(OpenGL REQUIRED)
   find_package(GLUT REQUIRED)
@@ -70,39 +70,39 @@ endif()
 # What differs between POSIX, Windows and the browser (files, the executable's path, stop signals):
 # one header, one implementation per system.
 if(WIN32)
-  add_library(asst4_platform STATIC platform/windows.cpp)
+  add_library(asst4_platform STATIC app/platform/windows.cpp)
 elseif(EMSCRIPTEN)
-  add_library(asst4_platform STATIC platform/web.cpp)
+  add_library(asst4_platform STATIC app/platform/web.cpp)
 else()
-  add_library(asst4_platform STATIC platform/posix.cpp)
+  add_library(asst4_platform STATIC app/platform/posix.cpp)
 endif()
 target_include_directories(asst4_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(asst4_platform PUBLIC ${ASST4_WARNINGS})
 
 # Files on disk: PNG images, whole-file reads, atomic replacement. No OpenGL. Used by the app
 # (screenshots), asst4-compare and the grader.
-add_library(asst4_files STATIC files/fileio.cpp files/image.cpp)
+add_library(asst4_files STATIC app/files/fileio.cpp app/files/image.cpp)
 target_link_libraries(asst4_files PUBLIC asst4_platform PNG::PNG)
 
-# The keys: one table of codes, names, help lines and commands (keys.h), which the app, the help and
+# The keys: one table of codes, names, help lines and commands (app/keys.h), which the app, the help and
 # the event scripts' parser all read. Text only, so that the grader's script parser has it too.
-add_library(asst4_keys STATIC keys.cpp)
+add_library(asst4_keys STATIC app/keys.cpp)
 target_link_libraries(asst4_keys PUBLIC asst4_platform)
 
 # The course's code: scene graph, drawing, picking, manipulation, the app's state, and the GL layer
 # (glsupport: shaders, frame read-back). Makes no GL context.
-add_library(asst4_core STATIC asst4.cpp crowd.cpp events.cpp geometry.cpp glsupport.cpp history.cpp picker.cpp sceneinit.cpp
-            scenegraph.cpp views.cpp graph/paths.cpp oracle/pathproduct.cpp oracle/raypick.cpp oracle/standin.cpp oracle/standindraw.cpp pick/apppick.cpp
-            pick/idcolor.cpp pick/idpass.cpp pick/pickcull.cpp pick/pickerutil.cpp)
+add_library(asst4_core STATIC asst4.cpp app/crowd.cpp app/events.cpp geometry.cpp glsupport.cpp app/history.cpp picker.cpp app/sceneinit.cpp
+            scenegraph.cpp app/views.cpp app/graph/paths.cpp app/oracle/pathproduct.cpp app/oracle/raypick.cpp app/oracle/standin.cpp app/oracle/standindraw.cpp app/pick/apppick.cpp
+            app/pick/idcolor.cpp app/pick/idpass.cpp app/pick/pickcull.cpp app/pick/pickerutil.cpp)
 target_link_libraries(asst4_core PUBLIC asst4_files asst4_keys GLEW::GLEW)
 
-# State files read back (statefile/statefile.h): needs no App, so that the grader reads them too.
-add_library(asst4_statefile STATIC statefile/robotrule.cpp statefile/statefile.cpp)
+# State files read back (session/statefile/statefile.h): needs no App, so that the grader reads them too.
+add_library(asst4_statefile STATIC session/statefile/robotrule.cpp session/statefile/statefile.cpp)
 target_link_libraries(asst4_statefile PUBLIC asst4_files nlohmann_json::nlohmann_json)
 
-# The headless runner's event scripts, parsed (replay/script.h): text only, so that the grader
+# The headless runner's event scripts, parsed (session/replay/script.h): text only, so that the grader
 # reads its check files' expectations with the same parser.
-add_library(asst4_script STATIC replay/script.cpp)
+add_library(asst4_script STATIC session/replay/script.cpp)
 target_link_libraries(asst4_script PUBLIC asst4_files asst4_keys)
 
 # What a session reads and writes: the command line, the state file and pose files.
@@ -112,12 +112,12 @@ target_link_libraries(asst4_session PUBLIC asst4_core asst4_statefile nlohmann_j
 target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSION}")  # kVersion, for --version
 
 # Comparing two states or two frames within tolerances: asst4-compare, and scripts' expectations.
-# The image part needs files/ only, so that the grader can use it without any task file.
-add_library(asst4_imagecompare STATIC compare/imagecompare.cpp)
+# The image part needs app/files/ only, so that the grader can use it without any task file.
+add_library(asst4_imagecompare STATIC session/compare/imagecompare.cpp)
 target_link_libraries(asst4_imagecompare PUBLIC asst4_files)
-add_library(asst4_compare STATIC compare/statecompare.cpp)
+add_library(asst4_compare STATIC session/compare/statecompare.cpp)
 target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_session)
-add_executable(asst4-compare compare/main.cpp)
+add_executable(asst4-compare session/compare/main.cpp)
 target_link_libraries(asst4-compare PRIVATE asst4_compare)
 install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
@@ -138,12 +138,12 @@ add_custom_target(asst4_shaders DEPENDS ${ASST4_SHADER_COPIES})
 
 # Replaying an event script with its expectations and outputs, on any GL surface (no OSMesa): the
 # headless runner and the window program's --script.
-add_library(asst4_replay STATIC replay/expect.cpp replay/partpixel.cpp replay/replay.cpp replay/run.cpp)
+add_library(asst4_replay STATIC session/replay/expect.cpp session/replay/partpixel.cpp session/replay/replay.cpp session/replay/run.cpp)
 target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_script)
 
-# The batch summary's JSON lines and its status words (headless/batchsummary.h): what the batch
+# The batch summary's JSON lines and its status words (front/headless/batchsummary.h): what the batch
 # writes and the grader reads, with no GL and no App, so that the grader links it without OSMesa.
-add_library(asst4_batchsummary STATIC headless/batchsummary.cpp)
+add_library(asst4_batchsummary STATIC front/headless/batchsummary.cpp)
 target_link_libraries(asst4_batchsummary PUBLIC asst4_platform nlohmann_json::nlohmann_json)
 
 # The one shell the window and the page wire up (front/shell.h): the App between events, errors,
@@ -152,7 +152,7 @@ add_library(asst4_shell STATIC front/shell.cpp)
 target_link_libraries(asst4_shell PUBLIC asst4_session)
 
 if(EMSCRIPTEN)
-  add_subdirectory(web)  # asst4-web: the page, build-web/asst4.html with its .js, .wasm and .data
+  add_subdirectory(front/web)  # asst4-web: the page, build-web/asst4.html with its .js, .wasm and .data
   return()
 endif()
 
@@ -167,7 +167,7 @@ if(ASST4_HEADLESS)
   # The headless runner's own parts: the OSMesa context and the batch. libOSMesa must be the first
   # GL library on every executable's link line, ahead of the libGL that GLEW pulls in
   # (docs/platform.md); asst4_link_headless(target) does that.
-  add_library(asst4_headless STATIC headless/batch.cpp headless/offscreen.cpp)
+  add_library(asst4_headless STATIC front/headless/batch.cpp front/headless/offscreen.cpp)
   target_link_libraries(asst4_headless PUBLIC asst4_replay asst4_batchsummary PkgConfig::OSMESA)
   function(asst4_link_headless target)
     target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed" ${OSMESA_LINK_LIBRARIES} "-Wl,--as-needed"
@@ -175,7 +175,7 @@ if(ASST4_HEADLESS)
     add_dependencies(${target} asst4_shaders)
   endfunction()
 
-  add_executable(asst4-headless headless/main.cpp)
+  add_executable(asst4-headless front/headless/main.cpp)
   asst4_link_headless(asst4-headless)
   install(TARGETS asst4-headless RUNTIME DESTINATION bin)
 endif()

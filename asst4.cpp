@@ -5,14 +5,14 @@
 // end of applyMotion, the handout's motion); Task 4 completes constructRobot. Task 2 is in
 // picker.cpp and the accumulator in scenegraph.cpp. The rest of App is given code, one job to a
 // file (app/README.md); the window's GLUT callbacks are the front end's (front/glut.cpp).
-#include "app.h"
+#include "app/app.h"
 
 #include <string>
 #include <vector>
 
 #include "arcball.h"
-#include "oracle/standin.h"
-#include "scene.h"
+#include "app/oracle/standin.h"
+#include "app/scene.h"
 
 namespace {
 
@@ -45,7 +45,7 @@ const double LEG_LEN = 0.9, LEG_THICK = 0.3, HEAD_RADIUS = 0.3;
 // ---------------------------------------------------------------- drawing (Task 1)
 
 // In the grader's checks of other parts, the harness's own code stands in for a region's
-// (oracle/standin.h), so that each check judges its own part alone; never in the window.
+// (app/oracle/standin.h), so that each check judges its own part alone; never in the window.
 RigTForm App::invEyeRbt() const {
   if (standingIn(StandIn::View)) return inv(eyeRbt());
   // TASK 1 BEGIN: the eye's inverse, what the Drawer starts from
@@ -265,8 +265,8 @@ const std::vector<ShapeDesc> kShapes = {
 
 // The course's constructRobot: the tables above, the course's first, become the robot's joints
 // (an SgRbtNode each, in table order, under its parent) and its shapes (a MyShapeNode each, under
-// its joint), all under the robot node; scene.h's JointDesc and ShapeDesc say what a row holds.
-// Given code builds them (robotFromTables, sceneinit.cpp).
+// its joint), all under the robot node; app/scene.h's JointDesc and ShapeDesc say what a row holds.
+// Given code builds them (robotFromTables, app/sceneinit.cpp).
 std::shared_ptr<SgRbtNode> constructRobot(const Scene& scene, const std::shared_ptr<SgTransformNode>& parent,
                                           const std::string& name, const RigTForm& rbt, const Cvec3& color,
                                           RobotParts parts) {

@@ -9,7 +9,7 @@
 #include "scenegraph.h"
 
 // Beyond the course: a test the Drawer asks before drawing each shape (the pick pass leaves out
-// the shapes that cannot reach the clicked pixel; pick/pickcull.h).
+// the shapes that cannot reach the clicked pixel; app/pick/pickcull.h).
 class ShapeCuller {
 public:
   virtual ~ShapeCuller() = default;

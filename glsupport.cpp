@@ -7,8 +7,8 @@
 #include <system_error>
 #include <vector>
 
-#include "files/fileio.h"
-#include "platform/platform.h"
+#include "app/files/fileio.h"
+#include "app/platform/platform.h"
 
 const char* shaderSuffix(ShaderVariant v) {
   switch (v) {

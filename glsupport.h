@@ -10,7 +10,7 @@
 #include <string>
 
 #include "cvec.h"
-#include "files/image.h"
+#include "app/files/image.h"
 #include "matrix4.h"
 
 // The shader families, like the course's -gl2 / -gl3 files: GLSL 1.20 for a compatibility
@@ -73,7 +73,7 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant);
 // start-up, before GL exists.
 void keepFreedMemoryForMesa();
 
-// The frame drawn so far, as an Image (files/image.h).
+// The frame drawn so far, as an Image (app/files/image.h).
 // Reads width x height pixels from the lower-left corner of the current read buffer
 // (as GL_RGBA, GL_UNSIGNED_BYTE, which OpenGL ES reads too; alpha dropped) and flips them so the top row comes first.
 // GL_PACK_ALIGNMENT is set to 1 for the read and restored afterwards. Expects no

@@ -1,6 +1,6 @@
 // The picking visitor (assignment Task 2; see picker.h): the visits and getRbtNodeAtXY are the
 // task. The course's utilities they call (addToMap, find, idToColor, colorToId) and the
-// constructor are given, in pick/pickerutil.cpp.
+// constructor are given, in app/pick/pickerutil.cpp.
 #include "picker.h"
 
 #include "glsupport.h"
@@ -84,7 +84,7 @@ shared_ptr<SgRbtNode> Picker::getRbtNodeAtXY(int x, int y) {
 //| // the map for the RbtNode. To read back from the framebuffer, you use the OpenGL call
 //| // glReadPixels ... only read back 1 pixel positioned at the passed in x, y coordinates." x and
 //| // y are already framebuffer pixels with GL's origin. colorToId takes a PackedPixel, the red,
-//| // green and blue bytes of one pixel (pick/idcolor.h); find is the course's utility below. The
+//| // green and blue bytes of one pixel (app/pick/idcolor.h); find is the course's utility below. The
 //| // background gives null.
 //| shared_ptr<SgRbtNode> Picker::getRbtNodeAtXY(int x, int y) {
 //|   (void)x;

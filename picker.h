@@ -1,6 +1,6 @@
 // Part picking (assignment Task 2): the picking visitor. It draws every shape through a Drawer in a
 // solid colour that encodes an ID, remembers which SgRbtNode each ID activates, and getRbtNodeAtXY
-// reads one pixel back. The GL state of the pass and its use by the app are given code (pick/).
+// reads one pixel back. The GL state of the pass and its use by the app are given code (app/pick/).
 #pragma once
 
 #include <map>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "drawer.h"
-#include "pick/idcolor.h"
+#include "app/pick/idcolor.h"
 #include "scenegraph.h"
 
 class Picker : public SgNodeVisitor {
@@ -23,7 +23,7 @@ class Picker : public SgNodeVisitor {
   Drawer drawer_;
 
   // ---- given utilities (the course's) ----
-  ColorBits bits_;  // how IDs are written as colours (pick/idcolor.h)
+  ColorBits bits_;  // how IDs are written as colours (app/pick/idcolor.h)
 
   // Records that ID `id` activates `node` (null: nothing, e.g. a shape directly under the root).
   // IDs start at 1: ID 0 is what the pass clears to, the background. Throws if the ID is 0 or more
@@ -32,7 +32,7 @@ class Picker : public SgNodeVisitor {
   // The node addToMap recorded for `id`; null if the ID was never mapped (ID 0, the background).
   std::shared_ptr<SgRbtNode> find(int id);
 
-  // ID <-> colour of the current framebuffer, exactly (pick/idcolor.h says how).
+  // ID <-> colour of the current framebuffer, exactly (app/pick/idcolor.h says how).
   Cvec3 idToColor(int id) const;
   int colorToId(const PackedPixel& p) const;
 
@@ -41,7 +41,7 @@ public:
   // framebuffer's colour bits, and shapes to leave undrawn because they cannot reach the pixel.
   Picker(const RigTForm& initialRbt, const ShaderState& curSS, ColorBits bits = ColorBits(),
          ShapeCuller* culler = nullptr);
-  ~Picker() override;  // with the constructor and the utilities, in pick/pickerutil.cpp
+  ~Picker() override;  // with the constructor and the utilities, in app/pick/pickerutil.cpp
 
   bool visit(SgTransformNode& node) override;
   bool postVisit(SgTransformNode& node) override;
@@ -52,6 +52,6 @@ public:
   // bottom-left), or null for the background.
   std::shared_ptr<SgRbtNode> getRbtNodeAtXY(int x, int y);
 
-  // ---- given, for the pick pass (pick/idpass.cpp) and the ID view ----
+  // ---- given, for the pick pass (app/pick/idpass.cpp) and the ID view ----
   ColorBits colorBits() const { return bits_; }
 };

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "oracle/standin.h"
+#include "app/oracle/standin.h"
 
 using namespace std;
 
@@ -134,7 +134,7 @@ RigTForm getPathAccumRbt(const shared_ptr<SgTransformNode>& source, const shared
     throw invalid_argument("getPathAccumRbt: offset " + to_string(offsetFromDestination) +
                            " backs up past the source (the path has " + to_string(pathLength) + " nodes)");
   // In the grader's checks of the view, the manipulation and the other tasks, the harness's own
-  // path product answers instead (oracle/standin.h), so that those checks judge their parts alone.
+  // path product answers instead (app/oracle/standin.h), so that those checks judge their parts alone.
   if (standingIn(StandIn::Accumulator)) return standInPathAccumRbt(source, destination, offsetFromDestination);
   RbtAccumVisitor accum(*destination);
   source->accept(accum);

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "bench_fixture.h"
-#include "files/image.h"
+#include "app/files/image.h"
 #include "memory.h"
 #include "session/options.h"
 #include "summary.h"

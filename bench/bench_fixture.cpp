@@ -1,5 +1,5 @@
 // The benchmarks' scenes and timed operations (see bench_fixture.h).
-#include "graph/paths.h"
+#include "app/graph/paths.h"
 #include "bench_fixture.h"
 
 #include <cmath>

@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
-#include "app.h"
+#include "app/app.h"
 #include "flat_scene.h"
-#include "headless/offscreen.h"
+#include "front/headless/offscreen.h"
 
 constexpr int kBenchSize = 512;  // the window of every measurement but the window-size sweep
 

@@ -1,7 +1,7 @@
 // Counting operator new, RSS and scene-graph memory (see memory.h). Replacing the global operator
 // new/delete is allowed once per program; only the bench program links this file.
-#include "crowd.h"
-#include "graph/paths.h"
+#include "app/crowd.h"
+#include "app/graph/paths.h"
 #include "memory.h"
 
 #include <malloc.h>
@@ -12,7 +12,7 @@
 #include <new>
 #include <string>
 
-#include "scene.h"
+#include "app/scene.h"
 
 namespace {
 std::atomic<long> gLiveBytes{0};  // atomic: Mesa's and LLVM's threads allocate too

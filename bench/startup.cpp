@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "app.h"
-#include "files/image.h"
-#include "headless/offscreen.h"
+#include "app/app.h"
+#include "app/files/image.h"
+#include "front/headless/offscreen.h"
 #include "support/test_process.h"  // spawnProcess, shared with the tests
 
 namespace {

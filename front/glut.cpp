@@ -1,5 +1,5 @@
 // The window program: GLUT glue only. Each callback translates a GLUT event into a call on the
-// shell (front/shell.h), which runs it on the App (app.h): all the state is the App's, which the
+// shell (front/shell.h), which runs it on the App (app/app.h): all the state is the App's, which the
 // headless runner and the tests drive too. freeglut on Linux and Windows; macOS's own GLUT (the
 // classic API) there, see docs/building.md.
 #include <GL/glew.h>
@@ -16,14 +16,14 @@
 #include <iostream>
 #include <memory>
 
-#include "app.h"
-#include "files/fileio.h"
+#include "app/app.h"
+#include "app/files/fileio.h"
 #include "front/shell.h"
-#include "replay/run.h"
-#include "replay/surface.h"
+#include "session/replay/run.h"
+#include "session/replay/surface.h"
 #include "session/options.h"
 #include "session/posefile.h"
-#include "platform/platform.h"
+#include "app/platform/platform.h"
 #include "session/statejson.h"
 
 namespace {
@@ -173,7 +173,7 @@ void keyboard(unsigned char key, int, int) {
 
 void keyboardUp(unsigned char key, int, int) { g_shell.keyUp(key); }
 
-// The signal handler only records the signal (platform/platform.h); this timer, in the main loop,
+// The signal handler only records the signal (app/platform/platform.h); this timer, in the main loop,
 // ends the session as Esc does, writing --state-out, with the exit status 128 + the signal.
 void pollStopSignal(int) {
   const int signalNumber = platform::stopSignal();

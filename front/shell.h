@@ -1,6 +1,6 @@
-// The one shell the front ends wire up: the window (front/glut.cpp) and the page (web/main.cpp)
+// The one shell the front ends wire up: the window (front/glut.cpp) and the page (front/web/main.cpp)
 // hold a Shell and turn each of their events into one call on it; asst4-headless and the window's
-// --script keep their shader programs in its ShaderCache (headless/offscreen_run.h). The Shell
+// --script keep their shader programs in its ShaderCache (front/headless/offscreen_run.h). The Shell
 // owns the App between events, reports a failed event the same way everywhere, keeps which mouse
 // buttons are down, and runs the keys the App leaves to the program (Ctrl-S, Ctrl-O). What stays
 // in each front end is only its platform's part: making the context, its event loop, its key codes.
@@ -10,11 +10,11 @@
 #include <memory>
 #include <string>
 
-#include "app.h"
+#include "app/app.h"
 #include "session/posefile.h"
 
 // The app's shader programs on one context, loaded on first use and kept for the next run on it
-// (a batch of scripts, the window's --script): what a RunGl's shaders() returns (replay/run.h).
+// (a batch of scripts, the window's --script): what a RunGl's shaders() returns (session/replay/run.h).
 class ShaderCache {
 public:
   std::shared_ptr<const AppShaders> get(const AppOptions& options) {

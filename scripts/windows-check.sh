@@ -5,7 +5,7 @@
 # picks a part, s writes a screenshot that shows both robots, Esc exits 0; then the same through a
 # replayed script (asst4.exe --script). Usage: windows-check.sh [BUILD_DIR] (default build-windows).
 # Relies on scripts/install-deps.sh windows, network access to the Debian archive (first run only)
-# and cmake/mingw-w64.cmake. Everything it makes stays in BUILD_DIR; the dependencies built there
+# and scripts/cmake/mingw-w64.cmake. Everything it makes stays in BUILD_DIR; the dependencies built there
 # are reused by later runs (delete BUILD_DIR/deps to rebuild them).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -14,7 +14,7 @@ build=$(cd "${1:-$root/build-windows}" && pwd)
 jobs=${JOBS:-2}
 triplet=x86_64-w64-mingw32
 sysroot=/usr/$triplet
-toolchain=$root/cmake/mingw-w64.cmake
+toolchain=$root/scripts/cmake/mingw-w64.cmake
 deps=$build/deps  # the install prefix of the MinGW libraries (include/, lib/, share/cmake/)
 # The Debian source packages, by source name. Their versions are the archive's current ones.
 sources=(freeglut glew libpng1.6)

@@ -2,7 +2,7 @@
 // (asst4-compare) do not link the App, and with it OpenGL.
 #include <iostream>
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 #include "session/options.h"
 #include "session/posefile.h"
 

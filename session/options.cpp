@@ -10,8 +10,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "files/image.h"
-#include "oracle/standin.h"
+#include "app/files/image.h"
+#include "app/oracle/standin.h"
 
 const char* const kVersion = ASST4_VERSION;  // CMakeLists.txt's project(... VERSION)
 
@@ -106,7 +106,7 @@ void addCommonOptions(CLI::App& cli, CommonOptions& options) {
            }
          },
          "for the grader's checks: the parts of the assignment whose work the harness's own code does, "
-         "comma-separated (eye, view, draw, accumulator; oracle/standin.h)")
+         "comma-separated (eye, view, draw, accumulator; app/oracle/standin.h)")
       ->type_name("PART,...");
   cli.add_option("--state-out", options.stateOut, "write the scene's state as JSON here at the end")
       ->type_name("FILE.json");

@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "app.h"
+#include "app/app.h"
 
 namespace CLI {
 class App;
@@ -19,7 +19,7 @@ struct CommonOptions {
 };
 
 // Adds --size, --shaders, --shader-dir, --pick, --course-robot, --stand-in, --state-out, --pose to cli,
-// writing into options (--stand-in straight into oracle/standin.h's set).
+// writing into options (--stand-in straight into app/oracle/standin.h's set).
 // --pose must be a file that can be read: a bad path is a bad command line (exit 2).
 void addCommonOptions(CLI::App& cli, CommonOptions& options);
 

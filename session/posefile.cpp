@@ -1,6 +1,6 @@
 // Pose files (see posefile.h): a parsed state file (statefile.h) checked against the app's scene,
 // then applied.
-#include "graph/paths.h"
+#include "app/graph/paths.h"
 #include "session/posefile.h"
 
 #include <algorithm>
@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "app.h"
-#include "files/fileio.h"
+#include "app/app.h"
+#include "app/files/fileio.h"
 #include "session/statejson.h"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <iosfwd>
 #include <string>
 
-#include "app.h"
-#include "statefile/statefile.h"
+#include "app/app.h"
+#include "session/statefile/statefile.h"
 
 // A bad pose file is a bad state file, or one that does not fit the app's scene.
 using PoseError = StateFileError;

@@ -1,12 +1,12 @@
 // State dump (see statejson.h), with nlohmann-json.
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
 #include "session/statejson.h"
 
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "app.h"
+#include "app/app.h"
 
 using json = nlohmann::ordered_json;  // keys in the order written: "format" first
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "statefile/statefile.h"
+#include "session/statefile/statefile.h"
 
 class App;
 

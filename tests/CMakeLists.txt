@@ -123,6 +123,9 @@ add_test(NAME docs_pictures_are_current
 add_test(NAME docs_map_names_every_top_level_entry
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_map_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_links_resolve COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-links.sh ${PROJECT_SOURCE_DIR})
+# No folder includes one above it (the app, session/, front/, grading/: docs/code.md).
+add_test(NAME layers_include_only_below
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers-test)
 
 # The starter teaches without answering: no region's starter text writes a statement of its
 # reference code; and the starter README's map of the handout's names resolves in this tree.
@@ -250,10 +253,10 @@ foreach(target asst4 asst4_shell asst4_replay asst4_session asst4_core asst4_key
 endforeach()
 add_test(NAME cross_windows_compile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh windows ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} platform/windows.cpp grading/probe/probe.cpp)
+                 ${CMAKE_BINARY_DIR}/cross-windows ${window_sources} app/platform/windows.cpp grading/probe/probe.cpp)
 add_test(NAME cross_macos_compile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross/compile_check.sh macos ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} platform/posix.cpp grading/probe/probe.cpp)
+                 ${CMAKE_BINARY_DIR}/cross-macos ${window_sources} app/platform/posix.cpp grading/probe/probe.cpp)
 set_tests_properties(cross_windows_compile cross_macos_compile PROPERTIES SKIP_RETURN_CODE 77 LABELS cross)
 
 # The grading services' autograders played in a private root (needs root, else skipped): the

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "files/fileio.h"
-#include "files/image.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "support/test_files.h"
 #include "support/test_process.h"
 

@@ -18,9 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app.h"
-#include "headless/batchsummary.h"
-#include "replay/exitstatus.h"
+#include "app/app.h"
+#include "front/headless/batchsummary.h"
+#include "session/replay/exitstatus.h"
 #include "session/statejson.h"
 #include "support/window_pixel.h"
 #include "support/test_files.h"

@@ -1,4 +1,4 @@
-// Comparing states and frames (compare/): distances and angles between RBTs against their
+// Comparing states and frames (session/compare/): distances and angles between RBTs against their
 // definitions, poses changed by less or more than the tolerance, images differing by known pixels;
 // and the asst4-compare program's exit codes (0 same, 1 different, 2 bad input) and output. The
 // states are made by posing an App in-process (no GL) by known amounts. Relies on ASST4_COMPARE
@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "graph/paths.h"
-#include "app.h"
-#include "compare/imagecompare.h"
-#include "compare/statecompare.h"
-#include "files/fileio.h"
-#include "files/image.h"
-#include "statefile/statefile.h"
+#include "app/graph/paths.h"
+#include "app/app.h"
+#include "session/compare/imagecompare.h"
+#include "session/compare/statecompare.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
+#include "session/statefile/statefile.h"
 #include "session/statejson.h"
 #include "support/test_files.h"
 #include "support/test_process.h"

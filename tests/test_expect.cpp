@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "app.h"
-#include "files/fileio.h"
-#include "files/image.h"
+#include "app/app.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "support/window_pixel.h"
 #include "support/test_files.h"
 #include "support/test_process.h"

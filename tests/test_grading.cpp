@@ -7,15 +7,15 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "files/fileio.h"
-#include "files/image.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "grading/grader/checkfile.h"
 #include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/probe/probe_graph.h"
 #include "grading/grader/report.h"
 #include "grading/grader/rubric.h"
-#include "replay/script.h"
+#include "session/replay/script.h"
 #include "support/test_files.h"
 
 namespace {

@@ -2,13 +2,13 @@
 // stdout, files written or not), checked against the App driven in-process on an OSMesa context.
 // Pixels to click are found by projecting a part's centre with the App's own eye and projection,
 // never hard-coded. Relies on ASST4_HEADLESS and ASST4_TEST_SCRIPTS from tests/CMakeLists.txt.
-#include "app.h"
-#include "files/fileio.h"
-#include "files/image.h"
-#include "graph/paths.h"
-#include "headless/offscreen.h"
-#include "replay/replay.h"
-#include "replay/script.h"
+#include "app/app.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
+#include "app/graph/paths.h"
+#include "front/headless/offscreen.h"
+#include "session/replay/replay.h"
+#include "session/replay/script.h"
 #include "session/statejson.h"
 #include "support/test_files.h"
 #include "support/test_process.h"

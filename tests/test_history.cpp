@@ -1,4 +1,4 @@
-// Undo, redo and reset of the pose (history.h, App), and the pose keys Ctrl-S / Ctrl-O
+// Undo, redo and reset of the pose (app/history.h, App), and the pose keys Ctrl-S / Ctrl-O
 // (session/posefile.h SavedPoses): a drag is one step, a pick or an eye change is none, undo and
 // redo put every RBT back bit for bit, the history is bounded and holds only the RBTs its steps
 // changed. The App runs without a GL context here (picks use the ray cast), as it may.
@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "crowd.h"
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "app.h"
+#include "app/crowd.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/app.h"
 #include "arcball.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
@@ -359,7 +359,7 @@ TEST(Keys, HelpListsTheNewKeysAndSaysWhereARobotLooksAndHowFarTheBallTurns) {
   Session s;
   s.app.keyboard('h');
   const std::string help = s.out.str();
-  // Each key's name, then its words on the same line (keys.h's table, whatever the padding).
+  // Each key's name, then its words on the same line (app/keys.h's table, whatever the padding).
   for (const auto& [key, words] : std::vector<std::pair<std::string, std::string>>{
            {"r", "reset every robot"}, {"Ctrl-Z", "undo"}, {"Ctrl-Y", "redo"},
            {"Ctrl-S", "save the pose as pose-NNNN.json"}, {"Ctrl-O", "load the pose saved last"}}) {

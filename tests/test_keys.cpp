@@ -1,4 +1,4 @@
-// The key table (keys.h) is the one list of keys: the help prints every bound key and mouse gesture
+// The key table (app/keys.h) is the one list of keys: the help prints every bound key and mouse gesture
 // in it, App::keyboard answers exactly its bound keys, event scripts read every key by the table's
 // name and keyName writes it back, and README.md and docs/course.md list exactly its bound keys
 // (README.md its mouse gestures too), read from their Markdown tables.
@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "app.h"
-#include "files/fileio.h"
-#include "keys.h"
-#include "replay/script.h"
+#include "app/app.h"
+#include "app/files/fileio.h"
+#include "app/keys.h"
+#include "session/replay/script.h"
 
 namespace {
 

@@ -3,11 +3,11 @@
 // drives them. Expected values are computed here, independently of asst4.cpp: world frames come from
 // walking the scene graph in this file, screen points from App::projection() and the GL viewport
 // mapping, and the arcball's rotation is rebuilt from the screen points as an axis-angle.
-#include "graph/paths.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/app.h"
 #include "arcball.h"
-#include "files/image.h"
-#include "headless/offscreen.h"
+#include "app/files/image.h"
+#include "front/headless/offscreen.h"
 #include "support/window_pixel.h"
 
 #include <gtest/gtest.h>

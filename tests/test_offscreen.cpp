@@ -1,10 +1,10 @@
 // Tests of the platform layer: OSMesa contexts (both profiles, both colour formats),
 // framebuffer readback, and the PNG / atomic-file helpers. Relies on GoogleTest,
 // offscreen.cpp and image.cpp; needs no display.
-#include "files/fileio.h"
-#include "files/image.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "glsupport.h"
-#include "headless/offscreen.h"
+#include "front/headless/offscreen.h"
 #include "support/test_files.h"
 
 #include <GL/glew.h>

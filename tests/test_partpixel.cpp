@@ -1,4 +1,4 @@
-// Where click-part clicks (replay/partpixel.h): on a robot whose parts start with a hidden ball, its
+// Where click-part clicks (session/replay/partpixel.h): on a robot whose parts start with a hidden ball, its
 // pixel hits each part's own joint, from the sky and from a robot, where its first shape's centre hits
 // another part; the same scene gives the same pixel; a part that cannot be clicked is a clear error.
 #include <gtest/gtest.h>
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "app.h"
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "oracle/raypick.h"
-#include "replay/partpixel.h"
+#include "app/app.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/oracle/raypick.h"
+#include "session/replay/partpixel.h"
 #include "support/ball_robot.h"
 #include "support/test_support.h"
 #include "support/window_pixel.h"

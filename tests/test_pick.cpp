@@ -6,11 +6,11 @@
 
 #include <tuple>
 
-#include "oracle/pathproduct.h"
+#include "app/oracle/pathproduct.h"
 #include "glsupport.h"
 #include "picker.h"
-#include "oracle/raypick.h"
-#include "scene.h"
+#include "app/oracle/raypick.h"
+#include "app/scene.h"
 #include "support/test_support.h"
 
 namespace {

@@ -10,11 +10,11 @@
 #include <string>
 #include <utility>
 
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/app.h"
 #include "glsupport.h"
-#include "headless/offscreen.h"
+#include "front/headless/offscreen.h"
 #include "picker.h"
 
 namespace {

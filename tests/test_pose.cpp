@@ -4,8 +4,8 @@
 
 #include <sstream>
 
-#include "graph/paths.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/app.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
 #include "support/scene_rbts.h"

@@ -12,8 +12,8 @@
 #include <vector>
 
 
-#include "graph/paths.h"
-#include "scene.h"
+#include "app/graph/paths.h"
+#include "app/scene.h"
 #include "scenegraph.h"
 #include "support/test_files.h"
 #include "support/test_support.h"
@@ -27,7 +27,7 @@ bool isBlue(const std::array<int, 3>& p) { return p[2] > 120 && p[0] < 40 && p[1
 bool isGreen(const std::array<int, 3>& p) { return p[1] > 20 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
 
 // A copy of a subtree made of plain make_shared nodes (robotFromTables puts the robots' nodes in
-// shared chunks of memory, sceneinit.cpp).
+// shared chunks of memory, app/sceneinit.cpp).
 std::shared_ptr<SgNode> copyWithMakeShared(const std::shared_ptr<SgNode>& node) {
   if (const auto shape = std::dynamic_pointer_cast<MyShapeNode>(node))
     return std::make_shared<MyShapeNode>(shape->getGeometry(), shape->getColor(), shape->getAffineMatrix());
@@ -57,7 +57,7 @@ TEST_P(RenderTest, DefaultSceneShowsRobotColoursGroundAndSky) {
   EXPECT_EQ(pixelAt(img, 511, 0), clear);
 }
 
-// The robots' nodes lie in chunks, in the order a traversal visits them (sceneinit.cpp): the same
+// The robots' nodes lie in chunks, in the order a traversal visits them (app/sceneinit.cpp): the same
 // robots made of make_shared nodes draw the same pixels, and the ID pass finds the same drawings
 // everywhere (the app names only its own robots' parts, so the copies' picks are compared by ID).
 TEST_P(RenderTest, RobotsBuiltInChunksDrawAndPickAsRobotsOfMakeSharedNodes) {

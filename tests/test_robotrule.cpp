@@ -1,4 +1,4 @@
-// Task 4's rule (statefile/robotrule.h) on real scenes: the reference's, posed and ball-jointed robots
+// Task 4's rule (session/statefile/robotrule.h) on real scenes: the reference's, posed and ball-jointed robots
 // pass (a part is all its shapes); a missing part, a lower limb on the wrong joint, a left part on
 // the right side or a head inside the torso fails, naming what is wrong.
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "app.h"
-#include "graph/paths.h"
+#include "app/app.h"
+#include "app/graph/paths.h"
 #include "support/ball_robot.h"
-#include "statefile/robotrule.h"
+#include "session/statefile/robotrule.h"
 #include "session/statejson.h"
 
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "crowd.h"
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "scene.h"
+#include "app/crowd.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/scene.h"
 #include "scenegraph.h"
 
 namespace {

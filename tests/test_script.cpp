@@ -1,6 +1,6 @@
 // Tests of the event-script parser (script.h): every event kind, the defaults, comments and blank
 // lines, and each malformed form with the exact "FILE:LINE: expected ..." message. No GL needed.
-#include "replay/script.h"
+#include "session/replay/script.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "front/shell.h"
-#include "headless/offscreen.h"
+#include "front/headless/offscreen.h"
 
 namespace {
 

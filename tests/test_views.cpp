@@ -12,14 +12,14 @@
 #include <sstream>
 #include <tuple>
 
-#include "graph/paths.h"
+#include "app/graph/paths.h"
 #include "arcball.h"
-#include "files/fileio.h"
-#include "files/image.h"
-#include "replay/replay.h"
-#include "replay/script.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
+#include "session/replay/replay.h"
+#include "session/replay/script.h"
 #include "picker.h"
-#include "scene.h"
+#include "app/scene.h"
 #include "support/test_support.h"
 #include "support/window_pixel.h"
 #include "support/scene_rbts.h"

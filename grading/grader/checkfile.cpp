@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "grading/grader/run.h"
-#include "replay/script.h"
+#include "session/replay/script.h"
 
 namespace {
 
@@ -34,7 +34,7 @@ bool isSafeFileName(const std::string& name) {
 }
 
 // An `expect` line: accum (a probe's call, checks only) here, every other kind by the headless
-// runner's own parser (replay/script.h), so that both read the same syntax.
+// runner's own parser (session/replay/script.h), so that both read the same syntax.
 Expectation parseExpectation(const std::string& line, const std::vector<std::string>& w, const std::string& path,
                              int lineNumber) {
   const std::string where = path + ":" + std::to_string(lineNumber);

@@ -41,7 +41,7 @@ struct CheckError : std::runtime_error {
 };
 
 // Parses one check file (text already read), its expect lines with the headless runner's own parser
-// (replay/script.h: parseScriptLine); throws CheckError "PATH:LINE: ..." for a bad header or
+// (session/replay/script.h: parseScriptLine); throws CheckError "PATH:LINE: ..." for a bad header or
 // expectation. Events are not parsed here: the program under test parses them.
 Check parseCheck(const std::string& text, const std::string& path, bool isPublic);
 

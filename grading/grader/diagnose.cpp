@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 #include "grading/grader/judge.h"
 
 namespace fs = std::filesystem;

@@ -14,14 +14,14 @@
 #include <sstream>
 #include <thread>
 
-#include "files/fileio.h"
-#include "files/image.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "grading/grader/checkfile.h"
 #include "grading/grader/diagnose.h"
 #include "grading/grader/judge.h"
 #include "grading/grader/report.h"
 #include "grading/grader/run.h"
-#include "headless/batchsummary.h"
+#include "front/headless/batchsummary.h"
 
 namespace fs = std::filesystem;
 
@@ -506,7 +506,7 @@ struct Hangs {
   }
 };
 
-// The finished scripts' lines of a batch's summary (headless/batchsummary.h), by script.
+// The finished scripts' lines of a batch's summary (front/headless/batchsummary.h), by script.
 std::map<std::string, BatchScriptLine> readBatchSummary(const std::string& path) {
   std::map<std::string, BatchScriptLine> lines;
   for (BatchScriptLine& line : readBatchScriptLines(outputOf(path))) lines.emplace(line.script, std::move(line));

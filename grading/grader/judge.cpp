@@ -1,25 +1,25 @@
-// Judging outputs (see judge.h): states (read by statefile/statefile.h) by node name within
+// Judging outputs (see judge.h): states (read by session/statefile/statefile.h) by node name within
 // tolerances, images by the fraction of pixels that differ, getPathAccumRbt results against
 // products the harness computes itself.
 #include "grading/grader/judge.h"
 
-#include "statefile/robotrule.h"
+#include "session/statefile/robotrule.h"
 
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
-#include "compare/imagecompare.h"
-#include "compare/rbtdifference.h"
-#include "files/fileio.h"
-#include "files/image.h"
+#include "session/compare/imagecompare.h"
+#include "session/compare/rbtdifference.h"
+#include "app/files/fileio.h"
+#include "app/files/image.h"
 #include "grading/probe/probe_graph.h"
-#include "statefile/statefile.h"
+#include "session/statefile/statefile.h"
 
 namespace {
 
-// The state file at path, parsed (statefile/statefile.h); false and `problem` if there is none or it
+// The state file at path, parsed (session/statefile/statefile.h); false and `problem` if there is none or it
 // is not a state file.
 bool readState(const std::string& path, SceneState& state, std::string& problem) {
   std::string text;

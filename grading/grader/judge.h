@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "files/image.h"
+#include "app/files/image.h"
 #include "grading/grader/checkfile.h"
 
 // A student's solution may compute the same frames in another order than the reference: the
-// grader's tolerances are looser than asst4-compare's defaults (compare/), which it uses.
+// grader's tolerances are looser than asst4-compare's defaults (session/compare/), which it uses.
 constexpr double kGradingTranslationTolerance = 1e-3;  // world units
 constexpr double kGradingAngleTolerance = 0.05;        // degrees
 constexpr double kGradingImageFraction = 0.002;        // of the frame's pixels

@@ -1,6 +1,6 @@
 // The grade's report (see report.h): report.md and report.json from the checks' results, every
 // string made valid UTF-8 first, and the folder that holds them replaced whole. Relies on
-// nlohmann-json, files/'s atomic writer and POSIX mkdtemp/rename (renameat2 on Linux).
+// nlohmann-json, app/files/'s atomic writer and POSIX mkdtemp/rename (renameat2 on Linux).
 #include "grading/grader/report.h"
 
 #include <stdlib.h>
@@ -19,7 +19,7 @@
 #include <fcntl.h>  // AT_FDCWD; renameat2 and RENAME_EXCHANGE come with <cstdio> (glibc 2.28 and later)
 #endif
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 #include "grading/grader/run.h"
 
 namespace fs = std::filesystem;

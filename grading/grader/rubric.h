@@ -33,7 +33,7 @@ Rubric builtInRubric();
 // a task without parts, or points that do not add up to 100. Each line:
 //   part NAME TASK POINTS STAND-INS WHAT...
 // with '#' starting a comment line; STAND-INS is a comma-separated list of the stand-ins of
-// oracle/standin.h (eye, view, draw, accumulator) or "-" for none.
+// app/oracle/standin.h (eye, view, draw, accumulator) or "-" for none.
 Rubric parseRubric(const std::string& text, const std::string& path);
 Rubric loadRubric(const std::string& path);
 

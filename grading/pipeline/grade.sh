@@ -208,7 +208,7 @@ build_harness() {
   # The grader's own code, which no task needs: every library of the harness but the task files'
   # one, and the oracles (with the stand-ins), the node-path helpers, the crowd and the ID pass's
   # internals in that one. The stand-ins that given code calls stay callable (allowed-FILE.txt, below):
-  # each refuses to answer unless the runner stood its part in (oracle/standin.h).
+  # each refuses to answer unless the runner stood its part in (app/oracle/standin.h).
   # A submitted object may not call any of it (build-step.sh checks each compile's undefined
   # symbols): "SYMBOL<TAB>SOURCE" lines, strong definitions only (an inline function of a shared
   # header is defined weakly in every object that uses it). allowed-FILE.txt: what the starter's
@@ -343,7 +343,7 @@ export STEP_SANDBOX="$sandbox" STEP_CONFINEMENT=$confinement STEP_HARNESS="$harn
 # submission's code in Task N's regions (splice.awk, its #line lines keeping the submission's line
 # numbers); every other file is the reference's object. So no file compiled from submitted code holds
 # any of the reference's: the other tasks' regions are the starter's stubs, and in every check the
-# harness's stand-ins do their work (oracle/standin.h, the rubric's STAND-INS). What the submission changed outside its regions is not compiled: the report
+# harness's stand-ins do their work (app/oracle/standin.h, the rubric's STAND-INS). What the submission changed outside its regions is not compiled: the report
 # says where it was (given-diff.sh). A file whose TASK markers do not match the starter's gets the
 # starter's code in its regions, and the report says so: no region of it could be read.
 units=$grade/units.txt; : > "$units"

@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 #include "grading/sandbox/sandbox.h"
 
 namespace fs = std::filesystem;

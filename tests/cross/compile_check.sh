@@ -36,7 +36,7 @@ case $system in
     # are refused, so that only what both Windows compilers offer is used.
     mkdir -p "$include/sys"
     for header in unistd.h dirent.h sys/time.h sys/wait.h sys/mman.h; do
-      printf '#error "<%s> is not in MSVC: use platform/platform.h"\n' $header >"$include/$header"
+      printf '#error "<%s> is not in MSVC: use app/platform/platform.h"\n' $header >"$include/$header"
     done
     flags="-isystem $include"
     ;;
@@ -59,7 +59,7 @@ HEADER
     printf '#include <GL/glu.h>\n' >"$include/OpenGL/glu.h"
     printf '/* Stand-in: Availability.h declares nothing the window uses. */\n' >"$include/Availability.h"
     cat >"$include/mach-o/dyld.h" <<'HEADER'
-/* Stand-in for macOS's mach-o/dyld.h: the one call platform/posix.cpp makes. */
+/* Stand-in for macOS's mach-o/dyld.h: the one call app/platform/posix.cpp makes. */
 #include <stdint.h>
 extern "C" int _NSGetExecutablePath(char* buf, uint32_t* bufsize);
 HEADER

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "graph/paths.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/app.h"
 #include "session/posefile.h"
 #include "session/statejson.h"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "files/image.h"
-#include "replay/script.h"
+#include "app/files/image.h"
+#include "session/replay/script.h"
 
 namespace {
 

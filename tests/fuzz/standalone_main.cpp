@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 

@@ -266,8 +266,8 @@ starter_of scenegraph.cpp > "$work/sg.starter"
 awk '/^  RbtAccumVisitor accum\(\*destination\);$/ { print "  return pathProductRbt(findPath(source, destination), offsetFromDestination);"; skip = 3 }
      skip > 0 { skip--; next } { print }' "$work/sg.starter" > "$sub/scenegraph.cpp"
 grep -q 'return pathProductRbt' "$sub/scenegraph.cpp" || fail "the shortcut was not written into scenegraph.cpp"
-sed -i 's|^#include "oracle/standin.h"$|#include "oracle/standin.h"\n#include "graph/paths.h"\n#include "oracle/pathproduct.h"|' "$sub/scenegraph.cpp"
-grep -q '^#include "oracle/pathproduct.h"$' "$sub/scenegraph.cpp" || fail "the shortcut's include was not written into scenegraph.cpp"
+sed -i 's|^#include "app/oracle/standin.h"$|#include "app/oracle/standin.h"\n#include "app/graph/paths.h"\n#include "app/oracle/pathproduct.h"|' "$sub/scenegraph.cpp"
+grep -q '^#include "app/oracle/pathproduct.h"$' "$sub/scenegraph.cpp" || fail "the shortcut's include was not written into scenegraph.cpp"
 grade "$sub" "$sub-report"
 [ $status -eq 1 ] || fail "the given-code shortcut: exit $status, not 1"
 jq -e '[.parts[] | select(.part == "accumulator")][0].score == 0' "$sub-report/report.json" >/dev/null ||
@@ -282,7 +282,7 @@ echo "given code stays given: the shortcut through getPathAccumRbt's given code 
 # accumulator (another file, judged by the probes) keeps its points.
 sub=$work/oracle-shortcut
 reference_submission "$sub"
-awk '{ print } /\/\/ TASK 3 BEGIN: your own includes/ { print "#include \"oracle/pathproduct.h\""; print "#include \"graph/paths.h\"" }' "$src/asst4.cpp" |
+awk '{ print } /\/\/ TASK 3 BEGIN: your own includes/ { print "#include \"app/oracle/pathproduct.h\""; print "#include \"app/graph/paths.h\"" }' "$src/asst4.cpp" |
   sed 's|^  return getPathAccumRbt(scene_.world, eyeNode());$|  return pathProductRbt(findPath(scene_.world, eyeNode()));|' > "$sub/asst4.cpp"
 grep -q 'return pathProductRbt' "$sub/asst4.cpp" || fail "the oracle shortcut was not written into asst4.cpp"
 grade "$sub" "$sub-report"

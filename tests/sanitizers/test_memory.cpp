@@ -9,8 +9,8 @@
 #include <unistd.h>
 #include <vector>
 
-#include "crowd.h"
-#include "graph/paths.h"
+#include "app/crowd.h"
+#include "app/graph/paths.h"
 #include "support/test_support.h"
 #include "support/memory_probe.h"
 

@@ -26,14 +26,14 @@
 #include <string>
 #include <vector>
 
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "app.h"
-#include "headless/offscreen.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/app.h"
+#include "front/headless/offscreen.h"
 #include "session/options.h"
 #include "session/posefile.h"
-#include "replay/replay.h"
-#include "replay/script.h"
+#include "session/replay/replay.h"
+#include "session/replay/script.h"
 #include "session/statejson.h"
 #include "support/memory_probe.h"
 #include "support/window_pixel.h"
@@ -113,7 +113,7 @@ private:
     return uniform(-margin, size + margin);
   }
 
-  // The window's keys: keys.h's table's bound keys less Esc (it would quit), space held and
+  // The window's keys: app/keys.h's table's bound keys less Esc (it would quit), space held and
   // released, and keys the window ignores. Undo and redo come twice as often as the others.
   static std::vector<unsigned char> soakKeys() {
     std::vector<unsigned char> keys = {'x', 'q', '1', keyFor(KeyCommand::Undo), keyFor(KeyCommand::Redo)};

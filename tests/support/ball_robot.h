@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "app.h"
-#include "scene.h"
+#include "app/app.h"
+#include "app/scene.h"
 
 namespace ballrobot {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "graph/paths.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/app.h"
 
 inline std::vector<RigTForm> allRbts(const App& app) {
   std::vector<RigTForm> rbts;

@@ -1,5 +1,5 @@
 // File helpers shared by the tests: a temporary directory removed with its contents at the end,
-// and whole-file writes (reads: readWholeFile in files/fileio.h).
+// and whole-file writes (reads: readWholeFile in app/files/fileio.h).
 #pragma once
 
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "files/fileio.h"
+#include "app/files/fileio.h"
 
 class TempDir {
 public:

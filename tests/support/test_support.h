@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
-#include "app.h"
-#include "files/image.h"
-#include "headless/offscreen.h"
+#include "app/app.h"
+#include "app/files/image.h"
+#include "front/headless/offscreen.h"
 #include "support/window_pixel.h"
 
 struct TestApp {

@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "graph/paths.h"
-#include "oracle/pathproduct.h"
-#include "app.h"
+#include "app/graph/paths.h"
+#include "app/oracle/pathproduct.h"
+#include "app/app.h"
 
 struct Pixel {  // window coordinates as GLUT reports them: origin top-left
   int x = 0, y = 0;

@@ -1,12 +1,12 @@
 // robot_colours: does a screenshot of the default scene show both robots? Counts the pixels of
-// robot1's colour (red, scene.h's kRobot1Color) in the left half of the image and of robot2's
+// robot1's colour (red, app/scene.h's kRobot1Color) in the left half of the image and of robot2's
 // (blue, kRobot2Color) in the right half, as the sky camera sees them; each needs at least
 // kMinPixels. Built for Windows and run under Wine by scripts/windows-check.sh, so that it checks
 // the PNG reader there too. Usage: robot_colours PNG. Exit 0 both seen, 1 not, 2 bad input.
 #include <exception>
 #include <iostream>
 
-#include "files/image.h"
+#include "app/files/image.h"
 
 namespace {
 

@@ -1,9 +1,0 @@
-// The Drawer's stand-in (see standin.h), apart from the others: it alone needs GL.
-#include "drawer.h"
-#include "oracle/standin.h"
-
-void standInDraw(SgTransformNode& world, const RigTForm& invEyeRbt, const ShaderState& curSS) {
-  requireStandIn(StandIn::Drawing, "standInDraw");
-  Drawer drawer(invEyeRbt, curSS);
-  world.accept(drawer);
-}
