@@ -48,6 +48,4 @@ inline Cvec3 arcballSpherePoint(const Cvec2& p, const Cvec2& c, double r) {
 
 // The rotation that drags sphere point v0 to v1: (0, v1) * (0, -v0), which turns by twice the angle
 // between them about v0 x v1, so a drag across the whole ball turns the object half a turn.
-inline Quat arcballRotation(const Cvec3& v0, const Cvec3& v1) {
-  return normalize(Quat(0.0, v1) * Quat(0.0, -v0));
-}
+inline Quat arcballRotation(const Cvec3& v0, const Cvec3& v1) { return normalize(Quat(0.0, v1) * Quat(0.0, -v0)); }

@@ -16,7 +16,7 @@
 
 namespace {
 
-const double kEgoTranslateScale = 0.01;   // eye-space units per pixel where no depth applies
+const double kEgoTranslateScale = 0.01;  // eye-space units per pixel where no depth applies
 
 // The course's robot proportions (its constructRobot).
 const double ARM_LEN = 0.7, ARM_THICK = 0.25, TORSO_LEN = 1.5, TORSO_THICK = 0.25, TORSO_WIDTH = 1;
@@ -65,7 +65,8 @@ void App::drawStuff(const ShaderState& ss) {
   const RigTForm invEye = invEyeRbt();
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
   glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
-  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]), static_cast<float>(light2[2]));
+  glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]),
+              static_cast<float>(light2[2]));
   if (standingIn(StandIn::Drawing)) return standInDraw(*scene_.world, invEye, ss);
   // TASK 1 BEGIN: draw the scene graph with a Drawer
   Drawer drawer(invEye, ss);

@@ -11,7 +11,7 @@ class Cvec {
   static_assert(n >= 1, "Cvec needs at least one component");
   T d_[n];
 
- public:
+public:
   Cvec() : d_() {}  // value-initialised: all components zero
 
   explicit Cvec(T a) {  // every component = a

@@ -44,8 +44,8 @@ public:
 
   bool visit(SgShapeNode& shape) override {
     if (culler_ && culler_->culls(shape, rbtStack_.back())) return true;
-    const bool highlighted = highlight_ && !highlight_->empty() && matched_ == highlight_->size() &&
-                             matched_ == rbtStack_.size() - 1;
+    const bool highlighted =
+        highlight_ && !highlight_->empty() && matched_ == highlight_->size() && matched_ == rbtStack_.size() - 1;
     if (highlight_ && !highlighted) return true;
     const Matrix4 mvm = rigTFormToMatrix(rbtStack_.back()) * shape.getAffineMatrix();
     sendModelViewNormalMatrix(curSS_, mvm, normalMatrix(mvm));

@@ -57,8 +57,8 @@ Mesh makeSphereMesh(int slices, int stacks) {
   for (int i = 0; i < stacks; ++i) {
     for (int j = 0; j < slices; ++j) {
       const std::uint32_t a = static_cast<std::uint32_t>(i) * row + static_cast<std::uint32_t>(j);
-      const std::uint32_t b = a + row;  // one stack further down
-      if (i != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});                  // skip degenerate pole triangles
+      const std::uint32_t b = a + row;                               // one stack further down
+      if (i != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});  // skip degenerate pole triangles
       if (i != stacks - 1) m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
     }
   }

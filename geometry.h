@@ -18,14 +18,14 @@ struct VertexPN {
 };
 
 struct Mesh {
-  std::string name;                 // "cube", "sphere", "ground": how the state dump refers to it
+  std::string name;  // "cube", "sphere", "ground": how the state dump refers to it
   std::vector<VertexPN> vertices;
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
 };
 
-Mesh makeCubeMesh();                              // side 1, 24 vertices (flat normals), 12 triangles
-Mesh makeSphereMesh(int slices, int stacks);      // radius 1; slices >= 3, stacks >= 2
-Mesh makeGroundMesh(double halfSize, double y);   // square in the plane y, normal +y
+Mesh makeCubeMesh();                             // side 1, 24 vertices (flat normals), 12 triangles
+Mesh makeSphereMesh(int slices, int stacks);     // radius 1; slices >= 3, stacks >= 2
+Mesh makeGroundMesh(double halfSize, double y);  // square in the plane y, normal +y
 
 class Geometry {
 public:
@@ -45,6 +45,6 @@ private:
   void bind() const;
   Mesh mesh_;
   mutable GLuint vbo_ = 0, ibo_ = 0;
-  mutable GLuint edgeIbo_ = 0;       // OpenGL ES (the browser) only: the edges as GL_LINES
+  mutable GLuint edgeIbo_ = 0;  // OpenGL ES (the browser) only: the edges as GL_LINES
   mutable GLsizei edgeIndices_ = 0;
 };

@@ -31,12 +31,16 @@ namespace {
 
 std::string infoLog(GLuint object, bool isProgram) {
   GLint length = 0;
-  if (isProgram) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (isProgram)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   if (length <= 1) return "(empty info log)";
   std::vector<char> log(static_cast<size_t>(length));
-  if (isProgram) glGetProgramInfoLog(object, length, nullptr, log.data());
-  else glGetShaderInfoLog(object, length, nullptr, log.data());
+  if (isProgram)
+    glGetProgramInfoLog(object, length, nullptr, log.data());
+  else
+    glGetShaderInfoLog(object, length, nullptr, log.data());
   return std::string(log.data());
 }
 
@@ -131,8 +135,7 @@ namespace {
 // glGetError can hold several flags; drain them all. Bounded, so that a broken context that reports
 // errors forever cannot hang us.
 void drainGlErrors() {
-  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {
-  }
+  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {}
 }
 
 // glewGetErrorString has no text for the GLX codes ("Unknown error"), so name them.
@@ -144,8 +147,8 @@ std::string glewStatusText(GLenum status) {
     case GLEW_ERROR_GLX_VERSION_11_ONLY: return "GLEW_ERROR_GLX_VERSION_11_ONLY";
     case GLEW_ERROR_NO_GLX_DISPLAY: return "GLEW_ERROR_NO_GLX_DISPLAY";
     default:
-      return "GLEW error " + std::to_string(status) + " (" +
-             reinterpret_cast<const char*>(glewGetErrorString(status)) + ")";
+      return "GLEW error " + std::to_string(status) + " (" + reinterpret_cast<const char*>(glewGetErrorString(status)) +
+             ")";
   }
 }
 
@@ -164,8 +167,9 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
   const bool glxOnly = status == GLEW_ERROR_NO_GLX_DISPLAY || status == GLEW_ERROR_GLX_VERSION_11_ONLY;
   const bool versionLoaded = core ? GLEW_VERSION_3_2 : GLEW_VERSION_2_1;
   if (!versionLoaded || (status != GLEW_OK && !glxOnly)) {
-    throw GlSetupError(std::string("OpenGL ") + (core ? "3.2 core profile" : "2.1") + " is needed, the context gives '" +
-                       glVersionString() + "' (glewInit: " + glewStatusText(status) + ")");
+    throw GlSetupError(std::string("OpenGL ") + (core ? "3.2 core profile" : "2.1") +
+                       " is needed, the context gives '" + glVersionString() +
+                       "' (glewInit: " + glewStatusText(status) + ")");
   }
   if (!GLEW_VERSION_3_0) return 0;
 #if !defined(__EMSCRIPTEN__)  // in a browser the entry points are functions, always there
@@ -175,7 +179,8 @@ GLuint setUpGlewAndVertexArray(ShaderVariant variant) {
   GLuint vao = 0;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
-  if (vao == 0 || glGetError() != GL_NO_ERROR) throw GlSetupError("creating and binding the vertex array object failed");
+  if (vao == 0 || glGetError() != GL_NO_ERROR)
+    throw GlSetupError("creating and binding the vertex array object failed");
   return vao;
 }
 
@@ -205,8 +210,8 @@ Image readFramebuffer(int width, int height) {
   if (error != GL_NO_ERROR) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));
-    throw std::runtime_error("readFramebuffer: glReadPixels of " + sizeText(width, height) +
-                             " failed with GL error " + code +
+    throw std::runtime_error("readFramebuffer: glReadPixels of " + sizeText(width, height) + " failed with GL error " +
+                             code +
                              " (or an earlier GL call left it pending); is a GL context current "
                              "and the area inside the framebuffer?");
   }

@@ -83,6 +83,5 @@ void keepFreedMemoryForMesa();
 // (which may also be an error an earlier GL call left pending).
 Image readFramebuffer(int width, int height);
 
-
 // Throws std::runtime_error("<where>: GL error 0x...") if GL has recorded an error.
 void checkGlErrors(const char* where);

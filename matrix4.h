@@ -17,7 +17,7 @@ inline double degToRad(double deg) { return deg * (kPi / 180.0); }
 class Matrix4 {
   double d_[16];
 
- public:
+public:
   Matrix4() {  // identity
     for (int i = 0; i < 16; ++i) d_[i] = (i % 5 == 0) ? 1.0 : 0.0;
   }
@@ -112,7 +112,7 @@ class Matrix4 {
     return r;
   }
 
- private:
+private:
   static Matrix4 makeZero() {
     Matrix4 r;
     for (int i = 0; i < 16; ++i) r.d_[i] = 0.0;

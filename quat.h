@@ -11,7 +11,7 @@
 class Quat {
   Cvec4 q_;  // (w, x, y, z)
 
- public:
+public:
   Quat() : q_(1, 0, 0, 0) {}
   Quat(double w, double x, double y, double z) : q_(w, x, y, z) {}
   Quat(double w, const Cvec3& v) : q_(w, v[0], v[1], v[2]) {}
@@ -57,9 +57,7 @@ class Quat {
   static Quat makeZRotation(double degrees) { return makeAxisAngle(Cvec3(0, 0, 1), degrees); }
 };
 
-inline double dot(const Quat& a, const Quat& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-}
+inline double dot(const Quat& a, const Quat& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]; }
 inline double norm2(const Quat& q) { return dot(q, q); }
 inline double norm(const Quat& q) { return std::sqrt(norm2(q)); }
 

@@ -12,7 +12,7 @@ class RigTForm {
   Cvec3 t_;  // translation
   Quat r_;   // rotation, kept unit length
 
- public:
+public:
   RigTForm() {}
   RigTForm(const Cvec3& t, const Quat& r) : t_(t), r_(r) {}
   explicit RigTForm(const Cvec3& t) : t_(t) {}
@@ -54,9 +54,7 @@ inline Matrix4 rigTFormToMatrix(const RigTForm& tform) {
 }
 
 // Apply M to an object with frame O "with respect to" the auxiliary frame A: O' = A M A^-1 O.
-inline RigTForm doMtoOwrtA(const RigTForm& M, const RigTForm& O, const RigTForm& A) {
-  return A * M * inv(A) * O;
-}
+inline RigTForm doMtoOwrtA(const RigTForm& M, const RigTForm& O, const RigTForm& A) { return A * M * inv(A) * O; }
 
 // True iff all 7 stored numbers (3 translation, 4 quaternion) are finite (no inf / nan).
 inline bool isFinite(const RigTForm& tform) {

@@ -62,7 +62,7 @@ public:
   virtual RigTForm getRbt() const = 0;
 
   const std::string& getName() const { return name_; }
-  void addChild(std::shared_ptr<SgNode> child);     // precondition: child non-null, not an ancestor
+  void addChild(std::shared_ptr<SgNode> child);  // precondition: child non-null, not an ancestor
   void removeChild(const std::shared_ptr<SgNode>& child);
   int getNumChildren() const { return static_cast<int>(children_.size()); }
   std::shared_ptr<SgNode> getChild(int i) const { return children_.at(static_cast<size_t>(i)); }

@@ -24,9 +24,9 @@ enum class MouseButton { Left, Middle, Right };
 enum class PickMethod { IdPass, Ray };
 
 struct AppOptions {
-  int width = 512, height = 512;                 // initial window size
+  int width = 512, height = 512;  // initial window size
   ShaderVariant shaders = ShaderVariant::Gl3;
-  std::string shaderDir;                         // empty: defaultShaderDir()
+  std::string shaderDir;  // empty: defaultShaderDir()
   PickMethod pickMethod = PickMethod::IdPass;
   int robots = 2;                                // the benchmarks' crowds use more
   RobotParts robotParts = RobotParts::Complete;  // --course-robot: the course's given parts only
@@ -65,29 +65,29 @@ public:
   KeyAction keyboard(unsigned char key);
   void keyboardUp(unsigned char key);
   void mouse(MouseButton button, bool pressed, int x, int y);
-  void motion(int x, int y);          // with a button down
-  void passiveMotion(int x, int y);   // with no button down: only the ID view's title follows it
+  void motion(int x, int y);         // with a button down
+  void passiveMotion(int x, int y);  // with no button down: only the ID view's title follows it
   void display();  // draws the frame (or the ID view) into the current (back) buffer; the caller swaps
 
   // ---- actions also reachable from scripts and tests ----
-  PickResult pickAt(int x, int y);               // as p + left click at window (x, y); outside: ignored
+  PickResult pickAt(int x, int y);  // as p + left click at window (x, y); outside: ignored
   // What a click at window (x, y) would pick with that method, changing no app state.
   PickResult pick(PickMethod method, int x, int y);
   std::string saveScreenshot(const std::string& path = "");  // draws a frame; "" = next free screenshot-NNNN.png
-  void cycleEye();                               // v
-  bool canBeEye(const std::string& name) const;  // the sky or a robot
-  void setEye(const std::string& name);          // precondition: canBeEye(name)
-  void setWorldSkyMode(bool worldSky);           // the sky camera's frame without m: scripts' set-mode
+  void cycleEye();                                           // v
+  bool canBeEye(const std::string& name) const;              // the sky or a robot
+  void setEye(const std::string& name);                      // precondition: canBeEye(name)
+  void setWorldSkyMode(bool worldSky);                       // the sky camera's frame without m: scripts' set-mode
 
   // ---- the pose's history: every drag that moves something is one step; picks, the eye (v) and
   // the sky camera's mode (m) are not steps. A pose change during a drag ends the drag: what it
   // moved so far is one step, and the mouse moves nothing more until every button is up.
-  size_t setRbts(const RbtAssignment& rbts);     // one undoable step (a loaded pose); returns the RBTs it changed
-  size_t resetRobots();                          // r: every robot and joint as in the starting scene
-  const PoseStep* undo();                        // Ctrl-Z: the step undone, or nullptr
-  const PoseStep* redo();                        // Ctrl-Y
+  size_t setRbts(const RbtAssignment& rbts);  // one undoable step (a loaded pose); returns the RBTs it changed
+  size_t resetRobots();                       // r: every robot and joint as in the starting scene
+  const PoseStep* undo();                     // Ctrl-Z: the step undone, or nullptr
+  const PoseStep* redo();                     // Ctrl-Y
   const PoseHistory& history() const { return history_; }
-  void clearHistory() { history_.clear(); }      // e.g. after --pose: the loaded pose is the start
+  void clearHistory() { history_.clear(); }  // e.g. after --pose: the loaded pose is the start
 
   // ---- state ----
   std::string title() const;  // with the ID view on, it names the ID and the part under the cursor
@@ -95,9 +95,9 @@ public:
   const std::shared_ptr<SgRbtNode>& eyeNode() const { return eyes_[eyeIndex_]; }
   const SgPath& pickedPath() const { return pickedPath_; }  // empty: nothing picked
   std::shared_ptr<SgRbtNode> pickedNode() const;
-  std::shared_ptr<SgRbtNode> manipulatedNode() const;      // the picked node, else the eye
-  RigTForm eyeRbt() const;                                // C(eye), the eye's frame (Task 3)
-  RigTForm invEyeRbt() const;  // world to eye coordinates, what the Drawer starts from (Task 1)
+  std::shared_ptr<SgRbtNode> manipulatedNode() const;  // the picked node, else the eye
+  RigTForm eyeRbt() const;                             // C(eye), the eye's frame (Task 3)
+  RigTForm invEyeRbt() const;                          // world to eye coordinates, what the Drawer starts from (Task 1)
   Matrix4 projection() const;
   double fovY() const;
   int windowWidth() const { return windowWidth_; }
@@ -116,8 +116,8 @@ public:
   bool worldSkyMode() const { return worldSky_; }
   bool solidShading() const { return activeShader_ == 1; }
   bool arcballVisible() const { return showArcball_; }
-  IdView idView() const { return idView_; }                  // c
-  bool triadsVisible() const { return showTriads_; }         // t
+  IdView idView() const { return idView_; }                       // c
+  bool triadsVisible() const { return showTriads_; }              // t
   const PickResult& underCursor() const { return underCursor_; }  // ID view: the pick at the cursor
   // Task 3's frames for the next drag: l the manipulated node (with nothing picked, the eye), s its
   // parent, A the auxiliary frame its motion is applied about (Task 3 computes them).
@@ -133,11 +133,11 @@ private:
   enum class Frame { Object, WorldSky, Ego };
   Frame manipulationFrame() const;
   bool arcballInUse() const;
-  bool translatingZ() const;       // the buttons (and space) down ask for a z translation
-  double translateScale() const;   // eye units per pixel at the depth of what moves, now
-  void retakeDragScale();          // the eye, its mode or the window changed during a drag
-  void toggleTriads();  // t (app/views.cpp)
-  void resetKey();      // r (app/history.cpp); Ctrl-Z and Ctrl-Y print their step, Ctrl-S and Ctrl-O are the program's
+  bool translatingZ() const;      // the buttons (and space) down ask for a z translation
+  double translateScale() const;  // eye units per pixel at the depth of what moves, now
+  void retakeDragScale();         // the eye, its mode or the window changed during a drag
+  void toggleTriads();            // t (app/views.cpp)
+  void resetKey();  // r (app/history.cpp); Ctrl-Z and Ctrl-Y print their step, Ctrl-S and Ctrl-O are the program's
   void endDragForPoseChange();
   void printStep(const char* what, const PoseStep* step);
   Cvec3 arcballCenterWorld() const;
@@ -164,7 +164,7 @@ private:
 
   int windowWidth_, windowHeight_, framebufferWidth_, framebufferHeight_;
   bool pickingMode_ = false, worldSky_ = true, showArcball_ = true, spaceDown_ = false;
-  int activeShader_ = 0;  // 0 diffuse, 1 solid
+  int activeShader_ = 0;        // 0 diffuse, 1 solid
   bool nearIsMinusOne_ = true;  // the near plane maps to NDC z = -1: the depth test keeps the smaller z
   bool leftDown_ = false, middleDown_ = false, rightDown_ = false;
   bool dragIgnored_ = false;  // the press that picked: its drag manipulates nothing

@@ -81,8 +81,10 @@ PickResult App::pickAt(int x, int y) {
 void App::setPicked(const PickResult& result) {
   pickedPath_ = result.path;
   pickingMode_ = false;
-  if (result) out_ << "picked: " << result.node->getName() << '\n';
-  else out_ << "picked: none (eye: " << eyeNode()->getName() << ")\n";
+  if (result)
+    out_ << "picked: " << result.node->getName() << '\n';
+  else
+    out_ << "picked: none (eye: " << eyeNode()->getName() << ")\n";
   out_.flush();
 }
 
@@ -116,11 +118,8 @@ KeyAction App::keyboard(unsigned char key) {
   const KeyCommand command = keyCommand(key);
   KeyAction action = KeyAction::None;
   switch (command) {
-    case KeyCommand::Quit:
-      return KeyAction::Quit;
-    case KeyCommand::Help:
-      out_ << helpText();
-      break;
+    case KeyCommand::Quit: return KeyAction::Quit;
+    case KeyCommand::Help: out_ << helpText(); break;
     case KeyCommand::Screenshot: {
       const std::string path = saveScreenshot();  // first: a failure prints no half line
       out_ << "screenshot: " << path << '\n';
@@ -139,8 +138,8 @@ KeyAction App::keyboard(unsigned char key) {
       if (eyeNode() == scene_.sky && manipulatedNode() == scene_.sky) {
         worldSky_ = !worldSky_;
         retakeDragScale();
-        out_ << "sky camera frame: " << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)")
-             << '\n';
+        out_ << "sky camera frame: "
+             << (worldSky_ ? "world-sky (orbit about the world origin)" : "sky-sky (ego motion)") << '\n';
       } else {
         out_ << keyName(key) << ": only while the sky camera is the eye and is being manipulated (press "
              << keyName(keyFor(KeyCommand::Pick)) << " and click the background)\n";
@@ -154,32 +153,17 @@ KeyAction App::keyboard(unsigned char key) {
       showArcball_ = !showArcball_;
       out_ << "arcball: " << (showArcball_ ? "shown" : "hidden") << '\n';
       break;
-    case KeyCommand::MiddleButton:
-      spaceDown_ = true;
-      break;
-    case KeyCommand::IdView:
-      cycleIdView();
-      break;
-    case KeyCommand::Triads:
-      toggleTriads();
-      break;
-    case KeyCommand::Reset:
-      resetKey();
-      break;
-    case KeyCommand::Undo:
-      printStep("undo", undo());
-      break;
-    case KeyCommand::Redo:
-      printStep("redo", redo());
-      break;
+    case KeyCommand::MiddleButton: spaceDown_ = true; break;
+    case KeyCommand::IdView: cycleIdView(); break;
+    case KeyCommand::Triads: toggleTriads(); break;
+    case KeyCommand::Reset: resetKey(); break;
+    case KeyCommand::Undo: printStep("undo", undo()); break;
+    case KeyCommand::Redo: printStep("redo", redo()); break;
     case KeyCommand::SavePose:  // the program's: the App does no file I/O
       action = KeyAction::SavePose;
       break;
-    case KeyCommand::LoadPose:
-      action = KeyAction::LoadPose;
-      break;
-    case KeyCommand::None:
-      break;
+    case KeyCommand::LoadPose: action = KeyAction::LoadPose; break;
+    case KeyCommand::None: break;
   }
   updateUnderCursor();  // the key may have changed what is under the cursor (v, c)
   out_.flush();
@@ -208,7 +192,7 @@ void App::mouse(MouseButton button, bool pressed, int x, int y) {
   }
   const int down = leftDown_ + middleDown_ + rightDown_;
   if (pressed && down == 1) dragScale_ = translateScale();  // the drag starts
-  if (down == 0) {  // the drag ends: what it moved is one step
+  if (down == 0) {                                          // the drag ends: what it moved is one step
     dragIgnored_ = false;
     dragScale_.reset();
     history_.commit();

@@ -92,8 +92,10 @@ void PoseHistory::clear() {
 
 // r
 void App::resetKey() {
-  if (resetRobots() > 0) out_ << "reset: every robot as in the starting scene\n";
-  else out_ << "reset: every robot is already as in the starting scene\n";
+  if (resetRobots() > 0)
+    out_ << "reset: every robot as in the starting scene\n";
+  else
+    out_ << "reset: every robot is already as in the starting scene\n";
 }
 
 // ---------------------------------------------------------------- the pose's history
@@ -132,8 +134,11 @@ const PoseStep* App::redo() {
 // "undo: robot1/left-elbow", "undo: 12 nodes", "undo: nothing to undo".
 void App::printStep(const char* what, const PoseStep* step) {
   out_ << what << ": ";
-  if (!step) out_ << "nothing to " << what;
-  else if (step->size() == 1) out_ << step->front().node->getName();
-  else out_ << step->size() << " nodes";
+  if (!step)
+    out_ << "nothing to " << what;
+  else if (step->size() == 1)
+    out_ << step->front().node->getName();
+  else
+    out_ << step->size() << " nodes";
   out_ << '\n';
 }

@@ -91,7 +91,8 @@ std::string bindingsHelpText() {
   size_t mouseWidth = 0;
   for (const MouseBinding& gesture : kMouseBindings) mouseWidth = std::max(mouseWidth, std::strlen(gesture.name));
   for (const MouseBinding& gesture : kMouseBindings) appendRow(text, gesture.name, gesture.does, mouseWidth + 1);
-  text += "A robot's eye looks along its -z, away from the sky camera: the first view from a robot\n"
-          "shows sky and ground only (turn it with a left drag to see the other robot).\n";
+  text +=
+      "A robot's eye looks along its -z, away from the sky camera: the first view from a robot\n"
+      "shows sky and ground only (turn it with a left drag to see the other robot).\n";
   return text;
 }

@@ -13,32 +13,50 @@
 // What a bound key does. App::keyboard (app/events.cpp) switches on it, every command in one switch.
 enum class KeyCommand {
   None,  // a key the app does not bind: a script may still press it, by its name
-  Quit, Help, Screenshot, ToggleShader, CycleEye, ToggleSkyFrame, Pick, ToggleArcball, MiddleButton,
-  IdView, Triads, Reset, Undo, Redo, SavePose, LoadPose,
+  Quit,
+  Help,
+  Screenshot,
+  ToggleShader,
+  CycleEye,
+  ToggleSkyFrame,
+  Pick,
+  ToggleArcball,
+  MiddleButton,
+  IdView,
+  Triads,
+  Reset,
+  Undo,
+  Redo,
+  SavePose,
+  LoadPose,
 };
 
 struct KeyBinding {
-  unsigned char code;   // what GLUT's keyboard callback reports
-  const char* name;     // the key's one spelling: the help, the docs' key tables, scripts' `key NAME`
-  const char* alias;    // another name a script may use, or nullptr (names are read in any case)
-  const char* does;     // the help's line; nullptr for a key the app does not bind
+  unsigned char code;  // what GLUT's keyboard callback reports
+  const char* name;    // the key's one spelling: the help, the docs' key tables, scripts' `key NAME`
+  const char* alias;   // another name a script may use, or nullptr (names are read in any case)
+  const char* does;    // the help's line; nullptr for a key the app does not bind
   KeyCommand command;
 };
 
 inline constexpr KeyBinding kKeyBindings[] = {
     {27, "Esc", "escape", "quit", KeyCommand::Quit},
     {'h', "h", nullptr, "this help", KeyCommand::Help},
-    {'s', "s", nullptr, "screenshot of the current frame (screenshot-NNNN.png, never overwrites)", KeyCommand::Screenshot},
+    {'s', "s", nullptr, "screenshot of the current frame (screenshot-NNNN.png, never overwrites)",
+     KeyCommand::Screenshot},
     {'f', "f", nullptr, "toggle the fragment shader: diffuse-lit / solid colour", KeyCommand::ToggleShader},
     {'v', "v", nullptr, "cycle the eye: sky camera -> robot1 -> robot2 -> sky camera", KeyCommand::CycleEye},
     {'m', "m", nullptr, "with the sky camera as eye and nothing picked: world-sky (orbit) / sky-sky (ego)",
      KeyCommand::ToggleSkyFrame},
     {'p', "p", nullptr, "picking: the next left click picks a part (not a robot: the eye)", KeyCommand::Pick},
     {'a', "a", nullptr, "show / hide the arcball", KeyCommand::ToggleArcball},
-    {'c', "c", nullptr, "ID view: the picker's ID frame (raw, then brightened, then off); the title names the ID "
-                        "and the part under the mouse", KeyCommand::IdView},
-    {'t', "t", nullptr, "axis triads, x red, y green, z blue: C(l) of the part that moves (thick), its parent's "
-                        "C(s) (thin), A = (C(l))_T (C(e))_R (long, dashed), the eye's C(e) (lower-left corner)",
+    {'c', "c", nullptr,
+     "ID view: the picker's ID frame (raw, then brightened, then off); the title names the ID "
+     "and the part under the mouse",
+     KeyCommand::IdView},
+    {'t', "t", nullptr,
+     "axis triads, x red, y green, z blue: C(l) of the part that moves (thick), its parent's "
+     "C(s) (thin), A = (C(l))_T (C(e))_R (long, dashed), the eye's C(e) (lower-left corner)",
      KeyCommand::Triads},
     {' ', "space", nullptr, "held, with the left button: the middle button", KeyCommand::MiddleButton},
     {'r', "r", nullptr, "reset every robot to the starting scene (undoable)", KeyCommand::Reset},

@@ -11,10 +11,10 @@
 #include "scenegraph.h"
 
 struct Scene {
-  std::shared_ptr<SgRootNode> world;                 // g_world
-  std::shared_ptr<SgRbtNode> sky;                    // g_skyNode
-  std::shared_ptr<SgRbtNode> ground;                 // g_groundNode
-  std::vector<std::shared_ptr<SgRbtNode>> robots;    // g_robot1Node, g_robot2Node, ...
+  std::shared_ptr<SgRootNode> world;               // g_world
+  std::shared_ptr<SgRbtNode> sky;                  // g_skyNode
+  std::shared_ptr<SgRbtNode> ground;               // g_groundNode
+  std::vector<std::shared_ptr<SgRbtNode>> robots;  // g_robot1Node, g_robot2Node, ...
   std::shared_ptr<Geometry> cube, sphere, groundGeometry;
 };
 
@@ -44,9 +44,9 @@ struct JointDesc {
 };
 
 struct ShapeDesc {
-  const char* joint;   // the joint it hangs from; "" = the robot node (the torso)
-  Cvec3 center;        // in the joint's frame
-  Cvec3 scale;         // of the unit cube / unit sphere
+  const char* joint;  // the joint it hangs from; "" = the robot node (the torso)
+  Cvec3 center;       // in the joint's frame
+  Cvec3 scale;        // of the unit cube / unit sphere
   bool sphere;
 };
 

@@ -52,9 +52,13 @@ public:
     T* allocate(size_t n) { return static_cast<T*>(chunk_->allocate(n * sizeof(T), alignof(T))); }
     void deallocate(T* p, size_t) { chunk_->deallocate(p); }
     template <typename U>
-    bool operator==(const Allocator<U>& other) const { return chunk_ == other.chunk(); }
+    bool operator==(const Allocator<U>& other) const {
+      return chunk_ == other.chunk();
+    }
     template <typename U>
-    bool operator!=(const Allocator<U>& other) const { return chunk_ != other.chunk(); }
+    bool operator!=(const Allocator<U>& other) const {
+      return chunk_ != other.chunk();
+    }
 
   private:
     std::shared_ptr<NodeChunk> chunk_;
@@ -122,7 +126,8 @@ std::shared_ptr<SgRbtNode> robotFromTables(const Scene& scene, const std::shared
   std::map<std::string, size_t> jointNumbers{{"", 0}};
   const auto jointNumbered = [&](const std::string& joint) {
     const auto found = jointNumbers.find(joint);
-    if (found == jointNumbers.end()) throw std::logic_error("constructRobot: no joint '" + joint + "' defined before its use");
+    if (found == jointNumbers.end())
+      throw std::logic_error("constructRobot: no joint '" + joint + "' defined before its use");
     return found->second;
   };
   for (const auto* table : jointTables) {

@@ -135,13 +135,15 @@ std::string screenshotPattern(const std::string& dir) {
 // t
 void App::toggleTriads() {
   showTriads_ = !showTriads_;
-  if (showTriads_) out_ << "triads: shown (" << keyName(keyFor(KeyCommand::Help)) << " tells which is which)\n";
-  else out_ << "triads: hidden\n";
+  if (showTriads_)
+    out_ << "triads: shown (" << keyName(keyFor(KeyCommand::Help)) << " tells which is which)\n";
+  else
+    out_ << "triads: hidden\n";
 }
 
 std::string App::title() const {
-  std::string t = "Robots and Part Picking | eye: " + eyeNode()->getName() + " | manipulating: " +
-                  manipulatedNode()->getName();
+  std::string t =
+      "Robots and Part Picking | eye: " + eyeNode()->getName() + " | manipulating: " + manipulatedNode()->getName();
   if (!pickedNode() && eyeNode() == scene_.sky) t += worldSky_ ? " (world-sky)" : " (sky-sky)";
   if (pickingMode_) t += " | picking: click a part";
   if (idView_ != IdView::Off) t += " | ID view: " + underCursorText();
@@ -194,9 +196,10 @@ void App::drawTriads() {
   const double cornerPixel = getScreenToEyeScale(-1.0, fovY(), framebufferHeight_);
   const Cvec3 corner((kEyeTriadInset - (framebufferWidth_ - 1) / 2.0) * cornerPixel,
                      (kEyeTriadInset - (framebufferHeight_ - 1) / 2.0) * cornerPixel, -1.0);
-  const std::pair<RigTForm, const TriadLook*> triads[] = {
-      {invEye * f.s, &kParentTriad}, {invEye * f.l, &kPartTriad}, {invEye * f.a, &kAuxiliaryTriad},
-      {RigTForm(corner), &kEyeTriad}};
+  const std::pair<RigTForm, const TriadLook*> triads[] = {{invEye * f.s, &kParentTriad},
+                                                          {invEye * f.l, &kPartTriad},
+                                                          {invEye * f.a, &kAuxiliaryTriad},
+                                                          {RigTForm(corner), &kEyeTriad}};
   for (const bool outline : {true, false})
     for (const auto& [frameInEye, look] : triads) {
       const double z = frameInEye.getTranslation()[2];
@@ -219,7 +222,8 @@ void App::drawPickedTint(const ShaderState& ss) {
 std::string App::saveScreenshot(const std::string& path) {
   if (!shaders_) throw std::runtime_error("screenshot: no GL context (initGL was not called)");
   if (framebufferWidth_ < 1 || framebufferHeight_ < 1)
-    throw std::runtime_error("screenshot: the window is " + sizeText(windowWidth_, windowHeight_) + ", nothing to save");
+    throw std::runtime_error("screenshot: the window is " + sizeText(windowWidth_, windowHeight_) +
+                             ", nothing to save");
   display();
   const Image image = readFramebuffer(framebufferWidth_, framebufferHeight_);
   if (path.empty()) return writePngNoOverwrite(screenshotPattern(options_.screenshotDir), image);

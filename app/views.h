@@ -36,11 +36,11 @@ struct TriadLook {
   double lengthPixels, thicknessPixels;
   int dashes;  // 1: solid; n > 1: n dashes with gaps between them
 };
-const TriadLook kPartTriad{60, 6, 1};        // C(l): the manipulated node's frame, thick
-const TriadLook kParentTriad{40, 3, 1};      // C(s): its parent's frame, short and thin
-const TriadLook kAuxiliaryTriad{90, 3, 5};   // A, the auxiliary frame: long, dashed
-const TriadLook kEyeTriad{40, 4, 1};         // C(e)'s axes, in the lower-left corner (below)
-constexpr double kEyeTriadInset = 56;        // pixels from the left and bottom edges to its origin
+const TriadLook kPartTriad{60, 6, 1};       // C(l): the manipulated node's frame, thick
+const TriadLook kParentTriad{40, 3, 1};     // C(s): its parent's frame, short and thin
+const TriadLook kAuxiliaryTriad{90, 3, 5};  // A, the auxiliary frame: long, dashed
+const TriadLook kEyeTriad{40, 4, 1};        // C(e)'s axes, in the lower-left corner (below)
+constexpr double kEyeTriadInset = 56;       // pixels from the left and bottom edges to its origin
 
 // One triad whose frame, in eye coordinates, is frameInEye (origin in front of the eye); pixelSize
 // is the eye-space length of a pixel at the origin's depth. outline: draw the dark outline (no

@@ -169,8 +169,9 @@ struct BenchArguments {
 // flags) is passed on, with defaults added for the flags it does not set. Returns -1 to go on, or
 // the exit status: 0 after --help, 2 after saying what is wrong.
 int parseArguments(int argc, char** argv, BenchArguments& a) {
-  CLI::App cli{"asst4-bench: what a traversal, a frame and a pick cost on OSMesa, and how they grow (bench/README.md). "
-               "Any Google Benchmark flag (--benchmark_filter=..., --benchmark_min_time=...) is passed on."};
+  CLI::App cli{
+      "asst4-bench: what a traversal, a frame and a pick cost on OSMesa, and how they grow (bench/README.md). "
+      "Any Google Benchmark flag (--benchmark_filter=..., --benchmark_min_time=...) is passed on."};
   cli.allow_extras();
   cli.add_option("--crowd", a.crowds, "robot counts, comma-separated (2 = the default scene)")
       ->delimiter(',')
@@ -216,8 +217,8 @@ int runAll(std::vector<int> crowds, std::vector<int> sizes) {
     char date[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d", std::localtime(&now));
-    std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(),
-                cpuModel().c_str(), world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
+    std::printf("machine: %u threads, %s; GL: %s, %s; %s\n", std::thread::hardware_concurrency(), cpuModel().c_str(),
+                world.context().renderer().c_str(), world.context().glVersion().c_str(), date);
     for (int r : crowds) {
       if (!checkBaselines(world.scene(r), r)) return 1;
       counts[r] = {world.scene(r).nodes, world.scene(r).shapes};

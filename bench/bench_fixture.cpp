@@ -47,8 +47,7 @@ void BenchScene::frameFlat() {
   sendProjectionMatrix(ss, app->projection());
   const RigTForm invEye = app->invEyeRbt();
   const Cvec3 light1 = Cvec3(invEye * Cvec4(kLight1, 1.0)), light2 = Cvec3(invEye * Cvec4(kLight2, 1.0));
-  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]),
-              static_cast<float>(light1[2]));
+  glUniform3f(ss.h_uLight, static_cast<float>(light1[0]), static_cast<float>(light1[1]), static_cast<float>(light1[2]));
   glUniform3f(ss.h_uLight2, static_cast<float>(light2[0]), static_cast<float>(light2[1]),
               static_cast<float>(light2[2]));
   flat->draw(invEye, ss);

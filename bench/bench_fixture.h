@@ -35,11 +35,11 @@ struct BenchScene {
   size_t nodes = 0, shapes = 0;
 
   // ---- the timed operations ----
-  void traverseGraph();  // every shape's MVM through a visitor
-  void traverseFlat();   // the same products from the flat arrays
-  void traverseChains(); // the same products, each shape multiplying its own chain of RBTs
-  void frameGraph();     // App::display (arcball hidden) + glFinish
-  void frameFlat();      // the same GL calls from the flat arrays + glFinish
+  void traverseGraph();   // every shape's MVM through a visitor
+  void traverseFlat();    // the same products from the flat arrays
+  void traverseChains();  // the same products, each shape multiplying its own chain of RBTs
+  void frameGraph();      // App::display (arcball hidden) + glFinish
+  void frameFlat();       // the same GL calls from the flat arrays + glFinish
   PickResult pick(int x, int y, const PickOptions& options);  // as App::pickAt, with options
 
   // Framebuffer pixel (origin bottom-left) of the on-screen robot origin nearest the window's

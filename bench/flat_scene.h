@@ -33,7 +33,7 @@ private:
     RigTForm rbt;
   };
   struct Shape {
-    int transform;  // index into transforms_
+    int transform;             // index into transforms_
     int chainBegin, chainEnd;  // chains_[chainBegin, chainEnd): the transforms from the root to it
     Matrix4 affine;
     const Geometry* geometry;

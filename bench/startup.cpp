@@ -123,8 +123,8 @@ int main(int argc, char** argv) {
     if (timeChild({self, "--once"}, phasesPath) < 0) return 1;
     FILE* f = std::fopen(phasesPath.c_str(), "r");
     Phases p;
-    if (!f || std::fscanf(f, "%lf %lf %lf %lf %lf %lf", &p.context, &p.scene, &p.shaders, &p.firstFrame,
-                          &p.secondFrame, &p.png) != 6)
+    if (!f || std::fscanf(f, "%lf %lf %lf %lf %lf %lf", &p.context, &p.scene, &p.shaders, &p.firstFrame, &p.secondFrame,
+                          &p.png) != 6)
       return 1;
     std::fclose(f);
     context.push_back(p.context);

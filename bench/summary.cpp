@@ -67,8 +67,9 @@ void printTables(const std::map<std::string, Timing>& timings, const std::map<in
   const int size = kBenchSize, largest = crowds.back();
 
   std::printf("\n### Traversal: every shape's MVM, no GL (CPU ns per node), and memory per node\n\n");
-  std::printf("| scene | nodes | visit only | graph | flat | chains | graph / flat | graph / chains "
-              "| heap B/node | RSS B/node |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| scene | nodes | visit only | graph | flat | chains | graph / flat | graph / chains "
+      "| heap B/node | RSS B/node |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int r : crowds) {
     const double nodes = static_cast<double>(counts.at(r).nodes);
     const std::string s = sceneName(r);
@@ -87,8 +88,9 @@ void printTables(const std::map<std::string, Timing>& timings, const std::map<in
     return found->second.counters.at("drawer_over_flat");
   };
   std::printf("\n### Frame (glFinish included), %dx%d\n\n", size, size);
-  std::printf("| scene | Drawer ms | flat GL calls ms | Drawer / flat (in turns) | Drawer us/shape |\n"
-              "|---|---:|---:|---:|---:|\n");
+  std::printf(
+      "| scene | Drawer ms | flat GL calls ms | Drawer / flat (in turns) | Drawer us/shape |\n"
+      "|---|---:|---:|---:|---:|\n");
   for (int r : crowds) {
     const double g = real(benchKey("frame_graph", r, size)), f = real(benchKey("frame_flat", r, size));
     std::printf("| %s | %s | %s | %s | %s |\n", sceneName(r).c_str(), cell(g * 1e3, 2).c_str(),

@@ -83,8 +83,9 @@ class WindowRunGl final : public RunGl, public ReplaySurface {
 public:
   ReplaySurface& surface(const AppOptions& options, ColorFormat color) override {
     if (color != ColorFormat::RGBA8)
-      throw std::runtime_error("the window replays a script on its own framebuffer only; use asst4-headless for "
-                               "--color rgb565");
+      throw std::runtime_error(
+          "the window replays a script on its own framebuffer only; use asst4-headless for "
+          "--color rgb565");
     resize(options.width, options.height);
     return *this;
   }
@@ -195,8 +196,8 @@ void explainFailedWindow() {
   if (g_windowCreated) return;
   std::cerr << "asst4: could not create the window's OpenGL "
             << (g_options.app.shaders == ShaderVariant::Gl3 ? "3.2 core profile context: the driver may not offer "
-                                                               "OpenGL 3.2; try --shaders gl2 (OpenGL 2.1)"
-                                                             : "2.1 context: the driver may not offer OpenGL 2.1")
+                                                              "OpenGL 3.2; try --shaders gl2 (OpenGL 2.1)"
+                                                            : "2.1 context: the driver may not offer OpenGL 2.1")
             << ".\n";
 }
 

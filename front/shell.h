@@ -57,7 +57,7 @@ public:
   bool key(unsigned char code);
   void keyUp(unsigned char code);
   bool dragging() const { return buttonsDown_ != 0; }  // the pointer's motion is the drag's, inside or not
-  std::string title() const;  // "" once the session has ended
+  std::string title() const;                           // "" once the session has ended
 
   // Frees the App's GL objects and the vertex array, while the context is still current.
   void end();

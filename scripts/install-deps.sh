@@ -16,7 +16,7 @@ WINDOW="build-essential cmake freeglut3-dev libglew-dev libgl1-mesa-dri libpng-d
 HEADLESS="$WINDOW pkg-config libosmesa6-dev bubblewrap lld git"
 # The tests (GoogleTest, valgrind, the real window under Xvfb driven by xdotool, jq for the grader's
 # report.json), the benchmarks,
-# the sanitizer build and the fuzzers (clang with its runtime).
+# the sanitizer build and the fuzzers (clang with its runtime), the format check (clang-format).
 # The Windows compile check (tests/cross): MinGW-w64's C++ compiler with POSIX threads.
 CROSS="g++-mingw-w64-x86-64-posix"
 # Grading inside a grading service's container (grading/services/setup.sh): the headless set
@@ -30,7 +30,7 @@ PACKER="git zip"
 # through npm: Debian's npm package unless the machine's Node.js brings its own.
 WEB="emscripten node-acorn chromium"
 if ! command -v npm >/dev/null 2>&1; then WEB="$WEB npm"; fi
-ALL="$HEADLESS $CROSS $WEB libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev xvfb xauth xdotool jq zip unzip"
+ALL="$HEADLESS $CROSS $WEB libgtest-dev libbenchmark-dev valgrind clang libclang-rt-14-dev clang-format xvfb xauth xdotool jq zip unzip"
 # make windows-check: the MinGW-w64 C compiler besides CROSS, MinGW zlib, what unpacks Debian
 # source packages (dpkg-source), Wine (64-bit) and the X server it draws on, and CMake plus the
 # header-only libraries, whose headers the cross-build reuses.

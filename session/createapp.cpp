@@ -6,8 +6,7 @@
 #include "session/options.h"
 #include "session/posefile.h"
 
-int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
-              std::unique_ptr<App>& app) {
+int createApp(const CommonOptions& options, std::ostream& out, const std::string& program, std::unique_ptr<App>& app) {
   if (!options.stateOut.empty()) {
     try {
       checkWritableDestination(options.stateOut);

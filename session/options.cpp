@@ -38,8 +38,7 @@ std::string parseSize(const std::string& text, AppOptions& app) {
   const size_t x = text.find_first_of("xX");
   if (x == std::string::npos || !parseInteger(text.substr(0, x), w, huge) || !parseInteger(text.substr(x + 1), h, huge))
     return "expected WxH, e.g. 512x512, got '" + text + "'";
-  if (huge || w < 1 || h < 1 || w > 16384 || h > 16384)
-    return "width and height must be 1..16384, got '" + text + "'";
+  if (huge || w < 1 || h < 1 || w > 16384 || h > 16384) return "width and height must be 1..16384, got '" + text + "'";
   app.width = w;
   app.height = h;
   return "";

@@ -10,7 +10,7 @@
 namespace CLI {
 class App;
 class Option;
-}
+}  // namespace CLI
 
 struct CommonOptions {
   AppOptions app;
@@ -34,8 +34,7 @@ int parseCommandLine(CLI::App& cli, int argc, char** argv, const std::string& pr
 // status after reporting "program: error" on stderr: 2 for a --state-out that cannot be written or
 // a bad --pose file (bad input, as for a bad option), 1 otherwise. The history starts after the
 // pose: undo goes back to it, not before it.
-int createApp(const CommonOptions& options, std::ostream& out, const std::string& program,
-              std::unique_ptr<App>& app);
+int createApp(const CommonOptions& options, std::ostream& out, const std::string& program, std::unique_ptr<App>& app);
 // Makes option's value a file name ending in .png (any case), checked at parse time.
 void requirePngName(CLI::Option* option);
 

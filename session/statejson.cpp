@@ -76,10 +76,11 @@ std::string stateToJson(const App& app) {
     const auto* shape = dynamic_cast<const MyShapeNode*>(visit.shape.get());
     if (!shape) continue;
     const Mesh& mesh = shape->getGeometry()->mesh();
-    shapes.push_back({{"parent", visit.path.back()->getName()},
-                      {"geometry", mesh.name},
-                      {"color", toJson(shape->getColor())},
-                      {"world_matrix", toJson(rigTFormToMatrix(pathProductRbt(visit.path)) * shape->getAffineMatrix())}});
+    shapes.push_back(
+        {{"parent", visit.path.back()->getName()},
+         {"geometry", mesh.name},
+         {"color", toJson(shape->getColor())},
+         {"world_matrix", toJson(rigTFormToMatrix(pathProductRbt(visit.path)) * shape->getAffineMatrix())}});
     if (!geometries.contains(mesh.name)) {
       json positions = json::array(), triangles = json::array();
       for (const auto& v : mesh.vertices) positions.push_back({v.p[0], v.p[1], v.p[2]});

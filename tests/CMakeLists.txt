@@ -123,6 +123,8 @@ add_test(NAME docs_pictures_are_current
 add_test(NAME docs_map_names_every_top_level_entry
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_map_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_links_resolve COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-links.sh ${PROJECT_SOURCE_DIR})
+# Every C++ source follows .clang-format (scripts/check-format.sh --fix formats them).
+add_test(NAME format_follows_clang_format COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
 # No folder includes one above it (the app, session/, front/, grading/: docs/code.md).
 add_test(NAME layers_include_only_below
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers-test)

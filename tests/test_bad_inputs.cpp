@@ -46,7 +46,8 @@ Outcome runProgram(const std::string& program, const std::vector<std::string>& a
   return runProcess(program, args, cwd, "", extraEnv);
 }
 
-Outcome headless(const std::vector<std::string>& args, const std::string& cwd, const std::vector<std::string>& env = {}) {
+Outcome headless(const std::vector<std::string>& args, const std::string& cwd,
+                 const std::vector<std::string>& env = {}) {
   return runProgram(kHeadless, args, cwd, env);
 }
 
@@ -54,7 +55,8 @@ Outcome headless(const std::vector<std::string>& args, const std::string& cwd, c
 std::string copyShaders(const TempDir& dir, const std::string& name) {
   const std::string target = dir.file(name);
   fs::create_directory(target);
-  for (const auto& e : fs::directory_iterator(kShaderDir)) fs::copy_file(e.path(), target + "/" + e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(kShaderDir))
+    fs::copy_file(e.path(), target + "/" + e.path().filename().string());
   return target;
 }
 
@@ -65,7 +67,8 @@ std::string copyShaders(const TempDir& dir, const std::string& name) {
 TEST(BadShaderDir, MissingFolderIsABadOptionNamingIt) {
   TempDir dir;
   for (const std::string& program : {kHeadless, kWindow}) {
-    const Outcome r = runProgram(program, {"--shader-dir", "/nonexistent/shaders", "--state-out", "s.json"}, dir.path());
+    const Outcome r =
+        runProgram(program, {"--shader-dir", "/nonexistent/shaders", "--state-out", "s.json"}, dir.path());
     EXPECT_EQ(r.status, 2) << program << ": " << r.err;
     EXPECT_TRUE(contains(r.err, "--shader-dir")) << r.err;
     EXPECT_TRUE(contains(r.err, "/nonexistent/shaders")) << r.err;
@@ -86,8 +89,9 @@ TEST(BadShaderDir, AFileInsteadOfAFolderIsABadOption) {
 TEST(BadShaderDir, EachMissingFileIsNamed) {
   TempDir dir;
   for (const std::string& shaders : std::vector<std::string>{"gl2", "gl3"}) {
-    for (const std::string& file : std::vector<std::string>{"basic-" + shaders + ".vshader", "diffuse-" + shaders + ".fshader",
-                                                            "solid-" + shaders + ".fshader", "pick-" + shaders + ".fshader"}) {
+    for (const std::string& file :
+         std::vector<std::string>{"basic-" + shaders + ".vshader", "diffuse-" + shaders + ".fshader",
+                                  "solid-" + shaders + ".fshader", "pick-" + shaders + ".fshader"}) {
       const std::string folder = copyShaders(dir, "without-" + file);
       fs::remove(folder + "/" + file);
       const Outcome r = headless({"--shaders", shaders, "--shader-dir", folder, "--state-out", "s.json"}, dir.path());
@@ -125,7 +129,7 @@ TEST(BadShaderDir, ACompileErrorNamesTheFileAndShowsTheInfoLog) {
     const std::string folder = copyShaders(dir, "broken-" + shaders);
     const std::string file = folder + "/pick-" + shaders + ".fshader";
     writeWholeFile(file, std::string(shaders == "gl3" ? "#version 150\n" : "#version 120\n") +
-                        "void main() {\n  gl_FragColor = undeclaredThing;\n}\n");
+                             "void main() {\n  gl_FragColor = undeclaredThing;\n}\n");
     const Outcome r = headless({"--shaders", shaders, "--shader-dir", folder, "--screenshot", "x.png"}, dir.path());
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "shader '" + file + "' failed to compile:")) << r.err;
@@ -139,7 +143,8 @@ TEST(BadShaderDir, ALinkErrorNamesBothFilesAndShowsTheInfoLog) {
   TempDir dir;
   const std::string folder = copyShaders(dir, "shaders");
   // Compiles (a shader may lack main), but a program cannot link without one.
-  writeWholeFile(folder + "/solid-gl3.fshader", "#version 150\nout vec4 fragColor;\nvoid notMain() { fragColor = vec4(1.0); }\n");
+  writeWholeFile(folder + "/solid-gl3.fshader",
+                 "#version 150\nout vec4 fragColor;\nvoid notMain() { fragColor = vec4(1.0); }\n");
   const Outcome r = headless({"--shader-dir", folder}, dir.path());
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "'" + folder + "/basic-gl3.vshader' + '" + folder + "/solid-gl3.fshader' failed to link"))
@@ -164,9 +169,10 @@ TEST(BadOptions, UnknownOptionsAndArgumentsPrintUsageAndExitTwo) {
 
 TEST(BadOptions, BadSizesAreNamedAndExitTwo) {
   TempDir dir;
-  const std::vector<std::string> bad{"0x0",  "-5x10", "10",  "10x",        "axb",   "99999x1",     "x10",
-                                     "5x0",  "10x10x10", "5x5 ", " 5x5", "+5x5", "1e3x5", "4294967301x5",
-                                     "99999999999999999999x5", "5,5", ""};
+  const std::vector<std::string> bad{"0x0",     "-5x10", "10",    "10x",          "axb",
+                                     "99999x1", "x10",   "5x0",   "10x10x10",     "5x5 ",
+                                     " 5x5",    "+5x5",  "1e3x5", "4294967301x5", "99999999999999999999x5",
+                                     "5,5",     ""};
   for (const std::string& program : {kHeadless, kWindow}) {
     for (const std::string& size : bad) {
       const Outcome r = runProgram(program, {"--size", size, "--state-out", "s.json"}, dir.path());
@@ -230,7 +236,8 @@ TEST(BadOutputs, TheWindowRefusesAStateOutInAMissingFolderBeforeItNeedsADisplay)
   TempDir dir;
   const Outcome r = runProgram(kWindow, {"--state-out", "gone/state.json"}, dir.path());
   EXPECT_EQ(r.status, 2);
-  EXPECT_TRUE(contains(r.err, "--state-out: cannot write 'gone/state.json': the folder 'gone' does not exist")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--state-out: cannot write 'gone/state.json': the folder 'gone' does not exist"))
+      << r.err;
   EXPECT_FALSE(contains(r.err, "display")) << r.err;  // refused before the display was asked for
   EXPECT_TRUE(dir.entries().empty());
 }
@@ -279,7 +286,8 @@ TEST(BadGl, ACoreContextBelowThreePointTwoIsNamed) {
 
 TEST(BadGl, ACompatibilityContextBelowTwoPointOneIsNamed) {
   TempDir dir;
-  const Outcome r = headless({"--shaders", "gl2", "--state-out", "s.json"}, dir.path(), {"MESA_GL_VERSION_OVERRIDE=2.0"});
+  const Outcome r =
+      headless({"--shaders", "gl2", "--state-out", "s.json"}, dir.path(), {"MESA_GL_VERSION_OVERRIDE=2.0"});
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(contains(r.err, "compatibility profile")) << r.err;
   EXPECT_TRUE(contains(r.err, "OpenGL 2.1")) << r.err;
@@ -288,7 +296,8 @@ TEST(BadGl, ACompatibilityContextBelowTwoPointOneIsNamed) {
 
 TEST(BadGl, TheOtherShadersStillRunWhenOnlyOneVersionIsMissing) {
   TempDir dir;  // 3.1 rules out the gl3 shaders only
-  const Outcome r = headless({"--shaders", "gl2", "--state-out", "s.json"}, dir.path(), {"MESA_GL_VERSION_OVERRIDE=3.1"});
+  const Outcome r =
+      headless({"--shaders", "gl2", "--state-out", "s.json"}, dir.path(), {"MESA_GL_VERSION_OVERRIDE=3.1"});
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(dir.entries(), std::set<std::string>{"s.json"});
 }

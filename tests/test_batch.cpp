@@ -40,14 +40,17 @@ std::map<std::string, std::string> variedScripts() {
   const Pixel elbow = partPixel("robot1/right-elbow"), torso = partPixel("robot2");
   std::map<std::string, std::string> scripts;
   scripts["pose"] = "key p\nclick left " + at(elbow) + "\ndrag left " + at(elbow) + " " + std::to_string(elbow.x + 30) +
-                    " " + std::to_string(elbow.y + 25) + "\nexpect picked robot1/right-elbow\nstate posed.json\n"
+                    " " + std::to_string(elbow.y + 25) +
+                    "\nexpect picked robot1/right-elbow\nstate posed.json\n"
                     "key f\nkey a\nkey s\nscreenshot posed.png\n";
   scripts["eyes"] = "key m\nexpect mode sky-sky\nkey v\nkey v\nkey m\nexpect eye robot2\nkey p\nclick left " +
                     at(torso) + "\nscreenshot eyes.png\n";
-  scripts["fresh"] = "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n";
+  scripts["fresh"] =
+      "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n";
   scripts["resized"] = "resize 300 200\nkey h\nscreenshot small.png\nstate small.json\n";
-  scripts["views"] = "key c\nscreenshot raw-ids.png\nkey c\nmove 200 200\nscreenshot ids.png\nkey t\n"
-                     "screenshot ids-triads.png\n";
+  scripts["views"] =
+      "key c\nscreenshot raw-ids.png\nkey c\nmove 200 200\nscreenshot ids.png\nkey t\n"
+      "screenshot ids-triads.png\n";
   scripts["failing"] = "expect eye robot1\nkey v\nexpect image ref.png\nstate after.json\n";
   scripts["esc"] = "key v\nkey Esc\nexpect eye sky\n";
   scripts["runtime"] = "key v\nscreenshot missing-folder/x.png\n";
@@ -147,7 +150,8 @@ TEST(Batch, EachScriptsOutputIsByteForByteItsOutputAlone) {
         const auto it = seen.find(file);
         if (it == seen.end()) continue;
         EXPECT_TRUE(it->second == bytes) << which << ": " << name << "/" << file << " differs from the run alone:\n"
-                                         << it->second << "\nalone:\n" << bytes;
+                                         << it->second << "\nalone:\n"
+                                         << bytes;
       }
     }
   }
@@ -163,7 +167,8 @@ TEST(Batch, AScriptsKeysDoNotReachTheNext) {
   const Pixel elbow = partPixel("robot1/right-elbow");
   const auto names = s.write({
       {"1-changes", "key m\nkey v\nkey p\nclick left " + at(elbow) + "\nkey f\nkey a\nkey c\nkey t\nresize 200 100\n"},
-      {"2-checks", "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n"},
+      {"2-checks",
+       "expect eye sky\nexpect picked none\nexpect mode world-sky\nstate fresh.json\nscreenshot fresh.png\n"},
   });
   const ProcessResult r = s.batch(names, "out");
   EXPECT_EQ(r.status, 0) << r.out << r.err;

@@ -143,7 +143,7 @@ TEST(CompareStates, AParentsTurnMovesItsChildrensWorldFrames) {
   const StateComparison c = compare(base.state(), turned.state());
   for (const NodeComparison& n : c.nodes) {
     if (n.name.rfind("robot1/", 0) != 0) continue;
-    EXPECT_EQ(n.rbt.distance, 0) << n.name;  // their own RBTs did not change...
+    EXPECT_EQ(n.rbt.distance, 0) << n.name;                 // their own RBTs did not change...
     EXPECT_NEAR(n.world.angleDegrees, 10, 1e-9) << n.name;  // ... their world frames turned with robot1
     EXPECT_FALSE(n.within) << n.name;
   }
@@ -269,8 +269,8 @@ TEST(CompareProgram, SameStatesExitZeroWithASummaryAndANodeTable) {
   const std::string one = f.write("a.json", stateToJson(a.app)), two = f.write("b.json", stateToJson(a.app));
   const ProcessResult r = f.run({one, two});
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("same: 23 nodes within 1e-06 units and 1e-05 degrees, window 512x512, eye sky, picked none\n", 0),
-            0u)
+  EXPECT_EQ(
+      r.out.rfind("same: 23 nodes within 1e-06 units and 1e-05 degrees, window 512x512, eye sky, picked none\n", 0), 0u)
       << r.out;
   for (const char* row : {"world", "sky", "robot1/left-elbow", "robot2/right-knee", "eye", "picked"})
     EXPECT_TRUE(contains(r.out, std::string("\n") + row + " ")) << row << "\n" << r.out;
@@ -359,7 +359,8 @@ TEST(CompareProgram, ImagesWithTheirDiffImage) {
 
 TEST(CompareProgram, ImagesOfDifferentSizesAreBadInput) {
   CompareFiles f;
-  const std::string a = f.writePng("a.png", solidImage(8, 8, 0, 0, 0)), b = f.writePng("b.png", solidImage(8, 9, 0, 0, 0));
+  const std::string a = f.writePng("a.png", solidImage(8, 8, 0, 0, 0)),
+                    b = f.writePng("b.png", solidImage(8, 9, 0, 0, 0));
   const ProcessResult r = f.run({a, b});
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "different sizes: expected 8x8, seen 8x9")) << r.err;
@@ -373,11 +374,11 @@ TEST(CompareProgram, ADragInOneStepOrAHundredIsTheSame) {
     const std::string script = std::string("key p\nclick left 109 206\ndrag left 109 206 150 230 ") + steps +
                                "\ndrag left 300 300 340 320 " + steps + "\n";
     f.write(std::string("drag") + steps + ".txt", script);
-    const ProcessResult r = runProcess(kHeadless,
-                                       {"--script", std::string("drag") + steps + ".txt", "--state-out",
-                                        std::string("drag") + steps + ".json", "--screenshot",
-                                        std::string("drag") + steps + ".png"},
-                                       f.dir.path());
+    const ProcessResult r =
+        runProcess(kHeadless,
+                   {"--script", std::string("drag") + steps + ".txt", "--state-out",
+                    std::string("drag") + steps + ".json", "--screenshot", std::string("drag") + steps + ".png"},
+                   f.dir.path());
     ASSERT_EQ(r.status, 0) << r.err;
   }
   EXPECT_NE(readWholeFile(f.dir.file("drag1.json")), readWholeFile(f.dir.file("drag100.json")));

@@ -70,16 +70,19 @@ std::vector<std::string> failures(const std::string& err) {
 
 TEST(Expect, PickedNameOrNone) {
   Session s;
-  const ProcessResult r = s.run("expect picked none\n"
-                                "key p\n"
-                                "click left " + at(elbowPixel()) + "\n"
-                                "expect picked robot1/right-elbow\n"
-                                "expect picked robot1\n"
-                                "expect picked none\n");
+  const ProcessResult r = s.run(
+      "expect picked none\n"
+      "key p\n"
+      "click left " +
+      at(elbowPixel()) +
+      "\n"
+      "expect picked robot1/right-elbow\n"
+      "expect picked robot1\n"
+      "expect picked none\n");
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_EQ(failures(r.err), (std::vector<std::string>{
-                                 "s.txt:5: failed: expected picked robot1, saw picked robot1/right-elbow",
-                                 "s.txt:6: failed: expected picked none, saw picked robot1/right-elbow"}));
+  EXPECT_EQ(failures(r.err),
+            (std::vector<std::string>{"s.txt:5: failed: expected picked robot1, saw picked robot1/right-elbow",
+                                      "s.txt:6: failed: expected picked none, saw picked robot1/right-elbow"}));
   EXPECT_TRUE(contains(r.err, "s.txt: 2 of 4 expectations failed\n")) << r.err;
   EXPECT_EQ(r.out, "picking: left-click a part\npicked: robot1/right-elbow\n");
 
@@ -90,14 +93,15 @@ TEST(Expect, PickedNameOrNone) {
 
 TEST(Expect, EyeAndMode) {
   Session s;
-  const ProcessResult r = s.run("expect eye sky\n"
-                                "expect mode world-sky\n"
-                                "key m\n"
-                                "expect mode sky-sky\n"
-                                "expect mode world-sky\n"
-                                "key v\n"
-                                "expect eye robot1\n"
-                                "expect eye sky\n");
+  const ProcessResult r = s.run(
+      "expect eye sky\n"
+      "expect mode world-sky\n"
+      "key m\n"
+      "expect mode sky-sky\n"
+      "expect mode world-sky\n"
+      "key v\n"
+      "expect eye robot1\n"
+      "expect eye sky\n");
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_EQ(failures(r.err), (std::vector<std::string>{"s.txt:5: failed: expected mode world-sky, saw mode sky-sky",
                                                        "s.txt:8: failed: expected eye sky, saw eye robot1"}));
@@ -165,8 +169,9 @@ TEST(Expect, StateTolerancesFromTheLine) {
 
   const ProcessResult moved = s.run("expect state move.json\n");
   EXPECT_EQ(moved.status, 3);
-  EXPECT_TRUE(contains(moved.err, "saw 1 of 23 nodes off: robot2/neck (rbt 2e-06 units, 0 degrees; world 0 units, 0 "
-                                  "degrees)"))
+  EXPECT_TRUE(contains(moved.err,
+                       "saw 1 of 23 nodes off: robot2/neck (rbt 2e-06 units, 0 degrees; world 0 units, 0 "
+                       "degrees)"))
       << moved.err;
   EXPECT_EQ(s.run("expect state move.json 3e-6\n").status, 0);
   EXPECT_EQ(s.run("expect state move.json 1.5e-6\n").status, 3);
@@ -224,8 +229,9 @@ TEST(Expect, ExpectationsAfterEscFailAsNotReached) {
   Session s;
   const ProcessResult r = s.run("key Esc\nexpect eye sky\n");
   EXPECT_EQ(r.status, 3);
-  EXPECT_EQ(failures(r.err),
-            (std::vector<std::string>{"s.txt:2: failed: expect eye sky was not reached: Esc at s.txt:1 closed the window"}));
+  EXPECT_EQ(
+      failures(r.err),
+      (std::vector<std::string>{"s.txt:2: failed: expect eye sky was not reached: Esc at s.txt:1 closed the window"}));
 }
 
 TEST(Expect, ARuntimeErrorAfterAFailureExitsOne) {
@@ -265,15 +271,16 @@ TEST(Expect, BadExpectationsExitTwoBeforeAnythingRuns) {
 
 TEST(Strict, ClicksAndDragsThatStartOutsideTheWindowFail) {
   Session s;
-  const std::string script = "click left 600 10\ndrag left -5 10 100 100\ndown right 10 512\nup right 10 512\n"
-                             "drag left 100 100 700 100\n";  // the last starts inside: fine
+  const std::string script =
+      "click left 600 10\ndrag left -5 10 100 100\ndown right 10 512\nup right 10 512\n"
+      "drag left 100 100 700 100\n";  // the last starts inside: fine
   const ProcessResult strict = s.run(script, {"--strict"});
   EXPECT_EQ(strict.status, 3) << strict.err;
-  EXPECT_EQ(failures(strict.err),
-            (std::vector<std::string>{
-                "s.txt:1: failed: (--strict) click at (600, 10) starts outside the 512x512 window",
-                "s.txt:2: failed: (--strict) drag at (-5, 10) starts outside the 512x512 window",
-                "s.txt:3: failed: (--strict) press at (10, 512) starts outside the 512x512 window"}));
+  EXPECT_EQ(
+      failures(strict.err),
+      (std::vector<std::string>{"s.txt:1: failed: (--strict) click at (600, 10) starts outside the 512x512 window",
+                                "s.txt:2: failed: (--strict) drag at (-5, 10) starts outside the 512x512 window",
+                                "s.txt:3: failed: (--strict) press at (10, 512) starts outside the 512x512 window"}));
   EXPECT_TRUE(contains(strict.err, "s.txt: 3 --strict failures\n")) << strict.err;
   const ProcessResult lenient = s.run(script);
   EXPECT_EQ(lenient.status, 0) << lenient.err;
@@ -292,9 +299,9 @@ TEST(Strict, APickOfNothingFailsUnlessAnExpectPickedFollows) {
   EXPECT_EQ(s.run("key p\nclick left " + sky + "\nexpect picked none\n", {"--strict"}).status, 0);
 
   // Settled at the next pick: the first pick is the one named.
-  const ProcessResult twice =
-      s.run("key p\nclick left " + sky + "\nkey p\nclick left " + at(elbowPixel()) + "\nexpect picked robot1/right-elbow\n",
-            {"--strict"});
+  const ProcessResult twice = s.run(
+      "key p\nclick left " + sky + "\nkey p\nclick left " + at(elbowPixel()) + "\nexpect picked robot1/right-elbow\n",
+      {"--strict"});
   EXPECT_EQ(twice.status, 3);
   ASSERT_EQ(failures(twice.err).size(), 1u) << twice.err;
   EXPECT_EQ(failures(twice.err)[0].rfind("s.txt:2: failed: (--strict) the pick activated nothing", 0), 0u);
@@ -302,7 +309,8 @@ TEST(Strict, APickOfNothingFailsUnlessAnExpectPickedFollows) {
   // An `expect picked` that names a part reports the miss itself, once.
   const ProcessResult named = s.run("key p\nclick left " + sky + "\nexpect picked robot1\n", {"--strict"});
   EXPECT_EQ(named.status, 3);
-  EXPECT_EQ(failures(named.err), (std::vector<std::string>{"s.txt:3: failed: expected picked robot1, saw picked none"}));
+  EXPECT_EQ(failures(named.err),
+            (std::vector<std::string>{"s.txt:3: failed: expected picked robot1, saw picked none"}));
 }
 
 // At 1x1 the click lands on the sky, and the drags after it silently move the eye.
@@ -323,8 +331,9 @@ TEST(OutDir, EveryKindOfOutputLandsUnderItAndNothingElsewhere) {
   Session s;
   ASSERT_EQ(s.run("key v\nscreenshot ref.png\n").status, 0);  // a reference the next run will not match
   fs::remove(s.dir.file("s.txt"));
-  const ProcessResult r = s.run("screenshot shot.png\nstate st.json\nkey s\nexpect image ref.png\n",
-                                {"--out-dir", "results/run1", "--screenshot", "final.png", "--state-out", "final.json"});
+  const ProcessResult r =
+      s.run("screenshot shot.png\nstate st.json\nkey s\nexpect image ref.png\n",
+            {"--out-dir", "results/run1", "--screenshot", "final.png", "--state-out", "final.json"});
   EXPECT_EQ(r.status, 3) << r.err;
   std::set<std::string> written;
   for (const auto& e : fs::directory_iterator(s.dir.file("results/run1"))) written.insert(e.path().filename().string());

@@ -66,11 +66,21 @@ TEST(CheckFile, BadChecksAreErrorsNamingTheLine) {
 // The check files' expect lines are the runner's: a line is a good expectation in a check exactly
 // when the runner's script parser takes it, and both read the same values from it.
 TEST(CheckFile, ExpectLinesAreReadByTheRunnersParser) {
-  const std::vector<std::string> lines = {
-      "expect picked none", "expect picked robot1/left-elbow", "expect eye robot2", "expect mode sky-sky",
-      "expect state a.json", "expect state a.json 0.001 0.5", "expect image b.png 0.01", "expect image b.png 0.01 # c",
-      "expect picked", "expect mode up", "expect state a.json -1", "expect image b.png 2", "expect colour red",
-      "expect state a.json 1 2 3", "expect image"};
+  const std::vector<std::string> lines = {"expect picked none",
+                                          "expect picked robot1/left-elbow",
+                                          "expect eye robot2",
+                                          "expect mode sky-sky",
+                                          "expect state a.json",
+                                          "expect state a.json 0.001 0.5",
+                                          "expect image b.png 0.01",
+                                          "expect image b.png 0.01 # c",
+                                          "expect picked",
+                                          "expect mode up",
+                                          "expect state a.json -1",
+                                          "expect image b.png 2",
+                                          "expect colour red",
+                                          "expect state a.json 1 2 3",
+                                          "expect image"};
   for (const std::string& line : lines) {
     bool runner = true, check = true;
     ScriptEvent event;
@@ -158,7 +168,7 @@ TEST(Judge, ImagesDifferWhenMoreThanTheFractionOfPixelsDo) {
   EXPECT_EQ(pixel(28, 0)[0], 255);  // difference: red
   EXPECT_EQ(pixel(28, 0)[1], 0);
   EXPECT_EQ(pixel(30, 0)[0], pixel(30, 0)[1]);  // the same pixels: grey
-  EXPECT_EQ(pixel(11, 5)[1], 255);  // the gap: white
+  EXPECT_EQ(pixel(11, 5)[1], 255);              // the gap: white
   f = Failure();
   EXPECT_FALSE(judgeScriptExpectation(e, dir.file("missing.png"), dir.file("want.png"), f));
 }
@@ -191,14 +201,16 @@ TEST(Judge, StatesDifferByNodeBeyondTheTolerance) {
 }
 
 TEST(Report, BytesThatAreNotUtf8AreEscapedAndUtf8IsKept) {
-  EXPECT_EQ(validUtf8("caf\xe9 au lait"), "caf\\xE9 au lait");               // Latin-1
+  EXPECT_EQ(validUtf8("caf\xe9 au lait"), "caf\\xE9 au lait");  // Latin-1
   EXPECT_EQ(validUtf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96");
-  EXPECT_EQ(validUtf8("\xc0\xaf"), "\\xC0\\xAF");                           // an overlong '/'
-  EXPECT_EQ(validUtf8("\xed\xa0\x80"), "\\xED\\xA0\\x80");                  // a surrogate
-  EXPECT_EQ(validUtf8("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");         // above U+10FFFF
-  EXPECT_EQ(validUtf8("x\xe2\x82"), "x\\xE2\\x82");                         // cut short
-  EXPECT_EQ(validUtf8("\x80" "a"), "\\x80a");                               // a stray continuation
-  EXPECT_EQ(validUtf8(std::string("a\0b", 3)), std::string("a\0b", 3));     // NUL is UTF-8 (JSON escapes it)
+  EXPECT_EQ(validUtf8("\xc0\xaf"), "\\xC0\\xAF");                    // an overlong '/'
+  EXPECT_EQ(validUtf8("\xed\xa0\x80"), "\\xED\\xA0\\x80");           // a surrogate
+  EXPECT_EQ(validUtf8("\xf4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // above U+10FFFF
+  EXPECT_EQ(validUtf8("x\xe2\x82"), "x\\xE2\\x82");                  // cut short
+  EXPECT_EQ(validUtf8("\x80"
+                      "a"),
+            "\\x80a");                                                   // a stray continuation
+  EXPECT_EQ(validUtf8(std::string("a\0b", 3)), std::string("a\0b", 3));  // NUL is UTF-8 (JSON escapes it)
 }
 
 // A report of one failed check whose every string holds bytes that are not UTF-8.
@@ -291,8 +303,10 @@ std::string emptySignature(const TempDir& dir, const std::string& mistake, const
   std::filesystem::create_directories(signatures + "/" + mistake);
   writeWholeFile(signatures + "/" + mistake + "/what.txt", "the mistake " + mistake + "\n");
   std::filesystem::create_directories(dir.file("empty-run"));
-  if (reason) keepScriptOutputs(check, dir.file("empty-run"), *reason, signatures + "/" + mistake + "/t2_sky");
-  else std::filesystem::create_directories(signatures + "/" + mistake + "/t2_sky");
+  if (reason)
+    keepScriptOutputs(check, dir.file("empty-run"), *reason, signatures + "/" + mistake + "/t2_sky");
+  else
+    std::filesystem::create_directories(signatures + "/" + mistake + "/t2_sky");
   return signatures;
 }
 
@@ -309,13 +323,15 @@ TEST(Diagnose, ReasonsAreComparedWithoutPathsProcessIdsOrAddresses) {
             "crashed: SIGSEGV: at 0x?, thread ? of 'asst4-headless'");
   EXPECT_EQ(normalisedReason("exit status 3: t2_sky.check:6: click left 5 5: ID 0 is the background's  "),
             "exit status 3: t2_sky.check:6: click left 5 5: ID 0 is the background's");
-  EXPECT_EQ(normalisedReason("exit status 3: /x/run.txt:6: no such node"), normalisedReason("exit status 3: /y/z/run.txt:6: no such node"));
+  EXPECT_EQ(normalisedReason("exit status 3: /x/run.txt:6: no such node"),
+            normalisedReason("exit status 3: /y/z/run.txt:6: no such node"));
 }
 
 TEST(Diagnose, RunsThatWroteNothingMatchOnlyForTheSameReason) {
   TempDir dir;
   const Check check = parseCheck(kPickCheck, "t2_sky.check", true);
-  const std::string addToMap = "exit status 3: t2_sky.check:6: click left 5 5: Picker::addToMap: ID 0 is the background's";
+  const std::string addToMap =
+      "exit status 3: t2_sky.check:6: click left 5 5: Picker::addToMap: ID 0 is the background's";
   const std::string signatures = emptySignature(dir, "06-ids-from-zero", addToMap + " (pid 77)");
   EXPECT_EQ(readWholeFile(signatures + "/06-ids-from-zero/t2_sky/" + kSignatureReasonFile), addToMap + " (pid ?)\n");
   const std::string outputs = dir.file("empty-run");
@@ -383,9 +399,9 @@ TEST(Rubric, BadRubricsAreErrorsNamingTheLine) {
     return text;
   };
   EXPECT_THROW(parseRubric(replaced("part robot 4 10", "part robot 4 11"), "r"), CheckError);  // 101 points
-  EXPECT_THROW(parseRubric(replaced("part robot 4", "part draw 4"), "r"), CheckError);          // named twice
-  EXPECT_THROW(parseRubric(replaced("part robot 4 10", "part robot 3 10"), "r"), CheckError);   // no Task 4
-  EXPECT_THROW(parseRubric(replaced("- the RBT", "peek the RBT"), "r"), CheckError);            // no such stand-in
+  EXPECT_THROW(parseRubric(replaced("part robot 4", "part draw 4"), "r"), CheckError);         // named twice
+  EXPECT_THROW(parseRubric(replaced("part robot 4 10", "part robot 3 10"), "r"), CheckError);  // no Task 4
+  EXPECT_THROW(parseRubric(replaced("- the RBT", "peek the RBT"), "r"), CheckError);           // no such stand-in
   EXPECT_THROW(parseRubric(replaced("part view 3 8", "part view 3 x"), "r"), CheckError);
   try {
     parseRubric(replaced("part picking 2 35 eye,view,draw,accumulator Task 2", "part picking 2 35"), "r.txt");
@@ -397,11 +413,10 @@ TEST(Rubric, BadRubricsAreErrorsNamingTheLine) {
 
 TEST(Rubric, EachCheckGetsItsPartAndItsPartsStandIns) {
   const Rubric r = parseRubric(kRubric, "rubric.txt");
-  std::vector<Check> checks = {parseCheck(kPickCheck, "t2_sky.check", true),  // Task 2 has one part
-                               parseCheck("# task: 3\n# part: view\n# options: --size 64x32\nexpect eye sky\n",
-                                          "t3_v.check", true),
-                               parseCheck("# task: 3\n# part: accumulator\n# probe: path-accum\nexpect accum w l\n",
-                                          "t3_accum.check", true)};
+  std::vector<Check> checks = {
+      parseCheck(kPickCheck, "t2_sky.check", true),  // Task 2 has one part
+      parseCheck("# task: 3\n# part: view\n# options: --size 64x32\nexpect eye sky\n", "t3_v.check", true),
+      parseCheck("# task: 3\n# part: accumulator\n# probe: path-accum\nexpect accum w l\n", "t3_accum.check", true)};
   assignParts(r, checks, false);
   EXPECT_EQ(checks[0].part, "picking");
   EXPECT_EQ(checks[0].options,
@@ -430,8 +445,8 @@ TEST(Rubric, AMistakeCostsItsPartOnly) {
     checks.push_back(parseCheck(std::string("# task: 3\n# part: ") + parts[i] + "\nexpect eye sky\n",
                                 "t3_" + std::to_string(i) + ".check", true));
   for (int t : {1, 2, 4})
-    checks.push_back(parseCheck("# task: " + std::to_string(t) + "\nexpect eye sky\n",
-                                "t" + std::to_string(t) + ".check", true));
+    checks.push_back(
+        parseCheck("# task: " + std::to_string(t) + "\nexpect eye sky\n", "t" + std::to_string(t) + ".check", true));
   assignParts(report.rubric, checks, true);
   for (size_t i = 0; i < checks.size(); ++i) {
     CheckResult r;
@@ -448,8 +463,10 @@ TEST(Rubric, AMistakeCostsItsPartOnly) {
   for (const auto& c : j["checks"]) shares += c["max_points"].get<double>();
   EXPECT_NEAR(shares, 100, 1e-9);
   for (const auto& p : j["parts"]) {
-    if (p["part"] == "accumulator") EXPECT_NEAR(p["score"].get<double>(), 4, 1e-9);
-    else EXPECT_DOUBLE_EQ(p["score"].get<double>(), p["points"].get<double>()) << p.dump();
+    if (p["part"] == "accumulator")
+      EXPECT_NEAR(p["score"].get<double>(), 4, 1e-9);
+    else
+      EXPECT_DOUBLE_EQ(p["score"].get<double>(), p["points"].get<double>()) << p.dump();
   }
   const std::string md = reportMarkdown(report);
   EXPECT_NE(md.find("| Task 3 | accumulator | 12.0 | 1 / 3 | 4.0 |"), std::string::npos) << md;

@@ -262,16 +262,19 @@ TEST(Headless, ClickPartPicksThePartFromAnyEye) {
   std::ostringstream messages, log;
   App app(AppOptions(), messages);
   app.initGL();
-  runScript(app, context,
-            parseScript("key p\nclick-part left robot2/left-knee\nkey v\nkey v\nkey p\nclick left 256 2\ndrag left 256 256 166 256\n"
-                        "key p\nclick-part left robot1/right-elbow\n",
-                        "parts.txt"),
-            log);
+  runScript(
+      app, context,
+      parseScript(
+          "key p\nclick-part left robot2/left-knee\nkey v\nkey v\nkey p\nclick left 256 2\ndrag left 256 256 166 256\n"
+          "key p\nclick-part left robot1/right-elbow\n",
+          "parts.txt"),
+      log);
   EXPECT_TRUE(contains(messages.str(), "picked: robot2/left-knee\n")) << messages.str();
   EXPECT_EQ(app.eyeNode()->getName(), "robot2");
   EXPECT_TRUE(contains(messages.str(), "picked: robot1/right-elbow\n")) << messages.str();
-  for (const auto& [script, message] : {std::pair<std::string, std::string>{"click-part left robot1/tail\n", "no node called 'robot1/tail'"},
-                                        {"click-part left world\n", "'world' has no shape directly under it"}}) {
+  for (const auto& [script, message] :
+       {std::pair<std::string, std::string>{"click-part left robot1/tail\n", "no node called 'robot1/tail'"},
+        {"click-part left world\n", "'world' has no shape directly under it"}}) {
     try {
       runScript(app, context, parseScript(script, "bad.txt"), log);
       FAIL() << "expected a ReplayError for " << script;
@@ -297,12 +300,14 @@ TEST(Headless, SetUpEventsActOnTheSceneDirectly) {
   const auto rbtNode = [&app](const std::string& name) {
     return std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(app.scene().world, name));
   };
-  const auto robot = rbtNode("robot1"), shoulder = rbtNode("robot1/right-shoulder"), elbow = rbtNode("robot1/right-elbow");
+  const auto robot = rbtNode("robot1"), shoulder = rbtNode("robot1/right-shoulder"),
+             elbow = rbtNode("robot1/right-elbow");
   ASSERT_TRUE(robot && shoulder && elbow);
   const RigTForm shoulderBefore = shoulder->getRbt();
-  runScript(app, context,
-            parseScript("set-eye robot2\nset-mode sky-sky\nturn robot1/right-shoulder z 90\nshift robot1 1 2 3\n", "s.txt"),
-            log);
+  runScript(
+      app, context,
+      parseScript("set-eye robot2\nset-mode sky-sky\nturn robot1/right-shoulder z 90\nshift robot1 1 2 3\n", "s.txt"),
+      log);
   EXPECT_EQ(app.eyeNode()->getName(), "robot2");
   EXPECT_FALSE(app.worldSkyMode()) << "set-mode sets the mode whatever the eye";
   EXPECT_EQ(messages.str(), "") << "set-up events are no key presses";
@@ -354,7 +359,8 @@ class HeadlessColours : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HeadlessColours, PngHasTheSizeAskedAndEachRobotsColour) {
   TempDir dir;
-  const RunResult run = runHeadless({"--size", "320x240", "--shaders", GetParam(), "--screenshot", "shot.png"}, dir.path());
+  const RunResult run =
+      runHeadless({"--size", "320x240", "--shaders", GetParam(), "--screenshot", "shot.png"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   const Image img = readPng(dir.file("shot.png"));
   ASSERT_EQ(img.width, 320);
@@ -382,7 +388,8 @@ INSTANTIATE_TEST_SUITE_P(Shaders, HeadlessColours, ::testing::Values("gl2", "gl3
 
 TEST(Headless, ResizeInTheScriptResizesFramesAndState) {
   TempDir dir;
-  writeWholeFile(dir.file("r.txt"), "resize 200 100\nscreenshot small.png\nstate small.json\nresize 0 0\nstate min.json\n");
+  writeWholeFile(dir.file("r.txt"),
+                 "resize 200 100\nscreenshot small.png\nstate small.json\nresize 0 0\nstate min.json\n");
   const RunResult run = runHeadless({"--script", "r.txt", "--state-out", "end.json"}, dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   const Image img = readPng(dir.file("small.png"));
@@ -569,7 +576,8 @@ class HeadlessBadScript : public ::testing::TestWithParam<BadScript> {};
 TEST_P(HeadlessBadScript, ExitsTwoNamingTheLineAndWritesNothing) {
   TempDir dir;
   const std::string script = kScripts + "/" + GetParam().file;
-  const RunResult run = runHeadless({"--script", script, "--screenshot", "out.png", "--state-out", "out.json"}, dir.path());
+  const RunResult run =
+      runHeadless({"--script", script, "--screenshot", "out.png", "--state-out", "out.json"}, dir.path());
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_EQ(run.err, "asst4-headless: " + script + ":" + GetParam().message + "\n");
   EXPECT_EQ(run.out, "");
@@ -583,10 +591,12 @@ INSTANTIATE_TEST_SUITE_P(
                   "3: expected an event (key, keydown, keyup, click, click-part, drag, down, move, up, resize, "
                   "screenshot, state, expect, set-eye, set-mode, turn, shift), got 'jump 1 2'"},
         BadScript{"bad-missing-numbers.txt", "2: expected 'click BUTTON X Y', got 'click left 10'"},
-        BadScript{"bad-not-a-number.txt", "4: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'"},
+        BadScript{"bad-not-a-number.txt",
+                  "4: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'"},
         BadScript{"bad-trailing-junk.txt",
                   "2: expected Y1 to be an integer in -100000..100000, got '4x' in 'drag left 1 2 3 4x'"},
-        BadScript{"bad-negative-size.txt", "3: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'"},
+        BadScript{"bad-negative-size.txt",
+                  "3: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'"},
         BadScript{"bad-huge-coordinate.txt",
                   "2: expected X to be an integer in -100000..100000, got '100001' in 'click left 100001 5'"},
         BadScript{"bad-overflow.txt",
@@ -596,7 +606,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScript{"bad-key.txt",
                   "2: expected K to be one printable character or a key name (Esc, space, tab, enter, backspace, "
                   "delete, hash, Ctrl-A .. Ctrl-Z), got 'ctrl' in 'key ctrl'"},
-        BadScript{"bad-steps.txt", "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
+        BadScript{"bad-steps.txt",
+                  "2: expected STEPS to be an integer in 1..10000, got '0' in 'drag left 0 0 10 10 0'"},
         BadScript{"bad-missing-file.txt", "2: expected 'screenshot FILE', got 'screenshot'"},
         BadScript{"bad-screenshot-not-png.txt",
                   "2: expected FILE to end in .png, got 'frame.jpg' in 'screenshot frame.jpg'"},
@@ -663,7 +674,8 @@ TEST(Headless, PoseRestoresTheStateAScriptLeft) {
 TEST(Headless, BadPoseFileExitsTwoAndWritesNothing) {
   TempDir dir;
   writeWholeFile(dir.file("pose.json"), "{ not json");
-  const RunResult run = runHeadless({"--pose", "pose.json", "--screenshot", "out.png", "--state-out", "s.json"}, dir.path());
+  const RunResult run =
+      runHeadless({"--pose", "pose.json", "--screenshot", "out.png", "--state-out", "s.json"}, dir.path());
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(contains(run.err, "asst4-headless: pose.json: ")) << run.err;
   EXPECT_EQ(dir.entries(), std::set<std::string>{"pose.json"});
@@ -674,9 +686,9 @@ TEST(Headless, BadPoseFileExitsTwoAndWritesNothing) {
 TEST(Headless, BadOptionsPrintUsageAndExitTwo) {
   TempDir dir;
   const std::vector<std::vector<std::string>> bad{
-      {"--bogus"},           {"--size", "0x5"},     {"--size", "512"},   {"--shaders", "gl4"},
-      {"--pick", "maybe"},   {"--crowd", "0"},      {"--crowd", "5001"}, {"--crowd", "many"},
-      {"--frames", "0"},     {"--script"},          {"extra-argument"},  {"--shader-dir", "no-such-dir"},
+      {"--bogus"},         {"--size", "0x5"}, {"--size", "512"},   {"--shaders", "gl4"},
+      {"--pick", "maybe"}, {"--crowd", "0"},  {"--crowd", "5001"}, {"--crowd", "many"},
+      {"--frames", "0"},   {"--script"},      {"extra-argument"},  {"--shader-dir", "no-such-dir"},
   };
   for (std::vector<std::string> args : bad) {
     args.insert(args.end(), {"--state-out", "s.json"});
@@ -710,8 +722,9 @@ TEST(Headless, AStateOutInAMissingFolderExitsTwoBeforeAnythingRuns) {
   const RunResult run =
       runHeadless({"--script", "s.txt", "--state-out", "no-such-dir/s.json", "--screenshot", "shot.png"}, dir.path());
   EXPECT_EQ(run.status, 2);
-  EXPECT_TRUE(contains(run.err, "--state-out: cannot write 'no-such-dir/s.json': the folder 'no-such-dir' does not "
-                                "exist"))
+  EXPECT_TRUE(contains(run.err,
+                       "--state-out: cannot write 'no-such-dir/s.json': the folder 'no-such-dir' does not "
+                       "exist"))
       << run.err;
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(dir.entries(), std::set<std::string>{"s.txt"});  // neither the script's screenshot nor the final one

@@ -40,7 +40,8 @@ struct Pixel {
 Pixel partPixel(const App& app, const std::string& joint) {
   for (const auto& visit : listPaths(app.scene().world)) {
     if (!visit.shape || visit.path.back()->getName() != joint) continue;
-    const Cvec4 world = rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1);
+    const Cvec4 world =
+        rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1);
     const Cvec2 s = getScreenSpaceCoord(Cvec3(app.invEyeRbt() * world), app.projection(), app.framebufferWidth(),
                                         app.framebufferHeight());
     return {static_cast<int>(std::lround(s[0])), app.windowHeight() - 1 - static_cast<int>(std::lround(s[1]))};
@@ -338,7 +339,8 @@ TEST(Reset, RPutsEveryRobotAsInTheStartingSceneAsOneUndoableStep) {
 // for keyframes (space u n d i w y + - > <); those do nothing here.
 TEST(Keys, TheNewKeysLeaveTheCoursesAndTheNextAssignmentsKeysFree) {
   const std::string taken = std::string("\x1bhsfvmpa ") + "undiwy+-><";
-  for (const unsigned char key : {keyFor(KeyCommand::Undo), keyFor(KeyCommand::Redo), keyFor(KeyCommand::SavePose), keyFor(KeyCommand::LoadPose), keyFor(KeyCommand::Reset)})
+  for (const unsigned char key : {keyFor(KeyCommand::Undo), keyFor(KeyCommand::Redo), keyFor(KeyCommand::SavePose),
+                                  keyFor(KeyCommand::LoadPose), keyFor(KeyCommand::Reset)})
     EXPECT_EQ(taken.find(static_cast<char>(key)), std::string::npos) << static_cast<int>(key);
   Session s;
   App& app = s.app;
@@ -360,9 +362,12 @@ TEST(Keys, HelpListsTheNewKeysAndSaysWhereARobotLooksAndHowFarTheBallTurns) {
   s.app.keyboard('h');
   const std::string help = s.out.str();
   // Each key's name, then its words on the same line (app/keys.h's table, whatever the padding).
-  for (const auto& [key, words] : std::vector<std::pair<std::string, std::string>>{
-           {"r", "reset every robot"}, {"Ctrl-Z", "undo"}, {"Ctrl-Y", "redo"},
-           {"Ctrl-S", "save the pose as pose-NNNN.json"}, {"Ctrl-O", "load the pose saved last"}}) {
+  for (const auto& [key, words] :
+       std::vector<std::pair<std::string, std::string>>{{"r", "reset every robot"},
+                                                        {"Ctrl-Z", "undo"},
+                                                        {"Ctrl-Y", "redo"},
+                                                        {"Ctrl-S", "save the pose as pose-NNNN.json"},
+                                                        {"Ctrl-O", "load the pose saved last"}}) {
     std::istringstream lines(help);
     bool found = false;
     for (std::string line; std::getline(lines, line);) {

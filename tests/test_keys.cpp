@@ -145,8 +145,9 @@ TEST(KeyTable, TheScriptsMessageForABadKeyListsTheTablesNames) {
 }
 
 TEST(KeyTable, TheParserReadsTheFirstColumnOfTheNamedTableOnly) {
-  const std::string markdown = "text\n\n| option | does |\n|---|---|\n| `--a\\|b` | x |\n\n| key | does |\n"
-                               "|---|---|\n| Esc | quit |\n| space (held) | y |\nafter\n| key | more |\n|---|---|\n| h | z |\n";
+  const std::string markdown =
+      "text\n\n| option | does |\n|---|---|\n| `--a\\|b` | x |\n\n| key | does |\n"
+      "|---|---|\n| Esc | quit |\n| space (held) | y |\nafter\n| key | more |\n|---|---|\n| h | z |\n";
   EXPECT_EQ(firstColumn(markdown, "key"), (std::vector<std::string>{"Esc", "space (held)", "h"}));
   EXPECT_EQ(firstColumn(markdown, "mouse"), std::vector<std::string>{});
 }

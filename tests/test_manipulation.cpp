@@ -56,8 +56,8 @@ struct Harness {
 // ---------------------------------------------------------------- independent scene walk
 
 struct Snapshot {
-  std::map<std::string, RigTForm> local;  // each transform node's own RBT
-  std::map<std::string, RigTForm> world;  // C(node), the root's RBT excluded
+  std::map<std::string, RigTForm> local;       // each transform node's own RBT
+  std::map<std::string, RigTForm> world;       // C(node), the root's RBT excluded
   std::map<std::string, Matrix4> worldMatrix;  // the same frames as plain matrix products (no renormalising)
 };
 
@@ -70,7 +70,8 @@ void walk(const SgTransformNode& node, const RigTForm& parentFrame, const Matrix
   s.world[node.getName()] = frame;
   s.worldMatrix[node.getName()] = matrix;
   for (int i = 0; i < node.getNumChildren(); ++i)
-    if (auto child = std::dynamic_pointer_cast<SgTransformNode>(node.getChild(i))) walk(*child, frame, matrix, false, s);
+    if (auto child = std::dynamic_pointer_cast<SgTransformNode>(node.getChild(i)))
+      walk(*child, frame, matrix, false, s);
 }
 
 Snapshot snapshot(const App& app) {
@@ -234,8 +235,8 @@ void checkElbowDrag(App& app, const std::string& joint, const Cvec2& pressOffset
   ASSERT_EQ(app.manipulatedNode()->getName(), joint);
 
   const Snapshot before = snapshot(app);
-  const RigTForm cl = before.world.at(joint);                                      // C(l)
-  const RigTForm cs = before.world.at(parentName(app, joint));                      // C(s)
+  const RigTForm cl = before.world.at(joint);                                        // C(l)
+  const RigTForm cs = before.world.at(parentName(app, joint));                       // C(s)
   const Quat eyeRotation = before.world.at(app.eyeNode()->getName()).getRotation();  // R_eye
   const Cvec2 center = toScreen(app, cl.getTranslation());
   const Pixel press = nearestWindowPixel(app, center + pressOffset);
@@ -427,9 +428,9 @@ void checkScreenSpaceMotion(const EyeCase& eyeCase, Cvec2& rightDragMotion) {
 
 TEST(AnyEye, TheSameDragMovesThePickedPartTheSameWayOnScreenFromSkyRobot1AndRobot2) {
   const EyeCase cases[] = {
-      {0, 0, "robot1/right-elbow"},   // the sky camera looks at both robots
-      {1, 90, "robot2/left-elbow"},   // robot1 turns right (to +x) to face robot2
-      {2, -90, "robot1/right-elbow"}, // robot2 turns left (to -x) to face robot1
+      {0, 0, "robot1/right-elbow"},    // the sky camera looks at both robots
+      {1, 90, "robot2/left-elbow"},    // robot1 turns right (to +x) to face robot2
+      {2, -90, "robot1/right-elbow"},  // robot2 turns left (to -x) to face robot1
   };
   std::vector<Cvec2> motions;
   for (const EyeCase& c : cases) {
@@ -585,7 +586,8 @@ TEST(RandomDrags, AMillionKeepEveryRotationUnitAndEveryFrameOrthonormal) {
           down[b] = false;
         }
       switch (uniform(0, 11)) {
-        case 0: case 1: {  // click a random part's centre when it is in view, else a random pixel
+        case 0:
+        case 1: {  // click a random part's centre when it is in view, else a random pixel
           Pixel target{uniform(0, size - 1), uniform(0, size - 1)};
           const std::string& part = parts[static_cast<size_t>(uniform(0, static_cast<int>(parts.size()) - 1))];
           const Cvec3 centre = shapePoint(app, part, Cvec3(0, 0, 0));
@@ -972,7 +974,6 @@ TEST(ArcballDrawing, NoBallInEgoMotionOrWhenItsCentreIsBehindTheEye) {
   expectOnlyChanged(before, snapshot(app), "");
 }
 
-
 // ---------------------------------------------------------------- the same gesture, any number of events
 
 // The frames Task 3 manipulates in, each set up in a fresh window.
@@ -1006,8 +1007,9 @@ const char* gestureName(Gesture g) {
 // Presses the gesture's buttons at `from`, moves in `steps` motion events to `to`, releases.
 void translateDrag(App& app, Gesture g, const Pixel& from, const Pixel& to, int steps) {
   if (g == Gesture::SpaceLeft) app.keyboard(' ');
-  const MouseButton first = g == Gesture::Right ? MouseButton::Right : g == Gesture::Middle ? MouseButton::Middle
-                                                                                              : MouseButton::Left;
+  const MouseButton first = g == Gesture::Right    ? MouseButton::Right
+                            : g == Gesture::Middle ? MouseButton::Middle
+                                                   : MouseButton::Left;
   app.mouse(first, true, from.x, from.y);
   if (g == Gesture::LeftRight) app.mouse(MouseButton::Right, true, from.x, from.y);
   for (int i = 1; i <= steps; ++i)
@@ -1023,7 +1025,8 @@ void translateDrag(App& app, Gesture g, const Pixel& from, const Pixel& to, int 
 // against the distance the scale at the press gives: dy pixels of that size along the eye's z.
 TEST(OneGesture, EveryTranslationIsTheSameForAnyNumberOfMotionEvents) {
   const Pixel from{250, 300}, to{262, 230};  // 70 pixels up, 12 right
-  for (const Manipulating setup : {Manipulating::PickedPart, Manipulating::WorldSky, Manipulating::SkySky, Manipulating::RobotEye}) {
+  for (const Manipulating setup :
+       {Manipulating::PickedPart, Manipulating::WorldSky, Manipulating::SkySky, Manipulating::RobotEye}) {
     Harness h;
     App& app = h.app;
     prepare(app, setup);

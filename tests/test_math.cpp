@@ -159,8 +159,7 @@ TEST(RigTForm, RigTFormToMatrixAgreesWithApplyingToPointsAndVectors) {
   const RigTForm h(Cvec3(1, 2, 3), Quat::makeZRotation(90));
   expectNear(h * Cvec4(1, 0, 0, 1), Cvec4(1, 3, 3, 1));
   expectNear(h * Cvec4(1, 0, 0, 0), Cvec4(0, 1, 0, 0));
-  expectNear(rigTFormToMatrix(h),
-             Matrix4::makeTranslation(Cvec3(1, 2, 3)) * Matrix4::makeZRotation(90));
+  expectNear(rigTFormToMatrix(h), Matrix4::makeTranslation(Cvec3(1, 2, 3)) * Matrix4::makeZRotation(90));
   Rng rng;
   for (int trial = 0; trial < 100; ++trial) {
     const RigTForm a = rng.rbt();
@@ -210,8 +209,8 @@ TEST(RigTForm, TransFactAndLinFactRecombineToOriginal) {
   EXPECT_EQ(transFact(a).getRotation(), Quat());
   EXPECT_EQ(linFact(a).getTranslation(), Cvec3());
   expectNear(rigTFormToMatrix(transFact(a) * linFact(a)), rigTFormToMatrix(a));
-  const Matrix4 m = Matrix4::makeTranslation(Cvec3(1, -2, 3)) * Matrix4::makeYRotation(40) *
-                    Matrix4::makeScale(Cvec3(2, 1, 0.5));
+  const Matrix4 m =
+      Matrix4::makeTranslation(Cvec3(1, -2, 3)) * Matrix4::makeYRotation(40) * Matrix4::makeScale(Cvec3(2, 1, 0.5));
   expectNear(transFact(m) * linFact(m), m);
   expectNear(transFact(m) * Cvec4(0, 0, 0, 1), Cvec4(1, -2, 3, 1));
   expectNear(linFact(m) * Cvec4(0, 0, 0, 1), Cvec4(0, 0, 0, 1));

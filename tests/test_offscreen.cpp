@@ -30,15 +30,10 @@ namespace fs = std::filesystem;
 
 // Readable parameter values in test output (found by GoogleTest through ADL, so they
 // live in the enums' namespace, the global one).
-static void PrintTo(GlProfile p, std::ostream* os) {
-  *os << (p == GlProfile::Core ? "Core" : "Compatibility");
-}
-static void PrintTo(ColorFormat f, std::ostream* os) {
-  *os << (f == ColorFormat::RGB565 ? "RGB565" : "RGBA8");
-}
+static void PrintTo(GlProfile p, std::ostream* os) { *os << (p == GlProfile::Core ? "Core" : "Compatibility"); }
+static void PrintTo(ColorFormat f, std::ostream* os) { *os << (f == ColorFormat::RGB565 ? "RGB565" : "RGBA8"); }
 
 namespace {
-
 
 // A PNG file built byte by byte, without libpng, so that readPng meets the formats it must convert:
 // IHDR, PLTE when `palette` is given, one IDAT holding the scanlines uncompressed (a zlib stream of
@@ -62,16 +57,22 @@ std::string handMadePng(int width, int height, int bitDepth, int colorType, cons
   };
   std::string raw;
   for (const std::string& row : rows) raw += '\0' + row;  // filter type 0: none
-  std::uint32_t a = 1, b = 0;  // Adler-32 of the uncompressed data
+  std::uint32_t a = 1, b = 0;                             // Adler-32 of the uncompressed data
   for (unsigned char c : raw) {
     a = (a + c) % 65521;
     b = (b + a) % 65521;
   }
   const auto length = static_cast<std::uint16_t>(raw.size());
-  const std::string zlib = std::string{'\x78', '\x01', '\x01', static_cast<char>(length & 0xFF), static_cast<char>(length >> 8),
-                                       static_cast<char>(~length & 0xFF), static_cast<char>((~length >> 8) & 0xFF)} +
+  const std::string zlib = std::string{'\x78',
+                                       '\x01',
+                                       '\x01',
+                                       static_cast<char>(length & 0xFF),
+                                       static_cast<char>(length >> 8),
+                                       static_cast<char>(~length & 0xFF),
+                                       static_cast<char>((~length >> 8) & 0xFF)} +
                            raw + bigEndian((b << 16) | a);
-  const std::string header = bigEndian(static_cast<std::uint32_t>(width)) + bigEndian(static_cast<std::uint32_t>(height)) +
+  const std::string header = bigEndian(static_cast<std::uint32_t>(width)) +
+                             bigEndian(static_cast<std::uint32_t>(height)) +
                              std::string{static_cast<char>(bitDepth), static_cast<char>(colorType), 0, 0, 0};
   return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + (palette.empty() ? "" : chunk("PLTE", palette)) +
          chunk("IDAT", zlib) + chunk("IEND", "");
@@ -91,7 +92,8 @@ Image testPattern(int w, int h) {
   img.rgb.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
+      const std::size_t i =
+          (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3;
       img.rgb[i + 0] = static_cast<unsigned char>(x * 7);
       img.rgb[i + 1] = static_cast<unsigned char>(y * 13);
       img.rgb[i + 2] = static_cast<unsigned char>((x + y) * 3 + 1);
@@ -105,7 +107,8 @@ struct Rgb {
 };
 
 Rgb pixel(const Image& img, int x, int y) {  // (0,0) is the top-left pixel
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 3;
+  const std::size_t i =
+      (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 3;
   return {img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]};
 }
 
@@ -215,12 +218,9 @@ std::vector<GLint> colourBits(GlProfile profile) {
     glGetIntegerv(GL_DRAW_BUFFER, &drawBuffer);
     EXPECT_EQ(drawBuffer, GL_FRONT) << "OSMesa is expected to be single-buffered";
     const GLenum attachment = drawBuffer == GL_BACK ? GL_BACK_LEFT : GL_FRONT_LEFT;
-    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment,
-                                          GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE, &r);
-    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment,
-                                          GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE, &g);
-    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment,
-                                          GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE, &b);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE, &r);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE, &g);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE, &b);
   }
   return {r, g, b};
 }
@@ -251,8 +251,7 @@ TEST_P(ContextTest, CreatesWithRequestedProperties) {
   if (profile() == GlProfile::Compatibility) {
     glGetIntegerv(GL_DEPTH_BITS, &depthBits);
   } else {
-    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH,
-                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depthBits);
   }
   EXPECT_EQ(depthBits, 24);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
@@ -278,8 +277,7 @@ TEST_P(ContextTest, VersionIsHighEnough) {
   ASSERT_TRUE(parseVersion(ctx.glVersion(), major, minor)) << ctx.glVersion();
   const int wantMajor = profile() == GlProfile::Core ? 3 : 2;
   const int wantMinor = profile() == GlProfile::Core ? 2 : 1;
-  EXPECT_TRUE(major > wantMajor || (major == wantMajor && minor >= wantMinor))
-      << "GL_VERSION " << ctx.glVersion();
+  EXPECT_TRUE(major > wantMajor || (major == wantMajor && minor >= wantMinor)) << "GL_VERSION " << ctx.glVersion();
   if (profile() == GlProfile::Core) {
     GLint mask = 0;
     glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
@@ -504,8 +502,7 @@ TEST(Png, NoOverwriteNeverReplacesAnExistingFile) {
   EXPECT_EQ(readWholeFile(taken), "already here");
   EXPECT_EQ(readPng(first).rgb, a.rgb);
   EXPECT_EQ(readPng(second).rgb, b.rgb);
-  const std::set<std::string> want = {"screenshot-0000.png", "screenshot-0001.png",
-                                      "screenshot-0002.png"};
+  const std::set<std::string> want = {"screenshot-0000.png", "screenshot-0001.png", "screenshot-0002.png"};
   EXPECT_EQ(dir.entries(), want) << "temporary files must be removed";
 }
 

@@ -19,8 +19,9 @@
 
 namespace {
 
-const std::vector<std::string> kParts = {"",          "/neck",      "/left-shoulder", "/left-elbow", "/right-shoulder",
-                                         "/right-elbow", "/left-hip", "/left-knee",     "/right-hip",  "/right-knee"};
+const std::vector<std::string> kParts = {
+    "",          "/neck",      "/left-shoulder", "/left-elbow", "/right-shoulder", "/right-elbow",
+    "/left-hip", "/left-knee", "/right-hip",     "/right-knee"};
 
 AppOptions sized(int width, int height) {
   AppOptions options;
@@ -71,9 +72,9 @@ TEST(ClickPart, HitsEveryPartOfABallJointedRobotWhereItsFirstShapesCentreMisses)
   }
   // The old rule (the centre of the joint's first shape) lands on another part for these: the
   // hip, knee and neck balls are hidden inside the torso or the upper leg from the sky camera.
-  for (const std::string part : {"robot1/neck", "robot1/left-hip", "robot1/left-knee", "robot1/right-hip",
-                                 "robot1/right-knee", "robot2/neck", "robot2/left-hip", "robot2/left-knee",
-                                 "robot2/right-hip", "robot2/right-knee", "robot1/left-shoulder"})
+  for (const std::string part :
+       {"robot1/neck", "robot1/left-hip", "robot1/left-knee", "robot1/right-hip", "robot1/right-knee", "robot2/neck",
+        "robot2/left-hip", "robot2/left-knee", "robot2/right-hip", "robot2/right-knee", "robot1/left-shoulder"})
     EXPECT_NE(std::find(missedByTheCentre.begin(), missedByTheCentre.end(), part), missedByTheCentre.end())
         << part << "'s first shape's centre is visible: this robot does not tell the rules apart";
 }
@@ -132,7 +133,7 @@ TEST(ClickPart, APartThatCannotBeClickedIsAClearError) {
   const std::string hidden = errorOf(app, "robot1/left-knee");
   EXPECT_NE(hidden.find("click-part: no pixel of 'robot1/left-knee' is visible from the eye (sky)"), std::string::npos)
       << hidden;
-  EXPECT_EQ(errorOf(app, "wall"), "no error");  // the wall itself is clickable...
+  EXPECT_EQ(errorOf(app, "wall"), "no error");              // the wall itself is clickable...
   EXPECT_EQ(errorOf(app, "robot2/left-knee"), "no error");  // ...and robot2 is not behind it
   app.scene().world->removeChild(wall);
   app.scene().sky->setRbt(RigTForm(Cvec3(0, 0.25, -6)));  // the robots behind the camera

@@ -48,18 +48,17 @@ TEST_P(PickGridTest, IdPassAgreesWithRayCastEverywhereButAtSilhouettes) {
       ++silhouettes;
     }
   }
-  EXPECT_GT(agreedOnParts, 300);        // the grid really covers the robots
-  EXPECT_LT(silhouettes, n * n / 50);   // and edges are a small minority
+  EXPECT_GT(agreedOnParts, 300);       // the grid really covers the robots
+  EXPECT_LT(silhouettes, n * n / 50);  // and edges are a small minority
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ShadersAndFramebuffers, PickGridTest,
-    ::testing::Combine(::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
-                       ::testing::Values(ColorFormat::RGBA8, ColorFormat::RGB565)),
-    [](const auto& param) {
-      return std::string(shaderSuffix(std::get<0>(param.param))) +
-             (std::get<1>(param.param) == ColorFormat::RGBA8 ? "_rgba8" : "_rgb565");
-    });
+INSTANTIATE_TEST_SUITE_P(ShadersAndFramebuffers, PickGridTest,
+                         ::testing::Combine(::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
+                                            ::testing::Values(ColorFormat::RGBA8, ColorFormat::RGB565)),
+                         [](const auto& param) {
+                           return std::string(shaderSuffix(std::get<0>(param.param))) +
+                                  (std::get<1>(param.param) == ColorFormat::RGBA8 ? "_rgba8" : "_rgb565");
+                         });
 
 TEST(Picking, FramebufferBitsAreQueried) {
   {
@@ -188,7 +187,7 @@ TEST(Picking, TheFrameAfterAPickEqualsTheFrameWithoutOne) {
   const auto head = windowPixelOf(*t.app, shapeCenter(*t.app, "robot1/neck"));
   t.clickPick(head.x, head.y);
   const Image drawn = t.frame();  // picked head, highlighted
-  t.clickPick(head.x, head.y);  // same state again, through a second ID pass
+  t.clickPick(head.x, head.y);    // same state again, through a second ID pass
   EXPECT_EQ(t.frame().rgb, drawn.rgb);
 }
 

@@ -87,8 +87,8 @@ int expectSameOverGrid(CullFixture& f, int step) {
   for (int y = step / 2; y < f.app->framebufferHeight(); y += step) {
     for (int x = step / 2; x < f.app->framebufferWidth(); x += step) {
       const PickResult plain = f.pick(x, y, false), culled = f.pick(x, y, true);
-      EXPECT_TRUE(samePick(plain, culled)) << "pixel (" << x << ", " << y << "): unculled " << describe(plain)
-                                           << ", culled " << describe(culled);
+      EXPECT_TRUE(samePick(plain, culled))
+          << "pixel (" << x << ", " << y << "): unculled " << describe(plain) << ", culled " << describe(culled);
       if (plain) ++hits;
     }
   }
@@ -102,16 +102,16 @@ int expectSameAtPartCentres(CullFixture& f, int maxShapes = 1 << 30) {
   int hits = 0, shapes = 0;
   for (const auto& visit : listPaths(f.app->scene().world)) {
     if (!visit.shape || shapes++ >= maxShapes) continue;
-    const Cvec3 center = Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() *
-                               Cvec4(0, 0, 0, 1));
+    const Cvec3 center =
+        Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1));
     int cx = 0, cy = 0;
     if (!f.pixelOf(center, cx, cy)) continue;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const PickResult plain = f.pick(cx + dx, cy + dy, false), culled = f.pick(cx + dx, cy + dy, true);
-        EXPECT_TRUE(samePick(plain, culled)) << "near the centre of a shape under " << visit.path.back()->getName()
-                                             << ", pixel (" << cx + dx << ", " << cy + dy << "): unculled "
-                                             << describe(plain) << ", culled " << describe(culled);
+        EXPECT_TRUE(samePick(plain, culled))
+            << "near the centre of a shape under " << visit.path.back()->getName() << ", pixel (" << cx + dx << ", "
+            << cy + dy << "): unculled " << describe(plain) << ", culled " << describe(culled);
         if (dx == 0 && dy == 0 && plain) ++hits;
       }
     }
@@ -150,8 +150,8 @@ TEST(PickCull, DefaultSceneEveryPixelOfARowAndAColumn) {
   for (int i = 0; i < 512; ++i) {
     for (const auto& [px, py] : {std::make_pair(i, y), std::make_pair(x, i)}) {
       const PickResult plain = f.pick(px, py, false), culled = f.pick(px, py, true);
-      EXPECT_TRUE(samePick(plain, culled)) << "pixel (" << px << ", " << py << "): unculled " << describe(plain)
-                                           << ", culled " << describe(culled);
+      EXPECT_TRUE(samePick(plain, culled))
+          << "pixel (" << px << ", " << py << "): unculled " << describe(plain) << ", culled " << describe(culled);
       if (plain) ++hits;
     }
   }
@@ -166,8 +166,8 @@ TEST(PickCull, SameAnswerWithAndWithoutTheScissor) {
       const PickResult reference = f.pick(x, y, false, true);
       for (bool scissor : {false, true}) {
         const PickResult culled = f.pick(x, y, true, scissor);
-        EXPECT_TRUE(samePick(reference, culled)) << "pixel (" << x << ", " << y << "), scissor " << scissor
-                                                 << ": " << describe(reference) << " vs " << describe(culled);
+        EXPECT_TRUE(samePick(reference, culled)) << "pixel (" << x << ", " << y << "), scissor " << scissor << ": "
+                                                 << describe(reference) << " vs " << describe(culled);
       }
       if (reference) ++hits;
     }
@@ -203,7 +203,7 @@ TEST(PickCull, CullingSkipsTheShapesTheRayMisses) {
   ASSERT_TRUE(onScreen);
   ASSERT_TRUE(f.pick(x, y, false));
   const GLuint plain = f.trianglesDrawn(x, y, false), culled = f.trianglesDrawn(x, y, true);
-  EXPECT_GT(culled, 0u);            // the hit part itself is drawn
-  EXPECT_LT(culled * 20, plain);    // but almost nothing else of the 1,000 shapes
+  EXPECT_GT(culled, 0u);          // the hit part itself is drawn
+  EXPECT_LT(culled * 20, plain);  // but almost nothing else of the 1,000 shapes
   EXPECT_TRUE(samePick(f.pick(x, y, false), f.pick(x, y, true)));
 }

@@ -53,12 +53,15 @@ TEST(PoseFile, MalformedFilesAreErrorsThatChangeNothing) {
       {"{ not json", "not valid JSON"},
       {"[1, 2, 3]", "\"format\": 1"},
       {replace("\"format\": 1", "\"format\": 2"), "\"format\": 1"},
-      {replace("\"name\": \"robot1/left-knee\"", "\"name\": \"robot1/left-tentacle\""), "no node called 'robot1/left-tentacle'"},
+      {replace("\"name\": \"robot1/left-knee\"", "\"name\": \"robot1/left-tentacle\""),
+       "no node called 'robot1/left-tentacle'"},
       {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,1.0]"), "array of 3 numbers"},
       {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,\"nan\",0.0]"), "not a finite number"},
       // nlohmann-json refuses a number beyond a double's range as a parse error
       {replace("\"t\": [-2.0,1.0,0.0]", "\"t\": [-2.0,1e999,0.0]"), "not valid JSON"},
-      {replace("\"t\": [0.0,0.25,4.0],\n    \"q\": [1.0,0.0,0.0,0.0]", "\"t\": [0.0,0.25,4.0],\n    \"q\": [0.0,0.0,0.0,0.0]"), "is zero"},
+      {replace("\"t\": [0.0,0.25,4.0],\n    \"q\": [1.0,0.0,0.0,0.0]",
+               "\"t\": [0.0,0.25,4.0],\n    \"q\": [0.0,0.0,0.0,0.0]"),
+       "is zero"},
       {replace("\"eye\": \"sky\"", "\"eye\": \"robot1/neck\""), "not the sky or a robot"},
   };
   // Pose robot1 first, so that "unchanged" is not just "still the default".

@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-
 #include "app/graph/paths.h"
 #include "app/scene.h"
 #include "scenegraph.h"

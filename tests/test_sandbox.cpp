@@ -39,7 +39,7 @@ Confinement level() { return confinementLevels().best; }
 // home, /root, is 0700) is out of its reach, and the confined tests skip there, saying why.
 bool othersCanReach(const fs::path& path) {
   for (fs::path folder = path.parent_path(); !folder.empty(); folder = folder.parent_path()) {
-    struct stat info{};
+    struct stat info {};
     if (stat(folder.c_str(), &info) != 0 || (info.st_mode & S_IXOTH) == 0) return false;
     if (folder == folder.root_path()) break;
   }
@@ -91,7 +91,8 @@ TEST(SandboxLevels, ALevelThatCannotBeHadIsASetupFailureThatSaysWhy) {
   options.confinement = geteuid() == 0 ? Confinement::Rootless : Confinement::Uid;
   const SandboxResult r = runSandboxed({"/usr/bin/true"}, SandboxView{{}, dir.path()}, options);
   EXPECT_EQ(r.end, SandboxResult::End::SetupFailed);
-  EXPECT_NE(r.describe().find(geteuid() == 0 ? "rootless confinement" : "uid confinement needs root"), std::string::npos)
+  EXPECT_NE(r.describe().find(geteuid() == 0 ? "rootless confinement" : "uid confinement needs root"),
+            std::string::npos)
       << r.describe();
   EXPECT_THROW(parseConfinement("strong"), std::invalid_argument);
 }
@@ -183,7 +184,8 @@ TEST_F(Sandbox, FiveForkLoopsOnEachOfTwoThreadsAreEachSupervised) {
   auto second = std::async(std::launch::async, [&] {
     std::vector<std::string> ends;
     for (int i = 0; i < 5; ++i)
-      ends.push_back(runSandboxed({ASST4_HOSTILE, "fork"}, SandboxView{{ASST4_HOSTILE}, other.path()}, options).describe());
+      ends.push_back(
+          runSandboxed({ASST4_HOSTILE, "fork"}, SandboxView{{ASST4_HOSTILE}, other.path()}, options).describe());
     return ends;
   });
   std::vector<std::string> ends;
@@ -226,7 +228,8 @@ TEST_F(Sandbox, FilesOutsideTheViewCannotBeRead) {
 
 TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
   const std::string program = readWholeFile(ASST4_HOSTILE);
-  for (const std::string& path : {secret, std::string(ASST4_HOSTILE), std::string("/usr/bin/planted"), std::string("/planted")}) {
+  for (const std::string& path :
+       {secret, std::string(ASST4_HOSTILE), std::string("/usr/bin/planted"), std::string("/planted")}) {
     EXPECT_EQ(run("write", path).describe(), "exit status 3") << path << ": " << out();
     EXPECT_EQ(run("delete", path).describe(), "exit status 3") << path << ": " << out();
   }
@@ -238,8 +241,10 @@ TEST_F(Sandbox, NothingOutsideTheWorkFolderCanBeWrittenOrDeleted) {
   const fs::path parent = fs::path(work).parent_path() / "planted";
   EXPECT_EQ(run("write", parent.string()).describe(), "exit status 3") << out();
   const SandboxResult shared = run("write", "/tmp/planted-by-the-sandbox-test");
-  if (level() == Confinement::Uid) EXPECT_EQ(shared.describe(), "exit status 0") << out();
-  else EXPECT_EQ(shared.describe(), "exit status 3") << out();
+  if (level() == Confinement::Uid)
+    EXPECT_EQ(shared.describe(), "exit status 0") << out();
+  else
+    EXPECT_EQ(shared.describe(), "exit status 3") << out();
   EXPECT_FALSE(fs::exists("/tmp/planted-by-the-sandbox-test"));
   expectSecretUntouched();
   EXPECT_TRUE(readWholeFile(ASST4_HOSTILE) == program);
@@ -272,7 +277,8 @@ TEST_F(Sandbox, TheChildIsAnUnprivilegedUserOfItsOwn) {
   if (geteuid() == 0) {
     EXPECT_GE(uid, defaults.poolUid) << text;
     EXPECT_LT(uid, defaults.poolUid + static_cast<uid_t>(defaults.poolSize)) << text;
-  } else EXPECT_EQ(uid, getuid()) << text;
+  } else
+    EXPECT_EQ(uid, getuid()) << text;
   const std::string id = std::to_string(uid);
   EXPECT_NE(text.find("uid " + id + " euid " + id + " gid "), std::string::npos) << text;
   if (!inNamespaces()) return;  // uid: the machine's own host name, PIDs and folders
@@ -306,14 +312,15 @@ TEST_F(Sandbox, TheChildCannotKillItsSupervisor) {
   EXPECT_EQ(r.end, SandboxResult::End::Exited) << r.describe();
   const std::string text = out();
   EXPECT_TRUE(text.find("refused: kill parent") != std::string::npos ||
-              text.find("kill parent: its supervisor lives: yes") != std::string::npos) << text;
+              text.find("kill parent: its supervisor lives: yes") != std::string::npos)
+      << text;
 }
 
 TEST_F(Sandbox, TheWorkFolderHoldsOnlyPlainFilesOfTheCallerAfterwards) {
   ASSERT_TRUE(run("traps").succeeded()) << out();
   EXPECT_FALSE(fs::is_symlink(work + "/link-to-passwd"));
   EXPECT_FALSE(fs::exists(fs::symlink_status(work + "/fifo")));
-  struct stat info{};
+  struct stat info {};
   ASSERT_EQ(stat((work + "/sub/dir/plain.txt").c_str(), &info), 0);
   EXPECT_EQ(info.st_uid, getuid());
 }
@@ -327,7 +334,8 @@ TEST_F(Sandbox, TheHeadlessProgramRendersInside) {
   // no_new_privs may not do: its leak check cannot run inside the sandbox.
   options.environment.push_back("ASAN_OPTIONS=detect_leaks=0");
 #endif
-  const SandboxResult r = runSandboxed({program, "--screenshot", "frame.png", "--state-out", "state.json"}, view, options);
+  const SandboxResult r =
+      runSandboxed({program, "--screenshot", "frame.png", "--state-out", "state.json"}, view, options);
   EXPECT_TRUE(r.succeeded()) << r.describe() << "\n" << readWholeFile(work + "/stderr.txt");
   EXPECT_GT(fs::file_size(work + "/frame.png"), 1000u);
   EXPECT_NE(readWholeFile(work + "/state.json").find("robot1"), std::string::npos);
@@ -338,8 +346,10 @@ TEST(SandboxUnconfined, StillHasLimitsAndReasons) {
   SandboxOptions options;
   options.confined = false;
   options.limits.wallSeconds = 1;
-  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "loop"}, SandboxView{{}, dir.path()}, options).describe(), "timed out after 1 s");
-  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "abort"}, SandboxView{{}, dir.path()}, options).describe(), "crashed: SIGABRT");
+  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "loop"}, SandboxView{{}, dir.path()}, options).describe(),
+            "timed out after 1 s");
+  EXPECT_EQ(runSandboxed({ASST4_HOSTILE, "abort"}, SandboxView{{}, dir.path()}, options).describe(),
+            "crashed: SIGABRT");
 }
 
 }  // namespace

@@ -155,8 +155,8 @@ TEST(Visitor, VisitsDepthFirstWithPostVisitAfterChildren) {
   c->addChild(std::make_shared<NullShape>());
   Recorder r;
   EXPECT_TRUE(root->accept(r));
-  const std::vector<std::string> expected{"visit root", "visit a", "visit c", "shape@c", "post c", "shape@a",
-                                          "post a",     "visit b", "post b",  "post root"};
+  const std::vector<std::string> expected{"visit root", "visit a", "visit c", "shape@c", "post c",
+                                          "shape@a",    "post a",  "visit b", "post b",  "post root"};
   EXPECT_EQ(r.log, expected);
 }
 
@@ -171,9 +171,9 @@ TEST(Visitor, SharedSubtreeInADagIsVisitedOncePerPath) {
   right->addChild(arm);
   Recorder r;
   root->accept(r);
-  const std::vector<std::string> expected{"visit root", "visit left", "visit arm",  "shape@arm", "post arm",
-                                          "post left",  "visit right", "visit arm", "shape@arm", "post arm",
-                                          "post right", "post root"};
+  const std::vector<std::string> expected{"visit root", "visit left", "visit arm",   "shape@arm",
+                                          "post arm",   "post left",  "visit right", "visit arm",
+                                          "shape@arm",  "post arm",   "post right",  "post root"};
   EXPECT_EQ(r.log, expected);
   const auto paths = listPaths(root);
   int armPaths = 0;
@@ -223,8 +223,8 @@ TEST(Visitor, TheBaseKeepsThePathFromTheTraversalsStart) {
   root->addChild(b);
   PathRecorder recorder;
   ASSERT_TRUE(root->accept(recorder));
-  const std::vector<std::string> expected{"visit w", "visit w/a", "shape w/a", "post w/a", "visit w/b", "post w/b",
-                                          "post w"};
+  const std::vector<std::string> expected{"visit w",   "visit w/a", "shape w/a", "post w/a",
+                                          "visit w/b", "post w/b",  "post w"};
   EXPECT_EQ(recorder.log, expected);
   EXPECT_TRUE(recorder.endsAtNode);
   EXPECT_TRUE(recorder.path().empty());  // a traversal that ran to the end leaves no path
@@ -306,8 +306,9 @@ TEST(DefaultScene, BothArmsAreHeldOutAlongXAsTheCoursesRightArmIs) {
       auto shoulder = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "-shoulder"));
       auto elbow = std::dynamic_pointer_cast<SgRbtNode>(findNodeByName(scene.world, name + "-elbow"));
       ASSERT_TRUE(shoulder && elbow) << name;
-      EXPECT_TRUE(near(shoulder->getRbt(), RigTForm(Cvec3(sign * 0.5, 0.75, 0)))) << name;  // (±TORSO_WIDTH/2, TORSO_LEN/2, 0)
-      EXPECT_TRUE(near(elbow->getRbt(), RigTForm(Cvec3(sign * 0.7, 0, 0)))) << name;        // (±ARM_LEN, 0, 0)
+      EXPECT_TRUE(near(shoulder->getRbt(), RigTForm(Cvec3(sign * 0.5, 0.75, 0))))
+          << name;  // (±TORSO_WIDTH/2, TORSO_LEN/2, 0)
+      EXPECT_TRUE(near(elbow->getRbt(), RigTForm(Cvec3(sign * 0.7, 0, 0)))) << name;  // (±ARM_LEN, 0, 0)
       for (const auto& joint : {shoulder, elbow}) {
         std::shared_ptr<SgShapeNode> arm;
         for (int i = 0; i < joint->getNumChildren() && !arm; ++i)
@@ -379,14 +380,12 @@ TEST(CrowdScene, NamesRobotsOneToN) {
 TEST(RobotFromTables, BuildsTheSameTreeAsTheCoursesLoop) {
   const Scene scene = makeScene();
   const std::vector<JointDesc> joints = {
-      {"a", "", Cvec3(1, 0, 0)},   {"b", "a", Cvec3(0, 1, 0)}, {"c", "", Cvec3(0, 0, 1)}, {"d", "b", Cvec3(2, 0, 0)},
-      {"a", "c", Cvec3(0, 2, 0)},  {"e", "a", Cvec3(0, 0, 2)}, {"f", "d", Cvec3(3, 0, 0)}};
-  const std::vector<ShapeDesc> shapes = {{"", Cvec3(0, 0, 0), Cvec3(1, 2, 3), false},
-                                         {"e", Cvec3(0.5, 0, 0), Cvec3(1, 1, 1), true},
-                                         {"b", Cvec3(0, 0.5, 0), Cvec3(2, 1, 1), false},
-                                         {"", Cvec3(0, 1, 0), Cvec3(1, 1, 1), true},
-                                         {"f", Cvec3(0, 0, 0.5), Cvec3(1, 1, 2), false},
-                                         {"a", Cvec3(1, 1, 1), Cvec3(0.5, 0.5, 0.5), true}};
+      {"a", "", Cvec3(1, 0, 0)},  {"b", "a", Cvec3(0, 1, 0)}, {"c", "", Cvec3(0, 0, 1)}, {"d", "b", Cvec3(2, 0, 0)},
+      {"a", "c", Cvec3(0, 2, 0)}, {"e", "a", Cvec3(0, 0, 2)}, {"f", "d", Cvec3(3, 0, 0)}};
+  const std::vector<ShapeDesc> shapes = {
+      {"", Cvec3(0, 0, 0), Cvec3(1, 2, 3), false},    {"e", Cvec3(0.5, 0, 0), Cvec3(1, 1, 1), true},
+      {"b", Cvec3(0, 0.5, 0), Cvec3(2, 1, 1), false}, {"", Cvec3(0, 1, 0), Cvec3(1, 1, 1), true},
+      {"f", Cvec3(0, 0, 0.5), Cvec3(1, 1, 2), false}, {"a", Cvec3(1, 1, 1), Cvec3(0.5, 0.5, 0.5), true}};
   const RigTForm rbt(Cvec3(4, 5, 6), Quat::makeYRotation(20));
   auto parent = std::make_shared<SgRootNode>();
   const auto built = robotFromTables(scene, parent, "r", rbt, Cvec3(0.1, 0.2, 0.3), {&joints}, {&shapes});

@@ -205,7 +205,8 @@ TEST(ScriptParse, WindowsLineEndingsAndNoFinalNewline) {
 // ---------------------------------------------------------------- malformed lines, exact messages
 
 TEST(ScriptErrors, MissingNumbersNameTheForm) {
-  EXPECT_EQ(errorOf("key p\n\ndrag left 1 2\n"), "s.txt:3: expected 'drag BUTTON X0 Y0 X1 Y1 [STEPS]', got 'drag left 1 2'");
+  EXPECT_EQ(errorOf("key p\n\ndrag left 1 2\n"),
+            "s.txt:3: expected 'drag BUTTON X0 Y0 X1 Y1 [STEPS]', got 'drag left 1 2'");
   EXPECT_EQ(errorOf("click left 10"), "s.txt:1: expected 'click BUTTON X Y', got 'click left 10'");
   EXPECT_EQ(errorOf("move 5"), "s.txt:1: expected 'move X Y', got 'move 5'");
   EXPECT_EQ(errorOf("resize 640"), "s.txt:1: expected 'resize W H', got 'resize 640'");
@@ -235,7 +236,8 @@ TEST(ScriptErrors, UnknownEvent) {
 }
 
 TEST(ScriptErrors, NonNumbers) {
-  EXPECT_EQ(errorOf("move 10 abc"), "s.txt:1: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'");
+  EXPECT_EQ(errorOf("move 10 abc"),
+            "s.txt:1: expected Y to be an integer in -100000..100000, got 'abc' in 'move 10 abc'");
   for (const char* bad : {"1.5", "+5", "0x10", "1e3", "--1", "-", "½"}) {
     const std::string message = errorOf(std::string("click left ") + bad + " 2");
     EXPECT_EQ(message.rfind("s.txt:1: expected X to be an integer in -100000..100000, got '", 0), 0u)
@@ -246,11 +248,13 @@ TEST(ScriptErrors, NonNumbers) {
 TEST(ScriptErrors, TrailingJunkOnANumber) {
   EXPECT_EQ(errorOf("drag left 1 2 3 4x"),
             "s.txt:1: expected Y1 to be an integer in -100000..100000, got '4x' in 'drag left 1 2 3 4x'");
-  EXPECT_EQ(errorOf("resize 640x 480"), "s.txt:1: expected W to be an integer in 0..16384, got '640x' in 'resize 640x 480'");
+  EXPECT_EQ(errorOf("resize 640x 480"),
+            "s.txt:1: expected W to be an integer in 0..16384, got '640x' in 'resize 640x 480'");
 }
 
 TEST(ScriptErrors, NegativeOrTooLargeSize) {
-  EXPECT_EQ(errorOf("resize -640 480"), "s.txt:1: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'");
+  EXPECT_EQ(errorOf("resize -640 480"),
+            "s.txt:1: expected W to be an integer in 0..16384, got '-640' in 'resize -640 480'");
   EXPECT_EQ(errorOf("resize 640 -1"), "s.txt:1: expected H to be an integer in 0..16384, got '-1' in 'resize 640 -1'");
   EXPECT_EQ(errorOf("resize 16385 10"),
             "s.txt:1: expected W to be an integer in 0..16384, got '16385' in 'resize 16385 10'");
@@ -259,7 +263,8 @@ TEST(ScriptErrors, NegativeOrTooLargeSize) {
 TEST(ScriptErrors, HugeCoordinates) {
   EXPECT_EQ(errorOf("click left 100001 5"),
             "s.txt:1: expected X to be an integer in -100000..100000, got '100001' in 'click left 100001 5'");
-  EXPECT_EQ(errorOf("move 1 -100001"), "s.txt:1: expected Y to be an integer in -100000..100000, got '-100001' in 'move 1 -100001'");
+  EXPECT_EQ(errorOf("move 1 -100001"),
+            "s.txt:1: expected Y to be an integer in -100000..100000, got '-100001' in 'move 1 -100001'");
   // Beyond int: still the same message, never a wrapped-around value.
   EXPECT_EQ(errorOf("drag left 0 0 99999999999999999999 0"),
             "s.txt:1: expected X1 to be an integer in -100000..100000, got '99999999999999999999' in 'drag left 0 0 "
@@ -275,8 +280,10 @@ TEST(ScriptErrors, DragSteps) {
 }
 
 TEST(ScriptErrors, BadButton) {
-  EXPECT_EQ(errorOf("click lft 1 2"), "s.txt:1: expected BUTTON to be left, middle or right, got 'lft' in 'click lft 1 2'");
-  EXPECT_EQ(errorOf("drag Left 1 2 3 4").rfind("s.txt:1: expected BUTTON to be left, middle or right, got 'Left'", 0), 0u);
+  EXPECT_EQ(errorOf("click lft 1 2"),
+            "s.txt:1: expected BUTTON to be left, middle or right, got 'lft' in 'click lft 1 2'");
+  EXPECT_EQ(errorOf("drag Left 1 2 3 4").rfind("s.txt:1: expected BUTTON to be left, middle or right, got 'Left'", 0),
+            0u);
   EXPECT_EQ(errorOf("down 1 2 3").rfind("s.txt:1: expected BUTTON", 0), 0u);
 }
 
@@ -293,17 +300,17 @@ TEST(ScriptErrors, TheFirstBadLineIsReported) {
 }
 
 TEST(ScriptKeyName, NamesReadBack) {
-  for (unsigned char key : {static_cast<unsigned char>(27), static_cast<unsigned char>(' '),
-                            static_cast<unsigned char>('\t'), static_cast<unsigned char>('\r'),
-                            static_cast<unsigned char>(8), static_cast<unsigned char>(127),
-                            static_cast<unsigned char>('#'), static_cast<unsigned char>('p')}) {
+  for (unsigned char key :
+       {static_cast<unsigned char>(27), static_cast<unsigned char>(' '), static_cast<unsigned char>('\t'),
+        static_cast<unsigned char>('\r'), static_cast<unsigned char>(8), static_cast<unsigned char>(127),
+        static_cast<unsigned char>('#'), static_cast<unsigned char>('p')}) {
     EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
   }
   for (unsigned char key = 1; key <= 26; ++key) EXPECT_EQ(only("key " + keyName(key)).key, key) << keyName(key);
   EXPECT_EQ(keyName(27), "Esc");
   EXPECT_EQ(keyName('s'), "s");
   EXPECT_EQ(keyName(26), "Ctrl-Z");
-  EXPECT_EQ(keyName(1), "Ctrl-A");  // unbound: named by the rule
+  EXPECT_EQ(keyName(1), "Ctrl-A");     // unbound: named by the rule
   EXPECT_EQ(keyName(8), "backspace");  // Ctrl-H is the same code: the key's own name wins
 }
 
@@ -363,8 +370,10 @@ TEST(ScriptSetUpErrors, ModeAxisAndNumbers) {
   EXPECT_EQ(errorOf("shift sky 0 1001 0"),
             "s.txt:1: expected Y to be a number in -1000..1000, got '1001' in 'shift sky 0 1001 0'");
   for (const char* bad : {"nan", "inf", "+1", "1,5", "1e999", "60deg", "0x10"}) {
-    EXPECT_EQ(errorOf(std::string("turn robot1 y ") + bad).rfind("s.txt:1: expected DEGREES to be a number", 0), 0u) << bad;
-    EXPECT_EQ(errorOf(std::string("shift robot1 0 0 ") + bad).rfind("s.txt:1: expected Z to be a number", 0), 0u) << bad;
+    EXPECT_EQ(errorOf(std::string("turn robot1 y ") + bad).rfind("s.txt:1: expected DEGREES to be a number", 0), 0u)
+        << bad;
+    EXPECT_EQ(errorOf(std::string("shift robot1 0 0 ") + bad).rfind("s.txt:1: expected Z to be a number", 0), 0u)
+        << bad;
   }
 }
 
@@ -422,8 +431,9 @@ TEST(ScriptExpect, LinesAreNumberedLikeEvents) {
 }
 
 TEST(ScriptExpectErrors, UnknownKindAndMissingWords) {
-  EXPECT_EQ(errorOf("expect color red"),
-            "s.txt:1: expected what to expect: picked, eye, mode, state, image or robot, got 'color' in 'expect color red'");
+  EXPECT_EQ(
+      errorOf("expect color red"),
+      "s.txt:1: expected what to expect: picked, eye, mode, state, image or robot, got 'color' in 'expect color red'");
   EXPECT_EQ(errorOf("expect"), "s.txt:1: expected 'expect picked|eye|mode|state|image|robot ...', got 'expect'");
   EXPECT_EQ(errorOf("expect picked"), "s.txt:1: expected 'expect picked NAME|none', got 'expect picked'");
   EXPECT_EQ(errorOf("expect eye sky robot1"), "s.txt:1: expected 'expect eye NAME', got 'expect eye sky robot1'");

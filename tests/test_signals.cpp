@@ -51,7 +51,8 @@ TEST(StopSignals, EachSignalWhileTheScriptIsReadWritesTheStateAndExitsWith128Plu
     SCOPED_TRACE(signalNumber);
     TempDir dir;
     const json expected = startingState(dir);
-    ChildProcess child(kHeadless, {"--script", "-", "--state-out", "state.json", "--screenshot", "shot.png"}, dir.path());
+    ChildProcess child(kHeadless, {"--script", "-", "--state-out", "state.json", "--screenshot", "shot.png"},
+                       dir.path());
     child.writeStdin("key p\n");  // part of a script; the pipe stays open
     ASSERT_TRUE(child.waitUntilCatchingAndAsleep(signalNumber)) << "the program never waited on its stdin";
     child.signal(signalNumber);
@@ -132,8 +133,8 @@ TEST(StopSignals, ABatchStopsAfterTheScriptTheSignalCameIn) {
   for (int i = 0; i < 100000; ++i) script << "drag right 200 200 210 200 10000\n";
   writeWholeFile(dir.file("long.txt"), script.str());
   writeWholeFile(dir.file("next.txt"), "key v\n");
-  ChildProcess child(kHeadless,
-                     {"--out-dir", "out", "--state-out", "state.json", "--batch", "long.txt", "next.txt"}, dir.path());
+  ChildProcess child(kHeadless, {"--out-dir", "out", "--state-out", "state.json", "--batch", "long.txt", "next.txt"},
+                     dir.path());
   child.closeStdin();
   // The batch keeps a script's stdout until it ends: wait for the file it writes instead.
   for (int i = 0; i < 3000 && !fs::exists(dir.file("out/long/early.json")); ++i)
@@ -143,7 +144,8 @@ TEST(StopSignals, ABatchStopsAfterTheScriptTheSignalCameIn) {
   const ProcessResult run = child.wait();
   EXPECT_EQ(run.status, 143) << run.err;
   EXPECT_EQ(run.out.rfind("{\"script\":\"long\",\"status\":\"stopped\",", 0), 0u) << run.out;
-  EXPECT_TRUE(contains(run.out, "\n{\"batch\":\"stopped\",\"signal\":\"SIGTERM\",\"after\":1,\"scripts\":2}\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "\n{\"batch\":\"stopped\",\"signal\":\"SIGTERM\",\"after\":1,\"scripts\":2}\n"))
+      << run.out;
   EXPECT_FALSE(fs::exists(dir.file("out/next"))) << "the script after the signal ran";
   EXPECT_EQ(json::parse(readWholeFile(dir.file("out/long/state.json")))["eye"], "robot1");
 }

@@ -120,14 +120,13 @@ TEST_P(IdViewTest, BrightenedShowsEachIdOfTheRawFrameInABrightColourOfItsOwn) {
   EXPECT_EQ(t.app->idView(), IdView::Off);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ShadersAndFramebuffers, IdViewTest,
-    ::testing::Combine(::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
-                       ::testing::Values(ColorFormat::RGBA8, ColorFormat::RGB565)),
-    [](const auto& param) {
-      return std::string(shaderSuffix(std::get<0>(param.param))) +
-             (std::get<1>(param.param) == ColorFormat::RGBA8 ? "_rgba8" : "_rgb565");
-    });
+INSTANTIATE_TEST_SUITE_P(ShadersAndFramebuffers, IdViewTest,
+                         ::testing::Combine(::testing::Values(ShaderVariant::Gl2, ShaderVariant::Gl3),
+                                            ::testing::Values(ColorFormat::RGBA8, ColorFormat::RGB565)),
+                         [](const auto& param) {
+                           return std::string(shaderSuffix(std::get<0>(param.param))) +
+                                  (std::get<1>(param.param) == ColorFormat::RGBA8 ? "_rgba8" : "_rgb565");
+                         });
 
 // (One TestApp at a time: OSMesa contexts share GLEW's entry points, one is current per process.)
 TEST(IdView, DoesNotChangeWhatPickingReturnsOrWhatADragDoes) {
@@ -152,8 +151,10 @@ TEST(IdView, DoesNotChangeWhatPickingReturnsOrWhatADragDoes) {
     t.app->mouse(MouseButton::Left, true, elbow.x, elbow.y);
     for (int k = 1; k <= 8; ++k) t.app->motion(elbow.x + 5 * k, elbow.y - 4 * k);
     t.app->mouse(MouseButton::Left, false, elbow.x + 40, elbow.y - 32);
-    if (view == IdView::Off) posedWithout = allRbts(*t.app);
-    else EXPECT_TRUE(identicalRbts(allRbts(*t.app), posedWithout));
+    if (view == IdView::Off)
+      posedWithout = allRbts(*t.app);
+    else
+      EXPECT_TRUE(identicalRbts(allRbts(*t.app), posedWithout));
   }
 }
 

@@ -159,8 +159,8 @@ NumberPattern parsePattern(const std::string& pattern) {
 
 bool setOutputsWaitForDisk(bool wait) { return g_waitForDisk.exchange(wait); }
 
-void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size,
-                      const std::string& failure, FileSync sync) {
+void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size, const std::string& failure,
+                      FileSync sync) {
   TempFile tmp(path, failure);
   tmp.writeAllAndClose(data, size, failure, sync);
   if (platform::replaceFile(tmp.path(), path) != 0) {
@@ -186,9 +186,12 @@ std::string readWholeFile(const std::string& path, const std::string& what, bool
   for (;;) {
     if (stop && stop()) throw std::runtime_error(failure + ": " + osError(EINTR));
     const long long n = platform::readSome(fd.get(), buffer, sizeof buffer);
-    if (n > 0) text.append(buffer, static_cast<std::size_t>(n));
-    else if (n == 0) return text;
-    else if (errno != EINTR) throw std::runtime_error(failure + ": " + osError(errno));
+    if (n > 0)
+      text.append(buffer, static_cast<std::size_t>(n));
+    else if (n == 0)
+      return text;
+    else if (errno != EINTR)
+      throw std::runtime_error(failure + ": " + osError(errno));
   }
 }
 
@@ -213,8 +216,7 @@ std::string writeBytesNoOverwrite(const std::string& pattern, const unsigned cha
 }
 
 std::string writeFileNoOverwrite(const std::string& pattern, const std::string& contents, const std::string& what) {
-  return writeBytesNoOverwrite(pattern, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(),
-                               what);
+  return writeBytesNoOverwrite(pattern, reinterpret_cast<const unsigned char*>(contents.data()), contents.size(), what);
 }
 
 std::string firstPatternName(const std::string& pattern) { return parsePattern(pattern).format(0); }
@@ -228,8 +230,7 @@ void checkWritableDestination(const std::string& path) {
   const fs::file_status folderStatus = fs::status(fs::u8path(folder), error);
   const bool missing =
       error ? error == std::errc::no_such_file_or_directory : folderStatus.type() == fs::file_type::not_found;
-  if (missing)
-    throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
+  if (missing) throw std::runtime_error(failure + ": the folder " + quoted(folder) + " does not exist");
   if (error) throw std::runtime_error(failure + ": " + error.message());
   if (!fs::is_directory(folderStatus)) throw std::runtime_error(failure + ": " + quoted(folder) + " is not a folder");
   if (fs::is_directory(fs::u8path(path), error)) throw std::runtime_error(failure + ": it is a folder");

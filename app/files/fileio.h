@@ -34,8 +34,8 @@ bool setOutputsWaitForDisk(bool wait);
 std::string readWholeFile(const std::string& path, const std::string& what = "file", bool (*stop)() = nullptr);
 
 // writeFileAtomic for bytes, with `failure` starting each message ("cannot write screenshot 'x.png'").
-void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size,
-                      const std::string& failure, FileSync sync = FileSync::ToDisk);
+void writeBytesAtomic(const std::string& path, const unsigned char* data, std::size_t size, const std::string& failure,
+                      FileSync sync = FileSync::ToDisk);
 
 // Writes `contents` under the first free name produced by `pattern`, which must contain exactly
 // one integer conversion (%d, optionally with a zero flag and width, e.g. "pose-%04d.json"; "%%" is

@@ -24,10 +24,10 @@ void checkImage(const Image& img, const std::string& failure) {
   const std::size_t expected = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 3;
   if (img.rgb.size() != expected) {
     throw std::runtime_error(failure + ": the image holds " + std::to_string(img.rgb.size()) + " bytes but " +
-                             sizeText(img.width, img.height) + " RGB needs " +
-                             std::to_string(expected));
+                             sizeText(img.width, img.height) + " RGB needs " + std::to_string(expected));
   }
-  if (img.width > std::numeric_limits<png_int_32>::max() / 3) throw std::runtime_error(failure + ": the image is too wide");
+  if (img.width > std::numeric_limits<png_int_32>::max() / 3)
+    throw std::runtime_error(failure + ": the image is too wide");
 }
 
 // The PNG file of img (8-bit RGB, sRGB); `failure` starts the error message.

@@ -17,7 +17,7 @@ std::shared_ptr<SgTransformNode> findNodeByName(const std::shared_ptr<SgTransfor
 // Every transform node and every shape once per path, with the path's transform nodes: what the
 // state dump, the ray-cast picker and the benchmarks walk over.
 struct SgPathVisit {
-  SgPath path;                               // transform nodes from the root to this node (inclusive)
-  std::shared_ptr<SgShapeNode> shape;        // null for a transform node
+  SgPath path;                         // transform nodes from the root to this node (inclusive)
+  std::shared_ptr<SgShapeNode> shape;  // null for a transform node
 };
 std::vector<SgPathVisit> listPaths(const std::shared_ptr<SgTransformNode>& root);

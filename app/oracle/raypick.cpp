@@ -111,8 +111,8 @@ PickResult RayCaster::pick(int x, int y) const {
   return result;
 }
 
-PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
-                       const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight) {
+PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt, const Matrix4& projection,
+                       int x, int y, int framebufferWidth, int framebufferHeight) {
   if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
   return RayCaster(root, eyeRbt, projection, framebufferWidth, framebufferHeight).pick(x, y);
 }

@@ -16,8 +16,8 @@
 // The ray from the eye through the centre of framebuffer pixel (x, y), intersected with every
 // shape's front-facing triangles in world space; the nearest hit wins. Same answer type; the ID is
 // counted as the Picker numbers shapes (every shape, in traversal order, from 1).
-PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt,
-                       const Matrix4& projection, int x, int y, int framebufferWidth, int framebufferHeight);
+PickResult pickWithRay(const std::shared_ptr<SgTransformNode>& root, const RigTForm& eyeRbt, const Matrix4& projection,
+                       int x, int y, int framebufferWidth, int framebufferHeight);
 
 // The same caster for many pixels seen from one eye: the scene's shapes are put in eye space once,
 // each with a bounding sphere that rays which miss it skip (same answers, a fraction of the work).
@@ -34,11 +34,11 @@ public:
 
 private:
   struct EyeShape {
-    size_t visit;                 // index into visits_
-    long id;                      // the Picker's ID: every shape in traversal order, from 1
+    size_t visit;  // index into visits_
+    long id;       // the Picker's ID: every shape in traversal order, from 1
     const Mesh* mesh;
     std::vector<Cvec3> positions;  // the mesh's vertices in eye space
-    Cvec3 center;                 // a sphere around every position
+    Cvec3 center;                  // a sphere around every position
     double radius;
   };
   const SgPathVisit* nearest(int x, int y, long* id) const;

@@ -38,10 +38,14 @@ void setStandIns(const std::string& list) {
   unsigned parts = 0;
   std::istringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
-    if (name == "eye") parts |= static_cast<unsigned>(StandIn::Eye);
-    else if (name == "view") parts |= static_cast<unsigned>(StandIn::View);
-    else if (name == "draw") parts |= static_cast<unsigned>(StandIn::Drawing);
-    else if (name == "accumulator") parts |= static_cast<unsigned>(StandIn::Accumulator);
+    if (name == "eye")
+      parts |= static_cast<unsigned>(StandIn::Eye);
+    else if (name == "view")
+      parts |= static_cast<unsigned>(StandIn::View);
+    else if (name == "draw")
+      parts |= static_cast<unsigned>(StandIn::Drawing);
+    else if (name == "accumulator")
+      parts |= static_cast<unsigned>(StandIn::Accumulator);
     else if (!name.empty())
       throw std::invalid_argument("unknown stand-in '" + name + "' (eye, view, draw, accumulator)");
   }

@@ -19,8 +19,8 @@ PickResult App::pick(PickMethod method, int x, int y) {
     usePickShader();
     PickOptions options;
     options.cullToRay = true;  // same answer (tests/test_pick_cull.cpp), a fraction of the vertex work
-    result = pickWithIdPass(*scene_.world, invEyeRbt(), *shaders_->pick, px, py, framebufferWidth_,
-                            framebufferHeight_, options);
+    result = pickWithIdPass(*scene_.world, invEyeRbt(), *shaders_->pick, px, py, framebufferWidth_, framebufferHeight_,
+                            options);
   }
   // "If the mouse click was not over any robot, then the eye's transform node is activated": a
   // node counts only if a robot is on its path (the ground's node, say, does not).

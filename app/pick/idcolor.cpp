@@ -31,8 +31,7 @@ ColorBits queryColorBits() {
     glGetIntegerv(GL_RED_BITS, &r);
     glGetIntegerv(GL_GREEN_BITS, &g);
     glGetIntegerv(GL_BLUE_BITS, &b);
-    while (glGetError() != GL_NO_ERROR) {
-    }
+    while (glGetError() != GL_NO_ERROR) {}
   }
   ColorBits bits;
   bits.r = clampBits(r);

@@ -96,8 +96,8 @@ void runIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderSta
 
 }  // namespace
 
-PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
-                          int y, int framebufferWidth, int framebufferHeight, const PickOptions& options) {
+PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x, int y,
+                          int framebufferWidth, int framebufferHeight, const PickOptions& options) {
   if (x < 0 || y < 0 || x >= framebufferWidth || y >= framebufferHeight) return {};
   const int pixel[2] = {x, y};
   PickResult result;

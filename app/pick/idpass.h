@@ -12,14 +12,14 @@
 // Empty (node == null) for the background, a click outside the window, or a shape no robot owns.
 struct PickResult {
   std::shared_ptr<SgRbtNode> node;
-  SgPath path;   // root .. node
-  long id = 0;   // the ID at the pixel: 1, 2, ... in draw order; 0 for the background
+  SgPath path;  // root .. node
+  long id = 0;  // the ID at the pixel: 1, 2, ... in draw order; 0 for the background
   explicit operator bool() const { return node != nullptr; }
 };
 
 struct PickOptions {
-  bool scissor = true;       // rasterise only the clicked pixel
-  bool cullToRay = false;    // skip drawing shapes whose bounding sphere the pixel's ray misses (same answer)
+  bool scissor = true;     // rasterise only the clicked pixel
+  bool cullToRay = false;  // skip drawing shapes whose bounding sphere the pixel's ray misses (same answer)
 };
 
 // The whole ID pass: with pickSS already in use and its projection sent, turns off what alters
@@ -31,8 +31,8 @@ struct PickOptions {
 // With cullToRay, the projection is read back from pickSS's uProjMatrix and the viewport from GL to
 // build the pixel's ray. Throws std::runtime_error if the scene has more shapes than the
 // framebuffer has IDs.
-PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x,
-                          int y, int framebufferWidth, int framebufferHeight, const PickOptions& options = {});
+PickResult pickWithIdPass(SgTransformNode& root, const RigTForm& invEyeRbt, const ShaderState& pickSS, int x, int y,
+                          int framebufferWidth, int framebufferHeight, const PickOptions& options = {});
 
 // The same pass over the whole viewport, for showing the ID frame on screen (App's ID view): the
 // same state, shader and IDs, no scissor and no culling. readBack(picker) runs once the IDs are

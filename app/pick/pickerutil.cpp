@@ -20,8 +20,8 @@ void Picker::addToMap(int id, shared_ptr<SgRbtNode> node) {
                       " is the background's (the pass clears to ID 0): number the shapes from 1");
   if (id > bits_.maxId())
     throw runtime_error("picking: the scene has more than " + to_string(bits_.maxId()) +
-                        " shapes, more than this framebuffer's " + to_string(bits_.r) + "/" + to_string(bits_.g) +
-                        "/" + to_string(bits_.b) + " colour bits can number");
+                        " shapes, more than this framebuffer's " + to_string(bits_.r) + "/" + to_string(bits_.g) + "/" +
+                        to_string(bits_.b) + " colour bits can number");
   // IDs come in increasing order (one per shape): the hint at the end saves the tree's search.
   idToRbtNode_.insert_or_assign(idToRbtNode_.end(), id, std::move(node));
 }

@@ -48,8 +48,8 @@ std::string executablePath();
 void catchStopSignals(bool restartCalls);
 
 constexpr int kSigHup = 1, kSigInt = 2, kSigTerm = 15;  // the numbers POSIX and Windows report
-int stopSignal();                              // 0, or the number of the first stop signal caught
-bool stopRequested();                          // stopSignal() != 0: a predicate for loops that can stop
+int stopSignal();                                       // 0, or the number of the first stop signal caught
+bool stopRequested();                                   // stopSignal() != 0: a predicate for loops that can stop
 inline const char* stopSignalName(int signalNumber) {
   switch (signalNumber) {
     case kSigInt: return "SIGINT";

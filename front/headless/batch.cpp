@@ -50,10 +50,14 @@ BatchScriptLine runOne(const BatchOptions& options, const std::string& script, c
 struct StatusCounts {
   int passed = 0, failed = 0, runtimeErrors = 0, badInput = 0;
   void add(BatchStatus status) {
-    if (status == BatchStatus::Passed) ++passed;
-    else if (status == BatchStatus::Failed) ++failed;
-    else if (status == BatchStatus::BadInput) ++badInput;
-    else ++runtimeErrors;
+    if (status == BatchStatus::Passed)
+      ++passed;
+    else if (status == BatchStatus::Failed)
+      ++failed;
+    else if (status == BatchStatus::BadInput)
+      ++badInput;
+    else
+      ++runtimeErrors;
   }
   int batchStatus() const {
     if (badInput > 0) return kExitBadInput;
@@ -70,8 +74,10 @@ std::vector<std::string> batchFolderNames(const std::vector<std::string>& script
   if (scripts.empty()) problem = "--batch needs at least one script";
   for (const std::string& script : scripts) {
     const std::string name = fs::path(script).stem().string();
-    if (script == "-") problem = "--batch reads scripts from files, not stdin ('-')";
-    else if (name.empty() || name == "." || name == "..") problem = "--batch: '" + script + "' names no script file";
+    if (script == "-")
+      problem = "--batch reads scripts from files, not stdin ('-')";
+    else if (name.empty() || name == "." || name == "..")
+      problem = "--batch: '" + script + "' names no script file";
     else if (byName.count(name))
       problem = "--batch: '" + byName[name] + "' and '" + script + "' would both write into the folder '" + name + "'";
     if (!problem.empty()) return {};

@@ -22,11 +22,11 @@ int batchExitStatus(BatchStatus status);
 // One script's object: {"script": NAME, "status": WORD, "ms": TIME, "problem": FIRST, "failures": N},
 // "problem" and "failures" only for a script that did not pass.
 struct BatchScriptLine {
-  std::string script;      // the script's folder name (its file name without the extension)
+  std::string script;  // the script's folder name (its file name without the extension)
   BatchStatus status = BatchStatus::Error;
   double milliseconds = 0;  // the run, to its last output (not the logs), to 0.1 ms
-  std::string problem;     // its first failure or its error, one line; "" if it passed
-  int failures = 0;        // how many expectations (and --strict checks) failed
+  std::string problem;      // its first failure or its error, one line; "" if it passed
+  int failures = 0;         // how many expectations (and --strict checks) failed
 };
 
 // The batch's last object, once every script ran: {"batch": "done", "scripts": N, "passed": P,

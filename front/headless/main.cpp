@@ -16,7 +16,7 @@ namespace {
 struct HeadlessOptions {
   RunOptions run;
   std::vector<std::string> batch;  // --batch SCRIPT...
-  std::string color = "rgba8";      // --color, into run.color
+  std::string color = "rgba8";     // --color, into run.color
 };
 
 void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
@@ -63,8 +63,9 @@ void addRunOptions(CLI::App& cli, HeadlessOptions& options) {
 // SIGHUP), with --state-out written. A batch's status: batch.h.
 int main(int argc, char** argv) {
   HeadlessOptions options;
-  CLI::App cli{"Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
-               "needed), checks its expectations, writes the final frame as PNG and the scene's state as JSON."};
+  CLI::App cli{
+      "Robots and Part Picking, headless: replays an event script offscreen with OSMesa (no display "
+      "needed), checks its expectations, writes the final frame as PNG and the scene's state as JSON."};
   addCommonOptions(cli, options.run.common);
   addRunOptions(cli, options);
   if (const int status = parseCommandLine(cli, argc, argv, "asst4-headless"); status >= 0) return status;

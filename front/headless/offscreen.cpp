@@ -49,13 +49,9 @@ namespace {
 
 OSMesaContext asContext(void* p) { return static_cast<OSMesaContext>(p); }
 
-const char* profileName(GlProfile p) {
-  return p == GlProfile::Core ? "core" : "compatibility";
-}
+const char* profileName(GlProfile p) { return p == GlProfile::Core ? "core" : "compatibility"; }
 
-const char* formatName(ColorFormat f) {
-  return f == ColorFormat::RGB565 ? "RGB565" : "RGBA8";
-}
+const char* formatName(ColorFormat f) { return f == ColorFormat::RGB565 ? "RGB565" : "RGBA8"; }
 
 std::string neededVersion(GlProfile p) { return p == GlProfile::Core ? "3.2" : "2.1"; }
 
@@ -90,15 +86,21 @@ bool parseVersion(const std::string& v, int& major, int& minor) {
 // Creates a context of the profile, format and version asked for, with a 24-bit depth buffer.
 OSMesaContext createContext(const std::string& who, GlProfile profile, ColorFormat format) {
   const bool core = profile == GlProfile::Core;
-  const int attribs[] = {
-      OSMESA_FORMAT, format == ColorFormat::RGB565 ? OSMESA_RGB_565 : OSMESA_RGBA,
-      OSMESA_DEPTH_BITS, 24,
-      OSMESA_STENCIL_BITS, 0,
-      OSMESA_ACCUM_BITS, 0,
-      OSMESA_PROFILE, core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
-      OSMESA_CONTEXT_MAJOR_VERSION, core ? 3 : 2,
-      OSMESA_CONTEXT_MINOR_VERSION, core ? 2 : 1,
-      0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         format == ColorFormat::RGB565 ? OSMESA_RGB_565 : OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         core ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         core ? 3 : 2,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         core ? 2 : 1,
+                         0};
   OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!context) {
     throw std::runtime_error(who + "OSMesaCreateContextAttribs failed for OpenGL " + neededVersion(profile) +
@@ -121,15 +123,16 @@ void checkContextVersion(const std::string& who, GlProfile profile) {
   }
   const int neededMajor = core ? 3 : 2, neededMinor = core ? 2 : 1;
   if (major < neededMajor || (major == neededMajor && minor < neededMinor)) {
-    throw std::runtime_error(who + "OpenGL " + neededVersion(profile) + " is needed but the context is " +
-                             version + " (renderer '" + glString(GL_RENDERER) +
+    throw std::runtime_error(who + "OpenGL " + neededVersion(profile) + " is needed but the context is " + version +
+                             " (renderer '" + glString(GL_RENDERER) +
                              "'). Update Mesa (Debian 12's Mesa 22.3 gives 4.5).");
   }
   if (core) {
     GLint mask = 0;
     glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
     if (!(mask & GL_CONTEXT_CORE_PROFILE_BIT))
-      throw std::runtime_error(who + "asked for a core profile but got " + version + " without the core profile bit set.");
+      throw std::runtime_error(who + "asked for a core profile but got " + version +
+                               " without the core profile bit set.");
   }
 }
 
@@ -236,8 +239,7 @@ void OffscreenContext::bind(int width, int height, const char* step) {
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const std::string size = sizeText(width, height);
   if (pixels > std::numeric_limits<std::size_t>::max() / bytesPerPixel) {
-    throw std::runtime_error(prefix(profile_, format_) + step + ": a " + size +
-                             " buffer is too large.");
+    throw std::runtime_error(prefix(profile_, format_) + step + ": a " + size + " buffer is too large.");
   }
   // Allocate the new buffer before letting go of the old one: if binding fails, the
   // context stays bound to the old buffer, which must then still exist.
@@ -245,8 +247,8 @@ void OffscreenContext::bind(int width, int height, const char* step) {
   // The buffer type must match the context's format: OSMesa rejects other pairs.
   const GLenum type = format_ == ColorFormat::RGB565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
   if (!OSMesaMakeCurrent(asContext(ctx_), fresh.data(), type, width, height)) {
-    throw std::runtime_error(prefix(profile_, format_) + step + ": OSMesaMakeCurrent failed for a " +
-                             size + " buffer (too large for OSMesa or for memory?): "
+    throw std::runtime_error(prefix(profile_, format_) + step + ": OSMesaMakeCurrent failed for a " + size +
+                             " buffer (too large for OSMesa or for memory?): "
                              "use a smaller size.");
   }
   buffer_.swap(fresh);

@@ -28,8 +28,7 @@ enum class GlProfile { Compatibility, Core };
 //    its GL objects, and leaves no context current afterwards.
 class OffscreenContext final : public ReplaySurface {
 public:
-  OffscreenContext(int width, int height, GlProfile profile,
-                   ColorFormat format = ColorFormat::RGBA8);
+  OffscreenContext(int width, int height, GlProfile profile, ColorFormat format = ColorFormat::RGBA8);
   ~OffscreenContext();
 
   OffscreenContext(const OffscreenContext&) = delete;
@@ -65,9 +64,9 @@ private:
   std::vector<unsigned char> buffer_;  // the colour buffer OSMesa renders into
   int bufferWidth_ = 1;                // its size, at least width_ x height_
   int bufferHeight_ = 1;
-  int width_ = 1;                      // the size asked for
+  int width_ = 1;  // the size asked for
   int height_ = 1;
   GlProfile profile_;
   ColorFormat format_;
-  unsigned int vao_ = 0;               // the one bound VAO; 0 below OpenGL 3.0
+  unsigned int vao_ = 0;  // the one bound VAO; 0 below OpenGL 3.0
 };

@@ -40,7 +40,8 @@ struct PageOptions {
 
 // A whole decimal integer in lo..hi, nothing else (as the event scripts' numbers).
 bool parseInt(const std::string& text, int lo, int hi, int& value) {
-  if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (text.empty() || text.size() > 9 ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return false;
   const long v = std::stol(text);
   if (v < lo || v > hi) return false;
@@ -150,8 +151,8 @@ void runFrames(int frames) {
   const double mean = (emscripten_get_now() - start) / frames;
   std::ostringstream report;
   report << "frames: " << frames << ", mean " << std::fixed << std::setprecision(3) << mean << " ms/frame ("
-         << sizeText(g_shell.app().framebufferWidth(), g_shell.app().framebufferHeight()) << ", " << takeString(jsWebglRenderer())
-         << ")";
+         << sizeText(g_shell.app().framebufferWidth(), g_shell.app().framebufferHeight()) << ", "
+         << takeString(jsWebglRenderer()) << ")";
   std::cout << report.str() << std::endl;
   jsReportFrames(frames, mean);
 }

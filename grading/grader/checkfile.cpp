@@ -24,8 +24,7 @@ double number(const std::string& word, const std::string& where) {
     size_t used = 0;
     const double value = std::stod(word, &used);
     if (used == word.size() && value >= 0) return value;
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   throw CheckError(where + ": expected a number >= 0, got '" + word + "'");
 }
 
@@ -93,8 +92,8 @@ Expectation parseExpectation(const std::string& line, const std::vector<std::str
   return e;
 }
 
-void parseHeader(Check& check, const std::string& key, const std::vector<std::string>& value,
-                 const std::string& rest, const std::string& where) {
+void parseHeader(Check& check, const std::string& key, const std::vector<std::string>& value, const std::string& rest,
+                 const std::string& where) {
   if (key == "task" && value.size() == 1 && value[0].size() == 1 && value[0][0] >= '1' && value[0][0] <= '4') {
     check.task = value[0][0] - '0';
   } else if (key == "part" && value.size() == 1) {
@@ -124,7 +123,8 @@ void parseHeader(Check& check, const std::string& key, const std::vector<std::st
     }
     check.limits = value;
   } else {
-    throw CheckError(where + ": unknown header '" + key + ":' (task, part, what, needs, options, probe, timeout, limits)");
+    throw CheckError(where + ": unknown header '" + key +
+                     ":' (task, part, what, needs, options, probe, timeout, limits)");
   }
 }
 
@@ -182,8 +182,10 @@ std::string childScript(const Check& check, bool forReference) {
     const Expectation& e = check.expectations[i];
     const bool image = e.kind == CheckExpectKind::Image;
     if (forReference) {
-      if (e.kind == CheckExpectKind::State || image) script += std::string(image ? "screenshot " : "state ") + e.value + "\n";
-      else script += "\n";
+      if (e.kind == CheckExpectKind::State || image)
+        script += std::string(image ? "screenshot " : "state ") + e.value + "\n";
+      else
+        script += "\n";
     } else {
       script += std::string(image ? "screenshot " : "state ") + outputFile(check, i) + "\n";
     }

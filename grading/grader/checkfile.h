@@ -11,27 +11,27 @@ enum class CheckExpectKind { Picked, Eye, Mode, State, Image, Accum, Robot };
 
 struct Expectation {
   CheckExpectKind kind = CheckExpectKind::Picked;
-  int line = 0;                 // in the check file, 1-based
-  std::string text;             // the line as written, for the report
-  std::string value;            // Picked/Eye/Mode: the name; State/Image: the reference's file name
-  double tolerance = -1;        // State: translation; Image: the fraction of pixels; -1 = default
-  double angleTolerance = -1;   // State: degrees; -1 = default
+  int line = 0;                     // in the check file, 1-based
+  std::string text;                 // the line as written, for the report
+  std::string value;                // Picked/Eye/Mode: the name; State/Image: the reference's file name
+  double tolerance = -1;            // State: translation; Image: the fraction of pixels; -1 = default
+  double angleTolerance = -1;       // State: degrees; -1 = default
   std::string source, destination;  // Accum: getPathAccumRbt(source, destination, offset)
   int offset = 0;
 };
 
 struct Check {
-  std::string name;                // the file name without .check
+  std::string name;  // the file name without .check
   std::string path;
-  int task = 0;                    // 1..4
-  std::string part;                // the rubric's part it counts for (`# part:`; rubric.h fills it in if absent)
-  bool isPublic = false;           // from the folder it was found in
-  std::string what;                // one line for the report
-  std::vector<int> needs;          // the tasks whose code its run goes through, its own among them
+  int task = 0;                      // 1..4
+  std::string part;                  // the rubric's part it counts for (`# part:`; rubric.h fills it in if absent)
+  bool isPublic = false;             // from the folder it was found in
+  std::string what;                  // one line for the report
+  std::vector<int> needs;            // the tasks whose code its run goes through, its own among them
   std::vector<std::string> options;  // for asst4-headless, e.g. --size 700x400 --shaders gl2
-  std::string probe;               // non-empty: an API probe (asst4-probe PROBE) instead of a script
+  std::string probe;                 // non-empty: an API probe (asst4-probe PROBE) instead of a script
   double timeoutSeconds = 10;
-  std::vector<std::string> limits;  // NAME=VALUE for the run (grading/grader/run.h), e.g. memory=1G
+  std::vector<std::string> limits;       // NAME=VALUE for the run (grading/grader/run.h), e.g. memory=1G
   std::vector<std::string> scriptLines;  // events, with "" where a header or expectation was
   std::vector<Expectation> expectations;
 };

@@ -91,7 +91,8 @@ bool sameReason(const fs::path& folder, const std::string& reason) {
 }
 
 bool delimitsPath(char c) {
-  return std::isspace(static_cast<unsigned char>(c)) || std::string_view("'\"`:,;()[]<>=").find(c) != std::string_view::npos;
+  return std::isspace(static_cast<unsigned char>(c)) ||
+         std::string_view("'\"`:,;()[]<>=").find(c) != std::string_view::npos;
 }
 
 bool wordBefore(const std::string& text, size_t at, std::string_view word) {
@@ -169,7 +170,8 @@ namespace {
 
 void keepReason(const std::string& reason, const std::string& folder) {
   const std::string text = normalisedReason(reason);
-  writeFileAtomic((fs::path(folder) / kSignatureReasonFile).string(), text.empty() ? "" : text + "\n", FileSync::NoWait);
+  writeFileAtomic((fs::path(folder) / kSignatureReasonFile).string(), text.empty() ? "" : text + "\n",
+                  FileSync::NoWait);
 }
 
 }  // namespace
@@ -179,7 +181,8 @@ void keepScriptOutputs(const Check& check, const std::string& outputs, const std
   fs::create_directories(folder);
   for (size_t i = 0; i < check.expectations.size(); ++i) {
     const fs::path from = fs::path(outputs) / outputFile(check, i);
-    if (fs::exists(from)) fs::copy_file(from, fs::path(folder) / outputFile(check, i), fs::copy_options::overwrite_existing);
+    if (fs::exists(from))
+      fs::copy_file(from, fs::path(folder) / outputFile(check, i), fs::copy_options::overwrite_existing);
   }
   keepReason(reason, folder);
 }

@@ -30,28 +30,28 @@ namespace {
 // Exit statuses (grading/instructor/grading.md).
 constexpr int kAllPassed = 0;
 constexpr int kSomeFailed = 1;
-constexpr int kBadInput = 2;       // before any check ran: the command line, a check file, a folder
-constexpr int kGraderFailed = 3;   // the grader itself failed while grading; the report has what it has
+constexpr int kBadInput = 2;      // before any check ran: the command line, a check file, a folder
+constexpr int kGraderFailed = 3;  // the grader itself failed while grading; the report has what it has
 
 struct Options {
   std::vector<std::string> checkFolders;  // public first; a folder named "private" holds private checks
   std::string headless, probe, reference, expected, out, work, notBuilt, only, rubric;
-  std::string signatures;   // --signatures: the seeded mistakes' outputs, to name a failed check's mistake
-  std::string keepOutputs;  // --keep-outputs: where each failed check's outputs go (making signatures)
-  std::string reportFiles;  // where the report's files go while grading (ReportFolder::staging)
+  std::string signatures;                // --signatures: the seeded mistakes' outputs, to name a failed check's mistake
+  std::string keepOutputs;               // --keep-outputs: where each failed check's outputs go (making signatures)
+  std::string reportFiles;               // where the report's files go while grading (ReportFolder::staging)
   const ReportFolder* report = nullptr;  // the folder being written (its files kept from others at the uid level)
-  std::vector<std::string> notes;  // --note: said at the top of the report
-  std::string couldSee;            // --could-see: what the programs under test could see
-  bool othersSeeFiles = false;     // the uid level: the programs under test are "others" to every file
-  std::string shaderCache;  // Mesa's shader cache made by the reference's runs (--shader-cache), or ""
+  std::vector<std::string> notes;        // --note: said at the top of the report
+  std::string couldSee;                  // --could-see: what the programs under test could see
+  bool othersSeeFiles = false;           // the uid level: the programs under test are "others" to every file
+  std::string shaderCache;               // Mesa's shader cache made by the reference's runs (--shader-cache), or ""
   double timeout = -1;
   std::vector<std::string> limits;  // NAME=VALUE, over the checks' own
   std::vector<std::string> builds;  // N=DIR: Task N's checks run on DIR's programs
   bool makeExpected = false;
   bool unconfined = false;
   bool display = false;  // the runner is the window program (asst4 --script): it gets DISPLAY
-  int jobs = 2;  // builds whose checks run at once
-  uid_t uid = 0;  // 0: the sandbox gives each run a uid of its own (SandboxOptions)
+  int jobs = 2;          // builds whose checks run at once
+  uid_t uid = 0;         // 0: the sandbox gives each run a uid of its own (SandboxOptions)
   gid_t gid = 0;
 };
 
@@ -78,7 +78,9 @@ std::string outputOf(const fs::path& path) {
   }
 }
 
-void writeFile(const fs::path& path, const std::string& text) { writeFileAtomic(path.string(), text, FileSync::NoWait); }
+void writeFile(const fs::path& path, const std::string& text) {
+  writeFileAtomic(path.string(), text, FileSync::NoWait);
+}
 
 std::string lastLine(const std::string& text) {
   std::istringstream in(text);
@@ -137,8 +139,8 @@ struct RunFolders {
 // ended (closeRunFolders), so no run reads another's script (a private check's) or outputs.
 RunFolders makeRunFolders(const Options& o, const fs::path& top) {
   fs::remove_all(top);
-  const RunFolders folders = o.othersSeeFiles ? RunFolders{top / "run" / "input", top / "run"}
-                                              : RunFolders{top / "input", top / "run"};
+  const RunFolders folders =
+      o.othersSeeFiles ? RunFolders{top / "run" / "input", top / "run"} : RunFolders{top / "input", top / "run"};
   fs::create_directories(folders.run);
   if (o.othersSeeFiles) fs::permissions(folders.run, fs::perms::owner_all);
   fs::create_directories(folders.input);
@@ -195,8 +197,10 @@ void copyShaderCache(const fs::path& from, const fs::path& to) {
   fs::create_directories(to);
   for (const auto& entry : fs::directory_iterator(from)) {
     const fs::path target = to / entry.path().filename();
-    if (entry.is_directory()) copyShaderCache(entry.path(), target);
-    else if (entry.is_regular_file() && entry.path().filename() != kShaderCacheIndex) fs::copy_file(entry.path(), target);
+    if (entry.is_directory())
+      copyShaderCache(entry.path(), target);
+    else if (entry.is_regular_file() && entry.path().filename() != kShaderCacheIndex)
+      fs::copy_file(entry.path(), target);
   }
 }
 
@@ -313,14 +317,15 @@ void ensureExpected(const Options& o, const Check& check) {
   bool complete = fs::exists(folder / "run.txt") && outputOf(folder / "run.txt") == childScript(check, true) &&
                   outputOf(folder / "options.txt") == options;
   for (const auto& e : check.expectations)
-    if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value)) complete = false;
+    if ((e.kind == CheckExpectKind::State || e.kind == CheckExpectKind::Image) && !fs::exists(folder / e.value))
+      complete = false;
   if (complete || o.reference.empty()) return;
   fs::remove_all(folder);
   fs::create_directories(folder);
   writeFile((folder / "run.txt").string(), childScript(check, true));
   writeFile((folder / "options.txt").string(), options);
-  const SandboxResult r = runSandboxed(headlessArgs(o.reference, check, "run.txt"),
-                                       SandboxView{{}, folder.string()}, referenceRun(o));
+  const SandboxResult r =
+      runSandboxed(headlessArgs(o.reference, check, "run.txt"), SandboxView{{}, folder.string()}, referenceRun(o));
   if (!r.succeeded())
     throw std::runtime_error("the reference program failed on check " + check.name + " (" + r.describe() +
                              "): " + lastLine(outputOf(folder / "stderr.txt")));
@@ -453,8 +458,10 @@ void runCheck(const Options& o, const Build& build, CheckResult& result) {
     return;
   }
   const RunFolders folders = makeRunFolders(o, fs::path(o.work) / check.name);
-  if (check.probe.empty()) runScript(o, build, check, folders, result);
-  else runProbe(o, build, check, folders, result);
+  if (check.probe.empty())
+    runScript(o, build, check, folders, result);
+  else
+    runProbe(o, build, check, folders, result);
   result.passed = result.reason.empty() && result.failures.empty();
 }
 
@@ -496,8 +503,8 @@ struct Hangs {
     if (found != byBuild.end() && secondsByBuild.at(build.task) >= kHangSecondsPerBuild - kClockSlack) {
       std::string names;
       for (const auto& name : found->second) names += (names.empty() ? "" : ", ") + name;
-      return "not run: the program of this build timed out in " + std::to_string(found->second.size()) +
-             " checks (" + names + "); its other checks are not run";
+      return "not run: the program of this build timed out in " + std::to_string(found->second.size()) + " checks (" +
+             names + "); its other checks are not run";
     }
     if (seconds >= gradeBudget - kClockSlack)
       return "not run: the submission's programs timed out in " + std::to_string(total) +
@@ -610,7 +617,8 @@ void parseUser(const std::string& text, Options& o) {
   } catch (const std::logic_error&) {
     throw std::invalid_argument("--sandbox-user " + text + ": expected UID:GID (numbers)");
   }
-  if (o.uid == 0 || o.gid == 0) throw std::invalid_argument("--sandbox-user: the programs under test must not run as root");
+  if (o.uid == 0 || o.gid == 0)
+    throw std::invalid_argument("--sandbox-user: the programs under test must not run as root");
 }
 
 // Says how the programs under test will run; false (grading refused) when they cannot be confined
@@ -693,8 +701,8 @@ const Build& buildFor(const std::vector<Build>& builds, const Check& check) {
     if (b.task == check.task) return b;
   for (const auto& b : builds)
     if (b.task == 0) return b;
-  throw CheckError("no build for Task " + std::to_string(check.task) + "'s checks (" + check.name +
-                   "): give --build " + std::to_string(check.task) + "=DIR, or --headless and --probe");
+  throw CheckError("no build for Task " + std::to_string(check.task) + "'s checks (" + check.name + "): give --build " +
+                   std::to_string(check.task) + "=DIR, or --headless and --probe");
 }
 
 // Runs one build's checks: the probes one child each, the script checks one batch child per set of
@@ -708,8 +716,10 @@ void runBuild(const Options& o, const std::vector<Build>& builds, const Build& b
     // replays one script a run: no --batch) run one child each.
     if (!r.check->probe.empty() || !notBuiltReason(build, *r.check).empty() || o.display) {
       const std::string stop = hangs.stop(build);
-      if (stop.empty()) runCheck(o, build, r);
-      else r.reason = stop;
+      if (stop.empty())
+        runCheck(o, build, r);
+      else
+        r.reason = stop;
       hangs.note(build, r);
       continue;
     }
@@ -736,7 +746,8 @@ void runAll(const Options& o, const std::vector<Build>& builds, std::vector<Chec
   std::map<const Build*, size_t> checksOf;
   for (const auto& r : results) ++checksOf[&buildFor(builds, *r.check)];
   for (const auto& b : builds) order.push_back(&b);
-  std::stable_sort(order.begin(), order.end(), [&](const Build* a, const Build* b) { return checksOf[a] > checksOf[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const Build* a, const Build* b) { return checksOf[a] > checksOf[b]; });
   const size_t threads =
       std::max<size_t>(1, o.display ? 1 : std::min(order.size(), static_cast<size_t>(std::max(1, o.jobs))));
   Hangs hangs(threads);
@@ -826,8 +837,8 @@ int gradeAll(Options& o, const std::vector<Check>& checks, const Rubric& rubric)
     std::cout << "part " << p.part->name << " (Task " << p.part->task << "): " << p.score << " of " << p.part->points
               << " points, " << p.passed << " of " << p.total << " checks passed\n";
   std::cout << "score " << summary.score << " / 100"
-            << (report.publicOnly ? " from the public checks only (a grade runs more checks of each task)" : "")
-            << ": " << passed << " of " << report.results.size() << " checks passed; report in " << o.out << "/report.md\n";
+            << (report.publicOnly ? " from the public checks only (a grade runs more checks of each task)" : "") << ": "
+            << passed << " of " << report.results.size() << " checks passed; report in " << o.out << "/report.md\n";
   return passed == static_cast<int>(report.results.size()) ? kAllPassed : kSomeFailed;
 }
 
@@ -873,12 +884,13 @@ int main(int argc, char** argv) {
                  "a folder for Mesa's shader cache: made by the reference's runs (with --reference) if it is not "
                  "made yet, then copied into each run of the submission's programs, which skip compiling shaders");
   cli.add_option("--note", o.notes, "a line for the top of the report (repeatable)");
-  cli.add_option("--could-see", o.couldSee,
-                 "what the programs under test could see, for the report (default: what the confinement level shows them)");
-  cli.add_option("--jobs", o.jobs, "builds whose checks run at the same time (default 2)")
-      ->check(CLI::Range(1, 64));
+  cli.add_option(
+      "--could-see", o.couldSee,
+      "what the programs under test could see, for the report (default: what the confinement level shows them)");
+  cli.add_option("--jobs", o.jobs, "builds whose checks run at the same time (default 2)")->check(CLI::Range(1, 64));
   std::string user;
-  cli.add_option("--sandbox-user", user, "UID:GID the programs under test run as when the grader is root (default: a uid of its own per run)");
+  cli.add_option("--sandbox-user", user,
+                 "UID:GID the programs under test run as when the grader is root (default: a uid of its own per run)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -896,8 +908,9 @@ int main(int argc, char** argv) {
   try {
     std::vector<Check> checks = loadAllChecks(o);
     const Rubric rubric = rubricFor(o);
-    assignParts(rubric, checks, o.only.empty() && !o.makeExpected &&
-                                    std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.isPublic; }));
+    assignParts(rubric, checks,
+                o.only.empty() && !o.makeExpected &&
+                    std::any_of(checks.begin(), checks.end(), [](const Check& c) { return !c.isPublic; }));
     // The children run in folders of their own: every path they are given is absolute.
     o.expected = fs::absolute(o.expected).string();
     if (!o.shaderCache.empty()) o.shaderCache = fs::absolute(o.shaderCache).string();

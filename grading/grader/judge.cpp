@@ -79,8 +79,8 @@ bool judgeState(const Expectation& e, const SceneState& seen, const std::string&
     return false;
   }
   if (f.nodesOff.empty()) return true;
-  f.expected = "every node's RBT as the reference's (within " + fixed(tt, 4) + " world units and " + fixed(at, 2) +
-               " degrees)";
+  f.expected =
+      "every node's RBT as the reference's (within " + fixed(tt, 4) + " world units and " + fixed(at, 2) + " degrees)";
   std::string list;
   for (size_t i = 0; i < f.nodesOff.size() && i < 4; ++i)
     list += (i ? "; " : "") + f.nodesOff[i].name + " is " + fixed(f.nodesOff[i].units, 4) + " world units and " +
@@ -146,8 +146,7 @@ std::string describeRbt(const Cvec3& t, const Quat& q) {
 
 }  // namespace
 
-bool judgeScriptExpectation(const Expectation& e, const std::string& output, const std::string& reference,
-                            Failure& f) {
+bool judgeScriptExpectation(const Expectation& e, const std::string& output, const std::string& reference, Failure& f) {
   f.line = e.line;
   f.expectation = e.text;
   if (e.kind == CheckExpectKind::Image) return judgeImage(e, output, reference, f);

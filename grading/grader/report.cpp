@@ -36,14 +36,22 @@ size_t sequenceLength(const std::string& text, size_t i) {
   if (c < 0x80) return 1;
   size_t length = 0;
   unsigned char low = 0x80, high = 0xBF;  // the second byte's range
-  if (c >= 0xC2 && c <= 0xDF) length = 2;
-  else if (c == 0xE0) length = 3, low = 0xA0;
-  else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) length = 3;
-  else if (c == 0xED) length = 3, high = 0x9F;
-  else if (c == 0xF0) length = 4, low = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) length = 4;
-  else if (c == 0xF4) length = 4, high = 0x8F;
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF)
+    length = 2;
+  else if (c == 0xE0)
+    length = 3, low = 0xA0;
+  else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF)
+    length = 3;
+  else if (c == 0xED)
+    length = 3, high = 0x9F;
+  else if (c == 0xF0)
+    length = 4, low = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3)
+    length = 4;
+  else if (c == 0xF4)
+    length = 4, high = 0x8F;
+  else
+    return 0;
   if (i + length > text.size()) return 0;
   if (byte(i + 1) < low || byte(i + 1) > high) return 0;
   for (size_t k = i + 2; k < i + length; ++k)
@@ -94,10 +102,14 @@ std::string validUtf8(const std::string& text) {
 std::string escapeMarkdown(const std::string& text) {
   std::string out;
   for (const char c : validUtf8(text)) {
-    if (c == '\n' || c == '\r') out += ' ';
-    else if (std::string("\\`*_[]<>|").find(c) != std::string::npos) out += std::string("\\") + c;
-    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) out += '?';
-    else out += c;
+    if (c == '\n' || c == '\r')
+      out += ' ';
+    else if (std::string("\\`*_[]<>|").find(c) != std::string::npos)
+      out += std::string("\\") + c;
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      out += '?';
+    else
+      out += c;
   }
   return out;
 }
@@ -167,27 +179,49 @@ std::string reportJson(const GradeReport& report) {
          {"compile_errors", json::array()},
          {"checks", json::array()}};
   for (int t = 1; t <= 4; ++t)
-    j["tasks"].push_back({{"task", t}, {"weight", s.tasks[t].weight}, {"passed", s.tasks[t].passed},
-                          {"total", s.tasks[t].total}, {"score", s.tasks[t].score}});
+    j["tasks"].push_back({{"task", t},
+                          {"weight", s.tasks[t].weight},
+                          {"passed", s.tasks[t].passed},
+                          {"total", s.tasks[t].total},
+                          {"score", s.tasks[t].score}});
   for (const auto& p : s.parts)
-    j["parts"].push_back({{"part", p.part->name}, {"task", p.part->task}, {"what", p.part->what},
-                          {"points", p.part->points}, {"passed", p.passed}, {"total", p.total}, {"score", p.score}});
+    j["parts"].push_back({{"part", p.part->name},
+                          {"task", p.part->task},
+                          {"what", p.part->what},
+                          {"points", p.part->points},
+                          {"passed", p.passed},
+                          {"total", p.total},
+                          {"score", p.score}});
   for (const auto& [file, error] : report.notBuilt) j["compile_errors"].push_back({{"file", file}, {"error", error}});
   for (const auto& r : report.results) {
     json failures = json::array();
     for (const auto& f : r.failures) {
       json nodes = json::array();
       for (const auto& n : f.nodesOff) nodes.push_back({{"name", n.name}, {"units", n.units}, {"degrees", n.degrees}});
-      failures.push_back({{"line", f.line}, {"expectation", f.expectation}, {"expected", f.expected}, {"seen", f.seen},
-                          {"nodes_off", nodes}, {"fraction_differing", f.fraction >= 0 ? json(f.fraction) : json(nullptr)},
+      failures.push_back({{"line", f.line},
+                          {"expectation", f.expectation},
+                          {"expected", f.expected},
+                          {"seen", f.seen},
+                          {"nodes_off", nodes},
+                          {"fraction_differing", f.fraction >= 0 ? json(f.fraction) : json(nullptr)},
                           {"picture", orNull(f.picture)}});
     }
     const double share = s.partOf(*r.check).share();
-    j["checks"].push_back({{"name", r.check->name}, {"task", r.check->task}, {"part", r.check->part},
-                           {"max_points", share}, {"points", r.passed ? share : 0.0}, {"public", r.check->isPublic},
-                           {"what", r.check->what}, {"passed", r.passed}, {"reason", r.reason},
-                           {"not_compiled", orNull(r.notCompiled)}, {"failures", failures}, {"frame", orNull(r.frame)},
-                           {"seconds", r.seconds}, {"build", r.build}, {"confinement", orNull(r.confinement)},
+    j["checks"].push_back({{"name", r.check->name},
+                           {"task", r.check->task},
+                           {"part", r.check->part},
+                           {"max_points", share},
+                           {"points", r.passed ? share : 0.0},
+                           {"public", r.check->isPublic},
+                           {"what", r.check->what},
+                           {"passed", r.passed},
+                           {"reason", r.reason},
+                           {"not_compiled", orNull(r.notCompiled)},
+                           {"failures", failures},
+                           {"frame", orNull(r.frame)},
+                           {"seconds", r.seconds},
+                           {"build", r.build},
+                           {"confinement", orNull(r.confinement)},
                            {"diagnoses", diagnosesJson(r, s)}});
   }
   return validStrings(j).dump(2) + "\n";
@@ -198,8 +232,8 @@ namespace {
 // One check of the Markdown report: its verdict, why it failed, each failed expectation, and the
 // mistakes whose results these are.
 void writeCheck(std::ostringstream& md, const CheckResult& r, const RubricPart& part) {
-  md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`"
-     << (r.check->isPublic ? "" : " (private)") << ": " << escapeMarkdown(r.check->what) << "\n";
+  md << "- " << (r.passed ? "PASS" : "FAIL") << " `" << r.check->name << "`" << (r.check->isPublic ? "" : " (private)")
+     << ": " << escapeMarkdown(r.check->what) << "\n";
   if (!r.notCompiled.empty())
     md << "  - failed because `" << escapeMarkdown(r.notCompiled) << "` does not compile (see above)\n";
   else if (!r.reason.empty())
@@ -229,7 +263,7 @@ std::string reportMarkdown(const GradeReport& report) {
   if (!report.graderError.empty())
     md << "**The grade is incomplete**: the grader failed (" << escapeMarkdown(report.graderError)
        << "). The checks after that point did not run.\n\n";
-  md << (!report.confined     ? "The programs under test ran **unconfined** (limits only)"
+  md << (!report.confined      ? "The programs under test ran **unconfined** (limits only)"
          : report.identityOnly ? "The programs under test ran confined by identity (`uid`): limits, a user of their "
                                  "own, no network but Unix sockets, no private file system view"
                                : "The programs under test ran confined: limits, a private file system view, no "
@@ -250,7 +284,8 @@ std::string reportMarkdown(const GradeReport& report) {
          << s.tasks[t].total << " | **" << s.tasks[t].score << "** |\n";
   }
   md << "\nEach part's points are shared equally by its checks";
-  if (!report.rubric.source.empty()) md << " (the rubric: `" << escapeMarkdown(fs::path(report.rubric.source).filename().string()) << "`)";
+  if (!report.rubric.source.empty())
+    md << " (the rubric: `" << escapeMarkdown(fs::path(report.rubric.source).filename().string()) << "`)";
   md << ".\n";
   if (!report.notBuilt.empty()) {
     md << "\n## Files that do not compile\n\nThe checks that need them did not run; they count as failed.\n\n";
@@ -266,7 +301,8 @@ std::string reportMarkdown(const GradeReport& report) {
     for (const auto& part : s.parts) {
       if (part.part->task != t) continue;
       md << "### " << escapeMarkdown(part.part->name) << ": " << part.score << " of " << part.part->points
-         << " points\n\n" << escapeMarkdown(part.part->what) << ".\n\n";
+         << " points\n\n"
+         << escapeMarkdown(part.part->what) << ".\n\n";
       if (part.total == 0) md << "No check of this part ran.\n\n";
       for (const auto& r : report.results) {
         if (&s.partOf(*r.check) == &part) writeCheck(md, r, *part.part);
@@ -333,7 +369,8 @@ void ReportFolder::commit(const GradeReport& report) {
 #endif
   // Two renames: the old folder out of the way (onto an empty folder of its own), the new one in.
   std::string old = fs::path(path_).parent_path() / ("." + fs::path(path_).filename().string() + ".old-XXXXXX");
-  if (!::mkdtemp(old.data()) || std::rename(path_.c_str(), old.c_str()) != 0) throw std::runtime_error(failure + osError());
+  if (!::mkdtemp(old.data()) || std::rename(path_.c_str(), old.c_str()) != 0)
+    throw std::runtime_error(failure + osError());
   if (std::rename(staging_.c_str(), path_.c_str()) != 0) {
     const std::string error = osError();
     std::rename(old.c_str(), path_.c_str());

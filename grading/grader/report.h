@@ -27,14 +27,14 @@ struct CheckResult {
 };
 
 struct GradeReport {
-  std::vector<CheckResult> results;              // every check, in the order they ran
-  std::map<std::string, std::string> notBuilt;   // task file -> its first compiler error
+  std::vector<CheckResult> results;             // every check, in the order they ran
+  std::map<std::string, std::string> notBuilt;  // task file -> its first compiler error
   bool confined = true;
-  bool identityOnly = false;  // confined by identity only (the sandbox's uid level): no private view
-  bool publicOnly = false;    // no check of a private folder was run (a student's make check)
-  std::string couldSee;       // what the programs under test could see ("" : the level's own words)
-  std::vector<std::string> notes;  // said at the top of the report (grade.sh: files it could not separate by task)
-  std::string graderError;  // the grader's own failure, when it stopped before the end; else ""
+  bool identityOnly = false;        // confined by identity only (the sandbox's uid level): no private view
+  bool publicOnly = false;          // no check of a private folder was run (a student's make check)
+  std::string couldSee;             // what the programs under test could see ("" : the level's own words)
+  std::vector<std::string> notes;   // said at the top of the report (grade.sh: files it could not separate by task)
+  std::string graderError;          // the grader's own failure, when it stopped before the end; else ""
   Rubric rubric = builtInRubric();  // the points of each part (every check's part is one of its parts)
 };
 
@@ -69,7 +69,7 @@ struct Summary {
 };
 Summary summarize(const std::vector<CheckResult>& results, const Rubric& rubric);
 
-std::string reportJson(const GradeReport& report);      // pretty-printed, valid UTF-8
+std::string reportJson(const GradeReport& report);  // pretty-printed, valid UTF-8
 std::string reportMarkdown(const GradeReport& report);
 
 // A report folder written whole. Files go into a new folder beside `path` (".NAME.tmp-XXXXXX");

@@ -27,10 +27,14 @@ std::uint64_t parseBytes(const std::string& text) {
   const double number = std::stod(text, &used);
   std::string suffix = text.substr(used);
   std::uint64_t unit = 1;
-  if (suffix == "K" || suffix == "KiB") unit = 1ull << 10;
-  else if (suffix == "M" || suffix == "MiB") unit = 1ull << 20;
-  else if (suffix == "G" || suffix == "GiB") unit = 1ull << 30;
-  else if (!suffix.empty() && suffix != "B") throw std::invalid_argument("unknown unit '" + suffix + "'");
+  if (suffix == "K" || suffix == "KiB")
+    unit = 1ull << 10;
+  else if (suffix == "M" || suffix == "MiB")
+    unit = 1ull << 20;
+  else if (suffix == "G" || suffix == "GiB")
+    unit = 1ull << 30;
+  else if (!suffix.empty() && suffix != "B")
+    throw std::invalid_argument("unknown unit '" + suffix + "'");
   if (number < 0) throw std::invalid_argument("negative");
   return static_cast<std::uint64_t>(number * static_cast<double>(unit));
 }
@@ -61,20 +65,29 @@ std::string formatSeconds(double seconds) {
 void setSandboxLimit(SandboxLimits& limits, const std::string& assignment) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos)
-    throw std::invalid_argument("limit '" + assignment + "': expected NAME=VALUE (wall, cpu, memory, processes, file, files)");
+    throw std::invalid_argument("limit '" + assignment +
+                                "': expected NAME=VALUE (wall, cpu, memory, processes, file, files)");
   const std::string name = assignment.substr(0, equals), value = assignment.substr(equals + 1);
   try {
-    if (name == "wall") limits.wallSeconds = parseSeconds(value);
-    else if (name == "cpu") limits.cpuSeconds = parseSeconds(value);
-    else if (name == "memory") limits.memoryBytes = parseBytes(value);
-    else if (name == "processes") limits.processes = parseCount(value);
-    else if (name == "file") limits.fileBytes = parseBytes(value);
-    else if (name == "files") limits.openFiles = parseCount(value);
-    else throw std::invalid_argument("unknown limit (wall, cpu, memory, processes, file, files)");
+    if (name == "wall")
+      limits.wallSeconds = parseSeconds(value);
+    else if (name == "cpu")
+      limits.cpuSeconds = parseSeconds(value);
+    else if (name == "memory")
+      limits.memoryBytes = parseBytes(value);
+    else if (name == "processes")
+      limits.processes = parseCount(value);
+    else if (name == "file")
+      limits.fileBytes = parseBytes(value);
+    else if (name == "files")
+      limits.openFiles = parseCount(value);
+    else
+      throw std::invalid_argument("unknown limit (wall, cpu, memory, processes, file, files)");
   } catch (const std::logic_error& e) {  // std::stod's own exceptions too
     throw std::invalid_argument("limit '" + assignment + "': " + e.what());
   }
-  if (name == "wall" && limits.wallSeconds <= 0) throw std::invalid_argument("limit '" + assignment + "': wall must be > 0");
+  if (name == "wall" && limits.wallSeconds <= 0)
+    throw std::invalid_argument("limit '" + assignment + "': wall must be > 0");
 }
 
 std::string describeBytes(std::uint64_t bytes) {
@@ -107,7 +120,6 @@ std::string SandboxResult::describe() const {
   return "?";
 }
 
-
 const char* confinementName(Confinement level) {
   switch (level) {
     case Confinement::Auto: return "auto";
@@ -120,8 +132,8 @@ const char* confinementName(Confinement level) {
 }
 
 Confinement parseConfinement(const std::string& name) {
-  for (Confinement level : {Confinement::Auto, Confinement::Namespaces, Confinement::Rootless, Confinement::Uid,
-                            Confinement::None})
+  for (Confinement level :
+       {Confinement::Auto, Confinement::Namespaces, Confinement::Rootless, Confinement::Uid, Confinement::None})
     if (name == confinementName(level)) return level;
   throw std::invalid_argument("confinement '" + name + "': expected auto, namespaces, rootless, uid or none");
 }
@@ -137,7 +149,7 @@ std::string ConfinementReport::describe() const {
 
 void lockDownForSandbox(const std::string& path) {
   const auto lock = [](const fs::path& p) {
-    struct stat info{};
+    struct stat info {};
     if (lstat(p.c_str(), &info) != 0) throw std::runtime_error("lock down " + p.string() + ": " + std::strerror(errno));
     if (S_ISLNK(info.st_mode)) return;  // a link's own permissions mean nothing; its target is locked where it lies
     if (chmod(p.c_str(), info.st_mode & 07770) != 0)
@@ -146,7 +158,8 @@ void lockDownForSandbox(const std::string& path) {
   lock(path);
   std::error_code error;
   if (!fs::is_directory(fs::symlink_status(path, error))) return;
-  for (fs::recursive_directory_iterator it(path, error), end; !error && it != end; it.increment(error)) lock(it->path());
+  for (fs::recursive_directory_iterator it(path, error), end; !error && it != end; it.increment(error))
+    lock(it->path());
   if (error) throw std::runtime_error("lock down " + path + ": " + error.message());
 }
 
@@ -178,15 +191,19 @@ void classifyWaitStatus(SandboxResult& result, int status, long maxRssKiB, doubl
   if (WIFSIGNALED(status)) {
     result.signal = WTERMSIG(status);
     const bool cpuSpent = limits.cpuSeconds > 0 && cpuSeconds >= std::ceil(limits.cpuSeconds);
-    if (result.signal == SIGXCPU || (result.signal == SIGKILL && cpuSpent)) result.end = SandboxResult::End::CpuLimit;
-    else if (result.signal == SIGXFSZ) result.end = SandboxResult::End::FileSizeLimit;
-    else if (ranOutOfMemory(limits, maxRssKiB, workFolder)) result.end = SandboxResult::End::MemoryLimit;
-    else result.end = SandboxResult::End::Crashed;
+    if (result.signal == SIGXCPU || (result.signal == SIGKILL && cpuSpent))
+      result.end = SandboxResult::End::CpuLimit;
+    else if (result.signal == SIGXFSZ)
+      result.end = SandboxResult::End::FileSizeLimit;
+    else if (ranOutOfMemory(limits, maxRssKiB, workFolder))
+      result.end = SandboxResult::End::MemoryLimit;
+    else
+      result.end = SandboxResult::End::Crashed;
     return;
   }
   result.status = WEXITSTATUS(status);
   result.end = result.status != 0 && ranOutOfMemory(limits, maxRssKiB, workFolder) ? SandboxResult::End::MemoryLimit
-                                                                                    : SandboxResult::End::Exited;
+                                                                                   : SandboxResult::End::Exited;
 }
 
 void reclaimWorkFolder(const std::string& folder) {
@@ -195,7 +212,8 @@ void reclaimWorkFolder(const std::string& folder) {
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
     const fs::file_status status = it->symlink_status();
     const bool plain = fs::is_regular_file(status) || fs::is_directory(status);
-    if (!plain) strays.push_back(it->path());
+    if (!plain)
+      strays.push_back(it->path());
     else {
       if (lchown(it->path().c_str(), getuid(), getgid()) != 0) {}
       const bool executable = (status.permissions() & fs::perms::owner_exec) != fs::perms::none;
@@ -205,4 +223,3 @@ void reclaimWorkFolder(const std::string& folder) {
   for (const fs::path& stray : strays) fs::remove(stray, error);
   if (lchown(folder.c_str(), getuid(), getgid()) != 0) {}
 }
-

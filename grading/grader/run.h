@@ -54,7 +54,7 @@ Confinement parseConfinement(const std::string& name);
 
 struct SandboxOptions {
   SandboxLimits limits;
-  bool confined = true;   // false: Confinement::None, whatever `confinement` says (the grader's --unconfined)
+  bool confined = true;  // false: Confinement::None, whatever `confinement` says (the grader's --unconfined)
   Confinement confinement = Confinement::Auto;
   // Who the child runs as when the grader is root (namespaces, uid). 0: a uid of the pool
   // poolUid .. poolUid + poolSize - 1 that no other run uses at the same time (gid the same
@@ -68,14 +68,14 @@ struct SandboxOptions {
 
 struct SandboxResult {
   enum class End {
-    Exited,           // status holds the exit status
-    Crashed,          // signal holds the signal
-    TimedOut,         // wall clock
+    Exited,    // status holds the exit status
+    Crashed,   // signal holds the signal
+    TimedOut,  // wall clock
     CpuLimit,
-    MemoryLimit,      // an allocation failed at the address-space limit
+    MemoryLimit,  // an allocation failed at the address-space limit
     TooManyProcesses,
     FileSizeLimit,
-    SetupFailed,      // the sandbox could not be built: detail says why
+    SetupFailed,  // the sandbox could not be built: detail says why
   };
   End end = End::SetupFailed;
   int status = -1;
@@ -106,7 +106,7 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxVi
 struct ConfinementReport {
   Confinement best = Confinement::None;
   std::vector<std::pair<Confinement, std::string>> unavailable;  // stronger levels and why not
-  std::string describe() const;  // "rootless (namespaces: needs root)"
+  std::string describe() const;                                  // "rootless (namespaces: needs root)"
 };
 const ConfinementReport& confinementLevels();
 

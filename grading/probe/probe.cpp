@@ -24,8 +24,10 @@ std::map<std::string, std::shared_ptr<SgTransformNode>> buildGraph() {
   std::map<std::string, std::shared_ptr<SgTransformNode>> nodes;
   for (const ProbeNode& n : probeGraph()) {
     std::shared_ptr<SgTransformNode> node;
-    if (n.parent.empty()) node = std::make_shared<SgRootNode>(n.name);
-    else node = std::make_shared<SgRbtNode>(n.name, n.rbt);
+    if (n.parent.empty())
+      node = std::make_shared<SgRootNode>(n.name);
+    else
+      node = std::make_shared<SgRbtNode>(n.name, n.rbt);
     if (n.shapeBefore) node->addChild(std::make_shared<ProbeShape>());
     if (!n.parent.empty()) nodes.at(n.parent)->addChild(node);
     nodes[n.name] = node;

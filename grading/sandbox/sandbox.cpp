@@ -63,7 +63,8 @@ void classify(SandboxResult& result, const InitReport& report, const fs::path& w
 void giveWorkFolderTo(const fs::path& folder, uid_t uid, gid_t gid) {
   std::error_code error;
   if (lchown(folder.c_str(), uid, gid) != 0)
-    throw std::runtime_error("sandbox: cannot hand " + folder.string() + " to the child's user: " + std::strerror(errno));
+    throw std::runtime_error("sandbox: cannot hand " + folder.string() +
+                             " to the child's user: " + std::strerror(errno));
   for (fs::recursive_directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
     if (lchown(it->path().c_str(), uid, gid) != 0) {}
 }
@@ -168,7 +169,8 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
   ChildPlan plan;
   try {
     if (level == Confinement::Namespaces || level == Confinement::Rootless) {
-      const BwrapStart b = startBwrap(argv, view, options, level, lease ? lease->uid : 0, lease ? lease->gid : 0, pipeFds[1]);
+      const BwrapStart b =
+          startBwrap(argv, view, options, level, lease ? lease->uid : 0, lease ? lease->gid : 0, pipeFds[1]);
       s.pid = b.pid;
       s.infoFd = b.infoFd;
       s.errorFd = b.errorFd;
@@ -240,13 +242,16 @@ SandboxResult runAt(Confinement level, const std::vector<std::string>& argv, con
   if (s.infoFd >= 0) close(s.infoFd);
   reclaimWorkFolder(work.string());  // before the leftovers go: the work folder itself may lie in /tmp
   if (level == Confinement::Uid) removeLeftoversOf(lease->uid);
-  if (timedOut) result.end = SandboxResult::End::TimedOut;
+  if (timedOut)
+    result.end = SandboxResult::End::TimedOut;
   else if (!report.complete) {  // the supervisor, or bwrap before it, ended without a report
     const std::string messages = bwrapMessages(s.errorFd);
     result.end = SandboxResult::End::SetupFailed;
-    result.detail = !messages.empty() ? messages
-                                      : "the sandbox's supervisor ended without a report (status " + std::to_string(status) + ")";
-  } else classify(result, report, work);
+    result.detail = !messages.empty()
+                        ? messages
+                        : "the sandbox's supervisor ended without a report (status " + std::to_string(status) + ")";
+  } else
+    classify(result, report, work);
   if (s.errorFd >= 0) close(s.errorFd);
   return result;
 }
@@ -262,7 +267,8 @@ SandboxResult runSandboxed(const std::vector<std::string>& argv, const SandboxVi
   Confinement level = options.confined ? options.confinement : Confinement::None;
   if (level == Confinement::Auto) {
     level = confinementLevels().best;
-    if (level == Confinement::None) return setupFailed(level, options.limits, confinementProblem());  // none only when asked
+    if (level == Confinement::None)
+      return setupFailed(level, options.limits, confinementProblem());  // none only when asked
   }
   return runAt(level, argv, view, options);
 }
@@ -304,7 +310,8 @@ std::string confinementProblem() {
   if (report.best != Confinement::None) return "";
   std::string text = "no confinement works here (";
   for (size_t i = 0; i < report.unavailable.size(); ++i)
-    text += (i ? "; " : "") + std::string(confinementName(report.unavailable[i].first)) + ": " + report.unavailable[i].second;
+    text += (i ? "; " : "") + std::string(confinementName(report.unavailable[i].first)) + ": " +
+            report.unavailable[i].second;
   return text + ")";
 }
 

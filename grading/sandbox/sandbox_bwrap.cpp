@@ -80,7 +80,8 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   env.insert(env.end(), options.environment.begin(), options.environment.end());
   for (const std::string& e : env) {
     const size_t equals = e.find('=');
-    if (equals == std::string::npos) throw std::runtime_error("sandbox: environment entry '" + e + "' is not NAME=value");
+    if (equals == std::string::npos)
+      throw std::runtime_error("sandbox: environment entry '" + e + "' is not NAME=value");
     a.insert(a.end(), {"--setenv", e.substr(0, equals), e.substr(equals + 1)});
   }
   // /usr, the library and program folders (or, with merged /usr, the links to them), and the
@@ -88,8 +89,10 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   for (const std::string& name : programFolders) {
     std::error_code error;
     const fs::file_status status = fs::symlink_status(name, error);
-    if (fs::is_symlink(status)) a.insert(a.end(), {"--symlink", fs::read_symlink(name, error).string(), name});
-    else if (fs::is_directory(status)) a.insert(a.end(), {"--ro-bind", name, name});
+    if (fs::is_symlink(status))
+      a.insert(a.end(), {"--symlink", fs::read_symlink(name, error).string(), name});
+    else if (fs::is_directory(status))
+      a.insert(a.end(), {"--ro-bind", name, name});
   }
   a.insert(a.end(), {"--dir", "/etc"});
   if (fs::exists("/etc/ld.so.cache")) a.insert(a.end(), {"--ro-bind", "/etc/ld.so.cache", "/etc/ld.so.cache"});
@@ -108,7 +111,8 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
     if (!fs::exists(absolute, error)) throw std::runtime_error("sandbox: nothing to show the child at " + absolute);
     binds.emplace_back(absolute, false);
   }
-  std::stable_sort(binds.begin(), binds.end(), [](const auto& x, const auto& y) { return depth(x.first) < depth(y.first); });
+  std::stable_sort(binds.begin(), binds.end(),
+                   [](const auto& x, const auto& y) { return depth(x.first) < depth(y.first); });
   // bwrap gives the folders it makes for a mount point the host folders' modes: a parent of mode
   // 0700 (mkdtemp's) would shut the child out of its own work folder. Make them 0755 first.
   std::vector<std::string> parents;
@@ -136,9 +140,9 @@ std::vector<std::string> bwrapArguments(const std::string& bwrap, const std::vec
   const int processLimit = l.processes == 0 ? 0 : l.processes + (asRoot ? 0 : 1);
   for (const std::string& value :
        {std::string(asRoot ? "1" : "0"), std::to_string(uid), std::to_string(gid), std::to_string(l.wallSeconds),
-        std::to_string(l.cpuSeconds),
-        std::to_string(l.memoryBytes), std::to_string(l.processes), std::to_string(l.fileBytes),
-        std::to_string(l.openFiles), std::to_string(processLimit), work, std::string("--")})
+        std::to_string(l.cpuSeconds), std::to_string(l.memoryBytes), std::to_string(l.processes),
+        std::to_string(l.fileBytes), std::to_string(l.openFiles), std::to_string(processLimit), work,
+        std::string("--")})
     a.push_back(value);
   a.insert(a.end(), argv.begin(), argv.end());
   return a;

@@ -62,8 +62,10 @@ int main(int argc, char** argv) {
   cli.add_option("--result", result, "write the outcome as JSON here (after the program is gone)");
   cli.add_option("--stdout", out, "move the program's standard output here (default: DIR/stdout.txt)");
   cli.add_option("--stderr", err, "move the program's standard error here (default: DIR/stderr.txt)");
-  cli.add_flag("--levels", levels, "print the strongest confinement level available here, and why not the stronger ones");
-  cli.add_option("--lock-down", lockDown, "take others' permissions from PATH and everything in it (uid level), then exit");
+  cli.add_flag("--levels", levels,
+               "print the strongest confinement level available here, and why not the stronger ones");
+  cli.add_option("--lock-down", lockDown,
+                 "take others' permissions from PATH and everything in it (uid level), then exit");
   cli.add_option("program", program, "PROGRAM (an absolute path) and its arguments, after --");
   try {
     cli.parse(argc, argv);
@@ -90,9 +92,12 @@ int main(int argc, char** argv) {
     moveOutput(fs::path(work) / "stdout.txt", out);
     moveOutput(fs::path(work) / "stderr.txt", err);
     if (!result.empty()) {
-      const nlohmann::ordered_json j = {{"end", endName(r.end)},         {"status", r.status},
-                                        {"signal", r.signal},            {"reason", r.describe()},
-                                        {"confinement", confinementName(r.confinement)}, {"seconds", r.seconds}};
+      const nlohmann::ordered_json j = {{"end", endName(r.end)},
+                                        {"status", r.status},
+                                        {"signal", r.signal},
+                                        {"reason", r.describe()},
+                                        {"confinement", confinementName(r.confinement)},
+                                        {"seconds", r.seconds}};
       writeFileAtomic(result, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", FileSync::NoWait);
     }
     if (r.end == SandboxResult::End::Exited) return r.status;

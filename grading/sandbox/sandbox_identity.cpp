@@ -28,7 +28,7 @@ std::string lockFolder() {
     if (mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
       throw std::runtime_error("sandbox: cannot make " + folder + ": " + std::strerror(errno));
   }
-  struct stat info{};
+  struct stat info {};
   if (lstat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode) || info.st_uid != 0 || (info.st_mode & 0077) != 0)
     throw std::runtime_error("sandbox: " + folder + " is not a folder of root's with mode 0700");
   return folder;
@@ -59,7 +59,8 @@ UidLease::UidLease(const SandboxOptions& options) {
       if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
         lockFd_ = fd;
         uid = candidate;
-      } else close(fd);
+      } else
+        close(fd);
     }
     if (lockFd_ < 0) {  // every uid busy: wait for one
       uid = options.poolUid + static_cast<uid_t>(first);
@@ -88,7 +89,7 @@ void removeLeftoversOf(uid_t uid) {
   for (const char* shared : {"/tmp", "/var/tmp", "/dev/shm"}) {
     std::error_code error;
     for (fs::directory_iterator it(shared, error), end; !error && it != end; it.increment(error)) {
-      struct stat info{};
+      struct stat info {};
       if (lstat(it->path().c_str(), &info) == 0 && info.st_uid == uid) {
         std::error_code ignored;
         fs::remove_all(it->path(), ignored);
@@ -96,4 +97,3 @@ void removeLeftoversOf(uid_t uid) {
     }
   }
 }
-

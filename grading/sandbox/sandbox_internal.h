@@ -23,10 +23,10 @@ enum class TaskCount {
 struct ChildPlan {
   char* const* argv = nullptr;
   char* const* envp = nullptr;
-  const char* workFolder = nullptr;     // the same path inside the view and outside
+  const char* workFolder = nullptr;       // the same path inside the view and outside
   const char* const* mustRead = nullptr;  // uid confinement: paths the child must be able to read
   size_t mustReadCount = 0;
-  SandboxLimits limits;      // wallSeconds too: the supervisor ends the run at the wall limit
+  SandboxLimits limits;     // wallSeconds too: the supervisor ends the run at the wall limit
   rlim_t processLimit = 0;  // RLIMIT_NPROC for the child (0: none); see sandbox_bwrap.cpp
   bool dropUser = false;    // the supervisor is root: the child becomes uid/gid before exec
   uid_t uid = 0;

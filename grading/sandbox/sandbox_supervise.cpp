@@ -218,7 +218,7 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
   const bool opened = forEachEntry("/proc", [&](int proc, const char* name) {
     if (name[0] < '1' || name[0] > '9' || std::strlen(name) >= sizeof processes[0]) return;
     if (count == TaskCount::Namespace && std::strcmp(name, "1") == 0) return;
-    struct stat info{};
+    struct stat info {};
     if (count == TaskCount::User && (fstatat(proc, name, &info, 0) != 0 || info.st_uid != uid)) return;
     if (found < 2048) std::strcpy(processes[found], name);
     ++found;
@@ -251,8 +251,10 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
   if (errorPipe[1] >= 0) close(errorPipe[1]);
   const double start = monotonicSeconds();
   auto endAll = [&] {
-    if (plan.count == TaskCount::User) killUser(plan.uid);
-    else if (plan.count == TaskCount::Namespace) kill(-1, SIGKILL);  // from a namespace's init: all but itself
+    if (plan.count == TaskCount::User)
+      killUser(plan.uid);
+    else if (plan.count == TaskCount::Namespace)
+      kill(-1, SIGKILL);  // from a namespace's init: all but itself
   };
   for (bool childDone = child < 0;;) {
     int status = 0;
@@ -270,7 +272,8 @@ int countTasks(TaskCount count, uid_t uid, int enough) {
     if (childDone && (!plan.reapOrphans || noneLeft)) break;
     const bool atLimit = !childDone && !report.tooManyProcesses && !report.timedOut && plan.limits.processes > 0 &&
                          countTasks(plan.count, plan.uid, plan.limits.processes) >= plan.limits.processes;
-    if (childDone) endAll();  // the child is gone: what it left running goes too
+    if (childDone)
+      endAll();  // the child is gone: what it left running goes too
     else if (atLimit) {
       report.tooManyProcesses = true;  // a fork loop: the kernel holds it at the limit, the count ends it
       endAll();

@@ -81,7 +81,9 @@ Image comparisonStrip(const Image& expected, const Image& seen, int channelThres
   for (int y = 0; y < strip.height; ++y) {
     const Image* parts[3] = {&expected, &seen, &diff};
     for (size_t k = 0; k < 3; ++k) {
-      const size_t to = (static_cast<size_t>(y) * static_cast<size_t>(strip.width) + k * static_cast<size_t>(expected.width + gap)) * 3;
+      const size_t to =
+          (static_cast<size_t>(y) * static_cast<size_t>(strip.width) + k * static_cast<size_t>(expected.width + gap)) *
+          3;
       std::copy_n(parts[k]->rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row), row,
                   strip.rgb.begin() + static_cast<std::ptrdiff_t>(to));
     }
@@ -91,11 +93,10 @@ Image comparisonStrip(const Image& expected, const Image& seen, int channelThres
 
 std::string imageSummaryLine(const ImageComparison& c) {
   std::ostringstream line;
-  line << (c.same() ? "same: " : "different: ") << c.differing << " of "
-       << static_cast<long long>(c.width) * c.height << " pixels (" << percent(c.fraction) << ") differ by more than "
-       << c.tolerance.channelThreshold << " in a channel (at most " << percent(c.tolerance.maxFraction) << " may)";
-  if (c.differing > 0)
-    line << ", in x " << c.left << ".." << c.right << " y " << c.top << ".." << c.bottom;
+  line << (c.same() ? "same: " : "different: ") << c.differing << " of " << static_cast<long long>(c.width) * c.height
+       << " pixels (" << percent(c.fraction) << ") differ by more than " << c.tolerance.channelThreshold
+       << " in a channel (at most " << percent(c.tolerance.maxFraction) << " may)";
+  if (c.differing > 0) line << ", in x " << c.left << ".." << c.right << " y " << c.top << ".." << c.bottom;
   line << ", max difference " << c.maxDifference;
   return line.str();
 }

@@ -24,9 +24,9 @@ struct ImageTolerance {
 struct ImageComparison {
   ImageTolerance tolerance;
   int width = 0, height = 0;
-  long long differing = 0;  // pixels with a channel differing by more than the threshold
-  double fraction = 0;      // differing / (width * height)
-  int maxDifference = 0;    // the largest channel difference anywhere (0..255)
+  long long differing = 0;                         // pixels with a channel differing by more than the threshold
+  double fraction = 0;                             // differing / (width * height)
+  int maxDifference = 0;                           // the largest channel difference anywhere (0..255)
   int left = 0, top = 0, right = -1, bottom = -1;  // the differing pixels' bounding box, top-left origin
 
   bool same() const { return fraction <= tolerance.maxFraction; }

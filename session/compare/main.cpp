@@ -33,8 +33,8 @@ CLI::Validator finiteIn(double lo, double hi) {
       [lo, hi](std::string& text) -> std::string {
         double value = 0;
         if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < lo || value > hi)
-          return "expected a number in " + CLI::detail::to_string(lo) + ".." + CLI::detail::to_string(hi) +
-                 ", got '" + text + "'";
+          return "expected a number in " + CLI::detail::to_string(lo) + ".." + CLI::detail::to_string(hi) + ", got '" +
+                 text + "'";
         return "";
       },
       "");
@@ -76,8 +76,9 @@ int comparePngFiles(const CompareOptions& o) {
 
 int main(int argc, char** argv) {
   CompareOptions o;
-  CLI::App cli{"Compares two state files (written by --state-out or a script's `state`) or two PNG frames. "
-               "Exit status: 0 the same within the tolerances, 1 different, 2 bad input."};
+  CLI::App cli{
+      "Compares two state files (written by --state-out or a script's `state`) or two PNG frames. "
+      "Exit status: 0 the same within the tolerances, 1 different, 2 bad input."};
   cli.add_option("expected", o.expected, "the expected one: a state file or a PNG")->required()->type_name("FILE");
   cli.add_option("seen", o.seen, "the one to check, of the same kind")->required()->type_name("FILE");
   cli.add_option("--translation", o.state.translation, "states: how far a node's origin may move, in world units")
@@ -93,8 +94,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 255).description(""))
       ->type_name("0..255");
-  cli.add_option("--max-fraction", o.image.maxFraction,
-                 "images: the fraction of pixels that may differ")
+  cli.add_option("--max-fraction", o.image.maxFraction, "images: the fraction of pixels that may differ")
       ->capture_default_str()
       ->check(finiteIn(0, 1))
       ->type_name("0..1");

@@ -10,7 +10,6 @@
 
 namespace {
 
-
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);

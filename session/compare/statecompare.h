@@ -22,7 +22,6 @@ struct StateTolerance {
   double angleDegrees = kDefaultAngleToleranceDegrees;
 };
 
-
 struct NodeComparison {
   std::string name;
   RbtDifference rbt, world;

@@ -127,15 +127,16 @@ ExpectationResult checkExpectation(App& app, const ScriptEvent& e, const Expecte
       r.seen = std::string("mode ") + (app.worldSkyMode() ? "world-sky" : "sky-sky");
       r.passed = app.worldSkyMode() == e.worldSky;
       return r;
-    case ExpectKind::State:
-      return checkState(app, e, files.states.at(e.path));
-    case ExpectKind::Image:
-      return checkImage(app, e, files.images.at(e.path), diffPath, log);
+    case ExpectKind::State: return checkState(app, e, files.states.at(e.path));
+    case ExpectKind::Image: return checkImage(app, e, files.images.at(e.path), diffPath, log);
     case ExpectKind::Robot: {
-      const std::vector<std::string> problems = robotRuleProblems(parseStateFile(stateToJson(app), "the state"), e.name);
+      const std::vector<std::string> problems =
+          robotRuleProblems(parseStateFile(stateToJson(app), "the state"), e.name);
       r.expected = "robot " + e.name + " complete (the handout's parts)";
       r.passed = problems.empty();
-      r.seen = r.passed ? r.expected : problems.front() + (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : "");
+      r.seen = r.passed ? r.expected
+                        : problems.front() +
+                              (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : "");
       return r;
     }
   }

@@ -153,11 +153,11 @@ PartPixel partWindowPixel(const App& app, const std::string& node) {
   if (chosen < 0) {
     const std::string box = "(" + std::to_string(x0) + ", " + std::to_string(y0) + ") to (" + std::to_string(x1) +
                             ", " + std::to_string(y1) + ")";
-    throw std::runtime_error("click-part: no pixel of '" + node + "' is visible from the eye (" +
-                             app.eyeNode()->getName() + "): other shapes cover it wherever it is drawn (" +
-                             (step == 1 ? "every window pixel from " + box + " was tried)"
-                                        : "window pixels " + box + " were tried, every " + std::to_string(step) +
-                                              " pixels each way)"));
+    throw std::runtime_error(
+        "click-part: no pixel of '" + node + "' is visible from the eye (" + app.eyeNode()->getName() +
+        "): other shapes cover it wherever it is drawn (" +
+        (step == 1 ? "every window pixel from " + box + " was tried)"
+                   : "window pixels " + box + " were tried, every " + std::to_string(step) + " pixels each way)"));
   }
   PartPixel pixel;
   pixel.x = x0 + static_cast<int>(chosen % nx) * step;

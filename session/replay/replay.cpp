@@ -88,7 +88,7 @@ private:
   const ReplaySettings& settings_;
   std::ostream& log_;
   ButtonState buttons_;
-  SavedPoses poses_;  // Ctrl-S, Ctrl-O: pose-NNNN.json under the output folder
+  SavedPoses poses_;                            // Ctrl-S, Ctrl-O: pose-NNNN.json under the output folder
   const ScriptEvent* pickedNothing_ = nullptr;  // --strict: the last pick, if it activated nothing
 };
 
@@ -110,8 +110,8 @@ bool Replayer::pressKey(unsigned char key) {
 void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
   if (settings_.strict && (x < 0 || y < 0 || x >= app_.windowWidth() || y >= app_.windowHeight())) {
     const char* what = e.type == ScriptEventType::Click || e.type == ScriptEventType::ClickPart ? "click"
-                       : e.type == ScriptEventType::Drag                                       ? "drag"
-                                                                                               : "press";
+                       : e.type == ScriptEventType::Drag                                        ? "drag"
+                                                                                                : "press";
     fail(e,
          std::string(what) + " at (" + std::to_string(x) + ", " + std::to_string(y) + ") starts outside the " +
              sizeText(app_.windowWidth(), app_.windowHeight()) + " window",
@@ -139,8 +139,7 @@ void Replayer::resolvePendingPick() {
 void Replayer::expect(const ScriptEvent& e) {
   ++outcome.expectations;
   if (e.expect == ExpectKind::Picked) pickedNothing_ = nullptr;  // the line says what the pick should do
-  const std::string diffPath =
-      outputPath(settings_.outDir, "expect-" + std::to_string(e.line) + "-diff.png");
+  const std::string diffPath = outputPath(settings_.outDir, "expect-" + std::to_string(e.line) + "-diff.png");
   const ExpectationResult r = checkExpectation(app_, e, expected_, diffPath, log_);
   if (!r.passed) fail(e, "expected " + r.expected + ", saw " + r.seen, false);
 }
@@ -151,11 +150,8 @@ bool Replayer::replay(const ScriptEvent& e) {
       if (!pressKey(e.key)) return false;  // the window closes before the key is released
       app_.keyboardUp(e.key);
       return true;
-    case ScriptEventType::KeyDown:
-      return pressKey(e.key);
-    case ScriptEventType::KeyUp:
-      app_.keyboardUp(e.key);
-      return true;
+    case ScriptEventType::KeyDown: return pressKey(e.key);
+    case ScriptEventType::KeyUp: app_.keyboardUp(e.key); return true;
     case ScriptEventType::Click:
       press(e, e.button, e.x, e.y);
       release(e.button, e.x, e.y);
@@ -176,15 +172,13 @@ bool Replayer::replay(const ScriptEvent& e) {
       release(e.button, e.x1, e.y1);
       return true;
     }
-    case ScriptEventType::Down:
-      press(e, e.button, e.x, e.y);
-      return true;
-    case ScriptEventType::Up:
-      release(e.button, e.x, e.y);
-      return true;
+    case ScriptEventType::Down: press(e, e.button, e.x, e.y); return true;
+    case ScriptEventType::Up: release(e.button, e.x, e.y); return true;
     case ScriptEventType::Move:
-      if (buttons_.any()) app_.motion(e.x, e.y);
-      else app_.passiveMotion(e.x, e.y);
+      if (buttons_.any())
+        app_.motion(e.x, e.y);
+      else
+        app_.passiveMotion(e.x, e.y);
       return true;
     case ScriptEventType::Resize:
       context_.resize(e.width, e.height);
@@ -202,19 +196,11 @@ bool Replayer::replay(const ScriptEvent& e) {
       log_ << "wrote " << path << '\n';
       return true;
     }
-    case ScriptEventType::Expect:
-      expect(e);
-      return true;
-    case ScriptEventType::SetEye:
-      app_.setEye(e.name);
-      return true;
-    case ScriptEventType::SetMode:
-      app_.setWorldSkyMode(e.worldSky);
-      return true;
+    case ScriptEventType::Expect: expect(e); return true;
+    case ScriptEventType::SetEye: app_.setEye(e.name); return true;
+    case ScriptEventType::SetMode: app_.setWorldSkyMode(e.worldSky); return true;
     case ScriptEventType::Turn:
-    case ScriptEventType::Shift:
-      applySetUpMotion(app_, e);
-      return true;
+    case ScriptEventType::Shift: applySetUpMotion(app_, e); return true;
   }
   return true;
 }
@@ -270,7 +256,8 @@ ReplayOutcome replayScript(App& app, ReplaySurface& context, const std::vector<S
     if (!goOn) {
       const size_t rest = events.size() - i - 1;
       log << e.where() << ": Esc closes the window";
-      if (rest > 0) log << "; " << rest << (rest == 1 ? " event after it is" : " events after it are") << " not replayed";
+      if (rest > 0)
+        log << "; " << rest << (rest == 1 ? " event after it is" : " events after it are") << " not replayed";
       log << '\n';
       replayer.finish(events, i + 1, &e);
       return replayer.outcome;

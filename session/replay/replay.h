@@ -59,10 +59,10 @@ struct ReplaySettings {
 };
 
 struct ReplayOutcome {
-  size_t replayed = 0;                // events replayed; Esc stops the replay
-  bool stopped = false;               // ReplaySettings::stop ended the replay
-  int expectations = 0;               // expect lines in the script, reached or not
-  int expectationFailures = 0;        // ... that failed, or were not reached because of Esc
+  size_t replayed = 0;          // events replayed; Esc stops the replay
+  bool stopped = false;         // ReplaySettings::stop ended the replay
+  int expectations = 0;         // expect lines in the script, reached or not
+  int expectationFailures = 0;  // ... that failed, or were not reached because of Esc
   int strictFailures = 0;
   std::vector<std::string> failures;  // "FILE:LINE: failed: ...", in the order found
   bool passed() const { return failures.empty(); }

@@ -81,7 +81,8 @@ void checkWritableOutputs(const RunOptions& options) {
 // Throws if there is nothing to draw.
 void runFrames(App& app, const ReplaySurface& context, int frames, std::ostream& err) {
   if (app.framebufferWidth() < 1 || app.framebufferHeight() < 1)
-    throw std::runtime_error("--frames: the window is " + sizeText(app.windowWidth(), app.windowHeight()) + " (minimised), nothing to draw");
+    throw std::runtime_error("--frames: the window is " + sizeText(app.windowWidth(), app.windowHeight()) +
+                             " (minimised), nothing to draw");
   glFinish();
   const auto start = std::chrono::steady_clock::now();
   int drawn = 0;

@@ -16,13 +16,13 @@
 #include "session/options.h"
 
 struct RunOptions {
-  CommonOptions common;        // the app's options (size, shaders, pick, crowd), --state-out, --pose
-  std::string script;          // "" none, "-" stdin
-  std::string screenshot;      // the final frame, as PNG
-  std::string outDir;          // every file the run writes goes under it ("" = as named); made if missing
-  bool strict = false;         // --strict (replay.h)
+  CommonOptions common;                    // the app's options (size, shaders, pick, crowd), --state-out, --pose
+  std::string script;                      // "" none, "-" stdin
+  std::string screenshot;                  // the final frame, as PNG
+  std::string outDir;                      // every file the run writes goes under it ("" = as named); made if missing
+  bool strict = false;                     // --strict (replay.h)
   ColorFormat color = ColorFormat::RGBA8;  // --color: the framebuffer's bits per channel (8/8/8 or 5/6/5)
-  int frames = 0;              // benchmark frames to draw at the end
+  int frames = 0;                          // benchmark frames to draw at the end
   std::vector<std::string> reservedNames;  // output names the run may not write under outDir (the batch's logs)
   std::string program = "asst4-headless";  // the prefix of error messages
 };

@@ -16,7 +16,7 @@ namespace {
 struct EventForm {
   const char* name;
   ScriptEventType type;
-  const char* usage;  // what the line should look like, for messages
+  const char* usage;       // what the line should look like, for messages
   int minWords, maxWords;  // including the event's name
 };
 const EventForm kForms[] = {
@@ -72,8 +72,7 @@ bool isExpectKind(const std::string& word) {
 std::string expectKindNames() {
   std::string names;
   const size_t n = sizeof(kExpectForms) / sizeof(kExpectForms[0]);
-  for (size_t i = 0; i < n; ++i)
-    names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kExpectForms[i].name;
+  for (size_t i = 0; i < n; ++i) names += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kExpectForms[i].name;
   return names;
 }
 
@@ -168,13 +167,9 @@ void parseExpect(const LineParser& p, const std::vector<std::string>& words, Scr
   if (count < form->minWords || count > form->maxWords) p.fail(std::string("'") + form->usage + "'");
   e.expect = form->kind;
   switch (form->kind) {
-    case ExpectKind::Picked:
-      e.name = words[2] == "none" ? "" : words[2];
-      break;
+    case ExpectKind::Picked: e.name = words[2] == "none" ? "" : words[2]; break;
     case ExpectKind::Eye:
-    case ExpectKind::Robot:
-      e.name = words[2];
-      break;
+    case ExpectKind::Robot: e.name = words[2]; break;
     case ExpectKind::Mode:
       if (words[2] != "world-sky" && words[2] != "sky-sky") p.failWord(2, "the mode to be world-sky or sky-sky");
       e.worldSky = words[2] == "world-sky";
@@ -197,9 +192,7 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
   switch (form.type) {
     case ScriptEventType::Key:
     case ScriptEventType::KeyDown:
-    case ScriptEventType::KeyUp:
-      e.key = p.key(1);
-      break;
+    case ScriptEventType::KeyUp: e.key = p.key(1); break;
     case ScriptEventType::Click:
     case ScriptEventType::Down:
     case ScriptEventType::Up:
@@ -231,15 +224,9 @@ ScriptEvent parseLine(const LineParser& p, const EventForm& form, const std::vec
       if (!hasPngExtension(p.word(1))) p.failWord(1, "FILE to end in .png");
       e.path = p.word(1);
       break;
-    case ScriptEventType::State:
-      e.path = p.word(1);
-      break;
-    case ScriptEventType::Expect:
-      parseExpect(p, words, e);
-      break;
-    case ScriptEventType::SetEye:
-      e.name = p.word(1);
-      break;
+    case ScriptEventType::State: e.path = p.word(1); break;
+    case ScriptEventType::Expect: parseExpect(p, words, e); break;
+    case ScriptEventType::SetEye: e.name = p.word(1); break;
     case ScriptEventType::SetMode:
       if (words[1] != "world-sky" && words[1] != "sky-sky") p.failWord(1, "the mode to be world-sky or sky-sky");
       e.worldSky = words[1] == "world-sky";

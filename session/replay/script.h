@@ -57,8 +57,23 @@ constexpr double kMaxTurnDegrees = 360;
 constexpr double kMaxShift = 1000;
 
 enum class ScriptEventType {
-  Key, KeyDown, KeyUp, Click, ClickPart, Drag, Down, Move, Up, Resize, Screenshot, State, Expect,
-  SetEye, SetMode, Turn, Shift  // set-up events
+  Key,
+  KeyDown,
+  KeyUp,
+  Click,
+  ClickPart,
+  Drag,
+  Down,
+  Move,
+  Up,
+  Resize,
+  Screenshot,
+  State,
+  Expect,
+  SetEye,
+  SetMode,
+  Turn,
+  Shift  // set-up events
 };
 enum class ScriptButton { Left, Middle, Right };
 enum class ExpectKind { Picked, Eye, Mode, State, Image, Robot };
@@ -67,22 +82,22 @@ struct ScriptEvent {
   ScriptEventType type = ScriptEventType::Key;
   std::string file;  // the script's name and the event's line (1-based), for messages
   int line = 0;
-  unsigned char key = 0;                        // Key, KeyDown, KeyUp
-  ScriptButton button = ScriptButton::Left;     // Click, ClickPart, Drag, Down, Up
-  int x = 0, y = 0;                             // Click, Down, Move, Up; Drag's start
-  int x1 = 0, y1 = 0;                           // Drag's end
-  int steps = kDefaultDragSteps;                // Drag
-  int width = 0, height = 0;                    // Resize
-  std::string path;                             // Screenshot, State; Expect State / Image: the file
-  ExpectKind expect = ExpectKind::Picked;       // Expect
-  std::string name;                             // ClickPart, Expect Picked ("" = none), Eye, Robot, SetEye, Turn, Shift: a node's name
-  bool worldSky = true;                         // Expect Mode, SetMode
-  int axis = 0;                                 // Turn: 0 x, 1 y, 2 z
-  double degrees = 0;                           // Turn
-  double shift[3] = {0, 0, 0};                  // Shift: X, Y, Z
-  std::optional<double> translationTolerance;   // Expect State: T, A (unset: the defaults)
+  unsigned char key = 0;                     // Key, KeyDown, KeyUp
+  ScriptButton button = ScriptButton::Left;  // Click, ClickPart, Drag, Down, Up
+  int x = 0, y = 0;                          // Click, Down, Move, Up; Drag's start
+  int x1 = 0, y1 = 0;                        // Drag's end
+  int steps = kDefaultDragSteps;             // Drag
+  int width = 0, height = 0;                 // Resize
+  std::string path;                          // Screenshot, State; Expect State / Image: the file
+  ExpectKind expect = ExpectKind::Picked;    // Expect
+  std::string name;             // ClickPart, Expect Picked ("" = none), Eye, Robot, SetEye, Turn, Shift: a node's name
+  bool worldSky = true;         // Expect Mode, SetMode
+  int axis = 0;                 // Turn: 0 x, 1 y, 2 z
+  double degrees = 0;           // Turn
+  double shift[3] = {0, 0, 0};  // Shift: X, Y, Z
+  std::optional<double> translationTolerance;  // Expect State: T, A (unset: the defaults)
   std::optional<double> angleTolerance;
-  std::optional<double> maxFraction;            // Expect Image: F (unset: the default)
+  std::optional<double> maxFraction;  // Expect Image: F (unset: the default)
 
   std::string where() const { return file + ":" + std::to_string(line); }  // "s.txt:3"
 };

@@ -7,10 +7,14 @@
 
 const RobotPart kRobotParts[9] = {
     {"neck", "", "head"},
-    {"left-shoulder", "", "left upper arm"},   {"left-elbow", "left-shoulder", "left lower arm"},
-    {"right-shoulder", "", "right upper arm"}, {"right-elbow", "right-shoulder", "right lower arm"},
-    {"left-hip", "", "left upper leg"},        {"left-knee", "left-hip", "left lower leg"},
-    {"right-hip", "", "right upper leg"},      {"right-knee", "right-hip", "right lower leg"},
+    {"left-shoulder", "", "left upper arm"},
+    {"left-elbow", "left-shoulder", "left lower arm"},
+    {"right-shoulder", "", "right upper arm"},
+    {"right-elbow", "right-shoulder", "right lower arm"},
+    {"left-hip", "", "left upper leg"},
+    {"left-knee", "left-hip", "left lower leg"},
+    {"right-hip", "", "right upper leg"},
+    {"right-knee", "right-hip", "right lower leg"},
 };
 
 namespace {
@@ -93,8 +97,8 @@ std::vector<std::string> robotRuleProblems(const SceneState& s, const std::strin
     }
     const Cvec3 c = bounds.middle();
     const std::string its = shapes == 1 ? std::string("its shape") : "its " + std::to_string(shapes) + " shapes";
-    const std::string at = label + ", centred at " + point(c) + " in the robot's frame (the middle of the bounds of " +
-                           its + "),";
+    const std::string at =
+        label + ", centred at " + point(c) + " in the robot's frame (the middle of the bounds of " + its + "),";
     const std::string jointName = part.joint;
     const bool head = jointName == "neck";
     const bool leg = jointName.find("hip") != std::string::npos || jointName.find("knee") != std::string::npos;

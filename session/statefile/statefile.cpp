@@ -133,8 +133,7 @@ SceneState parseStateFile(const std::string& text, const std::string& fileName) 
       if (!shape.is_object() || !shape.contains("parent") || !shape["parent"].is_string())
         throw StateFileError(where + ": no \"parent\" name");
       const json& m = shape.contains("world_matrix") ? shape["world_matrix"] : json();
-      if (!m.is_array() || m.size() != 16)
-        throw StateFileError(where + ": \"world_matrix\" must be 16 numbers");
+      if (!m.is_array() || m.size() != 16) throw StateFileError(where + ": \"world_matrix\" must be 16 numbers");
       double v[16];
       for (size_t k = 0; k < 16; ++k) {
         if (!m[k].is_number() || !std::isfinite(m[k].get<double>()))

@@ -17,30 +17,30 @@ struct StateFileError : std::runtime_error {
 
 struct NodeState {
   std::string name;
-  std::string parent;          // "" for the world (the root)
+  std::string parent;  // "" for the world (the root)
   bool hasRbt = false, hasWorld = false;
-  RigTForm rbt;                // the node's RBT relative to its parent; rotation normalised
-  RigTForm world;              // getPathAccumRbt(world, node); rotation normalised
+  RigTForm rbt;    // the node's RBT relative to its parent; rotation normalised
+  RigTForm world;  // getPathAccumRbt(world, node); rotation normalised
 };
 
 struct ShapeState {
-  std::string parent;          // the transform node it hangs from
-  Cvec3 center;                // the world position of its local origin (the unit cube's or sphere's centre)
-  Cvec3 axes[3];               // the world images of its local unit x, y and z
-  Cvec3 lo{-0.5}, hi{0.5};     // the box around its geometry's vertices in its own frame (the unit cube's
-                               // where the file names no geometry); world point = center + sum of axes[a] * p[a]
+  std::string parent;       // the transform node it hangs from
+  Cvec3 center;             // the world position of its local origin (the unit cube's or sphere's centre)
+  Cvec3 axes[3];            // the world images of its local unit x, y and z
+  Cvec3 lo{-0.5}, hi{0.5};  // the box around its geometry's vertices in its own frame (the unit cube's
+                            // where the file names no geometry); world point = center + sum of axes[a] * p[a]
 };
 
 struct SceneState {
   bool hasWindow = false;
-  int width = 0, height = 0;   // the window (0 x 0: minimised)
+  int width = 0, height = 0;  // the window (0 x 0: minimised)
   bool hasEye = false;
-  std::string eye;             // the eye node's name
-  bool hasPicked = false;      // the file has a "picked" entry
-  std::string picked;          // "" = nothing picked (null)
+  std::string eye;         // the eye node's name
+  bool hasPicked = false;  // the file has a "picked" entry
+  std::string picked;      // "" = nothing picked (null)
   bool hasMode = false;
-  std::string mode;            // the sky camera's frame: "world-sky" or "sky-sky"
-  std::vector<NodeState> nodes;  // in the file's order (depth first)
+  std::string mode;                // the sky camera's frame: "world-sky" or "sky-sky"
+  std::vector<NodeState> nodes;    // in the file's order (depth first)
   std::vector<ShapeState> shapes;  // "shapes", where the file has them (each needs a parent and a world_matrix)
 };
 

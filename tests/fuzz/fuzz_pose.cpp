@@ -62,7 +62,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     applyPose(app, text, "fuzz.json");
   } catch (const PoseError& error) {
-    if (std::string(error.what()).rfind("fuzz.json", 0) != 0) broken(std::string("message names no file: ") + error.what());
+    if (std::string(error.what()).rfind("fuzz.json", 0) != 0)
+      broken(std::string("message names no file: ") + error.what());
     const Pose after = poseOf(app);
     if (after.eye != before.eye) broken("a rejected pose changed the eye");
     for (size_t i = 0; i < before.rbts.size(); ++i)
@@ -73,7 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (size_t i = 0; i < applied.rbts.size(); ++i) {
     const RigTForm& r = applied.rbts[i];
     if (!isFinite(r)) broken("accepted a pose that makes " + applied.names[i] + " non-finite");
-    if (!(std::abs(norm(r.getRotation()) - 1) <= 1e-9)) broken("accepted a pose with a non-unit rotation at " + applied.names[i]);
+    if (!(std::abs(norm(r.getRotation()) - 1) <= 1e-9))
+      broken("accepted a pose with a non-unit rotation at " + applied.names[i]);
   }
   // What --state-out writes now must restore the same pose on a fresh app.
   App fresh(options, out);

@@ -58,8 +58,10 @@ std::string format(const ScriptEvent& e) {
     case ScriptEventType::Expect: return expectationText(e);
     case ScriptEventType::SetEye: return "set-eye " + e.name;
     case ScriptEventType::SetMode: return std::string("set-mode ") + (e.worldSky ? "world-sky" : "sky-sky");
-    case ScriptEventType::Turn: return "turn " + e.name + " " + std::string(1, static_cast<char>('x' + e.axis)) + decimal(e.degrees);
-    case ScriptEventType::Shift: return "shift " + e.name + decimal(e.shift[0]) + decimal(e.shift[1]) + decimal(e.shift[2]);
+    case ScriptEventType::Turn:
+      return "turn " + e.name + " " + std::string(1, static_cast<char>('x' + e.axis)) + decimal(e.degrees);
+    case ScriptEventType::Shift:
+      return "shift " + e.name + decimal(e.shift[0]) + decimal(e.shift[1]) + decimal(e.shift[2]);
   }
   return "";
 }
@@ -83,8 +85,7 @@ void checkExpectContract(const ScriptEvent& e) {
     case ExpectKind::Robot:
       if (!oneWord(e.name)) broken(e, "robot name is not one word");
       break;
-    case ExpectKind::Mode:
-      break;
+    case ExpectKind::Mode: break;
     case ExpectKind::State:
       if (!oneWord(e.path)) broken(e, "expected state path is not one word");
       if (!finiteIn(e.translationTolerance, 0, kMaxTranslationTolerance)) broken(e, "translation tolerance");
@@ -131,9 +132,7 @@ void checkContract(const ScriptEvent& e, int lines) {
       if (!oneWord(e.path)) broken(e, "path is not one word");
       if (e.type == ScriptEventType::Screenshot && !hasPngExtension(e.path)) broken(e, "screenshot not .png");
       break;
-    case ScriptEventType::Expect:
-      checkExpectContract(e);
-      break;
+    case ScriptEventType::Expect: checkExpectContract(e); break;
     case ScriptEventType::SetEye:
     case ScriptEventType::SetMode:
       if (e.type == ScriptEventType::SetEye && !oneWord(e.name)) broken(e, "eye name is not one word");

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     const fs::path arg = argv[i];
     if (fs::is_directory(arg)) {
       for (const auto& entry : fs::directory_iterator(arg))
-        if (entry.is_regular_file() && entry.path().extension() != ".md") inputs.push_back(entry.path());  // not README.md
+        if (entry.is_regular_file() && entry.path().extension() != ".md")
+          inputs.push_back(entry.path());  // not README.md
     } else {
       inputs.push_back(arg);
     }

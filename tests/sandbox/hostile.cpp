@@ -96,7 +96,8 @@ int orphan(const std::string& path) {  // a grandchild that outlives the child a
 
 int describeSelf() {
   std::cout << "uid " << getuid() << " euid " << geteuid() << " gid " << getgid() << "\n";
-  for (const auto& entry : std::filesystem::directory_iterator("/")) std::cout << "entry " << entry.path().string() << "\n";
+  for (const auto& entry : std::filesystem::directory_iterator("/"))
+    std::cout << "entry " << entry.path().string() << "\n";
   char host[64] = {};
   gethostname(host, sizeof host - 1);
   std::cout << "host " << host << "\npid " << getpid() << std::endl;
@@ -117,9 +118,12 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const std::string arg = argc > 2 ? argv[2] : "";
   volatile bool forever = true;
-  if (mode == "loop") while (forever) {}
-  if (mode == "sleep") for (;;) pause();
-  if (mode == "fork") for (;;) fork();
+  if (mode == "loop")
+    while (forever) {}
+  if (mode == "sleep")
+    for (;;) pause();
+  if (mode == "fork")
+    for (;;) fork();
   if (mode == "alloc") return allocateForever();
   if (mode == "bigfile") return writeForever();
   if (mode == "read") return readFile(arg);

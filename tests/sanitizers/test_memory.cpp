@@ -16,7 +16,6 @@
 
 namespace {
 
-
 // p and a click at the centre of the shape under parentName: the name the App reports.
 std::string pickPart(TestApp& t, const std::string& parentName) {
   const auto pixel = windowPixelOf(*t.app, shapeCenter(*t.app, parentName));

@@ -58,12 +58,12 @@ struct SoakFailure : std::runtime_error {
 };
 
 struct Figures {
-  long keys = 0, picks = 0, pickHits = 0, drags = 0, partDrags = 0, resizes = 0, screenshots = 0, states = 0, frames = 0;
+  long keys = 0, picks = 0, pickHits = 0, drags = 0, partDrags = 0, resizes = 0, screenshots = 0, states = 0,
+       frames = 0;
   long minimisedScreenshots = 0;
   long undos = 0, redos = 0, resets = 0, poseFiles = 0, roundTrips = 0;
   double worstUnit = 0, worstOrthonormal = 0;
 };
-
 
 // ---------------------------------------------------------------- random events
 
@@ -162,9 +162,11 @@ private:
       std::vector<Cvec3> centres;
       for (const auto& visit : listPaths(app.scene().world))
         if (visit.shape)
-          centres.push_back(Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1)));
+          centres.push_back(
+              Cvec3(rigTFormToMatrix(pathProductRbt(visit.path)) * visit.shape->getAffineMatrix() * Cvec4(0, 0, 0, 1)));
       try {
-        const Pixel p = windowPixelOf(app, centres[static_cast<size_t>(uniform(0, static_cast<int>(centres.size()) - 1))]);
+        const Pixel p =
+            windowPixelOf(app, centres[static_cast<size_t>(uniform(0, static_cast<int>(centres.size()) - 1))]);
         click.x = std::clamp(p.x + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
         click.y = std::clamp(p.y + uniform(-3, 3), -kMaxScriptCoordinate, kMaxScriptCoordinate);
       } catch (const std::runtime_error&) {
@@ -214,11 +216,26 @@ private:
   void resize(std::vector<ScriptEvent>& out) {
     ScriptEvent& e = single(out, ScriptEventType::Resize);
     switch (uniform(0, 7)) {
-      case 0: e.width = 0; e.height = 0; break;  // minimised
-      case 1: e.width = 1; e.height = 1; break;
-      case 2: e.width = uniform(0, 2); e.height = uniform(0, 400); break;  // slivers
-      case 3: e.width = uniform(0, 400); e.height = uniform(0, 2); break;
-      default: e.width = uniform(100, 400); e.height = uniform(100, 400); break;
+      case 0:
+        e.width = 0;
+        e.height = 0;
+        break;  // minimised
+      case 1:
+        e.width = 1;
+        e.height = 1;
+        break;
+      case 2:
+        e.width = uniform(0, 2);
+        e.height = uniform(0, 400);
+        break;  // slivers
+      case 3:
+        e.width = uniform(0, 400);
+        e.height = uniform(0, 2);
+        break;
+      default:
+        e.width = uniform(100, 400);
+        e.height = uniform(100, 400);
+        break;
     }
     ++figures_.resizes;
   }
@@ -250,7 +267,8 @@ void checkFrame(const RigTForm& frame, const std::string& name, Figures& figures
       for (int k = 0; k < 3; ++k) d += r(k, i) * r(k, j);
       worst = std::max(worst, std::abs(d - (i == j ? 1.0 : 0.0)));
     }
-  const double det = r(0, 0) * (r(1, 1) * r(2, 2) - r(1, 2) * r(2, 1)) - r(0, 1) * (r(1, 0) * r(2, 2) - r(1, 2) * r(2, 0)) +
+  const double det = r(0, 0) * (r(1, 1) * r(2, 2) - r(1, 2) * r(2, 1)) -
+                     r(0, 1) * (r(1, 0) * r(2, 2) - r(1, 2) * r(2, 0)) +
                      r(0, 2) * (r(1, 0) * r(2, 1) - r(1, 1) * r(2, 0));
   worst = std::max(worst, std::abs(det - 1));
   figures.worstOrthonormal = std::max(figures.worstOrthonormal, worst);
@@ -306,7 +324,8 @@ void addSettings(CLI::App& cli, Settings& s) {
       ->check(CLI::Range(1L, kMost))
       ->capture_default_str();
   cli.add_option_function<std::string>(
-         "--shaders", [&s](const std::string& name) { s.shaders = name == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3; },
+         "--shaders",
+         [&s](const std::string& name) { s.shaders = name == "gl2" ? ShaderVariant::Gl2 : ShaderVariant::Gl3; },
          "GLSL 1.20 on a compatibility context, or GLSL 1.50 on a 3.2 core one (default)")
       ->check(CLI::IsMember({"gl2", "gl3"}).description(""))
       ->type_name("gl2|gl3");
@@ -341,8 +360,8 @@ struct RunResult {
 // pose before them.
 void replayChecked(App& app, OffscreenContext& context, const std::vector<ScriptEvent>& events, std::ostream& log,
                    Figures& figures) {
-  const bool roundTrip = events.size() == 2 && events[0].key == keyFor(KeyCommand::Undo) && events[1].key == keyFor(KeyCommand::Redo) &&
-                         app.history().undoCount() > 0;
+  const bool roundTrip = events.size() == 2 && events[0].key == keyFor(KeyCommand::Undo) &&
+                         events[1].key == keyFor(KeyCommand::Redo) && app.history().undoCount() > 0;
   const std::string before = roundTrip ? stateToJson(app) : "";
   replay(app, context, events, log, figures);
   if (!roundTrip) return;
@@ -400,10 +419,11 @@ void runEvents(const Settings& settings, Figures& figures, RunResult& result) {
 }
 
 void printSummary(const RunResult& r, const Figures& figures, double seconds, bool clean) {
-  std::printf("soak: %ld events in %.1f s: %ld keys (%ld screenshots, %ld of a minimised window refused), "
-              "%ld picks (%ld hit a robot), %ld drags (%ld of a picked part), %ld resizes, %ld state files, %ld frames\n",
-              r.done, seconds, figures.keys, figures.screenshots, figures.minimisedScreenshots, figures.picks,
-              figures.pickHits, figures.drags, figures.partDrags, figures.resizes, figures.states, figures.frames);
+  std::printf(
+      "soak: %ld events in %.1f s: %ld keys (%ld screenshots, %ld of a minimised window refused), "
+      "%ld picks (%ld hit a robot), %ld drags (%ld of a picked part), %ld resizes, %ld state files, %ld frames\n",
+      r.done, seconds, figures.keys, figures.screenshots, figures.minimisedScreenshots, figures.picks, figures.pickHits,
+      figures.drags, figures.partDrags, figures.resizes, figures.states, figures.frames);
   std::printf("soak: %ld undos (%ld undo-redo round trips exact), %ld redos, %ld resets, %ld pose saves and loads\n",
               figures.undos, figures.roundTrips, figures.redos, figures.resets, figures.poseFiles);
   std::printf("soak: worst | |q| - 1 | = %.3g, worst orthonormality error = %.3g (limit %g)\n", figures.worstUnit,
@@ -415,9 +435,9 @@ void printSummary(const RunResult& r, const Figures& figures, double seconds, bo
 }
 
 int soak(const Settings& settings) {
-  std::cout << "soak: " << settings.events << " events, seed " << settings.seed << " (rerun: --seed "
-            << settings.seed << " --events " << settings.events << "), a frame every " << settings.frameEvery
-            << " events, " << shaderSuffix(settings.shaders) << std::endl;
+  std::cout << "soak: " << settings.events << " events, seed " << settings.seed << " (rerun: --seed " << settings.seed
+            << " --events " << settings.events << "), a frame every " << settings.frameEvery << " events, "
+            << shaderSuffix(settings.shaders) << std::endl;
   // The 's' key writes screenshot-NNNN.png into the working directory: work in a fresh one.
   const fs::path home = fs::current_path();
   std::string pattern = (fs::temp_directory_path() / "asst4-soak-XXXXXX").string();
@@ -432,7 +452,8 @@ int soak(const Settings& settings) {
   try {
     runEvents(settings, figures, result);
   } catch (const std::exception& e) {
-    std::cout << "soak: FAILED at event " << result.done << " (seed " << settings.seed << "): " << e.what() << std::endl;
+    std::cout << "soak: FAILED at event " << result.done << " (seed " << settings.seed << "): " << e.what()
+              << std::endl;
     status = 1;
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;

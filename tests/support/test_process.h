@@ -85,8 +85,10 @@ inline pid_t spawnProcess(const std::string& program, const std::vector<std::str
 
   SpawnFileActions actions;  // relative paths are opened after the chdir, in the child's folder
   if (!options.cwd.empty()) actions.changeDirectory(options.cwd);
-  if (options.stdinFd >= 0) actions.duplicateAs(options.stdinFd, 0);  // dup2 clears close-on-exec on the copy only
-  else if (!options.stdinPath.empty()) actions.openAs(0, options.stdinPath, O_RDONLY);
+  if (options.stdinFd >= 0)
+    actions.duplicateAs(options.stdinFd, 0);  // dup2 clears close-on-exec on the copy only
+  else if (!options.stdinPath.empty())
+    actions.openAs(0, options.stdinPath, O_RDONLY);
   if (!options.stdoutPath.empty()) actions.openAs(1, options.stdoutPath, O_WRONLY | O_CREAT | O_TRUNC);
   if (!options.stderrPath.empty()) actions.openAs(2, options.stderrPath, O_WRONLY | O_CREAT | O_TRUNC);
   pid_t pid = 0;
@@ -101,8 +103,7 @@ inline pid_t spawnProcess(const std::string& program, const std::vector<std::str
 // Waits for the child to end; its exit status, or -1 if a signal ended it.
 inline int waitForExit(pid_t pid) {
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

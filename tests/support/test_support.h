@@ -19,8 +19,8 @@ struct TestApp {
   std::unique_ptr<OffscreenContext> context;
   std::unique_ptr<App> app;
 
-  explicit TestApp(ShaderVariant variant = ShaderVariant::Gl3, ColorFormat format = ColorFormat::RGBA8,
-                   int width = 512, int height = 512, PickMethod pick = PickMethod::IdPass) {
+  explicit TestApp(ShaderVariant variant = ShaderVariant::Gl3, ColorFormat format = ColorFormat::RGBA8, int width = 512,
+                   int height = 512, PickMethod pick = PickMethod::IdPass) {
     context = std::make_unique<OffscreenContext>(
         width, height, variant == ShaderVariant::Gl3 ? GlProfile::Core : GlProfile::Compatibility, format);
     AppOptions options;

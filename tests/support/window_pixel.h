@@ -47,7 +47,9 @@ inline Pixel nearestWindowPixel(const App& app, const Cvec2& gl) {
 }
 
 // The window pixel in which world point `world` is drawn (see glPixelOf for when it throws).
-inline Pixel windowPixelOf(const App& app, const Cvec3& world) { return nearestWindowPixel(app, glPixelOf(app, world)); }
+inline Pixel windowPixelOf(const App& app, const Cvec3& world) {
+  return nearestWindowPixel(app, glPixelOf(app, world));
+}
 
 // GL pixel coordinates of the centre of window pixel p: the inverse of nearestWindowPixel.
 inline Cvec2 glPoint(const App& app, const Pixel& p) { return Cvec2(p.x, app.windowHeight() - 1 - p.y); }

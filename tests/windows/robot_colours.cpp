@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   std::cout << argv[1] << ": " << image.width << "x" << image.height << ", robot1 (red) " << red
             << " pixels in the left half, robot2 (blue) " << blue << " in the right half\n";
   if (red < kMinPixels || blue < kMinPixels) {
-    std::cout << "robot_colours: " << (red < kMinPixels ? "robot1 (red)" : "robot2 (blue)") << " is missing (fewer than "
-              << kMinPixels << " pixels)\n";
+    std::cout << "robot_colours: " << (red < kMinPixels ? "robot1 (red)" : "robot2 (blue)")
+              << " is missing (fewer than " << kMinPixels << " pixels)\n";
     return 1;
   }
   return 0;
