@@ -107,7 +107,7 @@ target_link_libraries(asst4_script PUBLIC asst4_files asst4_keys)
 
 # What a session reads and writes: the command line, the state file and pose files.
 add_library(asst4_session STATIC session/createapp.cpp session/options.cpp session/posefile.cpp
-  session/statejson.cpp)
+  session/shell.cpp session/statejson.cpp)
 target_link_libraries(asst4_session PUBLIC asst4_core asst4_statefile nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSION}")  # kVersion, for --version
 
@@ -146,11 +146,6 @@ target_link_libraries(asst4_replay PUBLIC asst4_session asst4_compare asst4_scri
 add_library(asst4_batchsummary STATIC front/headless/batchsummary.cpp)
 target_link_libraries(asst4_batchsummary PUBLIC asst4_platform nlohmann_json::nlohmann_json)
 
-# The one shell the window and the page wire up (front/shell.h): the App between events, errors,
-# the buttons down, the program's keys.
-add_library(asst4_shell STATIC front/shell.cpp)
-target_link_libraries(asst4_shell PUBLIC asst4_session)
-
 if(EMSCRIPTEN)
   add_subdirectory(front/web)  # asst4-web: the page, build-web/asst4.html with its .js, .wasm and .data
   return()
@@ -158,7 +153,7 @@ endif()
 
 # The window program.
 add_executable(asst4 front/glut.cpp)
-target_link_libraries(asst4 PRIVATE asst4_shell asst4_replay GLUT::GLUT OpenGL::GL)
+target_link_libraries(asst4 PRIVATE asst4_replay GLUT::GLUT OpenGL::GL)
 add_dependencies(asst4 asst4_shaders)
 install(TARGETS asst4 RUNTIME DESTINATION bin)
 install(DIRECTORY shaders/ DESTINATION share/asst4/shaders)

@@ -1,5 +1,5 @@
 // The window program: GLUT glue only. Each callback translates a GLUT event into a call on the
-// shell (front/shell.h), which runs it on the App (app/app.h): all the state is the App's, which the
+// shell (session/shell.h), which runs it on the App (app/app.h): all the state is the App's, which the
 // headless runner and the tests drive too. freeglut on Linux and Windows; macOS's own GLUT (the
 // classic API) there, see docs/building.md.
 #include <GL/glew.h>
@@ -18,7 +18,7 @@
 
 #include "app/app.h"
 #include "app/files/fileio.h"
-#include "front/shell.h"
+#include "session/shell.h"
 #include "session/replay/run.h"
 #include "session/replay/surface.h"
 #include "session/options.h"

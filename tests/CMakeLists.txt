@@ -18,7 +18,6 @@ asst4_test(test_render test_render.cpp)
 asst4_test(test_pick test_pick.cpp)
 asst4_test(test_pick_cull test_pick_cull.cpp)
 asst4_test(test_shell test_shell.cpp)  # the front ends' one shell
-target_link_libraries(test_shell PRIVATE asst4_shell)
 asst4_test(test_views test_views.cpp)  # the teaching views: the ID view and the triads
 target_compile_definitions(test_views PRIVATE ASST4_DOCS="${PROJECT_SOURCE_DIR}/docs")
 asst4_test(test_manipulation test_manipulation.cpp)
@@ -249,7 +248,7 @@ add_test(NAME scripts_cpus_from_cgroup
 # Every source of the window program compiled as a Windows compiler (MinGW-w64, against freeglut)
 # and a macOS one (__APPLE__, macOS's classic GLUT only) see it, syntax only, warnings as errors.
 set(window_sources)
-foreach(target asst4 asst4_shell asst4_replay asst4_session asst4_core asst4_keys asst4_files)
+foreach(target asst4 asst4_replay asst4_session asst4_core asst4_keys asst4_files)
   get_target_property(sources ${target} SOURCES)
   list(APPEND window_sources ${sources})
 endforeach()

@@ -1,14 +1,15 @@
-// The front ends' one shell (front/shell.h), on an OSMesa context as the window's and the page's
-// GLUT would give it: an event that fails is one "error:" line and the session goes on; a release
-// of a button never pressed is not the app's; a drag is on while a button is down; Esc ends the
-// session, after which events do nothing; the shader cache loads once per context.
+// The front ends' one shell (session/shell.h), on an OSMesa context as the window's and the page's
+// GLUT would give it: an event that fails is one "error:" line and the session goes on (or, for a
+// replay, throws); a release of a button never pressed is not the app's; a drag is on while a
+// button is down; Esc ends the session, after which events do nothing; the shader cache loads once
+// per context.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 #include <sstream>
 
-#include "front/shell.h"
+#include "session/shell.h"
 #include "front/headless/offscreen.h"
 
 namespace {
@@ -90,6 +91,38 @@ TEST(Shell, TheShaderCacheLoadsOncePerContext) {
   cache.release();
   const auto second = cache.get(options);  // loaded again: first still holds the old set
   EXPECT_NE(second, first);
+}
+
+}  // namespace
+
+namespace {
+
+// The replay's use of the shell: on an App it does not own, an event that throws stops there, and
+// a move is a drag's motion only while a button is down.
+TEST(Shell, ForAReplayAFailedEventThrowsAndTheAppStaysTheCallers) {
+  std::ostringstream out, err;
+  OffscreenContext context{256, 256, GlProfile::Core, ColorFormat::RGBA8};
+  AppOptions options;
+  options.width = options.height = 256;
+  options.screenshotDir = "/nonexistent-folder-for-the-shell-test/";
+  App app(options, out);
+  app.initGL();
+  {
+    Shell shell(out, err, Shell::Failures::Throw);
+    shell.attach(app);
+    EXPECT_THROW(shell.key('s'), std::exception);
+    EXPECT_EQ(err.str(), "") << "thrown, not reported";
+    const RigTForm start = app.eyeRbt();
+    shell.move(160, 128);  // no button down: a passive motion moves nothing
+    EXPECT_TRUE(norm2(start.getTranslation() - app.eyeRbt().getTranslation()) < 1e-18);
+    shell.mouse(MouseButton::Left, true, 128, 128);
+    shell.move(160, 128);  // the drag's motion
+    shell.mouse(MouseButton::Left, false, 160, 128);
+    double moved = norm2(start.getTranslation() - app.eyeRbt().getTranslation());
+    for (int i = 0; i < 4; ++i) moved += std::pow(start.getRotation()[i] - app.eyeRbt().getRotation()[i], 2);
+    EXPECT_GT(moved, 1e-6);
+  }
+  EXPECT_NE(app.title(), "") << "the shell's end left the app alone";
 }
 
 }  // namespace

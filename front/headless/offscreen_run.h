@@ -1,11 +1,11 @@
-// asst4-headless's RunGl (run.h): one OSMesa context and the shell's cache of the app's shader
-// programs (front/shell.h), made on first use and kept for the next run, so that a batch pays for them, and for llvmpipe's
-// compiling of its draw code, once.
+// asst4-headless's RunGl (run.h): one OSMesa context, and the app's shader programs in the shell's
+// cache (session/shell.h), made on first use and kept for the next run, so that a batch pays for
+// them, and for llvmpipe's compiling of its draw code, once.
 #pragma once
 
 #include <memory>
 
-#include "front/shell.h"
+#include "session/shell.h"
 #include "front/headless/offscreen.h"
 #include "session/replay/run.h"
 

@@ -14,7 +14,7 @@ endforeach()
 add_executable(asst4-web main.cpp)
 set_target_properties(asst4-web PROPERTIES OUTPUT_NAME asst4 SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                                            LINK_DEPENDS "${shader_files}")
-target_link_libraries(asst4-web PRIVATE asst4_shell)
+target_link_libraries(asst4-web PRIVATE asst4_session)
 target_compile_definitions(asst4-web PRIVATE ASST4_VERSION="${PROJECT_VERSION}")
 target_link_options(asst4-web PRIVATE
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2  # WebGL2 only: OpenGL ES 3.0, GLSL ES 3.00

@@ -2,7 +2,7 @@
 // canvas. emscripten's GLUT makes the context and runs the frames (glutDisplayFunc,
 // glutPostRedisplay); the keys and the mouse come through emscripten's html5 events, because its
 // GLUT (3.1.6) hands the motion callback the previous position and never reports Ctrl+letter,
-// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event is one call on the shell (front/shell.h),
+// which Ctrl-Z, Ctrl-Y, Ctrl-S and Ctrl-O need. Each event is one call on the shell (session/shell.h),
 // as in front/glut.cpp. The page's
 // options come from its URL (?crowd=N&size=WxH&frames=N); its messages ("picked: ...") go to the
 // console, as the desktop program's go to stdout.
@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "app/app.h"
-#include "front/shell.h"
+#include "session/shell.h"
 #include "app/keys.h"
 #include "session/options.h"
 #include "session/posefile.h"

@@ -11,7 +11,7 @@
 #include "app/files/image.h"
 #include "app/graph/paths.h"
 #include "session/replay/partpixel.h"
-#include "session/posefile.h"
+#include "session/shell.h"
 #include "session/statejson.h"
 
 namespace {
@@ -24,17 +24,6 @@ MouseButton toMouseButton(ScriptButton b) {
   }
   return MouseButton::Left;
 }
-
-// Which buttons are down: `move` is a drag's motion (glutMotionFunc) while one is, and a passive
-// motion (glutPassiveMotionFunc) while none is.
-class ButtonState {
-public:
-  void set(ScriptButton b, bool pressed) { down_[static_cast<int>(b)] = pressed; }
-  bool any() const { return down_[0] || down_[1] || down_[2]; }
-
-private:
-  bool down_[3] = {false, false, false};
-};
 
 // The node a turn or shift moves: a transform node with an RBT of its own, or null.
 std::shared_ptr<SgRbtNode> movableNode(const App& app, const std::string& name) {
@@ -64,7 +53,14 @@ class Replayer {
 public:
   Replayer(App& app, ReplaySurface& context, const ExpectedFiles& expected, const ReplaySettings& settings,
            std::ostream& log)
-      : app_(app), context_(context), expected_(expected), settings_(settings), log_(log), poses_(settings.outDir) {}
+      : app_(app),
+        context_(context),
+        expected_(expected),
+        settings_(settings),
+        log_(log),
+        shell_(app.messages(), log, Shell::Failures::Throw, settings.outDir) {
+    shell_.attach(app);
+  }
 
   // Replays one event; false if it quits (Esc).
   bool replay(const ScriptEvent& e);
@@ -76,7 +72,6 @@ public:
 
 private:
   void fail(const ScriptEvent& e, const std::string& what, bool strict);
-  bool pressKey(unsigned char key);
   void press(const ScriptEvent& e, ScriptButton b, int x, int y);
   void release(ScriptButton b, int x, int y);
   void expect(const ScriptEvent& e);
@@ -87,8 +82,10 @@ private:
   const ExpectedFiles& expected_;
   const ReplaySettings& settings_;
   std::ostream& log_;
-  ButtonState buttons_;
-  SavedPoses poses_;                            // Ctrl-S, Ctrl-O: pose-NNNN.json under the output folder
+  // The events as the window's shell takes them (session/shell.h): the buttons down, so that `move`
+  // is a drag's motion while one is and a passive one while none is; Ctrl-S and Ctrl-O, pose files
+  // under the output folder. An event that throws stops the replay there.
+  Shell shell_;
   const ScriptEvent* pickedNothing_ = nullptr;  // --strict: the last pick, if it activated nothing
 };
 
@@ -97,14 +94,6 @@ void Replayer::fail(const ScriptEvent& e, const std::string& what, bool strict) 
   log_ << message << '\n';
   outcome.failures.push_back(message);
   (strict ? outcome.strictFailures : outcome.expectationFailures) += 1;
-}
-
-// A key press as the window handles it, the pose keys included; false if it quits (Esc).
-bool Replayer::pressKey(unsigned char key) {
-  const KeyAction action = app_.keyboard(key);
-  if (action == KeyAction::Quit) return false;
-  poses_.run(action, app_, app_.messages());
-  return true;
 }
 
 void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
@@ -118,17 +107,13 @@ void Replayer::press(const ScriptEvent& e, ScriptButton b, int x, int y) {
          true);
   }
   const bool picking = b == ScriptButton::Left && app_.pickingMode();
-  buttons_.set(b, true);
-  app_.mouse(toMouseButton(b), true, x, y);
+  shell_.mouse(toMouseButton(b), true, x, y);
   if (!picking || app_.pickingMode()) return;  // no pick happened
   resolvePendingPick();
   if (settings_.strict && !app_.pickedNode()) pickedNothing_ = &e;
 }
 
-void Replayer::release(ScriptButton b, int x, int y) {
-  buttons_.set(b, false);
-  app_.mouse(toMouseButton(b), false, x, y);
-}
+void Replayer::release(ScriptButton b, int x, int y) { shell_.mouse(toMouseButton(b), false, x, y); }
 
 void Replayer::resolvePendingPick() {
   if (!pickedNothing_) return;
@@ -147,11 +132,11 @@ void Replayer::expect(const ScriptEvent& e) {
 bool Replayer::replay(const ScriptEvent& e) {
   switch (e.type) {
     case ScriptEventType::Key:
-      if (!pressKey(e.key)) return false;  // the window closes before the key is released
-      app_.keyboardUp(e.key);
+      if (!shell_.key(e.key)) return false;  // Esc: the window closes before the key is released
+      shell_.keyUp(e.key);
       return true;
-    case ScriptEventType::KeyDown: return pressKey(e.key);
-    case ScriptEventType::KeyUp: app_.keyboardUp(e.key); return true;
+    case ScriptEventType::KeyDown: return shell_.key(e.key);
+    case ScriptEventType::KeyUp: shell_.keyUp(e.key); return true;
     case ScriptEventType::Click:
       press(e, e.button, e.x, e.y);
       release(e.button, e.x, e.y);
@@ -167,22 +152,17 @@ bool Replayer::replay(const ScriptEvent& e) {
       const double dx = static_cast<double>(e.x1) - e.x, dy = static_cast<double>(e.y1) - e.y;
       for (int i = 1; i <= e.steps; ++i) {
         const double t = static_cast<double>(i) / e.steps;
-        app_.motion(static_cast<int>(std::lround(e.x + dx * t)), static_cast<int>(std::lround(e.y + dy * t)));
+        shell_.motion(static_cast<int>(std::lround(e.x + dx * t)), static_cast<int>(std::lround(e.y + dy * t)));
       }
       release(e.button, e.x1, e.y1);
       return true;
     }
     case ScriptEventType::Down: press(e, e.button, e.x, e.y); return true;
     case ScriptEventType::Up: release(e.button, e.x, e.y); return true;
-    case ScriptEventType::Move:
-      if (buttons_.any())
-        app_.motion(e.x, e.y);
-      else
-        app_.passiveMotion(e.x, e.y);
-      return true;
+    case ScriptEventType::Move: shell_.move(e.x, e.y); return true;
     case ScriptEventType::Resize:
       context_.resize(e.width, e.height);
-      app_.reshape(e.width, e.height);
+      shell_.reshape(e.width, e.height);
       return true;
     case ScriptEventType::Screenshot: {
       const std::string path = outputPath(settings_.outDir, e.path);

@@ -1,4 +1,4 @@
-#include "front/shell.h"
+#include "session/shell.h"
 
 #include <ostream>
 #include <stdexcept>
@@ -6,8 +6,9 @@
 #include "glsupport.h"
 
 template <typename Handler>
-void Shell::report(const Handler& handler) {
+void Shell::run(const Handler& handler) {
   if (!app_) return;  // ended; a loop may still deliver this iteration's events
+  if (failures_ == Failures::Throw) return handler();
   try {
     handler();
   } catch (const std::exception& e) {
@@ -22,32 +23,32 @@ void Shell::initGl(ShaderVariant variant) {
 }
 
 void Shell::display() {
-  report([&] { app_->display(); });
+  run([&] { app_->display(); });
 }
 
 void Shell::reshape(int windowWidth, int windowHeight, int framebufferWidth, int framebufferHeight) {
-  report([&] { app_->reshape(windowWidth, windowHeight, framebufferWidth, framebufferHeight); });
+  run([&] { app_->reshape(windowWidth, windowHeight, framebufferWidth, framebufferHeight); });
 }
 
 bool Shell::mouse(MouseButton button, bool pressed, int x, int y) {
   const int bit = 1 << static_cast<int>(button);
   if (!app_ || (!pressed && !(buttonsDown_ & bit))) return false;
   buttonsDown_ = pressed ? buttonsDown_ | bit : buttonsDown_ & ~bit;
-  report([&] { app_->mouse(button, pressed, x, y); });
+  run([&] { app_->mouse(button, pressed, x, y); });
   return true;
 }
 
 void Shell::motion(int x, int y) {
-  report([&] { app_->motion(x, y); });
+  run([&] { app_->motion(x, y); });
 }
 
 void Shell::passiveMotion(int x, int y) {
-  report([&] { app_->passiveMotion(x, y); });
+  run([&] { app_->passiveMotion(x, y); });
 }
 
 bool Shell::key(unsigned char code) {
   bool quit = false;
-  report([&] {
+  run([&] {
     const KeyAction action = app_->keyboard(code);
     quit = action == KeyAction::Quit;
     if (!quit) savedPoses_.run(action, *app_, out_);
@@ -56,13 +57,14 @@ bool Shell::key(unsigned char code) {
 }
 
 void Shell::keyUp(unsigned char code) {
-  report([&] { app_->keyboardUp(code); });
+  run([&] { app_->keyboardUp(code); });
 }
 
 std::string Shell::title() const { return app_ ? app_->title() : std::string(); }
 
 void Shell::end() {
-  app_.reset();
+  owned_.reset();
+  app_ = nullptr;
   if (vao_) glDeleteVertexArrays(1, &vao_);
   vao_ = 0;
   buttonsDown_ = 0;
