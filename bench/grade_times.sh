@@ -1,6 +1,6 @@
 #!/bin/sh
 # How long a grade takes once the harness is built (bench/README.md, "Grading"): the reference's
-# task files with all four changed (a new comment line in each, so no object is kept yet), then the
+# task files (grading/task-files.txt) all changed (a new comment line in each, so no object is kept yet), then the
 # same files again (nothing changed: every object and program is kept), and a submission that
 # hangs at start-up in every check. Each three times; prints the median of the wall times, the
 # median of each step's (grade.sh's GRADE_CLOCK: the steps of grade.sh, each confined compile and
@@ -58,7 +58,7 @@ for f in $(cat "$src/grading/task-files.txt"); do
 done
 for i in 1 2 3; do grade "$work/hang" hangs >> "$work/hangs.txt"; done
 grep -c 'not run' "$work/report/report.md" > "$work/not-run.txt" || true
-echo "all four files changed: $(median < "$work/changed.txt") s (runs: $(tr '\n' ' ' < "$work/changed.txt"))"
+echo "every task file changed: $(median < "$work/changed.txt") s (runs: $(tr '\n' ' ' < "$work/changed.txt"))"
 echo "  steps (s, medians; compile and link: the sum of the confined runs, JOBS at a time): $(steps changed)"
 echo "nothing changed:        $(median < "$work/unchanged.txt") s (runs: $(tr '\n' ' ' < "$work/unchanged.txt"))"
 echo "  steps: $(steps unchanged)"
