@@ -115,10 +115,12 @@ target_compile_definitions(asst4_session PRIVATE ASST4_VERSION="${PROJECT_VERSIO
 # The image part needs app/files/ only, so that the grader can use it without any task file.
 add_library(asst4_imagecompare STATIC session/compare/imagecompare.cpp)
 target_link_libraries(asst4_imagecompare PUBLIC asst4_files)
+# The state part reads state files only: no App, no GL. The program asst4-compare links the
+# session's command line (its --help and --version) besides.
 add_library(asst4_compare STATIC session/compare/statecompare.cpp)
-target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_session)
+target_link_libraries(asst4_compare PUBLIC asst4_imagecompare asst4_statefile)
 add_executable(asst4-compare session/compare/main.cpp)
-target_link_libraries(asst4-compare PRIVATE asst4_compare)
+target_link_libraries(asst4-compare PRIVATE asst4_compare asst4_session)
 install(TARGETS asst4-compare RUNTIME DESTINATION bin)
 
 # The shaders are found next to the executables (build/shaders).
