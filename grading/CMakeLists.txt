@@ -19,12 +19,12 @@ if(ASST4_SANDBOX AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/sandbox.cpp)
 endif()
 
 # The limits, the reasons a run ends and the levels' names: the same in both.
-add_library(asst4_run STATIC grader/run.cpp)
+add_library(asst4_run STATIC grader/run.cpp grader/runchild.cpp)
 target_include_directories(asst4_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(asst4_run PRIVATE ${ASST4_WARNINGS})
 
 if(ASST4_SANDBOX)
-  add_executable(asst4-sandbox-init sandbox/sandbox_init.cpp sandbox/sandbox_supervise.cpp)
+  add_executable(asst4-sandbox-init sandbox/sandbox_init.cpp sandbox/sandbox_supervise.cpp grader/runchild.cpp)
   target_include_directories(asst4-sandbox-init PRIVATE ${PROJECT_SOURCE_DIR})
   # It runs inside the child's view, as PID 1: no sanitizer runtime, whatever the build.
   set_property(TARGET asst4-sandbox-init PROPERTY COMPILE_OPTIONS "")

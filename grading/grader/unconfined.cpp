@@ -7,7 +7,6 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,13 +16,13 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
 
 #include "grading/grader/run.h"
+#include "grading/grader/runchild.h"
 
 namespace fs = std::filesystem;
 
@@ -32,11 +31,6 @@ namespace {
 const char* const kNoSandbox =
     "this asst4-grade was built without the sandbox (its source tree has no grading/sandbox/, or it was "
     "configured with -DASST4_SANDBOX=OFF), so it runs the programs under test with limits only";
-
-void setLimit(int resource, rlim_t value) {
-  const rlimit limit{value == 0 ? RLIM_INFINITY : value, value == 0 ? RLIM_INFINITY : value};
-  setrlimit(resource, &limit);
-}
 
 // The child's failure before exec goes to the grader through `errorFd` (closed by a successful
 // exec), so that it is reported as the run's set-up, not as the program's. Async-signal-safe calls
@@ -56,35 +50,8 @@ void setLimit(int resource, rlim_t value) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
 #endif
   if (chdir(workFolder) != 0) failChild(errorFd, "chdir to the work folder");
-  const int in = open("/dev/null", O_RDONLY);
-  const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  if (in < 0 || out < 0 || err < 0) failChild(errorFd, "opening stdin, stdout.txt or stderr.txt");
-  dup2(in, 0);
-  dup2(out, 1);
-  dup2(err, 2);
-  if (errorFd != 3) {
-    dup2(errorFd, 3);
-    errorFd = 3;
-  }
-  fcntl(errorFd, F_SETFD, FD_CLOEXEC);
-#if defined(__linux__) && defined(SYS_close_range)
-  if (syscall(SYS_close_range, 4, ~0U, 0) != 0)
-#endif
-    for (int fd = 4; fd < 4096; ++fd) close(fd);
-  for (int s = 1; s < NSIG; ++s) signal(s, SIG_DFL);
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
-  const rlimit cpuLimit{cpu == 0 ? RLIM_INFINITY : cpu, cpu == 0 ? RLIM_INFINITY : cpu + 1};  // SIGXCPU, then SIGKILL
-  setrlimit(RLIMIT_CPU, &cpuLimit);
-  setLimit(RLIMIT_AS, limits.memoryBytes);
-  setLimit(RLIMIT_FSIZE, limits.fileBytes);
-  setLimit(RLIMIT_NOFILE, static_cast<rlim_t>(limits.openFiles));
-  setLimit(RLIMIT_NPROC, static_cast<rlim_t>(limits.processes));
-  const rlimit noCore{0, 0};
-  setrlimit(RLIMIT_CORE, &noCore);
+  if (!redirectForRun(errorFd)) failChild(errorFd, "opening stdin, stdout.txt or stderr.txt");
+  applyLimits(limits, static_cast<rlim_t>(limits.processes));
   execve(argv[0], argv, envp);
   failChild(errorFd, "exec");
 }

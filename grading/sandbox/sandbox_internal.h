@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "grading/grader/runchild.h"
 #include "grading/sandbox/sandbox.h"
 
 // How the supervisor counts the child's tasks (processes and threads) against the process limit.
@@ -59,9 +60,8 @@ private:
   std::deque<std::vector<char*>> lists_;
 };
 
-// ---- sandbox_supervise.cpp: the child's side (async-signal-safe calls only)
-void applyLimits(const SandboxLimits& limits, rlim_t processLimit);
-void closeFrom(int firstFd);
+// ---- sandbox_supervise.cpp: the child's side (async-signal-safe calls only; the limits and the
+// descriptors: grading/grader/runchild.h)
 // Ends every process of `uid` (a helper becomes uid and sends SIGKILL to all it may signal).
 void killUser(uid_t uid);
 // Tasks of `uid` on the machine (TaskCount::User), or of this PID namespace but PID 1; counting

@@ -34,11 +34,6 @@
 
 namespace {
 
-void setLimit(int resource, rlim_t value) {
-  const rlimit limit{value == 0 ? RLIM_INFINITY : value, value == 0 ? RLIM_INFINITY : value};
-  setrlimit(resource, &limit);
-}
-
 // The child's failure before exec goes to the supervisor through `errorFd` (closed by a
 // successful exec), so that it is reported as the sandbox's, not as the program's.
 [[noreturn]] void failChild(int errorFd, const char* step, const char* what) {
@@ -99,23 +94,7 @@ bool denyNetwork() {
     if (access(plan.mustRead[i], R_OK) != 0)
       failChild(errorFd, "the sandbox's user cannot read", plan.mustRead[i]);  // README: "Locking files down"
   if (chdir(plan.workFolder) != 0) failChild(errorFd, "chdir to the work folder", plan.workFolder);
-  const int in = open("/dev/null", O_RDONLY);
-  const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  if (in < 0 || out < 0 || err < 0) failChild(errorFd, "opening", "stdin, stdout.txt or stderr.txt");
-  dup2(in, 0);
-  dup2(out, 1);
-  dup2(err, 2);
-  if (errorFd != 3) {
-    dup2(errorFd, 3);
-    errorFd = 3;
-  }
-  fcntl(errorFd, F_SETFD, FD_CLOEXEC);
-  closeFrom(4);  // nothing of the grader's: report files, the status pipe
-  for (int s = 1; s < NSIG; ++s) signal(s, SIG_DFL);
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
+  if (!redirectForRun(errorFd)) failChild(errorFd, "opening", "stdin, stdout.txt or stderr.txt");
   applyLimits(plan.limits, plan.processLimit);
   if (plan.denyNetwork && !denyNetwork()) failChild(errorFd, "installing the network filter", "(seccomp)");
   execve(plan.argv[0], plan.argv, plan.envp);
@@ -179,26 +158,6 @@ void reportSetupError(InitReport& report, const char* step) {
 }
 
 }  // namespace
-
-void applyLimits(const SandboxLimits& limits, rlim_t processLimit) {
-  const rlim_t cpu = static_cast<rlim_t>(std::ceil(limits.cpuSeconds));
-  const rlimit cpuLimit{cpu == 0 ? RLIM_INFINITY : cpu, cpu == 0 ? RLIM_INFINITY : cpu + 1};  // SIGXCPU, then SIGKILL
-  setrlimit(RLIMIT_CPU, &cpuLimit);
-  setLimit(RLIMIT_AS, limits.memoryBytes);
-  setLimit(RLIMIT_FSIZE, limits.fileBytes);
-  setLimit(RLIMIT_NOFILE, static_cast<rlim_t>(limits.openFiles));
-  setLimit(RLIMIT_NPROC, processLimit);
-  const rlimit noCore{0, 0};
-  setrlimit(RLIMIT_CORE, &noCore);
-}
-
-void closeFrom(int firstFd) {
-#if defined(__linux__) && defined(SYS_close_range)
-  if (syscall(SYS_close_range, firstFd, ~0U, 0) == 0) return;
-#endif
-  const long last = sysconf(_SC_OPEN_MAX);
-  for (long fd = firstFd; fd < (last > 0 ? last : 4096); ++fd) close(static_cast<int>(fd));
-}
 
 void killUser(uid_t uid) {
   const pid_t killer = fork();
